@@ -1,0 +1,76 @@
+// rotkit — axis–angle and rotation vectors.
+//
+// Conventions: docs/CONVENTIONS.md §5. Axis–angle (n, θ) with unit axis n and θ in radians;
+// the rotation vector is r = θ n, and exp/log of SO(3) map between rotation vectors and
+// rotations. Outputs have θ in [0, π] (so |r| <= π); at θ = 0 the axis is reported as x.
+// Accuracy: full relative precision for tiny angles (down to 1e-300 and subnormals, never
+// rounded to zero) and at exactly π.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "detail/checks.hpp"
+#include "detail/kernels.hpp"
+#include "quaternion.hpp"
+#include "rotation_matrix.hpp"
+
+namespace rotkit {
+
+/// A rotation by `angle()` radians about the unit vector `axis()` (right-hand rule).
+/// Invariant: finite, ‖axis‖ = 1 within unit_norm_tolerance<T>(). Any finite angle is
+/// accepted on construction; conversions *to* AxisAngle return angle in [0, π].
+/// Default: the identity (axis x, angle 0).
+template <typename T>
+class AxisAngle {
+ public:
+  using Scalar = T;
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+
+  AxisAngle() : axis_(Vector3::UnitX()), angle_(0) {}
+
+  /// Checked construction. @throws non_finite_input for NaN/Inf; invalid_input if the axis
+  /// is not of unit length (the message gives its norm).
+  AxisAngle(const Vector3& axis, const T& angle) : axis_(axis), angle_(angle) {
+    detail::require_axis_angle<T>(axis, angle, "AxisAngle");
+  }
+
+  /// From a rotation vector r = θ n: θ = |r|, n = r/|r| (x for r = 0).
+  /// @throws non_finite_input for NaN/Inf.
+  static AxisAngle from_rotation_vector(const Vector3& r) {
+    detail::require_finite_vector(r, "AxisAngle::from_rotation_vector", "the rotation vector");
+    const T theta = detail::norm3(r[0], r[1], r[2]);
+    if (detail::value_of(theta) == 0) return AxisAngle();
+    // Divide by a power-of-two-scaled copy so that tiny vectors normalize exactly.
+    const Vector3 n = detail::quat_normalized<T>(detail::Vec4<T>(T(0), r[0], r[1], r[2])).template tail<3>();
+    return AxisAngle(n, theta, Unchecked{});
+  }
+  /// From a unit quaternion: θ in [0, π] (the canonical sign is used).
+  static AxisAngle from_quaternion(const UnitQuaternion<T>& q_AB) {
+    return from_rotation_vector(q_AB.to_rotation_vector());
+  }
+  /// From a rotation matrix: θ in [0, π].
+  static AxisAngle from_rotation_matrix(const RotationMatrix<T>& R_AB) {
+    return from_rotation_vector(R_AB.to_rotation_vector());
+  }
+
+  const Vector3& axis() const { return axis_; }
+  T angle() const { return angle_; }
+
+  /// θ n (length |θ|; not wrapped, so a constructed angle of 3π gives length 3π).
+  Vector3 to_rotation_vector() const { return axis_ * angle_; }
+  UnitQuaternion<T> to_quaternion() const { return UnitQuaternion<T>::from_rotation_vector(to_rotation_vector()); }
+  RotationMatrix<T> to_rotation_matrix() const { return RotationMatrix<T>::from_rotation_vector(to_rotation_vector()); }
+
+ private:
+  struct Unchecked {};
+  AxisAngle(const Vector3& axis, const T& angle, Unchecked) : axis_(axis), angle_(angle) {}
+
+  Vector3 axis_;
+  T angle_;
+};
+
+using AxisAnglef = AxisAngle<float>;
+using AxisAngled = AxisAngle<double>;
+using AxisAngleld = AxisAngle<long double>;
+
+}  // namespace rotkit

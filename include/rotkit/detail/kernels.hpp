@@ -1,0 +1,176 @@
+// rotkit internals: the numeric kernels behind the public types (not part of the API).
+//
+// Quaternions here are plain 4-vectors in (w, x, y, z) order, matrices plain Eigen 3x3.
+// The public types validate; these functions assume valid input and are written for
+// accuracy first (every formula avoids cancellation in the regime where it is used).
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+
+#include "numeric.hpp"
+
+namespace rotkit::detail {
+
+template <typename T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+template <typename T>
+using Vec4 = Eigen::Matrix<T, 4, 1>;
+template <typename T>
+using Mat3 = Eigen::Matrix<T, 3, 3>;
+
+/// Hamilton product of (w, x, y, z) quaternions.
+template <typename T>
+Vec4<T> quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
+  return Vec4<T>(a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+                 a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+                 a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+                 a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0]);
+}
+
+/// R(q) for a unit quaternion (Hamilton, active: R v = q v q*). CONVENTIONS §4.
+/// The diagonal uses 1 − 2(y² + z²), which is exact to rounding for unit q.
+template <typename T>
+Mat3<T> quat_to_matrix(const Vec4<T>& q) {
+  const T w = q[0], x = q[1], y = q[2], z = q[3];
+  const T xx = x * x, yy = y * y, zz = z * z;
+  const T xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
+  Mat3<T> R;
+  R << 1 - 2 * (yy + zz), 2 * (xy - wz), 2 * (xz + wy),  //
+      2 * (xy + wz), 1 - 2 * (xx + zz), 2 * (yz - wx),   //
+      2 * (xz - wy), 2 * (yz + wx), 1 - 2 * (xx + yy);
+  return R;
+}
+
+/// Canonical sign (CONVENTIONS §4): w >= 0; if w == 0, the first non-zero of x, y, z > 0.
+template <typename T>
+Vec4<T> quat_canonical(const Vec4<T>& q) {
+  for (int i = 0; i < 4; ++i) {
+    const auto v = value_of(q[i]);
+    if (v > 0) return q;
+    if (v < 0) return -q;
+  }
+  return q;
+}
+
+/// Euclidean norm of a 4-vector without overflow or underflow (exact power-of-two scaling
+/// when the squared norm would leave the normal range).
+template <typename T>
+T norm4(const Vec4<T>& q) {
+  using std::sqrt;
+  using R = real_t<T>;
+  const T n2 = q.squaredNorm();
+  const R v = value_of(n2);
+  if (v > std::numeric_limits<R>::min() / eps<T>() && v < std::numeric_limits<R>::max() / 8) {
+    return sqrt(n2);
+  }
+  R m = 0;
+  for (int i = 0; i < 4; ++i) m = std::fmax(m, std::fabs(value_of(q[i])));
+  if (m == 0 || !std::isfinite(m)) return sqrt(n2);
+  int e = 0;
+  std::frexp(m, &e);
+  const R scale = std::ldexp(R(1), -e);
+  return sqrt((q * scale).squaredNorm()) / scale;
+}
+
+/// q / ‖q‖ for a non-zero finite q, exact in range (tiny and huge quaternions included).
+template <typename T>
+Vec4<T> quat_normalized(const Vec4<T>& q) {
+  using std::sqrt;
+  using R = real_t<T>;
+  const T n2 = q.squaredNorm();
+  const R v = value_of(n2);
+  if (v > std::numeric_limits<R>::min() / eps<T>() && v < std::numeric_limits<R>::max() / 8) {
+    return q / sqrt(n2);
+  }
+  R m = 0;
+  for (int i = 0; i < 4; ++i) m = std::fmax(m, std::fabs(value_of(q[i])));
+  int e = 0;
+  std::frexp(m, &e);
+  const Vec4<T> s = q * std::ldexp(R(1), -e);  // largest component in [0.5, 1)
+  return s / sqrt(s.squaredNorm());
+}
+
+/// Unit quaternion of a rotation matrix (Shepperd's four-branch method): the branch is the
+/// largest of 4w², 4x², 4y², 4z², so the square root is taken of a number >= 1 and the
+/// three other components come from off-diagonal sums or differences divided by it. This is
+/// accurate for every angle, including exactly π. Result is canonical and normalized.
+template <typename T>
+Vec4<T> matrix_to_quat(const Mat3<T>& R) {
+  using std::sqrt;
+  const T t = R(0, 0) + R(1, 1) + R(2, 2);
+  const auto tv = value_of(t), d0 = value_of(R(0, 0)), d1 = value_of(R(1, 1)),
+             d2 = value_of(R(2, 2));
+  Vec4<T> q;
+  if (tv >= d0 && tv >= d1 && tv >= d2) {
+    const T r = sqrt(1 + t);  // 2|w|
+    const T s = T(0.5) / r;
+    q << T(0.5) * r, (R(2, 1) - R(1, 2)) * s, (R(0, 2) - R(2, 0)) * s, (R(1, 0) - R(0, 1)) * s;
+  } else if (d0 >= d1 && d0 >= d2) {
+    const T r = sqrt((1 + R(0, 0)) - (R(1, 1) + R(2, 2)));  // 2|x|
+    const T s = T(0.5) / r;
+    q << (R(2, 1) - R(1, 2)) * s, T(0.5) * r, (R(0, 1) + R(1, 0)) * s, (R(0, 2) + R(2, 0)) * s;
+  } else if (d1 >= d2) {
+    const T r = sqrt((1 + R(1, 1)) - (R(0, 0) + R(2, 2)));  // 2|y|
+    const T s = T(0.5) / r;
+    q << (R(0, 2) - R(2, 0)) * s, (R(0, 1) + R(1, 0)) * s, T(0.5) * r, (R(1, 2) + R(2, 1)) * s;
+  } else {
+    const T r = sqrt((1 + R(2, 2)) - (R(0, 0) + R(1, 1)));  // 2|z|
+    const T s = T(0.5) / r;
+    q << (R(1, 0) - R(0, 1)) * s, (R(0, 2) + R(2, 0)) * s, (R(1, 2) + R(2, 1)) * s, T(0.5) * r;
+  }
+  return quat_canonical(quat_normalized(q));
+}
+
+/// exp: rotation vector r = θ n (radians) -> unit quaternion (cos(θ/2), sin(θ/2) n).
+/// sin(θ/2)/θ switches to its Taylor series below θ = 1e-4 (series error < θ⁴/1920 < eps²),
+/// so tiny and subnormal rotation vectors keep full relative precision.
+template <typename T>
+Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
+  using std::cos;
+  using std::sin;
+  const T theta = norm3(r[0], r[1], r[2]);
+  T k;  // sin(θ/2)/θ
+  if (value_of(theta) < 1e-4) {
+    const T t2 = theta * theta;
+    k = T(0.5) - t2 / T(48) + t2 * t2 / T(3840);
+  } else {
+    k = sin(theta / 2) / theta;
+  }
+  return Vec4<T>(cos(theta / 2), k * r[0], k * r[1], k * r[2]);
+}
+
+/// log: unit quaternion -> rotation vector of length in [0, π] (θ = 2 atan2(|v|, |w|)).
+/// atan2 keeps full accuracy at every angle; 2 atan2(s, w)/s switches to its series
+/// (2/w)(1 − (s/w)²/3) for s/w < 1e-4 so that subnormal vectors stay exact.
+/// At exactly π (w = 0) the sign follows the canonical quaternion. The length is clamped
+/// so that rounding never makes it exceed π.
+template <typename T>
+Vec3<T> quat_to_rotvec(const Vec4<T>& q_in) {
+  using std::atan2;
+  using std::sqrt;
+  using R = real_t<T>;
+  const Vec4<T> q = quat_canonical(q_in);
+  const T w = q[0];
+  const T s = norm3(q[1], q[2], q[3]);
+  if (value_of(s) == 0) return Vec3<T>::Zero();
+  T k;  // θ / s
+  if (value_of(s) < 1e-4 * value_of(w)) {
+    const T u = s / w;
+    k = (T(2) / w) * (1 - u * u / T(3) + u * u * u * u / T(5));
+  } else {
+    k = 2 * atan2(s, w) / s;
+  }
+  Vec3<T> r(k * q[1], k * q[2], k * q[3]);
+  if (value_of(w) < R(1e-6)) {
+    // Within ~2e-6 rad of π: make sure rounding left |r| <= π.
+    const T len = norm3(r[0], r[1], r[2]);
+    if (value_of(len) > pi_hi<R>()) r *= T(pi_hi<R>()) / len;
+    for (int i = 0; i < 3 && value_of(norm3(r[0], r[1], r[2])) > pi_hi<R>(); ++i) {
+      r *= T(1 - eps<T>());
+    }
+  }
+  return r;
+}
+
+}  // namespace rotkit::detail

@@ -1,0 +1,143 @@
+// rotkit internals: scalar plumbing shared by every header (not part of the public API).
+//
+// - value_of(x): the plain floating-point value of a scalar (itself for float/double/long
+//   double, the value part for autodiff jets such as ceres::Jet), used for validation and
+//   messages only, never for the math itself.
+// - pi constants split into a head and a tail (pi = hi + lo exactly to ~2^-64 relative), so
+//   that range reductions such as a - 2*pi lose no accuracy.
+// - overflow/underflow-safe 3-vector norms (rotation vectors down to 1e-300 and below).
+// - shortest round-trip formatting for error messages.
+#pragma once
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <type_traits>
+
+namespace rotkit::detail {
+
+template <typename T, typename = void>
+struct has_value_member : std::false_type {};
+template <typename T>
+struct has_value_member<T, std::void_t<decltype(std::declval<const T&>().a)>> : std::true_type {};
+
+/// The floating-point value of `x`: `x` itself for built-in types, `x.a` (recursively) for
+/// jets. Used only to validate inputs and format messages.
+template <typename T>
+auto value_of(const T& x) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return x;
+  } else if constexpr (std::is_arithmetic_v<T>) {
+    return static_cast<double>(x);
+  } else if constexpr (has_value_member<T>::value) {
+    return value_of(x.a);
+  } else {
+    return static_cast<double>(x);
+  }
+}
+
+/// The built-in floating-point type underlying scalar T.
+template <typename T>
+using real_t = std::decay_t<decltype(value_of(std::declval<T>()))>;
+
+template <typename T>
+constexpr real_t<T> eps() {
+  return std::numeric_limits<real_t<T>>::epsilon();
+}
+
+// pi = pi_hi + pi_lo. The tail is exact to well below the head's last bit for every type
+// (long double gets its own tail: 64-bit significand on x86).
+template <typename R>
+constexpr R pi_hi() {
+  return static_cast<R>(3.14159265358979323846264338327950288L);
+}
+template <typename R>
+constexpr R pi_lo() {
+  if constexpr (std::is_same_v<R, long double> && std::numeric_limits<long double>::digits == 64) {
+    return -5.01655761266833202345e-20L;
+  } else if constexpr (std::is_same_v<R, long double>) {
+    return 0.0L;
+  } else {
+    return static_cast<R>(3.14159265358979323846264338327950288L -
+                          static_cast<long double>(pi_hi<R>()));
+  }
+}
+
+/// Is x finite? ADL-friendly so that jets use their own isfinite.
+template <typename T>
+bool is_finite(const T& x) {
+  using std::isfinite;
+  return isfinite(value_of(x));
+}
+
+/// Wraps an angle known to lie in [-3pi, 3pi] into (-pi, pi], adding or subtracting 2pi in
+/// two parts so that the result is as accurate as the input (the subtraction of the head is
+/// exact by Sterbenz's lemma for |a| in [pi, 3pi]).
+template <typename T>
+T wrap_to_pi(T a) {
+  using R = real_t<T>;
+  const R hi = pi_hi<R>(), lo = pi_lo<R>();
+  const R v = value_of(a);
+  if (v > hi) {
+    a = (a - 2 * hi) - 2 * lo;
+  } else if (v < -hi) {
+    a = (a + 2 * hi) + 2 * lo;
+  }
+  // atan2(-0, -1) = -pi (rounded); the canonical range is (-pi, pi], so report +pi.
+  if (value_of(a) == -hi) a = -a;
+  return a + T(0);  // and +0 rather than −0
+}
+
+/// (k*pi/2) - t for k in {1, 2} and 0 <= t <= k*pi/2, with one rounding: the complement of an
+/// accurately known small angle (middle Euler angles near the lock).
+template <typename T>
+T quarter_turns_minus(int k, const T& t) {
+  using R = real_t<T>;
+  const R hi = pi_hi<R>() * static_cast<R>(k) / 2;  // exact: k/2 is a power of two
+  const R lo = pi_lo<R>() * static_cast<R>(k) / 2;
+  const T s = hi - t;
+  if constexpr (std::is_floating_point_v<T>) {
+    const T err = (hi - s) - t;  // Fast2Sum, |hi| >= |t|: s + err == hi - t exactly
+    return s + (err + lo);
+  } else {
+    return s + lo;
+  }
+}
+
+/// Euclidean norm of a 3-vector without overflow or underflow (exact scaling by a power of
+/// two when the squared norm would leave the normal range).
+template <typename T>
+T norm3(const T& a, const T& b, const T& c) {
+  using std::abs;
+  using std::sqrt;
+  using R = real_t<T>;
+  const T n2 = a * a + b * b + c * c;
+  const R v = value_of(n2);
+  constexpr R lo_ok = std::numeric_limits<R>::min() / std::numeric_limits<R>::epsilon();
+  constexpr R hi_ok = std::numeric_limits<R>::max() / 4;
+  if (v > lo_ok && v < hi_ok) return sqrt(n2);
+  // Rescale by the largest magnitude, rounded to a power of two so scaling is exact.
+  R m = std::fmax(std::fabs(value_of(a)), std::fmax(std::fabs(value_of(b)), std::fabs(value_of(c))));
+  if (m == 0 || !std::isfinite(m)) return sqrt(n2);
+  int e = 0;
+  std::frexp(m, &e);
+  const R scale = std::ldexp(R(1), -e);
+  const T sa = a * scale, sb = b * scale, sc = c * scale;
+  return sqrt(sa * sa + sb * sb + sc * sc) / scale;
+}
+
+/// Shortest decimal string that reads back to the same value (for messages and the CLI).
+template <typename R>
+std::string shortest(R x) {
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, x);
+  return std::string(buf, res.ptr);
+}
+
+template <typename T>
+std::string fmt(const T& x) {
+  return shortest(value_of(x));
+}
+
+}  // namespace rotkit::detail

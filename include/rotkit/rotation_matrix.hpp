@@ -1,0 +1,267 @@
+// rotkit — validated 3-D rotation matrices.
+//
+// Conventions: docs/CONVENTIONS.md §1 (frames, R_AB, axis rotations) and §6 (bad input).
+//
+// R_AB (ᴬ_B R) describes frame B seen from frame A: its columns are B's unit vectors
+// expressed in A, and it maps coordinates  p_A = R_AB * p_B.  Composition chains frames,
+// R_AC = R_AB * R_BC, and R_BA = R_AB.inverse() = R_ABᵀ.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <string>
+
+#include "detail/checks.hpp"
+#include "detail/kernels.hpp"
+#include "detail/numeric.hpp"
+#include "errors.hpp"
+#include "tolerances.hpp"
+
+namespace rotkit {
+
+/// How far a 3x3 matrix is from being a rotation (see RotationMatrix::measure).
+template <typename T>
+struct RotationDefect {
+  bool finite = true;         ///< all nine entries finite
+  T orthonormality{0};        ///< max over entries of |MᵀM − I|
+  T determinant{1};           ///< det M
+  /// True when the matrix passes the checked constructor at tolerance `tol`:
+  /// finite, orthonormality <= tol and det > 0.
+  bool is_rotation(detail::real_t<T> tol) const {
+    return finite && detail::value_of(orthonormality) <= tol && detail::value_of(determinant) > 0;
+  }
+};
+
+/// A 3x3 rotation matrix R_AB: orthonormal (max|RᵀR − I| <= orthonormality_tolerance<T>())
+/// with det = +1.
+///
+/// The invariant is established by every constructor except `make_unchecked`, which is for
+/// trusted hot loops. Default construction gives the identity. Scalars: float, double,
+/// long double, and autodiff jets (validation then looks at the value part only).
+template <typename T>
+class RotationMatrix {
+ public:
+  using Scalar = T;
+  using Matrix3 = Eigen::Matrix<T, 3, 3>;
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+
+  /// The identity rotation.
+  RotationMatrix() : R_(Matrix3::Identity()) {}
+
+  /// Checked construction from a matrix.
+  /// @throws not_a_rotation if an entry is NaN/Inf, max|MᵀM − I| > orthonormality_tolerance,
+  ///   or det M <= 0; the message gives the measured defect, the determinant and the
+  ///   tolerance, and names `nearest` (projection) as the remedy.
+  explicit RotationMatrix(const Matrix3& M) : R_(M) { throw_unless_rotation(M, "RotationMatrix"); }
+
+  /// (Advanced) Wraps M without any check. The caller promises M is a rotation; use only
+  /// for matrices that rotkit produced or that were validated before.
+  static RotationMatrix make_unchecked(const Matrix3& M) { return RotationMatrix(M, Unchecked{}); }
+
+  /// Checked construction from the unit vectors of frame B expressed in frame A (the columns
+  /// of R_AB): R_AB = [Bx_A  By_A  Bz_A].
+  /// @throws not_a_rotation as the matrix constructor (e.g. a left-handed triad has det −1).
+  static RotationMatrix from_columns(const Vector3& Bx_A, const Vector3& By_A, const Vector3& Bz_A) {
+    Matrix3 M;
+    M.col(0) = Bx_A;
+    M.col(1) = By_A;
+    M.col(2) = Bz_A;
+    return RotationMatrix(M);
+  }
+
+  /// Checked construction from the direction cosines between two frames whose unit vectors
+  /// are all expressed in a common frame C: [R_AB]ᵢⱼ = Bⱼ · Aᵢ (CONVENTIONS §1).
+  /// @throws not_a_rotation if the six vectors do not form two right-handed orthonormal triads.
+  static RotationMatrix from_direction_cosines(const Vector3& Ax_C, const Vector3& Ay_C,
+                                               const Vector3& Az_C, const Vector3& Bx_C,
+                                               const Vector3& By_C, const Vector3& Bz_C) {
+    const Vector3* A[3] = {&Ax_C, &Ay_C, &Az_C};
+    const Vector3* B[3] = {&Bx_C, &By_C, &Bz_C};
+    Matrix3 M;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) M(i, j) = B[j]->dot(*A[i]);
+    return RotationMatrix(M);
+  }
+
+  /// The rotation nearest to M in the Frobenius norm: the orthogonal polar factor U Vᵀ of
+  /// M = U Σ Vᵀ (scale-invariant: nearest(2M) == nearest(M)). This is the explicit repair
+  /// for matrices that are almost rotations (noise, rounding, float precision).
+  /// @throws not_a_rotation for non-finite entries, for rank-deficient M (smallest singular
+  ///   value <= rank_tolerance() × largest: no unique answer), and for det M < 0 (the nearest
+  ///   orthogonal matrix is a reflection, not a rotation).
+  static RotationMatrix nearest(const Matrix3& M) {
+    using detail::fmt;
+    using detail::value_of;
+    if (!detail::all_finite(M))
+      throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix has a NaN or Inf entry; "
+                           "no rotation can be recovered from it");
+    Eigen::JacobiSVD<Matrix3> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const auto& sv = svd.singularValues();
+    if (!(value_of(sv[0]) > 0))
+      throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is zero; it has no "
+                           "nearest rotation");
+    if (value_of(sv[2]) <= rank_tolerance<T>() * value_of(sv[0]))
+      throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is rank-deficient "
+                           "(singular values " + fmt(sv[0]) + ", " + fmt(sv[1]) + ", " + fmt(sv[2]) +
+                           "; smallest/largest = " + fmt(sv[2] / sv[0]) + " <= " +
+                           fmt(rank_tolerance<T>()) + "), so its nearest rotation is not unique");
+    const T det = M.determinant();
+    if (value_of(det) < 0)
+      throw not_a_rotation("rotkit::RotationMatrix::nearest: det = " + fmt(det) +
+                           " < 0: the matrix is (close to) a reflection, and its nearest "
+                           "orthogonal matrix is not a rotation. Check the handedness of the "
+                           "input (e.g. a flipped axis)");
+    return RotationMatrix(svd.matrixU() * svd.matrixV().transpose(), Unchecked{});
+  }
+
+  /// Rotation by `theta` (radians, any finite value) about x: Rx(θ) = [1 0 0; 0 c −s; 0 s c].
+  /// @throws non_finite_input for NaN/Inf.
+  static RotationMatrix Rx(const T& theta) { return axis_rotation(0, theta); }
+  /// Ry(θ) = [c 0 s; 0 1 0; −s 0 c]. @throws non_finite_input for NaN/Inf.
+  static RotationMatrix Ry(const T& theta) { return axis_rotation(1, theta); }
+  /// Rz(θ) = [c −s 0; s c 0; 0 0 1]. @throws non_finite_input for NaN/Inf.
+  static RotationMatrix Rz(const T& theta) { return axis_rotation(2, theta); }
+
+  /// Rotation by `angle` (radians, right-hand rule) about the unit vector `axis`
+  /// (Rodrigues: R = I + sin θ S(n) + (1 − cos θ) S(n)², computed through the half-angle
+  /// quaternion for accuracy at every angle).
+  /// @throws non_finite_input for NaN/Inf; invalid_input if |‖axis‖ − 1| > unit_norm_tolerance
+  ///   (normalize the axis first, or use from_rotation_vector(angle * axis.normalized())).
+  static RotationMatrix from_axis_angle(const Vector3& axis, const T& angle) {
+    detail::require_axis_angle<T>(axis, angle, "RotationMatrix::from_axis_angle");
+    return from_rotation_vector(axis * angle);
+  }
+
+  /// exp map: the rotation by |r| radians about r/|r| (identity for r = 0). Accurate for
+  /// tiny vectors (down to subnormals) and at |r| = π. @throws non_finite_input for NaN/Inf.
+  static RotationMatrix from_rotation_vector(const Vector3& r) {
+    detail::require_finite_vector(r, "RotationMatrix::from_rotation_vector", "the rotation vector");
+    return RotationMatrix(detail::quat_to_matrix(detail::rotvec_to_quat<T>(r)), Unchecked{});
+  }
+
+  /// log map: rotation vector θ n with θ in [0, π] (at exactly π the sign of n follows the
+  /// canonical quaternion, CONVENTIONS §4). Relative accuracy is kept for tiny angles.
+  Vector3 to_rotation_vector() const {
+    return detail::quat_to_rotvec<T>(detail::matrix_to_quat<T>(R_));
+  }
+
+  /// The underlying 3x3 matrix.
+  const Matrix3& matrix() const { return R_; }
+  /// Entry (i, j), 0-based.
+  T operator()(int i, int j) const { return R_(i, j); }
+  /// Column j: frame B's j-th unit vector expressed in A.
+  Vector3 col(int j) const { return R_.col(j); }
+
+  /// R_BA = R_ABᵀ (exact: no arithmetic).
+  RotationMatrix inverse() const { return RotationMatrix(R_.transpose(), Unchecked{}); }
+  /// Same as inverse().
+  RotationMatrix transpose() const { return inverse(); }
+
+  /// Composition R_AC = R_AB * R_BC. The product of rotations is a rotation (its defect
+  /// grows by ~eps per product; `nearest` restores it after very long chains).
+  RotationMatrix operator*(const RotationMatrix& R_BC) const {
+    return RotationMatrix(R_ * R_BC.R_, Unchecked{});
+  }
+  RotationMatrix& operator*=(const RotationMatrix& R_BC) { return *this = *this * R_BC; }
+
+  /// Re-expresses (or actively rotates) a vector: p_A = R_AB * p_B.
+  Vector3 operator*(const Vector3& p_B) const { return R_ * p_B; }
+
+  /// Angular distance (radians, in [0, π]): the angle of the rotation R_ABᵀ R_other.
+  /// Computed as atan2(‖vee(M − Mᵀ)‖/2, (tr M − 1)/2), accurate at every angle.
+  T angle_to(const RotationMatrix& other) const {
+    using std::atan2;
+    const Matrix3 M = R_.transpose() * other.R_;
+    const T sx = M(2, 1) - M(1, 2), sy = M(0, 2) - M(2, 0), sz = M(1, 0) - M(0, 1);
+    const T s = detail::norm3(sx, sy, sz) / 2;
+    const T c = (M(0, 0) + M(1, 1) + M(2, 2) - 1) / 2;
+    return atan2(s, c);
+  }
+
+  /// The rotation angle of R itself (radians, in [0, π]).
+  T angle() const { return RotationMatrix().angle_to(*this); }
+
+  /// True when the angular distance to `other` is <= `tol` radians.
+  bool is_approx(const RotationMatrix& other, detail::real_t<T> tol = 1e3 * detail::eps<T>()) const {
+    return detail::value_of(angle_to(other)) <= tol;
+  }
+
+  /// Measures how far M is from a rotation (max|MᵀM − I|, det, finiteness). The checked
+  /// constructor and is_valid both use this measurement, so they always agree.
+  static RotationDefect<T> measure(const Matrix3& M) {
+    RotationDefect<T> d;
+    d.finite = detail::all_finite(M);
+    if (!d.finite) return d;
+    d.orthonormality = (M.transpose() * M - Matrix3::Identity()).cwiseAbs().maxCoeff();
+    d.determinant = M.determinant();
+    return d;
+  }
+
+  /// Would RotationMatrix(M) accept M at tolerance `tol`?
+  static bool is_valid(const Matrix3& M, detail::real_t<T> tol = orthonormality_tolerance<T>()) {
+    return measure(M).is_rotation(tol);
+  }
+
+  /// Casts to another scalar (float, long double, jets). Casting to a more precise scalar
+  /// re-projects with nearest() so the result meets the new scalar's tolerance.
+  template <typename S>
+  RotationMatrix<S> cast() const {
+    if constexpr (std::is_same_v<S, T>) {
+      return *this;
+    } else if constexpr (detail::eps<S>() < detail::eps<T>()) {
+      return RotationMatrix<S>::nearest(R_.template cast<S>());
+    } else {
+      return RotationMatrix<S>::make_unchecked(R_.template cast<S>());
+    }
+  }
+
+ private:
+  struct Unchecked {};
+  RotationMatrix(const Matrix3& M, Unchecked) : R_(M) {}
+
+  static void throw_unless_rotation(const Matrix3& M, const char* who) {
+    const RotationDefect<T> d = measure(M);
+    const auto tol = orthonormality_tolerance<T>();
+    if (d.is_rotation(tol)) return;
+    using detail::fmt;
+    const std::string prefix = std::string("rotkit::") + who + ": ";
+    if (!d.finite)
+      throw not_a_rotation(prefix + "the matrix has a NaN or Inf entry; it is not a rotation");
+    if (detail::value_of(d.orthonormality) > tol)
+      throw not_a_rotation(prefix + "the matrix is not orthonormal: max|RᵀR − I| = " +
+                           fmt(d.orthonormality) + " exceeds the tolerance " + fmt(tol) +
+                           " (det = " + fmt(d.determinant) +
+                           "). Use RotationMatrix::nearest() to project it onto the nearest "
+                           "rotation, or RotationMatrix::make_unchecked() if it is trusted");
+    throw not_a_rotation(prefix + "det = " + fmt(d.determinant) +
+                         " is not +1: the matrix is a reflection (an improper rotation), "
+                         "not a rotation. Check the handedness of its axes");
+  }
+
+  static RotationMatrix axis_rotation(int axis, const T& theta) {
+    using std::cos;
+    using std::sin;
+    detail::require_finite(theta, "RotationMatrix::Rx/Ry/Rz", "the angle");
+    const T c = cos(theta), s = sin(theta);
+    const int j = (axis + 1) % 3, k = (axis + 2) % 3;
+    Matrix3 M = Matrix3::Zero();
+    M(axis, axis) = T(1);
+    M(j, j) = c;
+    M(k, k) = c;
+    M(j, k) = -s;
+    M(k, j) = s;
+    return RotationMatrix(M, Unchecked{});
+  }
+
+  template <typename>
+  friend class RotationMatrix;
+
+  Matrix3 R_;
+};
+
+using RotationMatrixf = RotationMatrix<float>;
+using RotationMatrixd = RotationMatrix<double>;
+using RotationMatrixld = RotationMatrix<long double>;
+
+}  // namespace rotkit

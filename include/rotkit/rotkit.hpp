@@ -1,0 +1,12 @@
+// rotkit — 3-D rotations with every convention explicit. Umbrella header.
+// Conventions: docs/CONVENTIONS.md.
+#pragma once
+
+#include "angles.hpp"
+#include "axis_angle.hpp"
+#include "errors.hpp"
+#include "euler.hpp"
+#include "quaternion.hpp"
+#include "rotation2d.hpp"
+#include "rotation_matrix.hpp"
+#include "tolerances.hpp"
