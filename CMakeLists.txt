@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(rotkit VERSION 0.1.0 DESCRIPTION "3-D rotations with every convention explicit" LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# ---------------------------------------------------------------------------------------------
+# The library: header-only, C++17, on Eigen 3.4.
+add_library(rotkit INTERFACE)
+add_library(rotkit::rotkit ALIAS rotkit)
+target_include_directories(rotkit INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(rotkit INTERFACE cxx_std_17)
+target_link_libraries(rotkit INTERFACE Eigen3::Eigen)
+
+install(TARGETS rotkit EXPORT rotkitTargets)
+install(DIRECTORY include/rotkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT rotkitTargets NAMESPACE rotkit:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotkit)
+configure_package_config_file(cmake/rotkitConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/rotkitConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotkit)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rotkitConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rotkitConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/rotkitConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rotkit)
+
+# ---------------------------------------------------------------------------------------------
+# Everything else is built only when rotkit is the top-level project (not via add_subdirectory).
+option(ROTKIT_BUILD_TOOLS "Build the rotkit command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(ROTKIT_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
+option(ROTKIT_BUILD_EXAMPLES "Build the lecture examples" ${PROJECT_IS_TOP_LEVEL})
+option(ROTKIT_BUILD_BENCH "Build the benchmarks and the accuracy report" ${PROJECT_IS_TOP_LEVEL})
+option(ROTKIT_SANITIZE "Build our targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Warnings are errors in our own code (never exported to users).
+add_library(rotkit_dev_flags INTERFACE)
+target_compile_options(rotkit_dev_flags INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(ROTKIT_SANITIZE)
+  target_compile_options(rotkit_dev_flags INTERFACE
+    -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_link_options(rotkit_dev_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+if(ROTKIT_BUILD_TESTS)
+  enable_testing()
+endif()
+foreach(dir tools tests examples bench)
+  string(TOUPPER ${dir} DIR)
+  if(DIR STREQUAL "BENCH")
+    set(opt ROTKIT_BUILD_BENCH)
+  else()
+    set(opt ROTKIT_BUILD_${DIR})
+  endif()
+  if(${opt} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

@@ -1,0 +1,25 @@
+# One executable for all unit and property tests (tests/unit/*.cpp): keeps CI's build short.
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+
+file(GLOB ROTKIT_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(rotkit_tests ${ROTKIT_UNIT_SOURCES})
+target_link_libraries(rotkit_tests PRIVATE rotkit::rotkit rotkit_dev_flags
+                      GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
+target_include_directories(rotkit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME unit COMMAND rotkit_tests --gtest_brief=1)
+set_tests_properties(unit PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261212 max_success=200")
+
+# The command-line tool, driven as a user would (exit codes, text and JSON output).
+if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
+  add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:rotkit_cli>)
+endif()
+
+# find_package(rotkit) from a fresh install prefix, and add_subdirectory from the source tree.
+if(NOT ROTKIT_SANITIZE)
+  add_test(NAME consumer
+           COMMAND ${CMAKE_COMMAND} -DROTKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
+                   -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+endif()
