@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross(), used by UnitQuaternion::rotate
 #include <cmath>
 #include <string>
 
