@@ -29,16 +29,19 @@ Vec4<T> quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
 }
 
 /// R(q) for a unit quaternion (Hamilton, active: R v = q v q*). CONVENTIONS §4.
-/// The diagonal uses 1 − 2(y² + z²), which is exact to rounding for unit q.
+/// The factor is 2/‖q‖² rather than 2, so the result is the rotation of q/‖q‖: a unit
+/// quaternion is only unit to within unit_norm_tolerance (128 eps), and with the factor 2 the
+/// matrix's defect max|RᵀR − I| would be 4(‖q‖ − 1), beyond orthonormality_tolerance.
 template <typename T>
 Mat3<T> quat_to_matrix(const Vec4<T>& q) {
   const T w = q[0], x = q[1], y = q[2], z = q[3];
   const T xx = x * x, yy = y * y, zz = z * z;
   const T xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
+  const T s = T(2) / (w * w + xx + yy + zz);
   Mat3<T> R;
-  R << 1 - 2 * (yy + zz), 2 * (xy - wz), 2 * (xz + wy),  //
-      2 * (xy + wz), 1 - 2 * (xx + zz), 2 * (yz - wx),   //
-      2 * (xz - wy), 2 * (yz + wx), 1 - 2 * (xx + yy);
+  R << 1 - s * (yy + zz), s * (xy - wz), s * (xz + wy),  //
+      s * (xy + wz), 1 - s * (xx + zz), s * (yz - wx),   //
+      s * (xz - wy), s * (yz + wx), 1 - s * (xx + yy);
   return R;
 }
 
