@@ -1,0 +1,350 @@
+// rotkit — Euler-angle rates ↔ angular velocity, for all 24 conventions, both frames.
+//
+// Conventions: docs/CONVENTIONS.md §2 (sequences, angle order) and §3 (angular velocity).
+// Derivation and the closed forms: docs/kinematics.md.
+//
+// For Euler angles Θ = (α, β, γ) (radians, in the order the sequence is written) describing
+// R_AB(Θ), the angular velocity is linear in the rates Θ̇:
+//
+//   w_B = E_B(Θ) Θ̇     (expressed in the moving frame B: "body" rates)
+//   w_A = E_A(Θ) Θ̇     (expressed in the fixed frame A),   E_A = R_AB E_B.
+//
+// Derivation (one formula for all 24). Write the rotation as a product of three axis
+// rotations in multiplication order, R = P1(t1) P2(t2) P3(t3), P_k = R_{axis k}(t_k):
+// intrinsic a-b-c is P1 = R_a(α), P2 = R_b(β), P3 = R_c(γ); extrinsic a-b-c is
+// P1 = R_c(γ), P2 = R_b(β), P3 = R_a(α) (CONVENTIONS §2). Since d/dt R_u(t) = R_u(t) S(e_u) ṫ
+// and Rᵀ Ṙ = S(w_B),
+//
+//   w_B = P3ᵀP2ᵀ e1 ṫ1 + P3ᵀ e2 ṫ2 + e3 ṫ3,           w_A = e1 ṫ1 + P1 e2 ṫ2 + P1P2 e3 ṫ3,
+//
+// e_k being the unit vector of the k-th axis. The columns of E are these vectors, placed in
+// the column of the angle they multiply (for extrinsic input t1 = γ, t3 = α). For intrinsic
+// "ZYX" (ψ, θ, φ), the lecture's case (CONVENTIONS §3):
+//
+//             ⎡ −sin θ          0       1 ⎤
+//   E_B   =   ⎢  cos θ sin φ   cos φ    0 ⎥ ,   ωx = φ̇ − ψ̇ sin θ, ...
+//             ⎣  cos θ cos φ  −sin φ    0 ⎦
+//
+// det E = ±cos β (Tait–Bryan) or ±sin β (proper Euler): E is singular exactly at gimbal lock
+// (euler_lock_distance = 0), where two of its columns become parallel. The inverse maps below
+// refuse a configuration closer to the lock than a tolerance (singular_configuration, or a
+// status with the _status variants); they never return inf or NaN.
+//
+// Second order: differentiating w = E(Θ) Θ̇ gives the angular acceleration
+// α = Ė(Θ, Θ̇) Θ̇ + E(Θ) Θ̈, hence Θ̈ = E⁻¹ (α − Ė Θ̇). The angular acceleration is the same
+// vector in both frames up to re-expression (α_A = R_AB α_B, because ω_A × ω_A = 0), so
+// alpha_B = dw_B/dt and alpha_A = dw_A/dt.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <string>
+
+#include "angles.hpp"
+#include "detail/checks.hpp"
+#include "detail/numeric.hpp"
+#include "errors.hpp"
+#include "euler.hpp"
+#include "kinematics.hpp"
+#include "rotation_matrix.hpp"
+
+namespace rotkit {
+
+/// Which frame an angular velocity is expressed in (CONVENTIONS §3).
+enum class VelocityFrame {
+  body,   ///< the moving frame B (w_B: what a body-mounted gyro measures)
+  fixed,  ///< the fixed frame A (w_A = R_AB w_B)
+};
+
+/// Default tolerance of the inverse maps Θ̇ = E⁻¹ ω: the configuration is refused when the
+/// middle angle is within sqrt(eps) radians (1.5e-8 for double, 3.5e-4 for float) of gimbal
+/// lock (euler_lock_distance <= tol). |det E| = sin(distance), and the relative error of the
+/// computed rates grows like eps / sin(distance), so beyond this point at least half of the
+/// digits would be noise and the rates themselves exceed |ω| / sqrt(eps). Pass a larger
+/// tolerance to keep further away (Drake refuses |cos pitch| < 0.008, i.e. 0.46°).
+template <typename T>
+detail::real_t<T> euler_rate_lock_tolerance() {
+  using std::sqrt;
+  return sqrt(detail::eps<T>());
+}
+
+namespace detail {
+
+/// The three factors P1 P2 P3 of an Euler sequence in multiplication order: axes and which
+/// user angle each one takes.
+struct EulerFactors {
+  int axis[3];
+  int angle_index[3];
+};
+
+inline EulerFactors euler_factors(const EulerSequence& s) {
+  EulerFactors f{};
+  for (int k = 0; k < 3; ++k) {
+    const int n = s.is_intrinsic() ? k : 2 - k;
+    f.axis[k] = s.axis(n);
+    f.angle_index[k] = n;
+  }
+  return f;
+}
+
+template <typename T>
+Mat3<T> axis_rotation(int axis, const T& t) {
+  switch (axis) {
+    case 0:
+      return RotationMatrix<T>::Rx(t).matrix();
+    case 1:
+      return RotationMatrix<T>::Ry(t).matrix();
+    default:
+      return RotationMatrix<T>::Rz(t).matrix();
+  }
+}
+
+template <typename T>
+Vec3<T> unit(int axis) {
+  Vec3<T> e = Vec3<T>::Zero();
+  e[axis] = T(1);
+  return e;
+}
+
+/// Columns of E (in multiplication order) and, if rates are given, of Ė.
+template <typename T>
+struct RateColumns {
+  Vec3<T> c[3];   // the vector multiplying ṫ_k
+  Vec3<T> dc[3];  // its time derivative (only if rates were given)
+};
+
+template <typename T>
+RateColumns<T> rate_columns(const EulerFactors& f, const Vec3<T>& angles, const Vec3<T>* rates, VelocityFrame frame) {
+  RateColumns<T> out;
+  T t[3], td[3];
+  for (int k = 0; k < 3; ++k) {
+    t[k] = angles[f.angle_index[k]];
+    td[k] = rates ? (*rates)[f.angle_index[k]] : T(0);
+  }
+  const Vec3<T> e1 = unit<T>(f.axis[0]), e2 = unit<T>(f.axis[1]), e3 = unit<T>(f.axis[2]);
+  if (frame == VelocityFrame::fixed) {
+    // w_A = e1 ṫ1 + P1 e2 ṫ2 + P1 P2 e3 ṫ3.
+    const Mat3<T> P1 = axis_rotation<T>(f.axis[0], t[0]);
+    const Mat3<T> P2 = axis_rotation<T>(f.axis[1], t[1]);
+    out.c[0] = e1;
+    out.c[1] = P1 * e2;
+    out.c[2] = P1 * (P2 * e3);
+    if (rates) {
+      // d/dt (P1 x) = (e1 ṫ1) × P1 x; d/dt (P1 P2 x) = (e1 ṫ1 + P1 e2 ṫ2) × P1 P2 x.
+      out.dc[0] = Vec3<T>::Zero();
+      out.dc[1] = (e1 * td[0]).cross(out.c[1]);
+      out.dc[2] = (e1 * td[0] + out.c[1] * td[1]).cross(out.c[2]);
+    }
+  } else {
+    // w_B = P3ᵀ P2ᵀ e1 ṫ1 + P3ᵀ e2 ṫ2 + e3 ṫ3.
+    const Mat3<T> P2 = axis_rotation<T>(f.axis[1], t[1]);
+    const Mat3<T> P3 = axis_rotation<T>(f.axis[2], t[2]);
+    out.c[2] = e3;
+    out.c[1] = P3.transpose() * e2;
+    out.c[0] = P3.transpose() * (P2.transpose() * e1);
+    if (rates) {
+      // d/dt (P3ᵀ x) = −(e3 ṫ3) × P3ᵀ x; d/dt ((P2 P3)ᵀ x) = −(P3ᵀ e2 ṫ2 + e3 ṫ3) × (P2 P3)ᵀ x.
+      out.dc[2] = Vec3<T>::Zero();
+      out.dc[1] = -(e3 * td[2]).cross(out.c[1]);
+      out.dc[0] = -(out.c[1] * td[1] + e3 * td[2]).cross(out.c[0]);
+    }
+  }
+  return out;
+}
+
+template <typename T>
+Mat3<T> place_columns(const EulerFactors& f, const Vec3<T> (&c)[3]) {
+  Mat3<T> E;
+  for (int k = 0; k < 3; ++k) E.col(f.angle_index[k]) = c[k];
+  return E;
+}
+
+template <typename T>
+void check_rate_input(const Vec3<T>& angles, const Vec3<T>* v, const char* who, const char* what) {
+  require_finite_vector(angles, who, "the Euler angles");
+  if (v) require_finite_vector(*v, who, what);
+}
+
+/// E⁻¹ from the columns: the rows of the inverse are (c1 × c2, c2 × c0, c0 × c1) / det.
+template <typename T>
+Mat3<T> inverse_from_columns(const Mat3<T>& E) {
+  const Vec3<T> r0 = E.col(1).cross(E.col(2)), r1 = E.col(2).cross(E.col(0)), r2 = E.col(0).cross(E.col(1));
+  const T det = E.col(0).dot(r0);
+  Mat3<T> inv;
+  inv.row(0) = r0.transpose() / det;
+  inv.row(1) = r1.transpose() / det;
+  inv.row(2) = r2.transpose() / det;
+  return inv;
+}
+
+inline const char* frame_name(VelocityFrame f) { return f == VelocityFrame::body ? "body" : "fixed"; }
+
+}  // namespace detail
+
+/// E(Θ) with w = E(Θ) Θ̇ (see the file comment for the derivation), for the angular velocity
+/// expressed in `frame`. Angles in radians in the order the sequence is written; every
+/// sequence, intrinsic and extrinsic. Defined everywhere (also at gimbal lock, where it is
+/// singular).
+/// @throws non_finite_input for NaN/Inf angles.
+template <typename T>
+Eigen::Matrix<T, 3, 3> euler_rate_matrix(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                         VelocityFrame frame) {
+  detail::check_rate_input<T>(angles, nullptr, "euler_rate_matrix", "");
+  const detail::EulerFactors f = detail::euler_factors(seq);
+  return detail::place_columns<T>(f, detail::rate_columns<T>(f, angles, nullptr, frame).c);
+}
+
+/// Ė = dE/dt along a trajectory with angles Θ and rates Θ̇ (rad, rad/s), for `frame`.
+/// Used for the second-order map α = Ė Θ̇ + E Θ̈.
+/// @throws non_finite_input for NaN/Inf.
+template <typename T>
+Eigen::Matrix<T, 3, 3> euler_rate_matrix_derivative(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                    const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates, VelocityFrame frame) {
+  detail::check_rate_input<T>(angles, &rates, "euler_rate_matrix_derivative", "the Euler rates");
+  const detail::EulerFactors f = detail::euler_factors(seq);
+  return detail::place_columns<T>(f, detail::rate_columns<T>(f, angles, &rates, frame).dc);
+}
+
+/// Angular velocity from Euler rates: w = E(Θ) Θ̇ in `frame` (rad/s). Defined everywhere.
+/// @throws non_finite_input for NaN/Inf.
+template <typename T>
+Eigen::Matrix<T, 3, 1> angular_velocity_from_euler_rates(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                         const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates, VelocityFrame frame) {
+  detail::check_rate_input<T>(angles, &rates, "angular_velocity_from_euler_rates", "the Euler rates");
+  return euler_rate_matrix<T>(seq, angles, frame) * rates;
+}
+
+/// Angular acceleration from Euler angles, rates and accelerations: α = Ė Θ̇ + E Θ̈ in `frame`.
+/// @throws non_finite_input for NaN/Inf.
+template <typename T>
+Eigen::Matrix<T, 3, 1> angular_acceleration_from_euler(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                       const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
+                                                       const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& accelerations, VelocityFrame frame) {
+  detail::check_rate_input<T>(angles, &accelerations, "angular_acceleration_from_euler", "the Euler accelerations");
+  return euler_rate_matrix_derivative<T>(seq, angles, rates, frame) * rates +
+         euler_rate_matrix<T>(seq, angles, frame) * accelerations;
+}
+
+/// How close Θ is to gimbal lock for the rate maps: the distance of the middle angle from its
+/// singular value (radians, >= 0; the same as euler_lock_distance), with |det E| = sin(distance).
+/// @throws non_finite_input for NaN/Inf angles.
+template <typename T>
+T euler_rate_lock_distance(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles) {
+  return euler_lock_distance<T>(seq, angles);
+}
+
+/// True when the inverse rate maps refuse Θ: euler_rate_lock_distance <= tol.
+/// @throws non_finite_input for NaN/Inf angles.
+template <typename T>
+bool is_euler_rate_singular(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                            detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  return detail::value_of(euler_lock_distance<T>(seq, angles)) <= tol;
+}
+
+/// Outcome of an inverse rate map that reports the singularity as a status.
+template <typename T>
+struct EulerRateResult {
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  bool ok = false;          ///< false at (or within `tolerance` of) gimbal lock
+  Vector3 value = Vector3::Zero();  ///< the rates or accelerations when ok; zero otherwise (never inf/NaN)
+  T lock_distance{0};       ///< distance of the middle angle from the lock (radians)
+  detail::real_t<T> tolerance{0};  ///< the tolerance that was applied (radians)
+};
+
+namespace detail {
+
+template <typename T>
+EulerRateResult<T> rates_status(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& rhs,
+                                VelocityFrame frame, real_t<T> tol) {
+  EulerRateResult<T> r;
+  r.tolerance = tol;
+  r.lock_distance = euler_lock_distance<T>(seq, angles);
+  if (value_of(r.lock_distance) <= tol) return r;
+  const EulerFactors f = euler_factors(seq);
+  const Mat3<T> E = place_columns<T>(f, rate_columns<T>(f, angles, nullptr, frame).c);
+  const Vec3<T> v = inverse_from_columns<T>(E) * rhs;
+  if (!all_finite(v)) return r;  // overflow for huge inputs: refused too, never inf/NaN
+  r.value = v;
+  r.ok = true;
+  return r;
+}
+
+template <typename T>
+void throw_singular(const EulerSequence& seq, const Vec3<T>& angles, const EulerRateResult<T>& r, const char* who,
+                    VelocityFrame frame) {
+  if (value_of(r.lock_distance) > r.tolerance)
+    throw singular_configuration(std::string("rotkit::") + who + ": sequence \"" + seq.to_string() +
+                                 "\": the Euler rates overflow the scalar type (the input is too large for "
+                                 "the distance " + fmt(r.lock_distance) + " rad from gimbal lock); rescale it");
+  const std::string middle = seq.is_tait_bryan() ? "±90°" : "0° or 180°";
+  throw singular_configuration(
+      std::string("rotkit::") + who + ": sequence \"" + seq.to_string() + "\" at angles (" + fmt(angles[0]) + ", " +
+      fmt(angles[1]) + ", " + fmt(angles[2]) + ") rad is at gimbal lock (middle angle " + middle +
+      "): its distance from the lock, " + fmt(r.lock_distance) + " rad, is within the tolerance " +
+      shortest(r.tolerance) + " rad, so E(Θ) (" + frame_name(frame) +
+      " frame) is singular and the Euler rates are undefined or unbounded. Use quaternion kinematics "
+      "(quaternion_derivative_" + frame_name(frame) + ", rkmk4_step_" + frame_name(frame) +
+      ") or another Euler sequence whose lock is elsewhere");
+}
+
+}  // namespace detail
+
+/// Euler rates from an angular velocity: Θ̇ = E(Θ)⁻¹ w (rad/s), w expressed in `frame`.
+/// @param tol refuse when euler_rate_lock_distance(seq, Θ) <= tol (radians; default
+///   euler_rate_lock_tolerance<T>() = sqrt(eps)).
+/// @throws singular_configuration at or near gimbal lock (the message gives the distance to the
+///   lock, the tolerance and the alternatives); non_finite_input for NaN/Inf.
+template <typename T>
+Eigen::Matrix<T, 3, 1> euler_rates_from_angular_velocity(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                         const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& w, VelocityFrame frame,
+                                                         detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  const char* who = "euler_rates_from_angular_velocity";
+  detail::check_rate_input<T>(angles, &w, who, "the angular velocity");
+  const EulerRateResult<T> r = detail::rates_status<T>(seq, angles, w, frame, tol);
+  if (!r.ok) detail::throw_singular<T>(seq, angles, r, who, frame);
+  return r.value;
+}
+
+/// As euler_rates_from_angular_velocity, but reports the singularity as a status instead of
+/// throwing: result.ok is false (and result.value zero) within `tol` of gimbal lock.
+/// @throws non_finite_input for NaN/Inf (bad input is not a status).
+template <typename T>
+EulerRateResult<T> euler_rates_from_angular_velocity_status(const EulerSequence& seq,
+                                                            const Eigen::Matrix<T, 3, 1>& angles,
+                                                            const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& w, VelocityFrame frame,
+                                                            detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  detail::check_rate_input<T>(angles, &w, "euler_rates_from_angular_velocity_status", "the angular velocity");
+  return detail::rates_status<T>(seq, angles, w, frame, tol);
+}
+
+/// Euler accelerations from an angular acceleration: Θ̈ = E⁻¹ (α − Ė Θ̇) (rad/s²), α expressed
+/// in `frame` (the derivative of w in that frame's coordinates).
+/// @throws singular_configuration near gimbal lock (as euler_rates_from_angular_velocity);
+///   non_finite_input for NaN/Inf.
+template <typename T>
+Eigen::Matrix<T, 3, 1> euler_accelerations_from_angular_acceleration(
+    const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles, const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
+    const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& alpha, VelocityFrame frame, detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  const char* who = "euler_accelerations_from_angular_acceleration";
+  detail::check_rate_input<T>(angles, &rates, who, "the Euler rates");
+  detail::require_finite_vector(alpha, who, "the angular acceleration");
+  const Eigen::Matrix<T, 3, 1> rhs = alpha - euler_rate_matrix_derivative<T>(seq, angles, rates, frame) * rates;
+  const EulerRateResult<T> r = detail::rates_status<T>(seq, angles, rhs, frame, tol);
+  if (!r.ok) detail::throw_singular<T>(seq, angles, r, who, frame);
+  return r.value;
+}
+
+/// Status variant of euler_accelerations_from_angular_acceleration (never throws for the
+/// singularity). @throws non_finite_input for NaN/Inf.
+template <typename T>
+EulerRateResult<T> euler_accelerations_from_angular_acceleration_status(
+    const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles, const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
+    const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& alpha, VelocityFrame frame, detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  const char* who = "euler_accelerations_from_angular_acceleration_status";
+  detail::check_rate_input<T>(angles, &rates, who, "the Euler rates");
+  detail::require_finite_vector(alpha, who, "the angular acceleration");
+  const Eigen::Matrix<T, 3, 1> rhs = alpha - euler_rate_matrix_derivative<T>(seq, angles, rates, frame) * rates;
+  return detail::rates_status<T>(seq, angles, rhs, frame, tol);
+}
+
+}  // namespace rotkit
