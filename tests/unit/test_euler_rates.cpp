@@ -1,0 +1,328 @@
+// Tests for include/rotkit/euler_rates.hpp: Euler rates ↔ angular velocity for all 24
+// conventions (CONVENTIONS §2–3).
+//
+// References:
+//  - the lecture's intrinsic ZYX formulas, written out here as closed forms (CONVENTIONS §3);
+//  - for every convention, ω recovered from finite differences of the rotation R(Θ(t)) along a
+//    smooth Euler-angle trajectory, computed in long double (4th-order central stencil), so the
+//    reference is accurate to ~1e-15 and the comparison measures the double-precision code;
+//  - properties: body ↔ fixed (ω_A = R ω_B), |det E| = sin(distance to the lock), intrinsic
+//    a-b-c ≡ extrinsic c-b-a with the angles reversed, inverse round trips.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <rotkit/euler_rates.hpp>
+#include <rotkit/rotkit.hpp>
+
+namespace {
+
+using rotkit::EulerSequence;
+using rotkit::VelocityFrame;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using Vector3ld = Eigen::Matrix<long double, 3, 1>;
+using Matrix3ld = Eigen::Matrix<long double, 3, 3>;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Random angles at least `margin` radians from the lock of `seq` (middle angle in range).
+Vector3d random_angles(std::mt19937& rng, const EulerSequence& seq, double margin) {
+  std::uniform_real_distribution<double> outer(-kPi, kPi);
+  const double lo = seq.is_tait_bryan() ? -kPi / 2 + margin : margin;
+  const double hi = seq.is_tait_bryan() ? kPi / 2 - margin : kPi - margin;
+  std::uniform_real_distribution<double> mid(lo, hi);
+  return Vector3d(outer(rng), mid(rng), outer(rng));
+}
+
+Vector3d random_vector(std::mt19937& rng, double s) {
+  std::uniform_real_distribution<double> u(-s, s);
+  return Vector3d(u(rng), u(rng), u(rng));
+}
+
+// A quadratic Euler-angle trajectory Θ(t) = Θ0 + Θ̇0 t + ½ Θ̈0 t², in long double.
+struct Trajectory {
+  Vector3d th0, thd0, thdd0;
+  Vector3ld angles(long double t) const {
+    return th0.cast<long double>() + thd0.cast<long double>() * t + thdd0.cast<long double>() * (t * t / 2);
+  }
+};
+
+Matrix3ld R_ld(const EulerSequence& seq, const Vector3ld& a) {
+  return rotkit::euler_to_rotation_matrix<long double>(seq, a).matrix();
+}
+
+// dR/dt at t = 0 (4th-order central difference, long double) and ω_B, ω_A from it.
+struct FdOmega {
+  Vector3ld w_B, w_A;
+};
+FdOmega fd_omega(const EulerSequence& seq, const Trajectory& tr, long double t) {
+  const long double h = 1e-4L;
+  const auto R = [&](long double s) { return R_ld(seq, tr.angles(s)); };
+  const Matrix3ld Rd = (-R(t + 2 * h) + 8 * R(t + h) - 8 * R(t - h) + R(t - 2 * h)) / (12 * h);
+  const Matrix3ld R0 = R(t);
+  const Matrix3ld SB = R0.transpose() * Rd, SA = Rd * R0.transpose();
+  return {Vector3ld(SB(2, 1) - SB(1, 2), SB(0, 2) - SB(2, 0), SB(1, 0) - SB(0, 1)) / 2,
+          Vector3ld(SA(2, 1) - SA(1, 2), SA(0, 2) - SA(2, 0), SA(1, 0) - SA(0, 1)) / 2};
+}
+
+// ----------------------------------------------------------------------------------------
+// The lecture's closed forms, intrinsic ZYX (ψ, θ, φ) (CONVENTIONS §3)
+
+TEST(EulerRatesZYX, ForwardMapIsTheLectureClosedForm) {
+  std::mt19937 rng(11);
+  const EulerSequence zyx("ZYX");
+  for (int n = 0; n < 200; ++n) {
+    const Vector3d a = random_angles(rng, zyx, 0.01), r = random_vector(rng, 2);
+    const double psi_d = r[0], th_d = r[1], phi_d = r[2], th = a[1], phi = a[2];
+    const Vector3d w_expected(phi_d - psi_d * std::sin(th),                                   //
+                              psi_d * std::cos(th) * std::sin(phi) + th_d * std::cos(phi),    //
+                              psi_d * std::cos(th) * std::cos(phi) - th_d * std::sin(phi));
+    const Vector3d w = rotkit::angular_velocity_from_euler_rates(zyx, a, r, VelocityFrame::body);
+    EXPECT_LE((w - w_expected).norm(), 1e-15 * 8) << "angles " << a.transpose();
+  }
+}
+
+TEST(EulerRatesZYX, InverseMapIsTheLectureClosedForm) {
+  std::mt19937 rng(12);
+  const EulerSequence zyx("ZYX");
+  for (int n = 0; n < 200; ++n) {
+    const Vector3d a = random_angles(rng, zyx, 0.05), w = random_vector(rng, 2);
+    const double th = a[1], phi = a[2];
+    const double phi_d = w[0] + w[1] * std::sin(phi) * std::tan(th) + w[2] * std::cos(phi) * std::tan(th);
+    const double th_d = w[1] * std::cos(phi) - w[2] * std::sin(phi);
+    const double psi_d = (w[1] * std::sin(phi) + w[2] * std::cos(phi)) / std::cos(th);
+    const Vector3d rates = rotkit::euler_rates_from_angular_velocity(zyx, a, w, VelocityFrame::body);
+    EXPECT_LE((rates - Vector3d(psi_d, th_d, phi_d)).norm(), 1e-13) << "angles " << a.transpose();
+  }
+}
+
+TEST(EulerRatesZYX, SingularAtOddMultiplesOfHalfPi) {
+  const EulerSequence zyx("ZYX");
+  const Vector3d w(0.1, 0.2, 0.3);
+  for (double th : {kPi / 2, -kPi / 2, 3 * kPi / 2, -5 * kPi / 2}) {
+    EXPECT_TRUE(rotkit::is_euler_rate_singular(zyx, Vector3d(0.3, th, -0.2))) << th;
+    EXPECT_THROW(rotkit::euler_rates_from_angular_velocity(zyx, Vector3d(0.3, th, -0.2), w, VelocityFrame::body),
+                 rotkit::singular_configuration)
+        << th;
+  }
+  EXPECT_FALSE(rotkit::is_euler_rate_singular(zyx, Vector3d(0.3, kPi, -0.2)));  // θ = π is no lock for ZYX
+}
+
+// ----------------------------------------------------------------------------------------
+// Every convention against finite differences of the rotation
+
+TEST(EulerRatesAll24, ForwardMapMatchesFiniteDifferencesInBothFrames) {
+  std::mt19937 rng(13);
+  double worst_B = 0, worst_A = 0;
+  std::string worst_seq;
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    for (int n = 0; n < 40; ++n) {
+      Trajectory tr{random_angles(rng, seq, 0.05), random_vector(rng, 1.5), random_vector(rng, 1.0)};
+      const FdOmega ref = fd_omega(seq, tr, 0);
+      const Vector3d w_B = rotkit::angular_velocity_from_euler_rates(seq, tr.th0, tr.thd0, VelocityFrame::body);
+      const Vector3d w_A = rotkit::angular_velocity_from_euler_rates(seq, tr.th0, tr.thd0, VelocityFrame::fixed);
+      const double eB = (w_B.cast<long double>() - ref.w_B).norm(), eA = (w_A.cast<long double>() - ref.w_A).norm();
+      if (eB > worst_B) worst_B = eB, worst_seq = seq.to_string();
+      worst_A = std::max(worst_A, eA);
+      ASSERT_LE(eB, 1e-13) << seq.to_string() << " angles " << tr.th0.transpose();
+      ASSERT_LE(eA, 1e-13) << seq.to_string() << " angles " << tr.th0.transpose();
+    }
+  }
+  std::printf("[ measured ] worst |ω_analytic − ω_fd|: body %.3g (%s), fixed %.3g rad/s\n", worst_B, worst_seq.c_str(),
+              worst_A);
+}
+
+TEST(EulerRatesAll24, BodyAndFixedAreRelatedByTheRotation) {
+  std::mt19937 rng(14);
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    for (int n = 0; n < 20; ++n) {
+      const Vector3d a = random_angles(rng, seq, 0.0);
+      const Matrix3d R = rotkit::euler_to_rotation_matrix(seq, a).matrix();
+      const Matrix3d EB = rotkit::euler_rate_matrix(seq, a, VelocityFrame::body);
+      const Matrix3d EA = rotkit::euler_rate_matrix(seq, a, VelocityFrame::fixed);
+      EXPECT_LE((EA - R * EB).cwiseAbs().maxCoeff(), 1e-15 * 4) << seq.to_string();
+      // |det E| = sin(distance to the lock), in both frames.
+      const double s = std::sin(rotkit::euler_rate_lock_distance(seq, a));
+      EXPECT_NEAR(std::fabs(EB.determinant()), s, 1e-15 * 4) << seq.to_string();
+      EXPECT_NEAR(std::fabs(EA.determinant()), s, 1e-15 * 4) << seq.to_string();
+    }
+  }
+}
+
+TEST(EulerRatesAll24, IntrinsicEqualsReversedExtrinsic) {
+  // R_intrinsic abc(α, β, γ) = R_extrinsic cba(γ, β, α) (CONVENTIONS §2): same rotation, same ω,
+  // so E's columns appear in reversed order.
+  std::mt19937 rng(15);
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    const Vector3d a = random_angles(rng, seq, 0.0);
+    const Vector3d ar(a[2], a[1], a[0]);
+    for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
+      const Matrix3d E = rotkit::euler_rate_matrix(seq, a, f);
+      const Matrix3d Er = rotkit::euler_rate_matrix(seq.reversed(), ar, f);
+      EXPECT_LE((E.col(0) - Er.col(2)).norm() + (E.col(1) - Er.col(1)).norm() + (E.col(2) - Er.col(0)).norm(), 1e-15 * 4)
+          << seq.to_string();
+    }
+  }
+}
+
+TEST(EulerRatesAll24, InverseRoundTripsAwayFromTheLock) {
+  std::mt19937 rng(16);
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    for (int n = 0; n < 30; ++n) {
+      const Vector3d a = random_angles(rng, seq, 1e-3), rates = random_vector(rng, 2);
+      for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
+        const Vector3d w = rotkit::angular_velocity_from_euler_rates(seq, a, rates, f);
+        const Vector3d back = rotkit::euler_rates_from_angular_velocity(seq, a, w, f);
+        // Condition number of E ~ 1/sin(distance) <= 1e3.
+        EXPECT_LE((back - rates).norm(), 2e-12) << seq.to_string() << " " << a.transpose();
+        const auto st = rotkit::euler_rates_from_angular_velocity_status(seq, a, w, f);
+        EXPECT_TRUE(st.ok);
+        EXPECT_EQ(st.value, back);
+      }
+    }
+  }
+}
+
+// ----------------------------------------------------------------------------------------
+// Second order
+
+TEST(EulerRatesAll24, EdotAndAngularAccelerationMatchFiniteDifferences) {
+  std::mt19937 rng(17);
+  double worst = 0;
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    for (int n = 0; n < 10; ++n) {
+      const Trajectory tr{random_angles(rng, seq, 0.1), random_vector(rng, 1.5), random_vector(rng, 1.0)};
+      for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
+        // Ė by central differences of E(Θ(t)); α by central differences of ω(t) = E Θ̇(t).
+        const double h = 1e-4;
+        const auto E_at = [&](double t) {
+          return rotkit::euler_rate_matrix(seq, Vector3d(tr.angles(t).cast<double>()), f);
+        };
+        const auto w_at = [&](double t) {
+          const Vector3d thd = tr.thd0 + tr.thdd0 * t;
+          return Vector3d(E_at(t) * thd);
+        };
+        const Matrix3d Ed_fd = (-E_at(2 * h) + 8 * E_at(h) - 8 * E_at(-h) + E_at(-2 * h)) / (12 * h);
+        const Vector3d al_fd = (-w_at(2 * h) + 8 * w_at(h) - 8 * w_at(-h) + w_at(-2 * h)) / (12 * h);
+        const Matrix3d Ed = rotkit::euler_rate_matrix_derivative(seq, tr.th0, tr.thd0, f);
+        const Vector3d al = rotkit::angular_acceleration_from_euler(seq, tr.th0, tr.thd0, tr.thdd0, f);
+        EXPECT_LE((Ed - Ed_fd).cwiseAbs().maxCoeff(), 1e-10) << seq.to_string();
+        EXPECT_LE((al - al_fd).norm(), 1e-10) << seq.to_string();
+        worst = std::max(worst, (al - al_fd).norm());
+        // Inverse: Θ̈ = E⁻¹ (α − Ė Θ̇).
+        const Vector3d thdd = rotkit::euler_accelerations_from_angular_acceleration(seq, tr.th0, tr.thd0, al, f);
+        EXPECT_LE((thdd - tr.thdd0).norm(), 1e-12) << seq.to_string();
+      }
+    }
+  }
+  std::printf("[ measured ] worst |α_analytic − α_fd| = %.3g rad/s²\n", worst);
+}
+
+TEST(EulerRates, AngularAccelerationIsTheSameVectorInBothFrames) {
+  // α_A = R α_B (ω_A × ω_A = 0), checked with the Ė terms, which differ between frames.
+  std::mt19937 rng(18);
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    const Vector3d a = random_angles(rng, seq, 0.1), r = random_vector(rng, 2), rr = random_vector(rng, 2);
+    const Vector3d aB = rotkit::angular_acceleration_from_euler(seq, a, r, rr, VelocityFrame::body);
+    const Vector3d aA = rotkit::angular_acceleration_from_euler(seq, a, r, rr, VelocityFrame::fixed);
+    EXPECT_LE((aA - rotkit::euler_to_rotation_matrix(seq, a) * aB).norm(), 1e-14) << seq.to_string();
+  }
+}
+
+// ----------------------------------------------------------------------------------------
+// The singularity
+
+TEST(EulerRatesAll24, AtGimbalLockTheInverseRefusesWithAClearMessageOrStatus) {
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    const double lock = seq.is_tait_bryan() ? kPi / 2 : 0.0;
+    for (double beta : {lock, -lock, seq.is_tait_bryan() ? -kPi / 2 : kPi, lock + 1e-9}) {
+      const Vector3d a(0.4, beta, -1.0), w(0.3, -0.2, 0.1);
+      for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
+        try {
+          rotkit::euler_rates_from_angular_velocity(seq, a, w, f);
+          FAIL() << seq.to_string() << " beta " << beta << ": no exception at gimbal lock";
+        } catch (const rotkit::singular_configuration& e) {
+          const std::string m = e.what();
+          EXPECT_NE(m.find("gimbal lock"), std::string::npos) << m;
+          EXPECT_NE(m.find(seq.to_string()), std::string::npos) << m;
+          EXPECT_NE(m.find("tolerance 1.4901161193847656e-08"), std::string::npos) << m;
+          EXPECT_NE(m.find("quaternion"), std::string::npos) << m;
+        }
+        const auto st = rotkit::euler_rates_from_angular_velocity_status(seq, a, w, f);
+        EXPECT_FALSE(st.ok);
+        EXPECT_EQ(st.value, Vector3d::Zero());
+        EXPECT_LE(st.lock_distance, 1.1e-9);
+        EXPECT_EQ(st.tolerance, std::sqrt(2.220446049250313e-16));
+        EXPECT_THROW(rotkit::euler_accelerations_from_angular_acceleration(seq, a, w, w, f),
+                     rotkit::singular_configuration);
+        EXPECT_FALSE(rotkit::euler_accelerations_from_angular_acceleration_status(seq, a, w, w, f).ok);
+        // The forward map is defined at the lock.
+        EXPECT_TRUE(rotkit::angular_velocity_from_euler_rates(seq, a, w, f).allFinite());
+      }
+    }
+  }
+}
+
+TEST(EulerRatesAll24, JustOutsideTheToleranceTheRatesAreFiniteAndExactlyInvertible) {
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    const double lock = seq.is_tait_bryan() ? kPi / 2 : 0.0;
+    const Vector3d a(0.4, lock - (seq.is_tait_bryan() ? 1e-6 : -1e-6), -1.0), w(0.3, -0.2, 0.1);
+    ASSERT_NEAR(rotkit::euler_rate_lock_distance(seq, a), 1e-6, 1e-15);
+    const Vector3d r = rotkit::euler_rates_from_angular_velocity(seq, a, w, VelocityFrame::body);
+    EXPECT_TRUE(r.allFinite());
+    EXPECT_GT(r.norm(), 1e3);  // ~|ω⊥| / 1e-6: the rates blow up near the lock
+    EXPECT_LE((rotkit::euler_rate_matrix(seq, a, VelocityFrame::body) * r - w).norm(), 1e-9) << seq.to_string();
+  }
+}
+
+TEST(EulerRates, CustomToleranceAndQuery) {
+  const EulerSequence zyx("ZYX");
+  const Vector3d a(0, kPi / 2 - 0.005, 0), w(0, 0, 1);
+  EXPECT_NEAR(rotkit::euler_rate_lock_distance(zyx, a), 0.005, 1e-15);
+  EXPECT_FALSE(rotkit::is_euler_rate_singular(zyx, a));
+  EXPECT_TRUE(rotkit::is_euler_rate_singular(zyx, a, 0.008));  // Drake's 0.46° margin
+  EXPECT_THROW(rotkit::euler_rates_from_angular_velocity(zyx, a, w, VelocityFrame::body, 0.008),
+               rotkit::singular_configuration);
+  // ψ̇ = ωz cos φ / cos θ = 1 / sin(0.005).
+  EXPECT_NEAR(rotkit::euler_rates_from_angular_velocity(zyx, a, w, VelocityFrame::body)[0], 1 / std::sin(0.005), 1e-9);
+}
+
+TEST(EulerRates, HugeInputsNeverGiveInfOrNaN) {
+  const EulerSequence zyx("ZYX");
+  const Vector3d a(0, kPi / 2 - 1e-6, 0), w(0, 1e305, 1e305);
+  const auto st = rotkit::euler_rates_from_angular_velocity_status(zyx, a, w, VelocityFrame::body);
+  EXPECT_FALSE(st.ok);
+  EXPECT_TRUE(st.value.allFinite());
+  try {
+    rotkit::euler_rates_from_angular_velocity(zyx, a, w, VelocityFrame::body);
+    FAIL();
+  } catch (const rotkit::singular_configuration& e) {
+    EXPECT_NE(std::string(e.what()).find("overflow"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EulerRates, NonFiniteInputIsAnInputErrorNotAStatus) {
+  const EulerSequence s("zxz");
+  EXPECT_THROW(rotkit::euler_rate_matrix(s, Vector3d(0, NAN, 0), VelocityFrame::body), rotkit::non_finite_input);
+  EXPECT_THROW(rotkit::angular_velocity_from_euler_rates(s, Vector3d(0, 1, 0), Vector3d(INFINITY, 0, 0),
+                                                         VelocityFrame::fixed),
+               rotkit::non_finite_input);
+  EXPECT_THROW(rotkit::euler_rates_from_angular_velocity_status(s, Vector3d(0, 1, 0), Vector3d(0, NAN, 0),
+                                                                VelocityFrame::body),
+               rotkit::non_finite_input);
+  EXPECT_THROW(rotkit::euler_accelerations_from_angular_acceleration(s, Vector3d(0, 1, 0), Vector3d(0, 0, 0),
+                                                                     Vector3d(0, 0, NAN), VelocityFrame::body),
+               rotkit::non_finite_input);
+}
+
+TEST(EulerRates, FloatWorksWithItsOwnTolerance) {
+  const EulerSequence zyx("ZYX");
+  const Eigen::Vector3f a(0.1f, 0.2f, 0.3f), r(0.5f, -0.25f, 1.0f);
+  const Eigen::Vector3f w = rotkit::angular_velocity_from_euler_rates(zyx, a, r, VelocityFrame::body);
+  EXPECT_LE((rotkit::euler_rates_from_angular_velocity(zyx, a, w, VelocityFrame::body) - r).norm(), 1e-5f);
+  EXPECT_TRUE(rotkit::is_euler_rate_singular(zyx, Eigen::Vector3f(0, 1.5705f, 0)));  // within sqrt(eps_f) = 3.5e-4
+}
+
+}  // namespace
