@@ -1,0 +1,62 @@
+// rotkit accuracy report: what the families ask of a library, and the C++ peers' adapters.
+//
+// Each sample is a double input in a fixed layout; a library turns it into a double output
+// (or says it does not have the operation for that convention). The errors are computed
+// afterwards, in quad, from input and output only (main.cpp), so rotkit and every peer are
+// judged by the same code.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "reference.hpp"
+
+namespace rotkit_accuracy {
+
+/// The operations measured. Input / output layouts (all doubles):
+///   quaternion (w, x, y, z); matrix row-major r00 r01 ... r22; rotation vector (x, y, z);
+///   axis-angle (nx, ny, nz, θ); Euler angles (a, b, c) in the order the convention is
+///   written; slerp (q0 wxyz, q1 wxyz, t).
+enum class Op {
+  q2m,      // quaternion -> matrix
+  m2q,      // matrix -> quaternion
+  q2m2q,    // quaternion -> matrix -> quaternion
+  rv2q,     // rotation vector -> quaternion
+  rv2m,     // rotation vector -> matrix
+  aa2m,     // axis-angle -> matrix
+  q2rv,     // quaternion -> rotation vector
+  m2rv,     // matrix -> rotation vector
+  e2m2e,    // Euler -> matrix -> Euler (the library's own forward and inverse)
+  q2e,      // quaternion -> Euler
+  m2e,      // matrix -> Euler
+  slerp,    // slerp(q0, q1, t) -> quaternion
+  nearest,  // matrix -> nearest rotation matrix
+};
+
+/// Short name of an operation (manifest for the Python peers).
+const char* op_name(Op op);
+int in_size(Op op);
+int out_size(Op op);
+
+/// A library's answer for one sample. `lock` is rotkit's gimbal-lock flag (peers: false).
+struct Output {
+  std::array<double, 9> v{};
+  bool lock = false;
+};
+
+/// Evaluates one sample; returns false if the library lacks the operation or convention.
+/// May throw (counted as a failure of that sample).
+using EvalFn = bool (*)(Op op, const Convention& conv, const double* in, Output& out);
+
+struct CppLib {
+  const char* name;
+  EvalFn eval;
+};
+
+/// rotkit itself (rotkit_lib.cpp).
+CppLib rotkit_library();
+/// The C++ peers found at configure time (peers_cpp.cpp): Eigen always, KDL / Ceres / GLM
+/// when their headers were found.
+std::vector<CppLib> cpp_peers();
+
+}  // namespace rotkit_accuracy
