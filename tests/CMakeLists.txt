@@ -23,3 +23,4 @@ if(NOT ROTKIT_SANITIZE)
                    -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 endif()
+add_subdirectory(compile_fail)

@@ -35,6 +35,15 @@
 
 namespace rotkit {
 
+namespace detail {
+// Tags of the private in-place constructors (shared by all instantiations).
+struct typed_product {};
+struct typed_inverse {};
+struct typed_apply {};
+struct typed_checked {};
+struct typed_unchecked {};
+}  // namespace detail
+
 template <class F, class T = double>
 class Vec;
 template <class A, class B, class T = double>
@@ -52,8 +61,10 @@ class Vec {
 
   /// The zero vector.
   Vec() : v_(Vector3::Zero()) {}
-  /// Tags raw coordinates with frame F (the caller asserts they are expressed in F).
-  explicit Vec(const Vector3& v_F) : v_(v_F) {}
+  /// Tags raw coordinates (any Eigen 3-vector expression) with frame F; the caller asserts
+  /// they are expressed in F.
+  template <typename Derived>
+  explicit Vec(const Eigen::MatrixBase<Derived>& v_F) : v_(v_F) {}
   Vec(const T& x, const T& y, const T& z) : v_(x, y, z) {}
 
   /// The raw coordinates (in F).
@@ -93,6 +104,14 @@ class Vec {
   T norm() const { return v_.norm(); }
 
  private:
+  template <class, class, class>
+  friend class Rot;
+  template <class, class, class>
+  friend class Quat;
+  // Constructs the result of a rotation in place (no temporary to copy: see zero cost above).
+  template <typename Rotation>
+  Vec(detail::typed_apply, const Rotation& R, const Vector3& p) : v_(R * p) {}
+
   Vector3 v_;
 };
 
@@ -110,12 +129,18 @@ class Rot {
   /// Tags a rotation with its frames (the caller asserts that R is R_AB).
   explicit Rot(const RotationMatrix<T>& R_AB) : R_(R_AB) {}
 
+  /// Checked construction of R_AB from a matrix (RotationMatrix's checks and messages).
+  /// @throws not_a_rotation as RotationMatrix(M).
+  static Rot from_matrix(const Eigen::Matrix<T, 3, 3>& M) { return Rot(detail::typed_checked{}, M); }
+  /// (Advanced) As RotationMatrix::make_unchecked, with the frames attached.
+  static Rot make_unchecked(const Eigen::Matrix<T, 3, 3>& M) { return Rot(detail::typed_unchecked{}, M); }
+
   /// The untyped rotation.
   const RotationMatrix<T>& untyped() const { return R_; }
   const Eigen::Matrix<T, 3, 3>& matrix() const { return R_.matrix(); }
 
   /// R_BA = R_ABᵀ: the tags swap.
-  Rot<B, A, T> inverse() const { return Rot<B, A, T>(R_.inverse()); }
+  Rot<B, A, T> inverse() const { return Rot<B, A, T>(detail::typed_inverse{}, R_); }
 
   /// R_AD = R_AB * R_CD, which compiles only when C is B.
   template <class C, class D>
@@ -123,7 +148,7 @@ class Rot {
     static_assert(std::is_same_v<B, C>,
                   "rotkit::Rot: frame mismatch in Rot<A, B> * Rot<C, D>: the inner frames must be the same "
                   "(B == C), as in R_AC = R_AB * R_BC; check the order of the product or use inverse()");
-    return Rot<A, D, T>(R_ * R_CD.untyped());
+    return Rot<A, D, T>(detail::typed_product{}, R_, R_CD.untyped());
   }
 
   /// p_A = R_AB * p_C, which compiles only when C is B.
@@ -132,13 +157,22 @@ class Rot {
     static_assert(std::is_same_v<B, C>,
                   "rotkit::Rot: frame mismatch in Rot<A, B> * Vec<C>: the vector must be expressed in frame B "
                   "(p_A = R_AB * p_B); re-express it first or use inverse()");
-    return Vec<A, T>(R_ * p_C.coords());
+    return Vec<A, T>(detail::typed_apply{}, R_, p_C.coords());
   }
 
   /// Angular distance to another R_AB (radians, [0, π]).
   T angle_to(const Rot& other) const { return R_.angle_to(other.R_); }
 
  private:
+  template <class, class, class>
+  friend class Rot;
+  // The results of * and inverse() are constructed in place from the operands, so that no
+  // RotationMatrix temporary is copied into the member (guaranteed elision of the prvalue).
+  Rot(detail::typed_product, const RotationMatrix<T>& a, const RotationMatrix<T>& b) : R_(a * b) {}
+  Rot(detail::typed_inverse, const RotationMatrix<T>& a) : R_(a.inverse()) {}
+  Rot(detail::typed_checked, const Eigen::Matrix<T, 3, 3>& M) : R_(M) {}
+  Rot(detail::typed_unchecked, const Eigen::Matrix<T, 3, 3>& M) : R_(RotationMatrix<T>::make_unchecked(M)) {}
+
   RotationMatrix<T> R_;
 };
 
@@ -167,7 +201,7 @@ class Quat {
     static_assert(std::is_same_v<B, C>,
                   "rotkit::Quat: frame mismatch in Quat<A, B> * Vec<C>: the vector must be expressed in frame B "
                   "(p_A = q_AB p_B q_AB*); re-express it first or use inverse()");
-    return Vec<A, T>(q_.rotate(p_C.coords()));
+    return Vec<A, T>(detail::typed_apply{}, q_, p_C.coords());
   }
 
  private:
