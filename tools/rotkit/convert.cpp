@@ -408,8 +408,8 @@ void run_convert(const ConvertOptions& o) {
 
   const int need = value_count(in.kind);
   if (static_cast<int>(o.values.size()) != need)
-    throw usage_error("--from " + o.from + " needs " + std::to_string(need) + " values (" + value_layout(in) +
-                      "), got " + std::to_string(o.values.size()));
+    throw usage_error("--from " + o.from + " needs " + std::to_string(need) + " values, got " +
+                      std::to_string(o.values.size()) + " (expected " + value_layout(in) + ")");
   std::vector<double> v;
   for (size_t n = 0; n < o.values.size(); ++n)
     v.push_back(parse_number(o.values[n], "value " + std::to_string(n + 1)));
