@@ -414,8 +414,11 @@ T euler_lock_distance(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& an
     return detail::value_of(ab) <= half_pi ? ab : detail::quarter_turns_minus<T>(2, ab);
   }
   const T ab = abs(b);  // distance to ±π/2 within (−π, π]
-  return detail::value_of(ab) <= half_pi ? detail::quarter_turns_minus<T>(1, ab)
-                                         : ab - T(half_pi);
+  // Beyond π/2: ab − π/2 = (ab − hi/2) − lo/2, the first difference exact (Sterbenz), so the
+  // distance keeps its relative accuracy on this side of the lock too.
+  return detail::value_of(ab) <= half_pi
+             ? detail::quarter_turns_minus<T>(1, ab)
+             : (ab - T(half_pi)) - T(detail::pi_lo<detail::real_t<T>>() / 2);
 }
 
 /// Roll–pitch–yaw (radians): rpy(roll, pitch, yaw) = intrinsic "ZYX" with (yaw, pitch, roll)
