@@ -46,6 +46,32 @@ constexpr real_t<T> eps() {
   return std::numeric_limits<real_t<T>>::epsilon();
 }
 
+// Wider working precision. A conversion computed in T and rounded at every step piles up
+// several half-ulp errors (a product, a sum, an atan2, a division), which is why plain double
+// code ends at 3–5e-16 rad; computed in a type with at least 8 more significand bits and
+// rounded once at the end, each output is within ~0.5 ulp. wide_t<T> is that type when the
+// platform has one: float -> double, double -> long double where it is wider (x86: 64-bit
+// significand), otherwise T itself (then the T code path is used unchanged). Jets and other
+// non-built-in scalars are never widened, so their derivatives are untouched.
+template <typename T>
+struct wider {
+  using type = T;
+};
+template <>
+struct wider<float> {
+  using type = double;
+};
+template <>
+struct wider<double> {
+  using type = std::conditional_t<(std::numeric_limits<long double>::digits >=
+                                   std::numeric_limits<double>::digits + 8),
+                                  long double, double>;
+};
+template <typename T>
+using wide_t = typename wider<T>::type;
+template <typename T>
+constexpr bool has_wider_v = !std::is_same_v<wide_t<T>, T>;
+
 // pi = pi_hi + pi_lo. The tail is exact to well below the head's last bit for every type
 // (long double gets its own tail: 64-bit significand on x86).
 template <typename R>
@@ -105,6 +131,16 @@ T quarter_turns_minus(int k, const T& t) {
   }
 }
 
+/// x · 2^k, exact whenever the result is normal, for any |k| up to ~2000. The power of two is
+/// applied in two halves: a single 2^k overflows for k >= 1024, which scaling a subnormal up
+/// to the unit range needs (2^-1074 needs 2^1074).
+template <typename T>
+T times_pow2(const T& x, int k) {
+  using R = real_t<T>;
+  const int h = k / 2;
+  return (x * std::ldexp(R(1), h)) * std::ldexp(R(1), k - h);
+}
+
 /// Euclidean norm of a 3-vector without overflow or underflow (exact scaling by a power of
 /// two when the squared norm would leave the normal range).
 template <typename T>
@@ -122,9 +158,8 @@ T norm3(const T& a, const T& b, const T& c) {
   if (m == 0 || !std::isfinite(m)) return sqrt(n2);
   int e = 0;
   std::frexp(m, &e);
-  const R scale = std::ldexp(R(1), -e);
-  const T sa = a * scale, sb = b * scale, sc = c * scale;
-  return sqrt(sa * sa + sb * sb + sc * sc) / scale;
+  const T sa = times_pow2(a, -e), sb = times_pow2(b, -e), sc = times_pow2(c, -e);
+  return times_pow2(T(sqrt(sa * sa + sb * sb + sc * sc)), e);
 }
 
 /// Shortest decimal string that reads back to the same value (for messages and the CLI).
