@@ -32,8 +32,14 @@ Vec4<T> quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
 /// The factor is 2/‖q‖² rather than 2, so the result is the rotation of q/‖q‖: a unit
 /// quaternion is only unit to within unit_norm_tolerance (128 eps), and with the factor 2 the
 /// matrix's defect max|RᵀR − I| would be 4(‖q‖ − 1), beyond orthonormality_tolerance.
+/// Built-in floating-point T is computed in wide_t<T> and rounded once (numeric.hpp), so
+/// every entry is within ~0.5 ulp of the exact R(q/‖q‖).
 template <typename T>
 Mat3<T> quat_to_matrix(const Vec4<T>& q) {
+  if constexpr (has_wider_v<T>) {
+    using W = wide_t<T>;
+    return quat_to_matrix<W>(q.template cast<W>()).template cast<T>();
+  }
   const T w = q[0], x = q[1], y = q[2], z = q[3];
   const T xx = x * x, yy = y * y, zz = z * z;
   const T xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
@@ -72,8 +78,9 @@ T norm4(const Vec4<T>& q) {
   if (m == 0 || !std::isfinite(m)) return sqrt(n2);
   int e = 0;
   std::frexp(m, &e);
-  const R scale = std::ldexp(R(1), -e);
-  return sqrt((q * scale).squaredNorm()) / scale;
+  Vec4<T> s;
+  for (int i = 0; i < 4; ++i) s[i] = times_pow2(q[i], -e);  // largest component in [0.5, 1)
+  return times_pow2(T(sqrt(s.squaredNorm())), e);
 }
 
 /// q / ‖q‖ for a non-zero finite q, exact in range (tiny and huge quaternions included).
@@ -90,7 +97,8 @@ Vec4<T> quat_normalized(const Vec4<T>& q) {
   for (int i = 0; i < 4; ++i) m = std::fmax(m, std::fabs(value_of(q[i])));
   int e = 0;
   std::frexp(m, &e);
-  const Vec4<T> s = q * std::ldexp(R(1), -e);  // largest component in [0.5, 1)
+  Vec4<T> s;
+  for (int i = 0; i < 4; ++i) s[i] = times_pow2(q[i], -e);  // largest component in [0.5, 1)
   return s / sqrt(s.squaredNorm());
 }
 
@@ -98,9 +106,14 @@ Vec4<T> quat_normalized(const Vec4<T>& q) {
 /// largest of 4w², 4x², 4y², 4z², so the square root is taken of a number >= 1 and the
 /// three other components come from off-diagonal sums or differences divided by it. This is
 /// accurate for every angle, including exactly π. Result is canonical and normalized.
+/// Built-in floating-point T is computed in wide_t<T> and rounded once (numeric.hpp).
 template <typename T>
 Vec4<T> matrix_to_quat(const Mat3<T>& R) {
   using std::sqrt;
+  if constexpr (has_wider_v<T>) {
+    using W = wide_t<T>;
+    return matrix_to_quat<W>(R.template cast<W>()).template cast<T>();
+  }
   const T t = R(0, 0) + R(1, 1) + R(2, 2);
   const auto tv = value_of(t), d0 = value_of(R(0, 0)), d1 = value_of(R(1, 1)),
              d2 = value_of(R(2, 2));
@@ -127,11 +140,16 @@ Vec4<T> matrix_to_quat(const Mat3<T>& R) {
 
 /// exp: rotation vector r = θ n (radians) -> unit quaternion (cos(θ/2), sin(θ/2) n).
 /// sin(θ/2)/θ switches to its Taylor series below θ = 1e-4 (series error < θ⁴/1920 < eps²),
-/// so tiny and subnormal rotation vectors keep full relative precision.
+/// so tiny and subnormal rotation vectors keep full relative precision. Built-in
+/// floating-point T is computed in wide_t<T> and rounded once (numeric.hpp).
 template <typename T>
 Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
   using std::cos;
   using std::sin;
+  if constexpr (has_wider_v<T>) {
+    using W = wide_t<T>;
+    return rotvec_to_quat<W>(r.template cast<W>()).template cast<T>();
+  }
   const T theta = norm3(r[0], r[1], r[2]);
   T k;  // sin(θ/2)/θ
   if (value_of(theta) < 1e-4) {
@@ -147,12 +165,41 @@ Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
 /// atan2 keeps full accuracy at every angle; 2 atan2(s, w)/s switches to its series
 /// (2/w)(1 − (s/w)²/3) for s/w < 1e-4 so that subnormal vectors stay exact.
 /// At exactly π (w = 0) the sign follows the canonical quaternion. The length is clamped
-/// so that rounding never makes it exceed π.
+/// so that rounding never makes it exceed π. Built-in floating-point T is computed in
+/// wide_t<T> and rounded once by round_rotvec, which keeps the exact length <= π.
+template <typename T>
+Vec3<T> quat_to_rotvec(const Vec4<T>& q_in);
+
+/// Rounds a rotation vector computed in the wider type W (length <= π in W) to T, keeping the
+/// exact length of the rounded vector <= π: rounding the three components may lengthen it by
+/// up to ~ulp(π)/2, so while its length (evaluated in W, with a margin of 8 ulp of W) exceeds
+/// pi_hi the largest component is stepped one ulp towards zero. Each step shortens |r| by at
+/// most ~ulp(π), so the rotation moves by less than 5e-16 rad where a step is needed.
+template <typename T, typename W>
+Vec3<T> round_rotvec(const Vec3<W>& rw) {
+  if constexpr (std::is_same_v<T, W>) return rw;  // no wider type: nothing to round
+  Vec3<T> r = rw.template cast<T>();
+  const W limit = pi_hi<W>() * (1 - 8 * eps<W>());
+  for (int it = 0; it < 16; ++it) {
+    const Vec3<W> c = r.template cast<W>();
+    if (!(norm3(c[0], c[1], c[2]) > limit)) break;
+    int m = 0;
+    for (int i = 1; i < 3; ++i)
+      if (std::fabs(r[i]) > std::fabs(r[m])) m = i;
+    r[m] = std::nextafter(r[m], T(0));
+  }
+  return r;
+}
+
 template <typename T>
 Vec3<T> quat_to_rotvec(const Vec4<T>& q_in) {
   using std::atan2;
   using std::sqrt;
   using R = real_t<T>;
+  if constexpr (has_wider_v<T>) {
+    using W = wide_t<T>;
+    return round_rotvec<T, W>(quat_to_rotvec<W>(q_in.template cast<W>()));
+  }
   const Vec4<T> q = quat_canonical(q_in);
   const T w = q[0];
   const T s = norm3(q[1], q[2], q[3]);
