@@ -34,6 +34,18 @@ void require_finite_vector(const Eigen::MatrixBase<Derived>& v, const char* who,
                            " has a NaN or Inf component; finite values are required");
 }
 
+/// Rotation-vector input: finite components and a finite length (components near the
+/// largest double can have a length that overflows; exp would then return NaN).
+/// @throws non_finite_input naming `who` and `what`.
+template <typename Derived>
+void require_rotation_vector(const Eigen::MatrixBase<Derived>& r, const char* who, const char* what) {
+  require_finite_vector(r, who, what);
+  if (!is_finite(norm3(r[0], r[1], r[2])))
+    throw non_finite_input(std::string("rotkit::") + who + ": " + what + " (" + fmt(r[0]) + ", " + fmt(r[1]) +
+                           ", " + fmt(r[2]) + ") has finite components but its length overflows to Inf; "
+                           "no rotation angle can be formed from it");
+}
+
 /// Axis-angle input: finite, and the axis of unit length within unit_norm_tolerance.
 /// @throws non_finite_input, invalid_input (non-unit axis, with its measured norm).
 template <typename T>
