@@ -96,23 +96,36 @@ class RotationMatrix {
     if (!detail::all_finite(M))
       throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix has a NaN or Inf entry; "
                            "no rotation can be recovered from it");
-    Eigen::JacobiSVD<Matrix3> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const auto& sv = svd.singularValues();
-    if (!(value_of(sv[0]) > 0))
+    // The answer is scale-invariant, so first scale by a power of two (exact) to make the
+    // largest entry lie in [0.5, 1): the determinant of entries near 1e103 and beyond would
+    // overflow (to NaN, hiding a reflection), and subnormal entries would lose precision.
+    detail::real_t<T> m = 0;
+    for (int i = 0; i < 9; ++i) m = std::fmax(m, std::fabs(value_of(M(i))));
+    if (!(m > 0))
       throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is zero; it has no "
                            "nearest rotation");
+    int e = 0;
+    std::frexp(m, &e);
+    Matrix3 Ms;
+    for (int i = 0; i < 9; ++i) Ms(i) = detail::times_pow2(M(i), -e);
+    Eigen::JacobiSVD<Matrix3> svd(Ms, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const auto& sv = svd.singularValues();
     if (value_of(sv[2]) <= rank_tolerance<T>() * value_of(sv[0]))
       throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is rank-deficient "
-                           "(singular values " + fmt(sv[0]) + ", " + fmt(sv[1]) + ", " + fmt(sv[2]) +
+                           "(singular values " + fmt(detail::times_pow2(sv[0], e)) + ", " +
+                           fmt(detail::times_pow2(sv[1], e)) + ", " + fmt(detail::times_pow2(sv[2], e)) +
                            "; smallest/largest = " + fmt(sv[2] / sv[0]) + " <= " +
                            fmt(rank_tolerance<T>()) + "), so its nearest rotation is not unique");
-    const T det = M.determinant();
-    if (value_of(det) < 0)
-      throw not_a_rotation("rotkit::RotationMatrix::nearest: det = " + fmt(det) +
+    // The sign of det M is det U · det V (Σ >= 0): computed from the orthogonal factors it
+    // is reliable even where det M itself (of size σ1σ2σ3) is below its rounding error.
+    const Matrix3 Q = svd.matrixU() * svd.matrixV().transpose();
+    if (value_of(Q.determinant()) < 0)
+      throw not_a_rotation("rotkit::RotationMatrix::nearest: det = " +
+                           fmt(detail::times_pow2(T(-(sv[0] * sv[1] * sv[2])), 3 * e)) +
                            " < 0: the matrix is (close to) a reflection, and its nearest "
                            "orthogonal matrix is not a rotation. Check the handedness of the "
                            "input (e.g. a flipped axis)");
-    return RotationMatrix(svd.matrixU() * svd.matrixV().transpose(), Unchecked{});
+    return RotationMatrix(Q, Unchecked{});
   }
 
   /// Rotation by `theta` (radians, any finite value) about x: Rx(θ) = [1 0 0; 0 c −s; 0 s c].
@@ -134,16 +147,24 @@ class RotationMatrix {
   }
 
   /// exp map: the rotation by |r| radians about r/|r| (identity for r = 0). Accurate for
-  /// tiny vectors (down to subnormals) and at |r| = π. @throws non_finite_input for NaN/Inf.
+  /// tiny vectors (down to subnormals) and at |r| = π. @throws non_finite_input for NaN/Inf
+  ///   components, or finite ones whose length |r| overflows.
   static RotationMatrix from_rotation_vector(const Vector3& r) {
-    detail::require_finite_vector(r, "RotationMatrix::from_rotation_vector", "the rotation vector");
-    return RotationMatrix(detail::quat_to_matrix(detail::rotvec_to_quat<T>(r)), Unchecked{});
+    detail::require_rotation_vector(r, "RotationMatrix::from_rotation_vector", "the rotation vector");
+    // Both conversions in the wider working type (numeric.hpp, wide_t), rounded once: with
+    // a rounded quaternion in between, tiny angles lost up to 2 ulp of relative accuracy.
+    using W = detail::wide_t<T>;
+    return RotationMatrix(
+        detail::quat_to_matrix<W>(detail::rotvec_to_quat<W>(r.template cast<W>())).template cast<T>(), Unchecked{});
   }
 
   /// log map: rotation vector θ n with θ in [0, π] (at exactly π the sign of n follows the
   /// canonical quaternion, CONVENTIONS §4). Relative accuracy is kept for tiny angles.
   Vector3 to_rotation_vector() const {
-    return detail::quat_to_rotvec<T>(detail::matrix_to_quat<T>(R_));
+    // Both conversions in the wider working type (numeric.hpp, wide_t), rounded once with
+    // the length kept <= π (detail::round_rotvec).
+    using W = detail::wide_t<T>;
+    return detail::round_rotvec<T, W>(detail::quat_to_rotvec<W>(detail::matrix_to_quat<W>(R_.template cast<W>())));
   }
 
   /// The underlying 3x3 matrix.
