@@ -224,9 +224,10 @@ class UnitQuaternion {
   }
 
   /// exp map: rotation by |r| radians about r/|r|. Tiny vectors (down to subnormals) keep
-  /// full relative precision. @throws non_finite_input for NaN/Inf components.
+  /// full relative precision. @throws non_finite_input for NaN/Inf components, or finite
+  ///   ones whose length |r| overflows.
   static UnitQuaternion from_rotation_vector(const Vector3& r) {
-    detail::require_finite_vector(r, "UnitQuaternion::from_rotation_vector", "the rotation vector");
+    detail::require_rotation_vector(r, "UnitQuaternion::from_rotation_vector", "the rotation vector");
     return from_coeffs(detail::rotvec_to_quat<T>(r));
   }
 
@@ -292,25 +293,36 @@ class UnitQuaternion {
   }
 
   /// The rotation by t times this rotation's angle about the same axis (shortest path:
-  /// computed from the canonical quaternion). @throws non_finite_input for non-finite t.
+  /// computed from the canonical quaternion). @throws non_finite_input for non-finite t, or
+  ///   when t times the angle overflows (|t| > ~5e307).
   UnitQuaternion pow(const T& t) const {
     detail::require_finite(t, "UnitQuaternion::pow", "the exponent");
-    return from_coeffs(detail::rotvec_to_quat<T>(to_rotation_vector() * t));
+    const Vector3 r = to_rotation_vector() * t;
+    detail::require_rotation_vector(r, "UnitQuaternion::pow", "the exponent t times the rotation vector");
+    return from_coeffs(detail::rotvec_to_quat<T>(r));
   }
 
   /// Spherical linear interpolation along the shorter arc: q0 ⊗ (q0* ⊗ q1)^t, with q1
   /// replaced by −q1 when q0 · q1 < 0. t = 0 gives q0, t = 1 gives q1 (as a rotation); t
   /// outside [0, 1] extrapolates. Computed through log/exp, so it is exact for tiny angles
   /// (no 0/0) and for nearly antipodal inputs (q1 ≈ −q0 is the same rotation as q0).
-  /// @throws non_finite_input for non-finite t.
+  /// @throws non_finite_input for non-finite t, or when t times the angle between q0 and
+  ///   q1 overflows (|t| > ~5e307).
   static UnitQuaternion slerp(const UnitQuaternion& q0, const UnitQuaternion& q1, const T& t) {
     detail::require_finite(t, "UnitQuaternion::slerp", "t");
-    Vector4 b = q1.q_.coeffs_wxyz();
+    // Every step in the wider working type W (numeric.hpp, wide_t; W = T where there is
+    // none), rounded once at the end: done in T, the five roundings of log, scale, exp,
+    // product and normalization added up to 1e-15 rad.
+    using W = detail::wide_t<T>;
+    const Eigen::Matrix<W, 4, 1> a = q0.q_.coeffs_wxyz().template cast<W>();
+    Eigen::Matrix<W, 4, 1> b = q1.q_.coeffs_wxyz().template cast<W>();
     if (detail::value_of(q0.q_.dot(q1.q_)) < 0) b = -b;
-    const Vector4 d = detail::quat_mul<T>(q0.q_.conjugate().coeffs_wxyz(), b);
-    const Vector3 r = detail::quat_to_rotvec<T>(d) * t;
-    const Vector4 p = detail::quat_mul<T>(q0.q_.coeffs_wxyz(), detail::rotvec_to_quat<T>(r));
-    return from_coeffs(detail::quat_normalized<T>(p));
+    const Eigen::Matrix<W, 4, 1> d = detail::quat_mul<W>(Eigen::Matrix<W, 4, 1>(a[0], -a[1], -a[2], -a[3]), b);
+    const Eigen::Matrix<W, 3, 1> r = detail::quat_to_rotvec<W>(d) * W(t);
+    detail::require_rotation_vector(Vector3(r.template cast<T>()), "UnitQuaternion::slerp",
+                                    "t times the rotation vector from q0 to q1");
+    const Eigen::Matrix<W, 4, 1> p = detail::quat_mul<W>(a, detail::rotvec_to_quat<W>(r));
+    return from_coeffs(detail::quat_normalized<W>(p).template cast<T>());
   }
 
   /// Casts to another scalar; casting to a more precise scalar renormalizes.
