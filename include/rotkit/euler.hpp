@@ -49,7 +49,7 @@ class EulerSequence {
   ///   {x, y, z} (extrinsic) or {X, Y, Z} (intrinsic), mixes cases, or repeats an axis in
   ///   consecutive positions. The message names the offending character and the fix.
   explicit EulerSequence(std::string_view s) {
-    const std::string quoted = "\"" + std::string(s) + "\"";
+    const std::string quoted = quote(s);
     const std::string prefix = "rotkit::EulerSequence: " + quoted + " is not an Euler sequence: ";
     const std::string help =
         ". A sequence is three axis letters, upper case for intrinsic rotations (about the moving "
@@ -67,8 +67,9 @@ class EulerSequence {
         axes_[n] = c - 'X';
         ++upper;
       } else {
-        throw invalid_euler_sequence(prefix + "character " + std::to_string(n + 1) + " ('" +
-                                     std::string(1, c) + "') is not one of x, y, z, X, Y, Z" + help);
+        throw invalid_euler_sequence(prefix + "character " + std::to_string(n + 1) + " (" +
+                                     quote(s.substr(static_cast<size_t>(n), 1), '\'') +
+                                     ") is not one of x, y, z, X, Y, Z" + help);
       }
     }
     if (upper != 0 && upper != 3)
@@ -129,6 +130,30 @@ class EulerSequence {
   bool operator!=(const EulerSequence& o) const { return !(*this == o); }
 
  private:
+  /// The input as it appears in messages: quoted, control bytes and the quote character
+  /// escaped (\xNN, \", \\), so that a NUL or newline cannot cut or garble the message;
+  /// inputs longer than 32 bytes are shown by their first 32 bytes and their length.
+  static std::string quote(std::string_view s, char q = '"') {
+    static const char hex[] = "0123456789abcdef";
+    std::string out(1, q);
+    for (size_t n = 0; n < s.size() && n < 32; ++n) {
+      const auto c = static_cast<unsigned char>(s[n]);
+      if (c == static_cast<unsigned char>(q) || c == '\\') {
+        out += '\\';
+        out += static_cast<char>(c);
+      } else if (c < 0x20 || c == 0x7f) {
+        out += "\\x";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+      } else {
+        out += static_cast<char>(c);
+      }
+    }
+    out += q;
+    if (s.size() > 32) out += "... (" + std::to_string(s.size()) + " bytes)";
+    return out;
+  }
+
   std::array<int, 3> axes_{};
   bool intrinsic_ = true;
 };
@@ -218,6 +243,11 @@ template <typename T>
 RotationMatrix<T> euler_to_rotation_matrix(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles) {
   using std::cos;
   using std::sin;
+  if constexpr (detail::has_wider_v<T>) {  // computed in the wider working type, rounded once
+    using W = detail::wide_t<T>;
+    return RotationMatrix<T>::make_unchecked(
+        euler_to_rotation_matrix<W>(seq, angles.template cast<W>()).matrix().template cast<T>());
+  }
   detail::check_angles(angles, "euler_to_rotation_matrix");
   const detail::IntrinsicAxes ax = detail::intrinsic_axes(seq);
   const T a = ax.reversed ? angles[2] : angles[0];
@@ -248,6 +278,10 @@ RotationMatrix<T> euler_to_rotation_matrix(const EulerSequence& seq, const Eigen
 /// in the same order as the matrices. @throws non_finite_input if an angle is NaN or Inf.
 template <typename T>
 UnitQuaternion<T> euler_to_quaternion(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles) {
+  if constexpr (detail::has_wider_v<T>) {  // computed in the wider working type, rounded once
+    using W = detail::wide_t<T>;
+    return euler_to_quaternion<W>(seq, angles.template cast<W>()).template cast<T>();
+  }
   detail::check_angles(angles, "euler_to_quaternion");
   UnitQuaternion<T> q;
   const auto axis_quat = [](int axis, const T& angle) {
@@ -261,16 +295,37 @@ UnitQuaternion<T> euler_to_quaternion(const EulerSequence& seq, const Eigen::Mat
   return q;
 }
 
-/// Euler angles of a rotation matrix (radians, canonical ranges, CONVENTIONS §2).
-/// The first angle comes from one column, the middle from atan2(sin, cos) of matrix
-/// entries, and the third from the residual rotation once the first is removed, so the
-/// reconstructed rotation is exact (to a few ulp) at every distance from the lock.
-/// At gimbal lock (sin of the distance to the singular middle angle <=
-/// gimbal_lock_tolerance<T>()) the angle selected by `policy` is set to 0.
-/// Example: ZYX at θ = +90° gives ψ = 0, φ = atan2(r12, r22).
+namespace detail {
+
+// The two extractions below are computed in the wider working type W = wide_t<T> (numeric.hpp)
+// and rounded once, which keeps the middle angle within ~0.5 ulp (in T, the atan2 and the
+// half-norms it is formed from cost up to 1.5 ulp, 3.4e-16 rad). The gimbal-lock test is
+// made against the tolerance of the caller's scalar T, so which inputs count as locked does
+// not depend on the working type.
+
+/// A solution in the working type rounded to T; outer angles stay in (−π, π] (−pi_hi, the
+/// rounding of −π + tiny, is reported as +pi_hi exactly as wrap_to_pi does).
+template <typename T, typename W>
+EulerSolution<T> round_solution(const EulerSolution<W>& s) {
+  if constexpr (std::is_same_v<T, W>) {
+    return s;
+  } else {
+    const auto round = [](const Eigen::Matrix<W, 3, 1>& a) {
+      const Eigen::Matrix<T, 3, 1> r = a.template cast<T>();
+      return Eigen::Matrix<T, 3, 1>(wrap_to_pi<T>(r[0]), r[1] + T(0), wrap_to_pi<T>(r[2]));
+    };
+    EulerSolution<T> out;
+    out.angles = round(s.angles);
+    out.alternate = round(s.alternate);
+    out.gimbal_lock = s.gimbal_lock;
+    return out;
+  }
+}
+
+/// euler_from_rotation_matrix in the working type T, lock tolerance `lock_tol`.
 template <typename T>
-EulerSolution<T> euler_from_rotation_matrix(const RotationMatrix<T>& R_AB, const EulerSequence& seq,
-                                            GimbalLockPolicy policy = GimbalLockPolicy::zero_first) {
+EulerSolution<T> euler_from_matrix_impl(const Eigen::Matrix<T, 3, 3>& M, const EulerSequence& seq,
+                                        GimbalLockPolicy policy, real_t<T> lock_tol) {
   using std::atan2;
   using std::cos;
   using std::hypot;
@@ -278,7 +333,6 @@ EulerSolution<T> euler_from_rotation_matrix(const RotationMatrix<T>& R_AB, const
   const detail::IntrinsicAxes ax = detail::intrinsic_axes(seq);
   const int i = ax.i, j = ax.j, k = ax.k;
   const T e(ax.eps);
-  const auto& M = R_AB.matrix();
   const auto r = [&M](int row, int col) { return M(row, col); };
   // Zeroing the user's first angle means zeroing the intrinsic third one for extrinsic input.
   const bool zero_alpha = (policy == GimbalLockPolicy::zero_first) != ax.reversed;
@@ -306,7 +360,7 @@ EulerSolution<T> euler_from_rotation_matrix(const RotationMatrix<T>& R_AB, const
     alpha = atan2(-e * r(j, k), r(k, k));
   }
   EulerSolution<T> out;
-  out.gimbal_lock = detail::value_of(lock_measure) <= gimbal_lock_tolerance<T>();
+  out.gimbal_lock = detail::value_of(lock_measure) <= lock_tol;
   if (!out.gimbal_lock) {
     alpha = detail::wrap_to_pi<T>(alpha);
     gamma = detail::wrap_to_pi<T>(gamma_of(alpha));
@@ -324,14 +378,10 @@ EulerSolution<T> euler_from_rotation_matrix(const RotationMatrix<T>& R_AB, const
   return out;
 }
 
-/// Euler angles of a unit quaternion (radians, canonical ranges, CONVENTIONS §2), by the
-/// direct method of Bernardes & Viollet (2022): no matrix is formed, the middle angle is
-/// 2·atan2 of two half-norms (with its complement taken near the lock for full accuracy),
-/// and the outer angles are the sum and difference of two atan2 half-angles, accurate
-/// arbitrarily close to the lock. Gimbal lock and `policy` as euler_from_rotation_matrix.
+/// euler_from_quaternion in the working type T, lock tolerance `lock_tol`.
 template <typename T>
-EulerSolution<T> euler_from_quaternion(const UnitQuaternion<T>& q_AB, const EulerSequence& seq,
-                                       GimbalLockPolicy policy = GimbalLockPolicy::zero_first) {
+EulerSolution<T> euler_from_quaternion_impl(const UnitQuaternion<T>& q_AB, const EulerSequence& seq,
+                                            GimbalLockPolicy policy, real_t<T> lock_tol) {
   using std::atan2;
   using std::hypot;
   const detail::IntrinsicAxes ax = detail::intrinsic_axes(seq);
@@ -379,7 +429,7 @@ EulerSolution<T> euler_from_quaternion(const UnitQuaternion<T>& q_AB, const Eule
   const auto third = [&](const T& g_proper) { return ax.proper ? g_proper : -e * g_proper; };
 
   EulerSolution<T> out;
-  out.gimbal_lock = detail::value_of(lock_measure) <= gimbal_lock_tolerance<T>();
+  out.gimbal_lock = detail::value_of(lock_measure) <= lock_tol;
   if (!out.gimbal_lock) {
     const T alpha = detail::wrap_to_pi<T>(sigma + delta);
     const T gamma = detail::wrap_to_pi<T>(third(sigma - delta));
@@ -398,6 +448,36 @@ EulerSolution<T> euler_from_quaternion(const UnitQuaternion<T>& q_AB, const Eule
   out.angles = zero_alpha ? s_alpha0 : s_gamma0;
   out.alternate = zero_alpha ? s_gamma0 : s_alpha0;
   return out;
+}
+
+}  // namespace detail
+
+/// Euler angles of a rotation matrix (radians, canonical ranges, CONVENTIONS §2).
+/// The first angle comes from one column, the middle from atan2(sin, cos) of matrix
+/// entries, and the third from the residual rotation once the first is removed, so the
+/// reconstructed rotation is exact (to a few ulp) at every distance from the lock.
+/// At gimbal lock (sin of the distance to the singular middle angle <=
+/// gimbal_lock_tolerance<T>()) the angle selected by `policy` is set to 0.
+/// Example: ZYX at θ = +90° gives ψ = 0, φ = atan2(r12, r22).
+template <typename T>
+EulerSolution<T> euler_from_rotation_matrix(const RotationMatrix<T>& R_AB, const EulerSequence& seq,
+                                            GimbalLockPolicy policy = GimbalLockPolicy::zero_first) {
+  using W = detail::wide_t<T>;
+  return detail::round_solution<T, W>(detail::euler_from_matrix_impl<W>(
+      R_AB.matrix().template cast<W>(), seq, policy, gimbal_lock_tolerance<T>()));
+}
+
+/// Euler angles of a unit quaternion (radians, canonical ranges, CONVENTIONS §2), by the
+/// direct method of Bernardes & Viollet (2022): no matrix is formed, the middle angle is
+/// 2·atan2 of two half-norms (with its complement taken near the lock for full accuracy),
+/// and the outer angles are the sum and difference of two atan2 half-angles, accurate
+/// arbitrarily close to the lock. Gimbal lock and `policy` as euler_from_rotation_matrix.
+template <typename T>
+EulerSolution<T> euler_from_quaternion(const UnitQuaternion<T>& q_AB, const EulerSequence& seq,
+                                       GimbalLockPolicy policy = GimbalLockPolicy::zero_first) {
+  using W = detail::wide_t<T>;
+  return detail::round_solution<T, W>(detail::euler_from_quaternion_impl<W>(
+      q_AB.template cast<W>(), seq, policy, gimbal_lock_tolerance<T>()));
 }
 
 /// Distance (radians, >= 0) of the middle angle of `angles` from the nearest gimbal-lock
