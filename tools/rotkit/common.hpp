@@ -151,5 +151,7 @@ class JsonObject {
 
 /// `rotkit convert`: between rotation representations (convert.cpp).
 void register_convert(CLI::App& app);
+/// `rotkit rates`: Euler rates <-> angular velocity (rates.cpp).
+void register_rates(CLI::App& app);
 
 }  // namespace rotkit::cli

@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.footer(top_footer);
   register_convert(app);
+  register_rates(app);
 
   try {
     std::vector<std::string> args = protect_negative_numbers(argc, argv);
