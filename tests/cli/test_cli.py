@@ -578,6 +578,20 @@ expect_error(3, ["convert", "--from", "rpy", "--to", "matrix", 1, "inf", 0], "'i
 expect_error(3, ["convert", "--from", "rpy", "--to", "matrix", "--", 1, "-inf", 0], "'-inf' is not finite")
 expect_error(3, ["convert", "--from", "rpy", "--to", "matrix", 1, "-inf", 0], "'-inf' is not finite")
 expect_error(3, ["convert", "--from", "rpy", "--to", "matrix", 1, "1e999", 0], "too large")
+expect_error(3, ["convert", "--from", "quat-wxyz", "--to", "rpy", "--normalize", 1e308, 1e308, 1e308, 1e308],
+             "exceeds the largest double")
+expect_error(3, ["convert", "--from", "axis-angle", "--to", "rpy", "--normalize", 1.5e308, 1.5e308, 0, 1],
+             "exceeds the largest double")
+expect_error(3, ["convert", "--from", "matrix", "--to", "rpy", "--project", "--json", 1.7e308, 0, 0, 0, 1.7e308, 0, 0, 0, 1.7e308],
+             "exceeds the largest double")
+# extreme but representable inputs work (the library's scaling keeps them exact)
+o = convert_json("--from", "matrix", "--to", "quat-wxyz", "--project", 1e300, 0, 0, 0, 0, -1e300, 0, 1e300, 0)
+if o:
+    check(max_diff(o["quat-wxyz"], [h, h, 0, 0]) < 2e-16 and abs(o["projection"]["frobenius_distance"] / (math.sqrt(3) * 1e300) - 1) < 1e-15,
+          f"--project of 1e300·Rx(90°): {o}")
+o = convert_json("--from", "quat-wxyz", "--to", "quat-wxyz", "--normalize", 3e-320, 0, 0, 3e-320)
+if o:
+    check(max_diff(o["quat-wxyz"], [h, 0, 0, h]) < 2e-16, f"--normalize of a subnormal quaternion: {o}")
 
 # ---- 9. help, version and the human table --------------------------------------------------
 

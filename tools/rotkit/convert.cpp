@@ -156,8 +156,12 @@ Rotation make_rotation(const Format& f, const std::vector<double>& v, const Conv
           throw invalid_input_error("--project cannot repair this matrix: " + without_library_prefix(e.what()));
         }
         const Eigen::Matrix3d D = M - rot.R.matrix();
-        report.frobenius_distance = D.norm();
+        report.frobenius_distance = D.stableNorm();
         report.max_entry_change = D.cwiseAbs().maxCoeff();
+        if (!std::isfinite(*report.frobenius_distance))
+          throw invalid_input_error("--project: the distance from the matrix to its nearest rotation exceeds the "
+                                    "largest double (the entries are near 1.8e308); scale the matrix down first "
+                                    "(its nearest rotation does not depend on the scale)");
       } else {
         const RotationDefect<double> d = RotationMatrixd::measure(M);
         const double tol = orthonormality_tolerance<double>();
@@ -188,6 +192,9 @@ Rotation make_rotation(const Format& f, const std::vector<double>& v, const Conv
         throw invalid_input_error("the quaternion is zero; it represents no rotation (the identity is "
                                   "w x y z = 1 0 0 0), and --normalize cannot fix it");
       if (o.normalize) {
+        if (!std::isfinite(n))
+          throw invalid_input_error("--normalize: the norm of the quaternion exceeds the largest double (" +
+                                    shortest(1.7976931348623157e308) + "); scale its components down first");
         rot.q = UnitQuaterniond::normalized(raw);
         report.input_norm = n;
         report.normalized_what = "quaternion";
@@ -217,6 +224,9 @@ Rotation make_rotation(const Format& f, const std::vector<double>& v, const Conv
         throw invalid_input_error("the axis is zero; an axis-angle rotation needs a unit axis (for no "
                                   "rotation use e.g. 1 0 0 0), and --normalize cannot fix it");
       if (o.normalize) {
+        if (!std::isfinite(n))
+          throw invalid_input_error("--normalize: the norm of the axis exceeds the largest double (" +
+                                    shortest(1.7976931348623157e308) + "); scale its components down first");
         axis /= n;
         report.input_norm = n;
         report.normalized_what = "axis";
