@@ -109,7 +109,16 @@ class RotationMatrix {
     Matrix3 Ms;
     for (int i = 0; i < 9; ++i) Ms(i) = detail::times_pow2(M(i), -e);
     Eigen::JacobiSVD<Matrix3> svd(Ms, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    const auto& sv = svd.singularValues();
+    // Eigen's early return for non-finite input leaves the singular values unset, which
+    // g++ -O2 reports as maybe-uninitialized; Ms is finite here, so copy them explicitly.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+    const Vector3 sv = svd.singularValues();
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
     if (value_of(sv[2]) <= rank_tolerance<T>() * value_of(sv[0]))
       throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is rank-deficient "
                            "(singular values " + fmt(detail::times_pow2(sv[0], e)) + ", " +
