@@ -325,4 +325,21 @@ TEST(EulerRates, FloatWorksWithItsOwnTolerance) {
   EXPECT_TRUE(rotkit::is_euler_rate_singular(zyx, Eigen::Vector3f(0, 1.5705f, 0)));  // within sqrt(eps_f) = 3.5e-4
 }
 
+TEST(EulerRates, LongDoubleAgreesWithDouble) {
+  std::mt19937 rng(19);
+  for (const EulerSequence& seq : EulerSequence::all()) {
+    const Vector3d a = random_angles(rng, seq, 0.1), r = random_vector(rng, 2);
+    for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
+      const Matrix3ld El = rotkit::euler_rate_matrix<long double>(seq, a.cast<long double>(), f);
+      EXPECT_LE((El.cast<double>() - rotkit::euler_rate_matrix(seq, a, f)).cwiseAbs().maxCoeff(), 1e-15 * 4);
+      const Vector3ld wl = rotkit::angular_velocity_from_euler_rates<long double>(seq, a.cast<long double>(),
+                                                                                  r.cast<long double>(), f);
+      const Vector3ld back = rotkit::euler_rates_from_angular_velocity<long double>(seq, a.cast<long double>(), wl, f);
+      EXPECT_LE((back - r.cast<long double>()).norm(), 1e-16L) << seq.to_string();
+      EXPECT_TRUE(rotkit::euler_rate_matrix_derivative<long double>(seq, a.cast<long double>(), r.cast<long double>(), f)
+                      .allFinite());
+    }
+  }
+}
+
 }  // namespace

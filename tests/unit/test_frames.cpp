@@ -214,4 +214,18 @@ TEST(TypedFrames, AddNoStorage) {
   SUCCEED();
 }
 
+TEST(FrameGraph, FloatGraphAndTypedFloat) {
+  rotkit::FrameGraphf g("0");
+  g.add_joint_frame("1", "0", Eigen::Vector3f::UnitZ());
+  g.add_joint_frame("2", "1", Eigen::Vector3f(0.6f, 0.8f, 0.0f));
+  g.set_joint("1", 0.5f);
+  g.set_joint("2", -0.25f);
+  const rotkit::RotationMatrixf expected =
+      rotkit::RotationMatrixf::Rz(0.5f) * rotkit::RotationMatrixf::from_axis_angle(Eigen::Vector3f(0.6f, 0.8f, 0.0f), -0.25f);
+  EXPECT_LE(g.rotation("0", "2").angle_to(expected), 4e-7f);
+  const rotkit::Rot<World, Body, float> R_wb(rotkit::RotationMatrixf::Rx(0.3f));
+  const rotkit::Vec<Body, float> p_b(1.0f, 2.0f, 3.0f);
+  EXPECT_LE(((R_wb * p_b).coords() - rotkit::RotationMatrixf::Rx(0.3f) * p_b.coords()).norm(), 0.0f);
+}
+
 }  // namespace

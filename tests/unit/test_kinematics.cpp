@@ -294,4 +294,39 @@ TEST(Rkmk4, RefusesBadInput) {
   EXPECT_LE(rotkit::integrate_body(RotationMatrixd(), w, 0.0, 1.0, 3).angle_to(RotationMatrixd::Rz(1.0)), 1e-15);
 }
 
+// ----------------------------------------------------------------------------------------
+// Other scalars (STYLE §6: compile every template for float and long double)
+
+TEST(KinematicsScalars, FloatAndLongDoubleInstantiateAndAgreeWithDouble) {
+  using Vector3f = Eigen::Matrix<float, 3, 1>;
+  using Vector3ld = Eigen::Matrix<long double, 3, 1>;
+  const Vector3f wf(0.3f, -0.2f, 0.5f);
+  const rotkit::RotationMatrixf Rf = rotkit::RotationMatrixf::from_rotation_vector(Vector3f(0.1f, 0.7f, -0.4f));
+  EXPECT_LE((rotkit::angular_velocity_body(Rf, rotkit::rotation_derivative_body(Rf, wf)) - wf).norm(), 1e-6f);
+  EXPECT_LE((rotkit::angular_velocity_fixed(Rf, rotkit::rotation_derivative_fixed(Rf, wf)) - wf).norm(), 1e-6f);
+  EXPECT_EQ(rotkit::vee(rotkit::hat(wf)), wf);
+  const rotkit::UnitQuaternionf qf = rotkit::UnitQuaternionf::from_rotation_matrix(Rf);
+  EXPECT_LE((rotkit::angular_velocity_body(qf, rotkit::quaternion_derivative_body(qf, wf)) - wf).norm(), 1e-6f);
+  EXPECT_LE((rotkit::angular_velocity_fixed(qf, rotkit::quaternion_derivative_fixed(qf, wf)) - wf).norm(), 1e-6f);
+  const auto w_of_t_f = [](float t) { return Vector3f(std::sin(t), 0.5f, std::cos(t)); };
+  const rotkit::RotationMatrixf Rf1 = rotkit::integrate_body(Rf, w_of_t_f, 0.0f, 1.0f, 100);
+  const rotkit::UnitQuaternionf qf1 = rotkit::integrate_fixed(qf, w_of_t_f, 0.0f, 1.0f, 100);
+  EXPECT_LE(rotkit::RotationMatrixf::measure(Rf1.matrix()).orthonormality, 4 * 1.2e-7f);
+  EXPECT_LE(std::fabs(qf1.quaternion().norm() - 1), 4 * 1.2e-7f);
+  EXPECT_TRUE(rotkit::exp_step_fixed(Rf, wf, 0.1f).matrix().allFinite());
+
+  // long double: RKMK4 on the reference trajectory converges further than double can.
+  const auto w_ld = [](long double t) {
+    const long double ad = 0.8L + 0.6L * t, bd = 0.9L * 1.3L * std::cos(1.3L * t), b = 0.9L * std::sin(1.3L * t);
+    return Vector3ld(-std::sin(b) * ad, bd, std::cos(b) * ad);
+  };
+  const auto R_ld = [](long double t) {
+    return rotkit::RotationMatrixld::Rz(0.8L * t + 0.3L * t * t) * rotkit::RotationMatrixld::Ry(0.9L * std::sin(1.3L * t));
+  };
+  const rotkit::RotationMatrixld Rl = rotkit::integrate_body(R_ld(0), w_ld, 0.0L, 2.0L, 4000);
+  EXPECT_LE(Rl.angle_to(R_ld(2.0L)), 1e-14L);  // O(h⁴) = ~1e-15 at h = 5e-4
+  const rotkit::UnitQuaternionld ql = rotkit::exp_step_body(rotkit::UnitQuaternionld(), Vector3ld(0, 0, 1), 0.5L);
+  EXPECT_NEAR(static_cast<double>(ql.z()), std::sin(0.25), 1e-16);
+}
+
 }  // namespace
