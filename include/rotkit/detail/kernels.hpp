@@ -170,25 +170,40 @@ Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
 template <typename T>
 Vec3<T> quat_to_rotvec(const Vec4<T>& q_in);
 
-/// Rounds a rotation vector computed in the wider type W (length <= π in W) to T, keeping the
-/// exact length of the rounded vector <= π: rounding the three components may lengthen it by
-/// up to ~ulp(π)/2, so while its length (evaluated in W, with a margin of 8 ulp of W) exceeds
-/// pi_hi the largest component is stepped one ulp towards zero. Each step shortens |r| by at
-/// most ~ulp(π), so the rotation moves by less than 5e-16 rad where a step is needed.
+/// Rounds a rotation vector computed in the wider type W (length <= π in W) to T, keeping
+/// its length <= π: rounding the three components may lengthen it by up to ~ulp(π)/2, so
+/// while its exact length (evaluated in W) exceeds pi_hi<T>() (the T nearest below π), or
+/// its length evaluated in T (norm3, and Eigen's norm() that callers use) rounds above it,
+/// one component is stepped one ulp towards zero: the one whose step shortens |r| by the
+/// least amount that is still enough, else the one that shortens it most. The steps stay
+/// within ~1 ulp(π) of the unrounded length, so the rotation moves by < 4e-16 rad.
 template <typename T, typename W>
 Vec3<T> round_rotvec(const Vec3<W>& rw) {
-  if constexpr (std::is_same_v<T, W>) return rw;  // no wider type: nothing to round
-  Vec3<T> r = rw.template cast<T>();
-  const W limit = pi_hi<W>() * (1 - 8 * eps<W>());
-  for (int it = 0; it < 16; ++it) {
-    const Vec3<W> c = r.template cast<W>();
-    if (!(norm3(c[0], c[1], c[2]) > limit)) break;
-    int m = 0;
-    for (int i = 1; i < 3; ++i)
-      if (std::fabs(r[i]) > std::fabs(r[m])) m = i;
-    r[m] = std::nextafter(r[m], T(0));
+  if constexpr (std::is_same_v<T, W>) {
+    return rw;  // no wider type: nothing to round
+  } else {
+    const W limit = pi_hi<T>();
+    Vec3<T> r = rw.template cast<T>();
+    for (int it = 0; it < 32; ++it) {
+      const Vec3<W> c = r.template cast<W>();
+      const W len = norm3(c[0], c[1], c[2]);
+      if (len <= limit && norm3(r[0], r[1], r[2]) <= pi_hi<T>() && r.norm() <= pi_hi<T>()) break;
+      const W needed = len - limit;
+      int best = -1, largest = -1;
+      W best_eff = 0, largest_eff = 0;
+      for (int i = 0; i < 3; ++i) {
+        if (r[i] == 0) continue;
+        const W step = std::fabs(c[i]) - std::fabs(W(std::nextafter(r[i], T(0))));
+        const W eff = std::fabs(c[i]) * step / len;  // shortening of |r| by this step
+        if (eff >= needed && (best < 0 || eff < best_eff)) best = i, best_eff = eff;
+        if (largest < 0 || eff > largest_eff) largest = i, largest_eff = eff;
+      }
+      const int m = best >= 0 ? best : largest;
+      if (m < 0) break;
+      r[m] = std::nextafter(r[m], T(0));
+    }
+    return r;
   }
-  return r;
 }
 
 template <typename T>
