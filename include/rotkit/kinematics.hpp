@@ -224,10 +224,15 @@ Eigen::Matrix<T, 3, 1> angular_velocity_fixed(const UnitQuaternion<T>& q_AB, con
 // each update, which keeps max|RᵀR − I| at a few eps for any number of steps (measured: see
 // docs/kinematics.md and examples/integration_drift.cpp).
 //
-// Do NOT integrate with Euler forward on the matrix, R ← R + Ṙ dt: every step multiplies the
-// singular values by sqrt(1 + (|ω| dt)²), so the matrix leaves SO(3) at first order —
-// measured with |ω| = 1 rad/s, dt = 1e-3 for 10^6 steps (1000 s), max|RᵀR − I| grows to
-// e^(1000·1e-3) − 1 ≈ 1.7 (the "rotation" stretches vectors by 65 %). Integrating Euler angles
+// Measured over 10^6 steps of h = 1e-3 s with a time-varying ω(t) of known solution
+// (examples/integration_drift.cpp): RKMK4 on a RotationMatrix ends with max|RᵀR − I| = 3.3e-16,
+// on a UnitQuaternion with |‖q‖ − 1| = 0, both 2.6e-12 rad from the exact orientation; the same
+// exact steps multiplied as raw matrices without the repair drift to 8e-14.
+//
+// Do NOT integrate with Euler forward on the matrix, R ← R + Ṙ dt: every step multiplies RᵀR
+// by (1 + (|ω| dt)²) in the plane normal to ω, so the matrix leaves SO(3) at first order —
+// measured with |ω| = 1 rad/s, dt = 1e-3 for 10^6 steps, max|RᵀR − I| = (1 + 1e-6)^(10^6) − 1
+// = e − 1 ≈ 1.718, and the "rotation" stretches vectors by √e ≈ 1.65. Integrating Euler angles
 // with the body rates plugged in as if they were Euler rates is the other classic mistake:
 // Θ̇ = E(Θ)⁻¹ ω_B (euler_rates.hpp) is the correct map, and it is singular at gimbal lock.
 
