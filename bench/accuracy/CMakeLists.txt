@@ -14,7 +14,8 @@ if(NOT ROTKIT_HAVE_QUADMATH)
 endif()
 
 add_executable(rotkit_accuracy main.cpp reference.cpp rotkit_lib.cpp peers_cpp.cpp)
-target_link_libraries(rotkit_accuracy PRIVATE rotkit::rotkit rotkit_dev_flags quadmath)
+find_package(Threads REQUIRED)
+target_link_libraries(rotkit_accuracy PRIVATE rotkit::rotkit rotkit_dev_flags quadmath Threads::Threads)
 # g++ 12 -O2 reports a false "may be used uninitialized" inside Eigen's JacobiSVD (used by
 # RotationMatrix::nearest) for the singular values it has just computed; silenced for this
 # one translation unit only.

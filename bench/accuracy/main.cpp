@@ -10,6 +10,7 @@
 //   rotkit_accuracy [--quick] [--samples N] [--peer-samples N] [--no-python]
 //                   [--python EXE] [--markdown FILE] [--keep-tmp]
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <thread>
 #include <unistd.h>
 
 #include "accuracy.hpp"
@@ -720,16 +722,27 @@ int main(int argc, char** argv) {
   }
 
   std::vector<Family> fs = build_families(n);
-  for (Family& f : fs) {
-    assign_metrics(f);
-    compute_refs(f);
-  }
+  for (Family& f : fs) assign_metrics(f);
+
+  // The Python peers run as a separate process while the references are computed.
+  PyResult py;
+  std::thread py_thread;
+  if (python) py_thread = std::thread([&] { py = run_python(fs, n_py, python_exe, script, keep); });
+  const unsigned workers = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+  const auto parallel = [&](const std::function<void(size_t)>& job) {
+    std::atomic<size_t> next{0};
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w)
+      pool.emplace_back([&] {
+        for (size_t i = next++; i < fs.size(); i = next++) job(i);
+      });
+    for (std::thread& t : pool) t.join();
+  };
+  parallel([&](size_t i) { compute_refs(fs[i]); });
+  if (py_thread.joinable()) py_thread.join();
 
   std::vector<CppLib> libs{rotkit_library()};
   for (const CppLib& l : cpp_peers()) libs.push_back(l);
-
-  PyResult py;
-  if (python) py = run_python(fs, n_py, python_exe, script, keep);
 
   std::vector<std::string> columns;
   for (const CppLib& l : libs) columns.push_back(l.name);
@@ -737,9 +750,7 @@ int main(int argc, char** argv) {
 
   // cells[family][metric][column]
   std::vector<std::vector<std::vector<Cell>>> cells(fs.size());
-  bool all_met = true;
-  std::vector<std::string> misses;
-  for (size_t fi = 0; fi < fs.size(); ++fi) {
+  parallel([&](size_t fi) {
     Family& f = fs[fi];
     cells[fi].assign(f.metrics.size(), std::vector<Cell>(columns.size()));
     for (size_t li = 0; li < columns.size(); ++li) {
@@ -770,6 +781,11 @@ int main(int argc, char** argv) {
       }
       for (size_t m = 0; m < f.metrics.size(); ++m) cells[fi][m][li] = summarize(errs[m]);
     }
+  });
+  bool all_met = true;
+  std::vector<std::string> misses;
+  for (size_t fi = 0; fi < fs.size(); ++fi) {
+    const Family& f = fs[fi];
     for (size_t m = 0; m < f.metrics.size(); ++m) {
       const Cell& c = cells[fi][m][0];
       if (f.metrics[m].target >= 0 && (c.failures > 0 || c.worst > f.metrics[m].target)) {

@@ -48,7 +48,7 @@ void quat_out(const EQ& q, Output& out) {
 EQ quat_in(const double* in) { return EQ(in[0], in[1], in[2], in[3]); }  // Eigen's ctor is (w, x, y, z)
 Eigen::AngleAxisd rotvec_aa(const double* r) {
   const V3 v(r[0], r[1], r[2]);
-  const double th = v.norm();
+  const double th = v.stableNorm();  // Eigen's own underflow-safe norm (norm() flushes 1e-300 to 0)
   return th == 0 ? Eigen::AngleAxisd(0, V3::UnitX()) : Eigen::AngleAxisd(th, v / th);
 }
 void aa_out(const Eigen::AngleAxisd& aa, Output& out) {
