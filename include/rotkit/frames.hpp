@@ -113,9 +113,11 @@ class FrameGraph {
     insert(name, index_of(parent, "add_joint_frame"), e);
   }
 
-  /// Adds a joint frame of general form: R_parent_name = f(q) (e.g. a coupled or geared joint). f must return a rotation for every q the
-  /// caller sets. The joint variable starts at q0.
-  /// @throws duplicate_frame, unknown_frame, invalid_input (empty name or empty f).
+  /// Adds a joint frame of general form: R_parent_name = f(q) (e.g. a coupled or geared joint).
+  /// f is called at every query that crosses this edge, with the current joint variable; it
+  /// returns a RotationMatrix, so its result is a rotation. The joint variable starts at q0.
+  /// @throws duplicate_frame, unknown_frame, invalid_input (empty name or empty f),
+  ///   non_finite_input (NaN/Inf q0).
   void add_joint_frame(const std::string& name, const std::string& parent, JointFunction f, const T& q0 = T(0)) {
     if (!f) throw invalid_input("rotkit::FrameGraph::add_joint_frame: the joint function for \"" + name + "\" is empty");
     detail::require_finite(q0, "FrameGraph::add_joint_frame", "the joint variable");
