@@ -332,8 +332,9 @@ TEST(Euler24, NearSingularitySweep) {
           for (int trial = 0; trial < 6; ++trial) {
             const V3 a(rng.angle(), beta, rng.angle());
             ++cases;
-            const std::string where = s + " β = lock " + (sign > 0 ? "+ " : "- ") + "1e-" + std::to_string(k) +
-                                      " (" + std::to_string(static_cast<double>(lock)) + ")";
+            const std::string where =
+                s + " β = " + (k == 0 ? std::string("exactly the lock") : std::string("lock ") + (sign > 0 ? "+ " : "- ") + "1e-" + std::to_string(k)) +
+                " (lock " + std::to_string(static_cast<double>(lock)) + ")";
             // Inputs: [0] rounded reference matrix, [1] rotkit's matrix, [2] rounded reference
             // quaternion, [3] rotkit's quaternion.
             const RotationMatrixd Rr = rounded_matrix(s, a), Rk = rotkit::euler_to_rotation_matrix(seq, a);
