@@ -317,7 +317,7 @@ TEST(Euler24, ExtractionRoundTripsAndPerAngleAccuracy) {
 // built both by rotkit and by rounding the long double reference.
 TEST(Euler24, NearSingularitySweep) {
   ref::Rng rng(613);
-  Worst rot_q, rot_m, rot_q_e2e, rot_m_e2e, mid_q, mid_m;
+  Worst rot_q, rot_m, rot_q_e2e, rot_m_e2e, mid_q, mid_m, outer_q, outer_m;
   int locks_matrix = 0, locks_quat = 0, cases = 0;
   for (const std::string& s : ref::all_sequences()) {
     const EulerSequence seq(s);
@@ -360,6 +360,19 @@ TEST(Euler24, NearSingularitySweep) {
               const ld em = std::fabs(sol.angles[1] - canonical_middle(s, beta));
               (from_quat ? mid_q : mid_m).update(em, w);
               EXPECT_LE(em, 4 * eps) << w;
+              // Off the lock the solution is unique, so the outer angles are checked one by one
+              // against the input's (shifted by π where the input's middle angle lay outside the
+              // canonical range), with the bound their conditioning allows: few eps / sin d.
+              if (!sol.gimbal_lock) {
+                const ld b = beta;  // exact; compared with the true π in long double
+                const bool flipped = proper ? (b < 0 || b > ref::pi) : std::fabs(b) > ref::pi / 2;
+                for (int n : {0, 2}) {
+                  const ld expected = static_cast<ld>(a[n]) + (flipped ? ref::pi : 0.0L);
+                  const ld eo = ref::angle_diff(sol.angles[n], expected);
+                  (from_quat ? outer_q : outer_m).update(eo * std::sin(d), w);
+                  EXPECT_LE(eo, (4 + 4 / std::sin(d)) * eps) << w << " angle " << n;
+                }
+              }
               // The lock flag: the measure is sin d, within a few eps of rounding.
               const ld sd = std::sin(d);
               if (!from_quat) {
@@ -413,7 +426,10 @@ TEST(Euler24, NearSingularitySweep) {
             << "[ sweep ]   end to end (rotkit-built matrix): " << static_cast<double>(rot_m_e2e.value / eps) << " eps ("
             << rot_m_e2e.where << ")\n"
             << "[ sweep ] worst middle-angle error: quaternion " << static_cast<double>(mid_q.value / eps)
-            << " eps, matrix " << static_cast<double>(mid_m.value / eps) << " eps\n";
+            << " eps, matrix " << static_cast<double>(mid_m.value / eps) << " eps\n"
+            << "[ sweep ] worst outer-angle error × sin(d) (off the lock): quaternion "
+            << static_cast<double>(outer_q.value / eps) << " eps (" << outer_q.where << "), matrix "
+            << static_cast<double>(outer_m.value / eps) << " eps (" << outer_m.where << ")\n";
   RecordProperty("sweep_quat_to_euler_worst_eps", std::to_string(static_cast<double>(rot_q.value / eps)));
   RecordProperty("sweep_quat_to_euler_end_to_end_worst_eps", std::to_string(static_cast<double>(rot_q_e2e.value / eps)));
   RecordProperty("sweep_matrix_to_euler_worst_eps", std::to_string(static_cast<double>(rot_m.value / eps)));
