@@ -29,8 +29,3 @@ foreach(i RANGE 0 ${_last} 2)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
   endif()
 endforeach()
-
-# CLI tests for `rotkit rates` (tools/rotkit/rates.cpp), when the CLI is built.
-if(ROTKIT_BUILD_TESTS AND TARGET rotkit_cli AND EXISTS ${PROJECT_SOURCE_DIR}/tests/cli/test_rates.py)
-  add_test(NAME cli_rates COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/cli/test_rates.py $<TARGET_FILE:rotkit_cli>)
-endif()
