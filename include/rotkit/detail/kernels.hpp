@@ -171,34 +171,63 @@ template <typename T>
 Vec3<T> quat_to_rotvec(const Vec4<T>& q_in);
 
 /// Rounds a rotation vector computed in the wider type W (length <= π in W) to T, keeping
-/// its length <= π: rounding the three components may lengthen it by up to ~ulp(π)/2, so
-/// while its exact length (evaluated in W) exceeds pi_hi<T>() (the T nearest below π), or
-/// its length evaluated in T (norm3, and Eigen's norm() that callers use) rounds above it,
-/// one component is stepped one ulp towards zero: the one whose step shortens |r| by the
-/// least amount that is still enough, else the one that shortens it most. The steps stay
-/// within ~1 ulp(π) of the unrounded length, so the rotation moves by < 4e-16 rad.
+/// its length <= π. Rounding the three components to nearest may lengthen the vector by up
+/// to ~ulp(π)/2, so of the nearby roundings (each component up to 2 ulp shorter or 1 ulp
+/// longer than nearest) the
+/// one closest to rw is taken whose exact length (evaluated in W) is <= pi_hi<T>() (the T
+/// nearest below π) and whose length evaluated in T (norm3, and Eigen's norm() that callers
+/// use) does not round above it either. If none qualifies, components are stepped one ulp
+/// towards zero (the smallest step that suffices, else the largest) until one does. Off π
+/// this is plain rounding to nearest; at π it costs ~2e-16 rad.
 template <typename T, typename W>
 Vec3<T> round_rotvec(const Vec3<W>& rw) {
   if constexpr (std::is_same_v<T, W>) {
     return rw;  // no wider type: nothing to round
   } else {
     const W limit = pi_hi<T>();
-    Vec3<T> r = rw.template cast<T>();
-    for (int it = 0; it < 32; ++it) {
+    const auto fits = [&](const Vec3<T>& r, W& len) {
       const Vec3<W> c = r.template cast<W>();
-      const W len = norm3(c[0], c[1], c[2]);
-      if (len <= limit && norm3(r[0], r[1], r[2]) <= pi_hi<T>() && r.norm() <= pi_hi<T>()) break;
-      const W needed = len - limit;
-      int best = -1, largest = -1;
-      W best_eff = 0, largest_eff = 0;
+      len = norm3(c[0], c[1], c[2]);
+      return len <= limit && norm3(r[0], r[1], r[2]) <= pi_hi<T>() && r.norm() <= pi_hi<T>();
+    };
+    Vec3<T> r = rw.template cast<T>();
+    W len = 0;
+    if (fits(r, len)) return r;
+    // Nearby roundings: each component moved 0, 1 or 2 ulp towards zero or 1 ulp away from
+    // it; the closest one to rw that fits wins.
+    bool found = false;
+    W best_d = 0;
+    Vec3<T> best = r;
+    const auto moved = [](T v, int k) {  // k > 0: k ulp towards zero; k < 0: away from it
+      if (v == 0) return v;
+      const T away = v > 0 ? std::numeric_limits<T>::infinity() : -std::numeric_limits<T>::infinity();
+      for (; k > 0; --k) v = std::nextafter(v, T(0));
+      for (; k < 0; ++k) v = std::nextafter(v, away);
+      return v;
+    };
+    for (int mask = 0; mask < 64; ++mask) {
+      Vec3<T> c;
+      for (int i = 0; i < 3; ++i) c[i] = moved(r[i], ((mask >> (2 * i)) & 3) - 1);
+      W l = 0;
+      if (!fits(c, l)) continue;
+      const W d = (c.template cast<W>() - rw).squaredNorm();
+      if (!found || d < best_d) found = true, best_d = d, best = c;
+    }
+    if (found) return best;
+    for (int it = 0; it < 32 && !fits(r, len); ++it) {
+      // Needed shortening; when only the length evaluated in T is too long, a step of the
+      // largest component (which moves that evaluation by ~1 ulp) is what helps.
+      const W needed = len > limit ? len - limit : std::numeric_limits<W>::infinity();
+      int pick = -1, largest = -1;
+      W pick_eff = 0, largest_eff = 0;
       for (int i = 0; i < 3; ++i) {
         if (r[i] == 0) continue;
-        const W step = std::fabs(c[i]) - std::fabs(W(std::nextafter(r[i], T(0))));
-        const W eff = std::fabs(c[i]) * step / len;  // shortening of |r| by this step
-        if (eff >= needed && (best < 0 || eff < best_eff)) best = i, best_eff = eff;
+        const W a = std::fabs(W(r[i]));
+        const W eff = a * (a - std::fabs(W(std::nextafter(r[i], T(0))))) / len;  // shortening of |r|
+        if (eff >= needed && (pick < 0 || eff < pick_eff)) pick = i, pick_eff = eff;
         if (largest < 0 || eff > largest_eff) largest = i, largest_eff = eff;
       }
-      const int m = best >= 0 ? best : largest;
+      const int m = pick >= 0 ? pick : largest;
       if (m < 0) break;
       r[m] = std::nextafter(r[m], T(0));
     }
