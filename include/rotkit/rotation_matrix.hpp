@@ -108,14 +108,17 @@ class RotationMatrix {
     std::frexp(m, &e);
     Matrix3 Ms;
     for (int i = 0; i < 9; ++i) Ms(i) = detail::times_pow2(M(i), -e);
-    Eigen::JacobiSVD<Matrix3> svd(Ms, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    // The SVD and U Vᵀ in the wider working type (numeric.hpp, wide_t), rounded once: in
+    // double the product of the two Jacobi factors ends up to 1.7e-15 from the polar factor.
+    using W = detail::wide_t<T>;
+    Eigen::JacobiSVD<Eigen::Matrix<W, 3, 3>> svd(Ms.template cast<W>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
     // Eigen's early return for non-finite input leaves the singular values unset, which
     // g++ -O2 reports as maybe-uninitialized; Ms is finite here, so copy them explicitly.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-    const Vector3 sv = svd.singularValues();
+    const Vector3 sv = svd.singularValues().template cast<T>();
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
@@ -127,14 +130,14 @@ class RotationMatrix {
                            fmt(rank_tolerance<T>()) + "), so its nearest rotation is not unique");
     // The sign of det M is det U · det V (Σ >= 0): computed from the orthogonal factors it
     // is reliable even where det M itself (of size σ1σ2σ3) is below its rounding error.
-    const Matrix3 Q = svd.matrixU() * svd.matrixV().transpose();
+    const Eigen::Matrix<W, 3, 3> Q = svd.matrixU() * svd.matrixV().transpose();
     if (value_of(Q.determinant()) < 0)
       throw not_a_rotation("rotkit::RotationMatrix::nearest: det = " +
                            fmt(detail::times_pow2(T(-(sv[0] * sv[1] * sv[2])), 3 * e)) +
                            " < 0: the matrix is (close to) a reflection, and its nearest "
                            "orthogonal matrix is not a rotation. Check the handedness of the "
                            "input (e.g. a flipped axis)");
-    return RotationMatrix(Q, Unchecked{});
+    return RotationMatrix(Q.template cast<T>(), Unchecked{});
   }
 
   /// Rotation by `theta` (radians, any finite value) about x: Rx(θ) = [1 0 0; 0 c −s; 0 s c].
@@ -152,7 +155,13 @@ class RotationMatrix {
   ///   (normalize the axis first, or use from_rotation_vector(angle * axis.normalized())).
   static RotationMatrix from_axis_angle(const Vector3& axis, const T& angle) {
     detail::require_axis_angle<T>(axis, angle, "RotationMatrix::from_axis_angle");
-    return from_rotation_vector(axis * angle);
+    // angle · axis is formed in the wider working type (numeric.hpp, wide_t) too, so its
+    // rounding (up to 3.5e-16 rad near π) does not add to the error; the T product is checked.
+    using W = detail::wide_t<T>;
+    detail::require_rotation_vector(Vector3(axis * angle), "RotationMatrix::from_rotation_vector",
+                                    "the rotation vector");
+    const Eigen::Matrix<W, 3, 1> r = axis.template cast<W>() * W(angle);
+    return RotationMatrix(detail::quat_to_matrix<W>(detail::rotvec_to_quat<W>(r)).template cast<T>(), Unchecked{});
   }
 
   /// exp map: the rotation by |r| radians about r/|r| (identity for r = 0). Accurate for
