@@ -220,7 +220,12 @@ class UnitQuaternion {
   /// @throws non_finite_input for NaN/Inf; invalid_input for a non-unit axis.
   static UnitQuaternion from_axis_angle(const Vector3& axis, const T& angle) {
     detail::require_axis_angle<T>(axis, angle, "UnitQuaternion::from_axis_angle");
-    return from_rotation_vector(axis * angle);
+    // angle · axis is formed in the wider working type (numeric.hpp, wide_t) too, so its
+    // rounding does not add to the error; the T product is checked as before.
+    using W = detail::wide_t<T>;
+    detail::require_rotation_vector(Vector3(axis * angle), "UnitQuaternion::from_rotation_vector",
+                                    "the rotation vector");
+    return from_coeffs(detail::rotvec_to_quat<W>(axis.template cast<W>() * W(angle)).template cast<T>());
   }
 
   /// exp map: rotation by |r| radians about r/|r|. Tiny vectors (down to subnormals) keep
