@@ -8,7 +8,7 @@
 // Peer failures are reported, never fatal.
 //
 //   rotkit_accuracy [--quick] [--samples N] [--peer-samples N] [--no-python]
-//                   [--python EXE] [--markdown FILE] [--keep-tmp]
+//                   [--python EXE] [--markdown FILE] [--keep-tmp] [--show-worst]
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -670,7 +670,7 @@ PyResult run_python(const std::vector<Family>& fs, size_t cap, const std::string
 int usage() {
   std::fprintf(stderr,
                "usage: rotkit_accuracy [--quick] [--samples N] [--peer-samples N] [--python-samples N]\n"
-               "                       [--no-python] [--python EXE] [--markdown FILE] [--keep-tmp]\n");
+               "                       [--no-python] [--python EXE] [--markdown FILE] [--keep-tmp] [--show-worst]\n");
   return 2;
 }
 
@@ -681,7 +681,7 @@ int main(int argc, char** argv) {
   using namespace rotkit_accuracy;
   const auto t0 = std::chrono::steady_clock::now();
   size_t n = 100000, n_peer = 20000, n_py = 20000;
-  bool python = true, keep = false;
+  bool python = true, keep = false, show_worst = false;
   std::string python_exe = "/usr/bin/python3", markdown;
 #ifdef ROTKIT_ACCURACY_PY
   std::string script = ROTKIT_ACCURACY_PY;
@@ -707,6 +707,8 @@ int main(int argc, char** argv) {
       markdown = value();
     } else if (a == "--keep-tmp") {
       keep = true;
+    } else if (a == "--show-worst") {
+      show_worst = true;
     } else {
       return usage();
     }
@@ -750,6 +752,13 @@ int main(int argc, char** argv) {
 
   // cells[family][metric][column]
   std::vector<std::vector<std::vector<Cell>>> cells(fs.size());
+  // --show-worst: the input of rotkit's worst sample per family and metric (hex floats).
+  std::vector<std::vector<double>> worst_err(fs.size());
+  std::vector<std::vector<size_t>> worst_at(fs.size());
+  for (size_t fi = 0; fi < fs.size(); ++fi) {
+    worst_err[fi].assign(fs[fi].metrics.size(), -1);
+    worst_at[fi].assign(fs[fi].metrics.size(), 0);
+  }
   parallel([&](size_t fi) {
     Family& f = fs[fi];
     cells[fi].assign(f.metrics.size(), std::vector<Cell>(columns.size()));
@@ -777,7 +786,13 @@ int main(int argc, char** argv) {
           }
         }
         errors_of(f, s, o, is_rotkit, e);
-        for (size_t m = 0; m < e.size(); ++m) errs[m].push_back(e[m]);
+        for (size_t m = 0; m < e.size(); ++m) {
+          errs[m].push_back(e[m]);
+          if (is_rotkit && show_worst && e[m] > worst_err[fi][m]) {
+            worst_err[fi][m] = e[m];
+            worst_at[fi][m] = s;
+          }
+        }
       }
       for (size_t m = 0; m < f.metrics.size(); ++m) cells[fi][m][li] = summarize(errs[m]);
     }
@@ -830,6 +845,23 @@ int main(int argc, char** argv) {
   if (!py.note.empty()) out += "\nNote: " + py.note + "\n";
   out += all_met ? "\nrotkit meets every target.\n" : "\nrotkit MISSES targets:\n";
   for (const std::string& m : misses) out += "  " + m + "\n";
+  if (show_worst) {
+    out += "\nrotkit's worst samples (input as hex floats):\n";
+    for (size_t fi = 0; fi < fs.size(); ++fi)
+      for (size_t m = 0; m < fs[fi].metrics.size(); ++m) {
+        if (worst_err[fi][m] < 0) continue;
+        const size_t s = worst_at[fi][m];
+        char b[64];
+        std::snprintf(b, sizeof b, " = %.3g at sample %zu (%s):", worst_err[fi][m], s,
+                      k_conventions[fs[fi].conv[s]].name);
+        out += "  " + fs[fi].name + " / " + fs[fi].metrics[m].label + b;
+        for (int i = 0; i < in_size(fs[fi].op); ++i) {
+          std::snprintf(b, sizeof b, " %a", fs[fi].in[s][static_cast<size_t>(i)]);
+          out += b;
+        }
+        out += "\n";
+      }
+  }
   std::fputs(out.c_str(), stdout);
   if (!markdown.empty()) {
     std::ofstream md(markdown);
