@@ -22,8 +22,11 @@ const char* const top_footer = R"(Examples:
   rotkit convert --from euler-ZYX --to matrix,quat-wxyz --deg 30 45 60
   rotkit convert --from quat-xyzw --to rpy --deg -- 0 0 -0.7071067811865476 0.7071067811865476
   rotkit convert --from matrix --to all --json 0 -1 0 1 0 0 0 0 1
+  rotkit rates --seq ZYX --angles 10 20 30 --omega-body 0.1 0.2 0.3 --deg
+  rotkit rates --seq zxz --angles 0.1 0.5 0.2 --rates 1 0 0 --json
 
-'rotkit convert --help' lists the formats, units, ranges and checks.
+'rotkit convert --help' lists the formats, units, ranges and checks;
+'rotkit rates --help' the Euler-rate directions, frames and the gimbal-lock refusal.
 Exit codes: 0 ok, 2 usage error, 3 invalid input. Conventions: docs/CONVENTIONS.md.)";
 
 // CLI11 reads "-0.5" as a value (a dash followed by a digit), but "-.5" as the short option
