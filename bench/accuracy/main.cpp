@@ -591,6 +591,16 @@ std::string num(double x) {
   return s;
 }
 
+// A '|' inside a Markdown table cell must be written '\|'.
+std::string md_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '|') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
 // ----------------------------------------------------------------------- Python peers
 struct PyResult {
   std::vector<std::string> libs;
@@ -821,7 +831,8 @@ int main(int argc, char** argv) {
     const Family& f = fs[fi];
     for (size_t m = 0; m < f.metrics.size(); ++m) {
       const Metric& mt = f.metrics[m];
-      t += "| " + (m == 0 ? f.name : std::string("")) + " | " + mt.label + " | " + (mt.target >= 0 ? "≤ " + num(mt.target) : "") + " | ";
+      t += "| " + (m == 0 ? md_escape(f.name) : std::string("")) + " | " + md_escape(mt.label) + " | " +
+           (mt.target >= 0 ? "≤ " + num(mt.target) : "") + " | ";
       for (size_t li = 0; li < columns.size(); ++li) {
         const Cell& c = cells[fi][m][li];
         if (c.count == 0) {
