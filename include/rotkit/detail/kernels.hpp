@@ -36,18 +36,23 @@ Vec4<T> quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
 /// every entry is within ~0.5 ulp of the exact R(q/‖q‖).
 template <typename T>
 Mat3<T> quat_to_matrix(const Vec4<T>& q) {
-  if constexpr (has_wider_v<T>) {
-    using W = wide_t<T>;
-    return quat_to_matrix<W>(q.template cast<W>()).template cast<T>();
-  }
-  const T w = q[0], x = q[1], y = q[2], z = q[3];
-  const T xx = x * x, yy = y * y, zz = z * z;
-  const T xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
-  const T s = T(2) / (w * w + xx + yy + zz);
+  // Plain W scalars, each entry rounded to T once: going through Eigen matrices of long
+  // double instead cost ~8x the time of this whole function.
+  using W = wide_t<T>;
+  const W w = q[0], x = q[1], y = q[2], z = q[3];
+  const W xx = x * x, yy = y * y, zz = z * z;
+  const W xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
+  const W s = W(2) / (w * w + xx + yy + zz);
   Mat3<T> R;
-  R << 1 - s * (yy + zz), s * (xy - wz), s * (xz + wy),  //
-      s * (xy + wz), 1 - s * (xx + zz), s * (yz - wx),   //
-      s * (xz - wy), s * (yz + wx), 1 - s * (xx + yy);
+  R(0, 0) = T(1 - s * (yy + zz));
+  R(0, 1) = T(s * (xy - wz));
+  R(0, 2) = T(s * (xz + wy));
+  R(1, 0) = T(s * (xy + wz));
+  R(1, 1) = T(1 - s * (xx + zz));
+  R(1, 2) = T(s * (yz - wx));
+  R(2, 0) = T(s * (xz - wy));
+  R(2, 1) = T(s * (yz + wx));
+  R(2, 2) = T(1 - s * (xx + yy));
   return R;
 }
 
