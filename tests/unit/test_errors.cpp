@@ -29,8 +29,8 @@ TEST(Errors, Hierarchy) {
   static_assert(std::is_base_of_v<std::domain_error, singular_configuration>);
   static_assert(!std::is_base_of_v<invalid_input, singular_configuration>);
   // Catchable through the bases.
-  EXPECT_THROW(RotationMatrixd(Eigen::Matrix3d::Zero()), invalid_input);
-  EXPECT_THROW(RotationMatrixd(Eigen::Matrix3d::Zero()), std::invalid_argument);
+  EXPECT_THROW(RotationMatrixd{Eigen::Matrix3d::Zero()}, invalid_input);
+  EXPECT_THROW(RotationMatrixd{Eigen::Matrix3d::Zero()}, std::invalid_argument);
   EXPECT_THROW(EulerSequence("ab"), invalid_input);
 }
 
@@ -346,7 +346,7 @@ TEST(Errors, FloatAndLongDoubleMessages) {
   M(0, 1) = 1e-3f;
   std::string m = thrown_message<not_a_rotation>([&] { RotationMatrixf R(M); });
   EXPECT_TRUE(contains(m, "exceeds the tolerance 1.5258789e-05"));
-  EXPECT_NO_THROW(RotationMatrixf(Eigen::Matrix3f::Identity()));
+  EXPECT_NO_THROW(RotationMatrixf{Eigen::Matrix3f::Identity()});
   m = thrown_message<invalid_quaternion>([] { UnitQuaternionf::from_wxyz(1.001f, 0, 0, 0); });
   EXPECT_TRUE(contains(m, "‖q‖ = 1.001"));
   thrown_message<invalid_quaternion>([] { UnitQuaternionld::from_wxyz(0, 0, 0, 0); });
