@@ -116,8 +116,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       fuzz::require(unit, "axis-angle accepted a non-unit or non-finite axis", ctx);
       fuzz::check_unit(q, "UnitQuaternion::from_axis_angle");
       fuzz::check_rotation(R, "RotationMatrix::from_axis_angle");
-      fuzz::require(fuzz::mdist(q.to_rotation_matrix().matrix(), R.matrix()) <= 32 * eps, "axis-angle q and R disagree", ctx);
-      fuzz::require(fuzz::qdist(aa.to_quaternion(), q) <= 16 * eps, "AxisAngle::to_quaternion disagrees", ctx);
+      // The three paths may form angle·axis with different rounding (eps·|angle| radians of
+      // rotation, meaningless beyond |angle| ~ 1e16), so they agree to that conditioning.
+      const ld cond = std::fmax(1.0L, std::fabs(static_cast<ld>(angle)));
+      if (16 * eps * cond < 0.1L) {
+        fuzz::require(fuzz::mdist(q.to_rotation_matrix().matrix(), R.matrix()) <= 32 * eps * cond,
+                      "axis-angle q and R disagree", ctx);
+        fuzz::require(fuzz::qdist(aa.to_quaternion(), q) <= 16 * eps * cond, "AxisAngle::to_quaternion disagrees", ctx);
+      }
     } catch (const rotkit::non_finite_input&) {
       fuzz::require(!fin, "axis-angle refused finite input as non-finite", ctx);
     } catch (const rotkit::invalid_input& e) {

@@ -117,7 +117,10 @@ for name, q in {"unit": [0.5, 0.5, 0.5, 0.5], "pi": [0.0, 1.0, 0, 0], "near-pi":
     rv[f"quat-{name}"] = b"\x01" + d(*q)
 for name, (axis, angle) in {"unit-axis": ([0, 0, 1.0], 0.5), "axis-norm-2": ([0, 0, 2.0], 0.5),
                             "angle-huge": ([1.0, 0, 0], HUGE), "angle-nan": ([1.0, 0, 0], NAN),
-                            "zero-axis": ([0.0, 0, 0], 1.0)}.items():
+                            "zero-axis": ([0.0, 0, 0], 1.0),
+                            # angle·axis rounded differently by the three axis-angle paths
+                            "regress-huge-angle-near-unit-axis": ([1.000000000000007, 4.0474e-320, 4.450419067226172e-308],
+                                                                  5.823949171945637e+252)}.items():
     rv[f"axis-{name}"] = b"\x02" + d(*axis, angle)
 rv["matrix-rz"] = b"\x03" + d(*RZ)
 write("fuzz_rotvec", rv)
