@@ -115,32 +115,33 @@ Vec4<T> quat_normalized(const Vec4<T>& q) {
 template <typename T>
 Vec4<T> matrix_to_quat(const Mat3<T>& R) {
   using std::sqrt;
-  if constexpr (has_wider_v<T>) {
-    using W = wide_t<T>;
-    return matrix_to_quat<W>(R.template cast<W>()).template cast<T>();
-  }
-  const T t = R(0, 0) + R(1, 1) + R(2, 2);
-  const auto tv = value_of(t), d0 = value_of(R(0, 0)), d1 = value_of(R(1, 1)),
-             d2 = value_of(R(2, 2));
-  Vec4<T> q;
+  // Plain W scalars (Eigen matrices of long double are several times slower), one rounding
+  // of each component at the end.
+  using W = wide_t<T>;
+  const auto r = [&R](int i, int j) { return W(R(i, j)); };
+  const W t = r(0, 0) + r(1, 1) + r(2, 2);
+  const auto tv = value_of(t), d0 = value_of(R(0, 0)), d1 = value_of(R(1, 1)), d2 = value_of(R(2, 2));
+  W w, x, y, z;
   if (tv >= d0 && tv >= d1 && tv >= d2) {
-    const T r = sqrt(1 + t);  // 2|w|
-    const T s = T(0.5) / r;
-    q << T(0.5) * r, (R(2, 1) - R(1, 2)) * s, (R(0, 2) - R(2, 0)) * s, (R(1, 0) - R(0, 1)) * s;
+    const W h = sqrt(1 + t);  // 2|w|
+    const W s = W(0.5) / h;
+    w = W(0.5) * h, x = (r(2, 1) - r(1, 2)) * s, y = (r(0, 2) - r(2, 0)) * s, z = (r(1, 0) - r(0, 1)) * s;
   } else if (d0 >= d1 && d0 >= d2) {
-    const T r = sqrt((1 + R(0, 0)) - (R(1, 1) + R(2, 2)));  // 2|x|
-    const T s = T(0.5) / r;
-    q << (R(2, 1) - R(1, 2)) * s, T(0.5) * r, (R(0, 1) + R(1, 0)) * s, (R(0, 2) + R(2, 0)) * s;
+    const W h = sqrt((1 + r(0, 0)) - (r(1, 1) + r(2, 2)));  // 2|x|
+    const W s = W(0.5) / h;
+    w = (r(2, 1) - r(1, 2)) * s, x = W(0.5) * h, y = (r(0, 1) + r(1, 0)) * s, z = (r(0, 2) + r(2, 0)) * s;
   } else if (d1 >= d2) {
-    const T r = sqrt((1 + R(1, 1)) - (R(0, 0) + R(2, 2)));  // 2|y|
-    const T s = T(0.5) / r;
-    q << (R(0, 2) - R(2, 0)) * s, (R(0, 1) + R(1, 0)) * s, T(0.5) * r, (R(1, 2) + R(2, 1)) * s;
+    const W h = sqrt((1 + r(1, 1)) - (r(0, 0) + r(2, 2)));  // 2|y|
+    const W s = W(0.5) / h;
+    w = (r(0, 2) - r(2, 0)) * s, x = (r(0, 1) + r(1, 0)) * s, y = W(0.5) * h, z = (r(1, 2) + r(2, 1)) * s;
   } else {
-    const T r = sqrt((1 + R(2, 2)) - (R(0, 0) + R(1, 1)));  // 2|z|
-    const T s = T(0.5) / r;
-    q << (R(1, 0) - R(0, 1)) * s, (R(0, 2) + R(2, 0)) * s, (R(1, 2) + R(2, 1)) * s, T(0.5) * r;
+    const W h = sqrt((1 + r(2, 2)) - (r(0, 0) + r(1, 1)));  // 2|z|
+    const W s = W(0.5) / h;
+    w = (r(1, 0) - r(0, 1)) * s, x = (r(0, 2) + r(2, 0)) * s, y = (r(1, 2) + r(2, 1)) * s, z = W(0.5) * h;
   }
-  return quat_canonical(quat_normalized(q));
+  // The chosen component is >= 1/2, so the norm needs no rescaling.
+  const W n = sqrt(w * w + x * x + y * y + z * z);
+  return quat_canonical(Vec4<T>(T(w / n), T(x / n), T(y / n), T(z / n)));
 }
 
 /// exp: rotation vector r = θ n (radians) -> unit quaternion (cos(θ/2), sin(θ/2) n).
