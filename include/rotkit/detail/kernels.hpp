@@ -120,7 +120,8 @@ Vec4<T> matrix_to_quat(const Mat3<T>& R) {
   using W = wide_t<T>;
   const auto r = [&R](int i, int j) { return W(R(i, j)); };
   const W t = r(0, 0) + r(1, 1) + r(2, 2);
-  const auto tv = value_of(t), d0 = value_of(R(0, 0)), d1 = value_of(R(1, 1)), d2 = value_of(R(2, 2));
+  const auto tv = value_of(t);  // W: its own declaration (clang rejects one auto deduced as two types)
+  const auto d0 = value_of(R(0, 0)), d1 = value_of(R(1, 1)), d2 = value_of(R(2, 2));
   W w, x, y, z;
   if (tv >= d0 && tv >= d1 && tv >= d2) {
     const W h = sqrt(1 + t);  // 2|w|
