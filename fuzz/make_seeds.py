@@ -70,7 +70,11 @@ mat = {
     "scaled-2": b"\x00" + d(*[2 * x for x in I]),
     "subnormal-identity": b"\x00" + d(*[SUB * x for x in I]),
     "huge-rotation": b"\x00" + d(*[1e200 * x for x in RZ]),
-    "regress-huge-reflection": b"\x00" + d(*[-1e200 * x for x in RZ]),  # det overflowed to NaN
+    "huge-reflection": b"\x00" + d(*[-1e200 * x for x in RZ]),
+    # found by fuzz_matrix: det overflowed to NaN (inf − inf), and the reflection was returned
+    "regress-reflection-det-nan": b"\x00" + d(-1.0217504042164644e+178, -1.0582140828342267e+178, -1.0583553036438193e+178,
+                                               -1.0583553036438193e+178, -1.0583553036438193e+178, -1.0344135426501963e+178,
+                                               -1.0583553036438193e+178, -1.0583553036438193e+178, 1.126e-321),
     "defect-1e-12": b"\x00" + d(1 + 1e-12, *I[1:]),
     "defect-1e-14": b"\x00" + d(1 + 1e-14, *I[1:]),
     "defect-1e-3": b"\x00" + d(1.001, 0.0005, 0, -0.0003, 0.999, 0.0002, 0, 0.0001, 1.0),

@@ -209,6 +209,14 @@ TEST(BadInput, ReflectionAtHugeAndTinyScale) {
     const RotationMatrixd Q = RotationMatrixd::nearest(s * R_d);
     EXPECT_LE(ref::rotation_error(R_exact, Q.matrix()), s > 1e-300 ? 4 * eps : 1e-8) << s;
   }
+  // The matrix fuzz_matrix found: det M = inf − inf = NaN in double; det < 0 in fact.
+  M3 F;
+  F << -1.0217504042164644e+178, -1.0582140828342267e+178, -1.0583553036438193e+178,  //
+      -1.0583553036438193e+178, -1.0583553036438193e+178, -1.0344135426501963e+178,   //
+      -1.0583553036438193e+178, -1.0583553036438193e+178, 1.126e-321;
+  ASSERT_LT((F.cast<ld>() / 1e178L).determinant(), 0);
+  const std::string m = thrown_message<rotkit::not_a_rotation>([&] { RotationMatrixd::nearest(F); });
+  EXPECT_TRUE(contains(m, "< 0: the matrix is (close to) a reflection"));
 }
 
 TEST(BadInput, ZeroMatrix) {
