@@ -172,8 +172,12 @@ inline ld qnorm(const Eigen::Vector4d& q) {
   return std::sqrt(s);
 }
 
-/// The UnitQuaternion class invariant: finite, |‖q‖ − 1| <= unit_norm_tolerance (128 eps).
-inline void check_unit(const rotkit::UnitQuaterniond& q, const char* who, ld tol = 128 * eps) {
+/// The UnitQuaternion class invariant: finite, |‖q‖ − 1| <= unit_norm_tolerance (128 eps),
+/// plus 4 eps: rotkit measures ‖q‖ in double, which is exact only to ~1 ulp, so a quaternion
+/// within a fraction of an ulp beyond the tolerance can pass its check (found by
+/// fuzz_to_euler: ‖q‖ − 1 = 2.8477e-14 against 2.8422e-14 accepted; its matrix is still
+/// orthonormal, since R(q) uses 2/‖q‖²).
+inline void check_unit(const rotkit::UnitQuaterniond& q, const char* who, ld tol = 132 * eps) {
   const Eigen::Vector4d c = q.coeffs_wxyz();
   for (int i = 0; i < 4; ++i) require(std::isfinite(c[i]), who, "quaternion has a NaN or Inf component");
   const ld n = qnorm(c);

@@ -91,7 +91,9 @@ quats = {"unit": [0.5, 0.5, 0.5, 0.5], "norm-2": [2.0, 0, 0, 0], "zero": [0.0] *
          "nan": [NAN, 0, 0, 0], "inf": [INF, 0, 0, 0], "subnormal": [SUB, 0, SUB, 0],
          "huge": [DMAX, DMAX, 0, 0], "lock-zyx": quat_axis(math.pi / 2, 1),
          "near-unit-100eps": [1 + 100 * 2.2e-16, 0, 0, 0],
-         "regress-subnormal-norm": [SUB * 1e-10, 0, 0, 0]}  # normalized() returned NaN
+         "regress-subnormal-norm": [SUB * 1e-10, 0, 0, 0],  # normalized() returned NaN
+         # ‖q‖ − 1 = 2.8477e-14, a fraction of an ulp beyond 128 eps, passes the double check
+         "regress-norm-at-tolerance": [0.5, 0.500000000000057, 0.5, 0.5]}
 for name, q in quats.items():
     eul[f"q-{name}"] = bytes([0, 4, 0]) + d(*q)
 angles = {"ordinary": [0.3, -0.7, 1.2], "nan": [NAN, 0, 0], "inf": [0, INF, 0],

@@ -469,7 +469,8 @@ RC_GTEST_PROP(BadInputContract, QuaternionFromAnyBitsIsUnitOrDocumentedError, ()
     try {
       const UnitQuaterniond q = repair ? UnitQuaterniond::from_wxyz_normalized(w, x, y, z) : UnitQuaterniond::from_wxyz(w, x, y, z);
       RC_ASSERT(finite4(q.coeffs_wxyz()));
-      RC_ASSERT(std::fabs(q.coeffs_wxyz().cast<ld>().norm() - 1) <= (repair ? 4 * eps : tol));
+      // (+4 eps: the check measures ‖q‖ in double, exact to ~1 ulp.)
+      RC_ASSERT(std::fabs(q.coeffs_wxyz().cast<ld>().norm() - 1) <= (repair ? 4 * eps : tol + 4 * eps));
       RC_ASSERT(ref::orthonormality_defect(q.to_rotation_matrix().matrix()) <= tol);
     } catch (const rotkit::invalid_quaternion& e) {
       RC_ASSERT(std::string(e.what()).rfind("rotkit::UnitQuaternion::", 0) == 0);
