@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages rotkit's build, tests and benchmarks need (idempotent).
+# Installs the Debian 12 packages rotkit's build and tests need (idempotent); with --peers
+# also the peer libraries of the accuracy report.
 # Run as root (or through sudo). The list is the single source for README and CI.
 set -euo pipefail
 packages=(
-  build-essential cmake ninja-build clang libclang-rt-14-dev   # compilers, sanitizers, libFuzzer
+  build-essential cmake clang libclang-rt-14-dev   # compilers; clang for sanitizers and libFuzzer
   libeigen3-dev                                    # the library's one dependency
   libcli11-dev                                     # the rotkit CLI's argument parser
   libgtest-dev librapidcheck-dev                   # unit and property tests
-  libbenchmark-dev                                 # benchmarks
-  python3 python3-numpy python3-scipy python3-transforms3d  # CLI tests, peer accuracy
-  liborocos-kdl-dev libceres-dev libglm-dev        # peers in the benchmarks / accuracy report
+  python3                                          # the CLI tests (standard library only)
 )
+# --peers: the other libraries the accuracy report compares against (optional: the report
+# builds and runs with any subset of them, and CI runs it on rotkit alone).
+if [ "${1:-}" = "--peers" ]; then
+  packages+=(liborocos-kdl-dev libceres-dev libglm-dev python3-numpy python3-scipy python3-transforms3d)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
