@@ -43,11 +43,7 @@ if(CLI11_FOUND AND ROTKIT_CLI_SOURCES)
   target_compile_features(fuzz_cli PRIVATE cxx_std_17)
   target_include_directories(fuzz_cli PRIVATE ${ROTKIT_ROOT}/include ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(fuzz_cli PRIVATE Eigen3::Eigen CLI11::CLI11)
-  # Built with NDEBUG, as the shipped tool is (Release / RelWithDebInfo): Eigen 3.4.0's
-  # stableNorm() of a fixed-size 3x3 matrix (tools/rotkit/convert.cpp, --project) trips an
-  # Eigen assertion in builds without NDEBUG (a Debug-build abort, reported to the CLI's
-  # owner; fix: stableNorm of D.reshaped()). ASan + UBSan still check every access.
-  target_compile_options(fuzz_cli PRIVATE ${ROTKIT_FUZZ_FLAGS} -DNDEBUG)
+  target_compile_options(fuzz_cli PRIVATE ${ROTKIT_FUZZ_FLAGS})
   target_link_options(fuzz_cli PRIVATE -fsanitize=fuzzer,address,undefined)
   set_source_files_properties(${ROTKIT_ROOT}/tools/rotkit/main.cpp PROPERTIES COMPILE_DEFINITIONS
                               "main=rotkit_cli_main;ROTKIT_VERSION=\"fuzz\"")

@@ -156,7 +156,8 @@ Rotation make_rotation(const Format& f, const std::vector<double>& v, const Conv
           throw invalid_input_error("--project cannot repair this matrix: " + without_library_prefix(e.what()));
         }
         const Eigen::Matrix3d D = M - rot.R.matrix();
-        report.frobenius_distance = D.stableNorm();
+        // Eigen 3.4.0's stableNorm asserts on fixed-size matrices (Debug builds): use the 9 entries as a vector.
+        report.frobenius_distance = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(D.data()).stableNorm();
         report.max_entry_change = D.cwiseAbs().maxCoeff();
         if (!std::isfinite(*report.frobenius_distance))
           throw invalid_input_error("--project: the distance from the matrix to its nearest rotation exceeds the "
