@@ -53,11 +53,14 @@ class AxisAngle {
     return from_rotation_vector(R_AB.to_rotation_vector());
   }
 
+  /// The unit axis (x for the identity).
   const Vector3& axis() const { return axis_; }
+  /// The angle in radians, as constructed (in [0, π] when converted from another type).
   T angle() const { return angle_; }
 
   /// θ n (length |θ|; not wrapped, so a constructed angle of 3π gives length 3π).
   Vector3 to_rotation_vector() const { return axis_ * angle_; }
+  /// The same rotation as a unit quaternion / a rotation matrix (through the rotation vector).
   UnitQuaternion<T> to_quaternion() const { return UnitQuaternion<T>::from_rotation_vector(to_rotation_vector()); }
   RotationMatrix<T> to_rotation_matrix() const { return RotationMatrix<T>::from_rotation_vector(to_rotation_vector()); }
 

@@ -51,6 +51,7 @@ class Quaternion {
   /// The real quaternion (w, 0, 0, 0).
   static Quaternion real(const T& w) { return Quaternion(Vector4(w, T(0), T(0), T(0))); }
 
+  /// The scalar part w and the vector components x, y, z.
   T w() const { return q_[0]; }
   T x() const { return q_[1]; }
   T y() const { return q_[2]; }
@@ -62,6 +63,7 @@ class Quaternion {
   /// Coefficients in scalar-last order (x, y, z, w).
   Vector4 coeffs_xyzw() const { return Vector4(q_[1], q_[2], q_[3], q_[0]); }
 
+  /// Sum, difference, negation, and scaling by a real number: coefficient-wise.
   Quaternion operator+(const Quaternion& o) const { return Quaternion(q_ + o.q_); }
   Quaternion operator-(const Quaternion& o) const { return Quaternion(q_ - o.q_); }
   Quaternion operator-() const { return Quaternion(-q_); }
@@ -241,6 +243,7 @@ class UnitQuaternion {
   static UnitQuaternion Ry(const T& theta) { return about_axis(1, theta); }
   static UnitQuaternion Rz(const T& theta) { return about_axis(2, theta); }
 
+  /// The coefficients: scalar part w, vector part x, y, z (vec()), or all four in a named order.
   T w() const { return q_.w(); }
   T x() const { return q_.x(); }
   T y() const { return q_.y(); }
