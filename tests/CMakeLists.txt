@@ -24,3 +24,11 @@ if(NOT ROTKIT_SANITIZE)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 endif()
 add_subdirectory(compile_fail)
+
+# The README's API tour compiles as written.
+get_target_property(ROTKIT_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME readme_api_tour
+         COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/readme_api_tour.cpp -DCXX=${CMAKE_CXX_COMPILER}
+                 "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;${ROTKIT_EIGEN_INCLUDES}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme/run.cmake)

@@ -1,0 +1,23 @@
+# Compiles the C++ block of README.md's API tour (warnings as errors), so the README stays true.
+# -DREADME=... -DOUT=... -DCXX=... -DINCLUDES="dir;dir"
+file(READ ${README} text)
+string(FIND "${text}" "```cpp\n" begin)
+if(begin EQUAL -1)
+  message(FATAL_ERROR "README.md has no ```cpp block")
+endif()
+math(EXPR begin "${begin} + 7")
+string(SUBSTRING "${text}" ${begin} -1 rest)
+string(FIND "${rest}" "```" end)
+string(SUBSTRING "${rest}" 0 ${end} code)
+# The tour is a sequence of statements after its #include / using lines: put them in main().
+string(REPLACE "using namespace rotkit;\n" "using namespace rotkit;\nint main() {\n" code "${code}")
+file(WRITE ${OUT} "${code}}\n")
+set(flags -std=c++17 -Wall -Wextra -Wpedantic -Werror -Wno-unused-variable -Wno-unused-but-set-variable -fsyntax-only)
+foreach(dir ${INCLUDES})
+  list(APPEND flags -I${dir})
+endforeach()
+execute_process(COMMAND ${CXX} ${flags} ${OUT} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "README.md's API tour does not compile:\n${err}")
+endif()
+message(STATUS "README.md's API tour compiles")
