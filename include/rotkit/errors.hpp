@@ -15,13 +15,41 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace rotkit {
 
-/// Base of every exception rotkit throws because an argument is unacceptable.
-class invalid_input : public std::invalid_argument {
+namespace detail {
+/// The two parts of every rotkit message: the public function that refused its input
+/// ("UnitQuaternion::from_axis_angle") and what was wrong, by how much and what to do.
+/// what() is "rotkit::<function>: <message>"; front ends (the CLI, bindings) show message()
+/// alone, so no caller ever cuts a prefix out of a string.
+class message_parts {
  public:
-  using std::invalid_argument::invalid_argument;
+  message_parts(std::string function, std::string message)
+      : function_(std::move(function)), message_(std::move(message)) {}
+  /// The throwing public function, without the "rotkit::" namespace ("" if unknown).
+  const std::string& function() const noexcept { return function_; }
+  /// The message without the function name.
+  const std::string& message() const noexcept { return message_; }
+  static std::string joined(const std::string& function, const std::string& message) {
+    return function.empty() ? message : "rotkit::" + function + ": " + message;
+  }
+
+ private:
+  std::string function_, message_;
+};
+}  // namespace detail
+
+/// Base of every exception rotkit throws because an argument is unacceptable.
+class invalid_input : public std::invalid_argument, public detail::message_parts {
+ public:
+  /// @param function the public function that refused the input, e.g. "RotationMatrix::nearest".
+  /// @param message what was wrong, by how much, and what to call instead.
+  invalid_input(std::string function, std::string message)
+      : std::invalid_argument(joined(function, message)), message_parts(std::move(function), std::move(message)) {}
+  /// A message not tied to one function.
+  explicit invalid_input(const std::string& message) : invalid_input(std::string(), message) {}
 };
 
 /// A 3x3 matrix that is not a rotation: non-finite entries, not orthonormal within
@@ -51,9 +79,12 @@ class non_finite_input : public invalid_input {
 };
 
 /// The requested map is singular at the given input (e.g. Euler rates at gimbal lock).
-class singular_configuration : public std::domain_error {
+class singular_configuration : public std::domain_error, public detail::message_parts {
  public:
-  using std::domain_error::domain_error;
+  /// @param function and @param message as for invalid_input.
+  singular_configuration(std::string function, std::string message)
+      : std::domain_error(joined(function, message)), message_parts(std::move(function), std::move(message)) {}
+  explicit singular_configuration(const std::string& message) : singular_configuration(std::string(), message) {}
 };
 
 }  // namespace rotkit
