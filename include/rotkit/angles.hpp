@@ -1,7 +1,13 @@
 // rotkit — angle helpers: degrees <-> radians and wrapping to (−π, π].
 #pragma once
 
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
 #include "detail/checks.hpp"
+#include "errors.hpp"
 #include "detail/numeric.hpp"
 
 namespace rotkit {
@@ -12,27 +18,120 @@ constexpr detail::real_t<T> pi() {
   return detail::pi_hi<detail::real_t<T>>();
 }
 
-/// Degrees to radians: deg · π/180, rounded once (computed in long double for float and
-/// double, so e.g. 90° gives the correctly rounded π/2).
+namespace detail {
+/// x · π/180 (or 180/π) rounded once: computed in long double for float and double, so e.g.
+/// 90° gives the correctly rounded π/2.
+template <typename T>
+T scale_by(const T& x, long double k) {
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    return static_cast<T>(static_cast<long double>(x) * k);
+  } else {
+    return x * static_cast<real_t<T>>(k);
+  }
+}
+constexpr long double rad_per_deg = 3.14159265358979323846264338327950288L / 180.0L;
+constexpr long double deg_per_rad = 180.0L / 3.14159265358979323846264338327950288L;
+
+/// `deg` reduced modulo 360 into (−360, 360), exactly (fmod is exact; jets keep their
+/// derivative). Angles already in that range are returned unchanged.
+template <typename T>
+T reduce_deg(const T& deg) {
+  const auto v = value_of(deg);
+  if (!(std::fabs(v) >= 360)) return deg;
+  const auto r = std::fmod(v, static_cast<decltype(v)>(360));
+  if constexpr (std::is_floating_point_v<T>) {
+    return r;
+  } else {
+    return deg - T(v - r);
+  }
+}
+}  // namespace detail
+
+/// A rotation angle in degrees to radians: `deg` is first reduced modulo 360° exactly (fmod),
+/// then multiplied by π/180 and rounded once. The reduction makes huge angles exact: 1e20° is
+/// 280° modulo 360 and gives the radian value of 280° (multiplying first would lose the
+/// residue: 1e20·π/180 is off by ~1e4 rad). Results are in (−2π, 2π); angles in (−360°, 360°)
+/// are converted unreduced, e.g. 90° gives the correctly rounded π/2.
+/// For quantities that are not rotation angles (rates in deg/s, accelerations) use
+/// deg_to_rad_linear, which does not reduce. NaN and Inf propagate (callers validate).
 template <typename T>
 T deg_to_rad(const T& deg) {
-  constexpr long double k = 3.14159265358979323846264338327950288L / 180.0L;
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    return static_cast<T>(static_cast<long double>(deg) * k);
+  return detail::scale_by(detail::reduce_deg(deg), detail::rad_per_deg);
+}
+
+/// x · π/180 rounded once, without reduction: for angular rates (deg/s → rad/s) and
+/// accelerations, where 720°/s is not 0. NaN and Inf propagate.
+template <typename T>
+T deg_to_rad_linear(const T& x) {
+  return detail::scale_by(x, detail::rad_per_deg);
+}
+
+/// Radians to degrees: rad · 180/π, rounded once (computed in long double for float and
+/// double). No reduction: rates convert as they are, and rotkit's angles are already in range.
+template <typename T>
+T rad_to_deg(const T& rad) {
+  return detail::scale_by(rad, detail::deg_per_rad);
+}
+
+/// A rotation vector in degrees (length = angle in degrees, as scipy's degrees=True) to
+/// radians. Vectors up to 360° long are scaled component by component (π/180, rounded once).
+/// Longer ones are reduced by their *length* modulo 360° — never component by component,
+/// which would change the rotation — and returned with length in [0°, 180°] converted to
+/// radians (the same rotation): the length is computed as a double-length sum (detail::norm3_dd),
+/// so e.g. (1e20, 0, 0)° becomes Rx(280°) = Rx(−80°) exactly, and a general direction keeps
+/// ~2^-2p relative accuracy in its length before the reduction. Jets are scaled unreduced.
+/// @throws invalid_input when the vector is so long (beyond ~1e23° for double) that its length
+///   modulo 360° cannot be determined from three components, unless it lies along a coordinate
+///   axis (then any length is exact); give such rotations as axis-angle, whose angle is reduced
+///   exactly. NaN and Inf propagate (callers validate).
+template <typename T>
+Eigen::Matrix<T, 3, 1> rotation_vector_deg_to_rad(const Eigen::Matrix<T, 3, 1>& r_deg) {
+  using V = Eigen::Matrix<T, 3, 1>;
+  const V linear(deg_to_rad_linear(r_deg[0]), deg_to_rad_linear(r_deg[1]), deg_to_rad_linear(r_deg[2]));
+  if constexpr (!std::is_floating_point_v<T>) {
+    return linear;
   } else {
-    return deg * static_cast<detail::real_t<T>>(k);
+    using W = detail::wide_t<T>;
+    if (!detail::all_finite(r_deg) || !(detail::norm3(r_deg[0], r_deg[1], r_deg[2]) > 360)) return linear;
+    W hi, lo;
+    detail::norm3_dd<W>(r_deg[0], r_deg[1], r_deg[2], hi, lo);
+    if (!std::isfinite(hi)) return linear;  // the length overflows: the caller refuses it
+    const int zeros = (r_deg[0] == 0) + (r_deg[1] == 0) + (r_deg[2] == 0);
+    // The double-length norm is within ~2^(3 − 2p)·|r| of the true length (p = W's digits).
+    const W err = std::ldexp(hi, 3 - 2 * std::numeric_limits<W>::digits);
+    if (zeros < 2 && !(err <= W(detail::eps<T>()) * 180))
+      throw invalid_input("rotation_vector_deg_to_rad",
+                          "the rotation vector (" + detail::fmt(r_deg[0]) + ", " + detail::fmt(r_deg[1]) + ", " +
+                              detail::fmt(r_deg[2]) + ")° is " + detail::fmt(T(hi)) +
+                              "° long: beyond ~" + detail::fmt(T(W(detail::eps<T>()) * 180 / std::ldexp(W(1), 3 - 2 * std::numeric_limits<W>::digits))) +
+                              "° its length modulo 360° cannot be determined from three components. "
+                              "Give the rotation as axis-angle (its angle is reduced exactly), or reduce the length first");
+    W rem = std::fmod(hi, W(360)) + std::fmod(lo, W(360));  // in (−360, 720)
+    if (rem > 180) rem -= 360;
+    if (rem > 180) rem -= 360;
+    if (rem <= -180) rem += 360;
+    // rem may be negative: the direction then flips, and the length stays <= 180°.
+    const W k = rem * W(detail::rad_per_deg) / hi;
+    return V(T(W(r_deg[0]) * k), T(W(r_deg[1]) * k), T(W(r_deg[2]) * k));
   }
 }
 
-/// Radians to degrees: rad · 180/π, rounded once (as deg_to_rad).
+/// A rotation vector in radians to degrees, component by component (180/π, rounded once),
+/// keeping its length <= 180° exactly when the input's length is <= π (as rotkit's outputs
+/// are): where rounding would make it longer, it is shortened by the fewest ulps.
 template <typename T>
-T rad_to_deg(const T& rad) {
-  constexpr long double k = 180.0L / 3.14159265358979323846264338327950288L;
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    return static_cast<T>(static_cast<long double>(rad) * k);
-  } else {
-    return rad * static_cast<detail::real_t<T>>(k);
+Eigen::Matrix<T, 3, 1> rotation_vector_rad_to_deg(const Eigen::Matrix<T, 3, 1>& r_rad) {
+  using V = Eigen::Matrix<T, 3, 1>;
+  V d(rad_to_deg(r_rad[0]), rad_to_deg(r_rad[1]), rad_to_deg(r_rad[2]));
+  if constexpr (std::is_floating_point_v<T>) {
+    using W = detail::wide_t<T>;
+    if (!(detail::norm3(r_rad[0], r_rad[1], r_rad[2]) <= detail::pi_hi<T>())) return d;
+    const auto too_long = [](const V& v) {
+      return detail::norm3<W>(v[0], v[1], v[2]) > 180 || detail::norm3(v[0], v[1], v[2]) > 180 || v.norm() > 180;
+    };
+    for (int it = 0; it < 16 && too_long(d); ++it) d *= T(1 - detail::eps<T>());
   }
+  return d;
 }
 
 /// The angle equal to `a` modulo 2π in (−π, π] (radians). Angles already in range are

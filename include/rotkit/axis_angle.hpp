@@ -28,10 +28,27 @@ class AxisAngle {
 
   AxisAngle() : axis_(Vector3::UnitX()), angle_(0) {}
 
-  /// Checked construction. @throws non_finite_input for NaN/Inf; invalid_input if the axis
-  /// is not of unit length (the message gives its norm).
-  AxisAngle(const Vector3& axis, const T& angle) : axis_(axis), angle_(angle) {
-    detail::require_axis_angle<T>(axis, angle, "AxisAngle");
+  /// Checked construction. The axis, accepted within unit_norm_tolerance, is stored divided
+  /// by its norm, so the rotation is by exactly `angle` about its direction.
+  /// @throws non_finite_input for NaN/Inf; invalid_input if the axis is not of unit length
+  ///   (the message gives its norm and names AxisAngle::normalized as the repair).
+  AxisAngle(const Vector3& axis, const T& angle)
+      : axis_(detail::require_axis_angle<T>(axis, angle, "AxisAngle")), angle_(angle) {}
+
+  /// Explicit repair: the rotation by `angle` (radians) about axis/‖axis‖, for any non-zero
+  /// finite axis — tiny, subnormal (1e-312) and huge axes are normalized exactly (scaled by a
+  /// power of two before dividing by the norm).
+  /// @throws non_finite_input for NaN/Inf; invalid_input for a zero axis (it has no direction).
+  static AxisAngle normalized(const Vector3& axis, const T& angle) {
+    const char* who = "AxisAngle::normalized";
+    detail::require_finite_vector(axis, who, "the axis");
+    detail::require_finite(angle, who, "the angle");
+    if (detail::value_of(axis[0]) == 0 && detail::value_of(axis[1]) == 0 && detail::value_of(axis[2]) == 0)
+      throw invalid_input(who, "the axis is zero; it has no direction to normalize (for no rotation use the "
+                               "axis (1, 0, 0) with angle 0)");
+    Vector3 n = axis;
+    detail::normalize3(n[0], n[1], n[2]);
+    return AxisAngle(n, angle, Unchecked{});
   }
 
   /// From a rotation vector r = θ n: θ = |r|, n = r/|r| (x for r = 0).
@@ -40,8 +57,8 @@ class AxisAngle {
     detail::require_finite_vector(r, "AxisAngle::from_rotation_vector", "the rotation vector");
     const T theta = detail::norm3(r[0], r[1], r[2]);
     if (detail::value_of(theta) == 0) return AxisAngle();
-    // Divide by a power-of-two-scaled copy so that tiny vectors normalize exactly.
-    const Vector3 n = detail::quat_normalized<T>(detail::Vec4<T>(T(0), r[0], r[1], r[2])).template tail<3>();
+    Vector3 n = r;
+    detail::normalize3(n[0], n[1], n[2]);  // exact for tiny vectors too
     return AxisAngle(n, theta, Unchecked{});
   }
   /// From a unit quaternion: θ in [0, π] (the canonical sign is used).
@@ -60,9 +77,10 @@ class AxisAngle {
 
   /// θ n (length |θ|; not wrapped, so a constructed angle of 3π gives length 3π).
   Vector3 to_rotation_vector() const { return axis_ * angle_; }
-  /// The same rotation as a unit quaternion / a rotation matrix (through the rotation vector).
-  UnitQuaternion<T> to_quaternion() const { return UnitQuaternion<T>::from_rotation_vector(to_rotation_vector()); }
-  RotationMatrix<T> to_rotation_matrix() const { return RotationMatrix<T>::from_rotation_vector(to_rotation_vector()); }
+  /// The same rotation as a unit quaternion / a rotation matrix (from_axis_angle: any finite
+  /// angle is reduced exactly; no product angle·axis is formed).
+  UnitQuaternion<T> to_quaternion() const { return UnitQuaternion<T>::from_axis_angle(axis_, angle_); }
+  RotationMatrix<T> to_rotation_matrix() const { return RotationMatrix<T>::from_axis_angle(axis_, angle_); }
 
  private:
   struct Unchecked {};

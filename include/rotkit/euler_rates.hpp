@@ -38,6 +38,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "angles.hpp"
@@ -179,6 +180,26 @@ Mat3<T> inverse_from_columns(const Mat3<T>& E) {
 
 inline const char* frame_name(VelocityFrame f) { return f == VelocityFrame::body ? "body" : "fixed"; }
 
+/// Ė without input checks (the public functions check, each under its own name).
+template <typename T>
+Mat3<T> rate_matrix_derivative(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& rates,
+                               VelocityFrame frame) {
+  const EulerFactors f = euler_factors(seq);
+  return place_columns<T>(f, rate_columns<T>(f, angles, &rates, frame).dc);
+}
+
+/// Results of finite input can still overflow (rates near the largest double): refused as
+/// invalid input, never returned as Inf or NaN.
+/// @throws invalid_input naming `who`, `what` and the input's size.
+template <typename Derived>
+void require_finite_result(const Eigen::MatrixBase<Derived>& v, const char* who, const char* what,
+                           const char* input) {
+  if (!all_finite(v))
+    throw invalid_input(who, std::string(what) + " overflows the range of the scalar type (" +
+                                 shortest(std::numeric_limits<real_t<typename Derived::Scalar>>::max()) +
+                                 ") for these " + input + "; rescale them (e.g. to a larger time unit)");
+}
+
 }  // namespace detail
 
 /// E(Θ) with w = E(Θ) Θ̇ (see the file comment for the derivation), for the angular velocity
@@ -200,9 +221,11 @@ Eigen::Matrix<T, 3, 3> euler_rate_matrix(const EulerSequence& seq, const Eigen::
 template <typename T>
 Eigen::Matrix<T, 3, 3> euler_rate_matrix_derivative(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
                                                     const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates, VelocityFrame frame) {
-  detail::check_rate_input<T>(angles, &rates, "euler_rate_matrix_derivative", "the Euler rates");
-  const detail::EulerFactors f = detail::euler_factors(seq);
-  return detail::place_columns<T>(f, detail::rate_columns<T>(f, angles, &rates, frame).dc);
+  const char* who = "euler_rate_matrix_derivative";
+  detail::check_rate_input<T>(angles, &rates, who, "the Euler rates");
+  const Eigen::Matrix<T, 3, 3> Edot = detail::rate_matrix_derivative<T>(seq, angles, rates, frame);
+  detail::require_finite_result(Edot, who, "Ė", "Euler rates");
+  return Edot;
 }
 
 /// Angular velocity from Euler rates: w = E(Θ) Θ̇ in `frame` (rad/s). Defined everywhere.
@@ -210,8 +233,11 @@ Eigen::Matrix<T, 3, 3> euler_rate_matrix_derivative(const EulerSequence& seq, co
 template <typename T>
 Eigen::Matrix<T, 3, 1> angular_velocity_from_euler_rates(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
                                                          const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates, VelocityFrame frame) {
-  detail::check_rate_input<T>(angles, &rates, "angular_velocity_from_euler_rates", "the Euler rates");
-  return euler_rate_matrix<T>(seq, angles, frame) * rates;
+  const char* who = "angular_velocity_from_euler_rates";
+  detail::check_rate_input<T>(angles, &rates, who, "the Euler rates");
+  const Eigen::Matrix<T, 3, 1> w = euler_rate_matrix<T>(seq, angles, frame) * rates;
+  detail::require_finite_result(w, who, "the angular velocity", "Euler rates");
+  return w;
 }
 
 /// Angular acceleration from Euler angles, rates and accelerations: α = Ė Θ̇ + E Θ̈ in `frame`.
@@ -220,9 +246,12 @@ template <typename T>
 Eigen::Matrix<T, 3, 1> angular_acceleration_from_euler(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
                                                        const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
                                                        const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& accelerations, VelocityFrame frame) {
-  detail::check_rate_input<T>(angles, &accelerations, "angular_acceleration_from_euler", "the Euler accelerations");
-  return euler_rate_matrix_derivative<T>(seq, angles, rates, frame) * rates +
-         euler_rate_matrix<T>(seq, angles, frame) * accelerations;
+  const char* who = "angular_acceleration_from_euler";
+  detail::check_rate_input<T>(angles, &rates, who, "the Euler rates");
+  detail::require_finite_vector(accelerations, who, "the Euler accelerations");
+  const Eigen::Matrix<T, 3, 1> alpha = detail::rate_matrix_derivative<T>(seq, angles, rates, frame) * rates + euler_rate_matrix<T>(seq, angles, frame) * accelerations;
+  detail::require_finite_result(alpha, who, "the angular acceleration", "Euler rates and accelerations");
+  return alpha;
 }
 
 /// How close Θ is to gimbal lock for the rate maps: the distance of the middle angle from its
@@ -328,7 +357,7 @@ Eigen::Matrix<T, 3, 1> euler_accelerations_from_angular_acceleration(
   const char* who = "euler_accelerations_from_angular_acceleration";
   detail::check_rate_input<T>(angles, &rates, who, "the Euler rates");
   detail::require_finite_vector(alpha, who, "the angular acceleration");
-  const Eigen::Matrix<T, 3, 1> rhs = alpha - euler_rate_matrix_derivative<T>(seq, angles, rates, frame) * rates;
+  const Eigen::Matrix<T, 3, 1> rhs = alpha - detail::rate_matrix_derivative<T>(seq, angles, rates, frame) * rates;
   const EulerRateResult<T> r = detail::rates_status<T>(seq, angles, rhs, frame, tol);
   if (!r.ok) detail::throw_singular<T>(seq, angles, r, who, frame);
   return r.value;
@@ -343,7 +372,7 @@ EulerRateResult<T> euler_accelerations_from_angular_acceleration_status(
   const char* who = "euler_accelerations_from_angular_acceleration_status";
   detail::check_rate_input<T>(angles, &rates, who, "the Euler rates");
   detail::require_finite_vector(alpha, who, "the angular acceleration");
-  const Eigen::Matrix<T, 3, 1> rhs = alpha - euler_rate_matrix_derivative<T>(seq, angles, rates, frame) * rates;
+  const Eigen::Matrix<T, 3, 1> rhs = alpha - detail::rate_matrix_derivative<T>(seq, angles, rates, frame) * rates;
   return detail::rates_status<T>(seq, angles, rhs, frame, tol);
 }
 

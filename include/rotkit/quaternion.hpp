@@ -218,16 +218,12 @@ class UnitQuaternion {
     return from_coeffs(detail::matrix_to_quat<T>(R_AB.matrix()));
   }
 
-  /// Rotation by `angle` (radians) about the unit vector `axis`: (cos(θ/2), sin(θ/2) n).
+  /// Rotation by `angle` (radians, any finite value, reduced exactly) about the unit vector
+  /// `axis`: (cos(θ/2), sin(θ/2) n/‖n‖) — an axis accepted within tolerance is divided by its norm.
   /// @throws non_finite_input for NaN/Inf; invalid_input for a non-unit axis.
   static UnitQuaternion from_axis_angle(const Vector3& axis, const T& angle) {
-    detail::require_axis_angle<T>(axis, angle, "UnitQuaternion::from_axis_angle");
-    // angle · axis is formed in the wider working type (numeric.hpp, wide_t) too, so its
-    // rounding does not add to the error; the T product is checked as before.
-    using W = detail::wide_t<T>;
-    detail::require_rotation_vector(Vector3(axis * angle), "UnitQuaternion::from_rotation_vector",
-                                    "the rotation vector");
-    return from_coeffs(detail::rotvec_to_quat<W>(axis.template cast<W>() * W(angle)).template cast<T>());
+    const Vector3 n = detail::require_axis_angle<T>(axis, angle, "UnitQuaternion::from_axis_angle");
+    return from_coeffs(detail::axis_angle_to_quat<T>(n, angle));
   }
 
   /// exp map: rotation by |r| radians about r/|r|. Tiny vectors (down to subnormals) keep

@@ -24,12 +24,18 @@ namespace rotkit {
 template <typename T>
 struct RotationDefect {
   bool finite = true;         ///< all nine entries finite
-  T orthonormality{0};        ///< max over entries of |MᵀM − I|
-  T determinant{1};           ///< det M
+  /// max over entries of |MᵀM − I|; +Inf when MᵀM overflows (entries beyond ~1e154), never NaN.
+  T orthonormality{0};
+  /// det M, computed on M scaled by a power of two and scaled back, so its sign is always
+  /// right: ±Inf when |det M| overflows and ±0 or subnormal when it underflows, never NaN
+  /// for finite M. Use determinant_sign for decisions.
+  T determinant{1};
+  /// The sign of det M (−1, 0 or +1), reliable also where `determinant` overflows or underflows.
+  int determinant_sign = 1;
   /// True when the matrix passes the checked constructor at tolerance `tol`:
   /// finite, orthonormality <= tol and det > 0.
   bool is_rotation(detail::real_t<T> tol) const {
-    return finite && detail::value_of(orthonormality) <= tol && detail::value_of(determinant) > 0;
+    return finite && detail::value_of(orthonormality) <= tol && determinant_sign > 0;
   }
 };
 
@@ -150,18 +156,17 @@ class RotationMatrix {
 
   /// Rotation by `angle` (radians, right-hand rule) about the unit vector `axis`
   /// (Rodrigues: R = I + sin θ S(n) + (1 − cos θ) S(n)², computed through the half-angle
-  /// quaternion for accuracy at every angle).
+  /// quaternion for accuracy at every angle). An axis accepted within tolerance is divided by
+  /// its norm, and any finite angle (even 1e300) is reduced exactly.
   /// @throws non_finite_input for NaN/Inf; invalid_input if |‖axis‖ − 1| > unit_norm_tolerance
   ///   (normalize the axis first, or use from_rotation_vector(angle * axis.normalized())).
   static RotationMatrix from_axis_angle(const Vector3& axis, const T& angle) {
-    detail::require_axis_angle<T>(axis, angle, "RotationMatrix::from_axis_angle");
-    // angle · axis is formed in the wider working type (numeric.hpp, wide_t) too, so its
-    // rounding (up to 3.5e-16 rad near π) does not add to the error; the T product is checked.
+    const Vector3 n = detail::require_axis_angle<T>(axis, angle, "RotationMatrix::from_axis_angle");
+    // Quaternion and matrix in the wider working type (numeric.hpp, wide_t), rounded once.
     using W = detail::wide_t<T>;
-    detail::require_rotation_vector(Vector3(axis * angle), "RotationMatrix::from_rotation_vector",
-                                    "the rotation vector");
-    const Eigen::Matrix<W, 3, 1> r = axis.template cast<W>() * W(angle);
-    return RotationMatrix(detail::quat_to_matrix<W>(detail::rotvec_to_quat<W>(r)).template cast<T>(), Unchecked{});
+    return RotationMatrix(
+        detail::quat_to_matrix<W>(detail::axis_angle_to_quat<W>(n.template cast<W>(), W(angle))).template cast<T>(),
+        Unchecked{});
   }
 
   /// exp map: the rotation by |r| radians about r/|r| (identity for r = 0). Accurate for
@@ -228,12 +233,35 @@ class RotationMatrix {
 
   /// Measures how far M is from a rotation (max|MᵀM − I|, det, finiteness). The checked
   /// constructor and is_valid both use this measurement, so they always agree.
+  ///
+  /// Entries of any magnitude are measured without overflow or underflow in the
+  /// intermediate products: M is first scaled by a power of two (exact) so that its largest
+  /// entry lies in [0.5, 1), MᵀM and det are computed on that, and the results are scaled
+  /// back (saturating to Inf or rounding towards 0 only in the final value). So 1e200·R
+  /// measures orthonormality = Inf and det = +Inf (positive: `nearest` repairs it), not NaN.
   static RotationDefect<T> measure(const Matrix3& M) {
     RotationDefect<T> d;
     d.finite = detail::all_finite(M);
-    if (!d.finite) return d;
-    d.orthonormality = (M.transpose() * M - Matrix3::Identity()).cwiseAbs().maxCoeff();
-    d.determinant = M.determinant();
+    if (!d.finite) {
+      d.determinant_sign = 0;
+      return d;
+    }
+    detail::real_t<T> m = 0;
+    for (int i = 0; i < 9; ++i) m = std::fmax(m, std::fabs(detail::value_of(M(i))));
+    int e = 0;
+    if (m > 0) std::frexp(m, &e);
+    Matrix3 Ms;
+    for (int i = 0; i < 9; ++i) Ms(i) = detail::times_pow2(M(i), -e);
+    // Scaling by powers of two is exact in the normal range, so for a matrix near a rotation
+    // these are bit for bit the unscaled MᵀM and det M.
+    const Matrix3 G = Ms.transpose() * Ms;
+    Matrix3 D;
+    for (int i = 0; i < 9; ++i) D(i) = detail::times_pow2(G(i), 2 * e);
+    d.orthonormality = (D - Matrix3::Identity()).cwiseAbs().maxCoeff();
+    const T det_s = Ms.determinant();
+    const auto sv = detail::value_of(det_s);
+    d.determinant_sign = sv > 0 ? 1 : sv < 0 ? -1 : 0;
+    d.determinant = detail::times_pow2(det_s, 3 * e);
     return d;
   }
 

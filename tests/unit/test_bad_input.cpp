@@ -384,21 +384,34 @@ TEST(BadInput, HugeAngleIsExactModTwoPi) {
 }
 
 TEST(BadInput, HugeRotationVector) {
-  // Accepted while |r| is finite: a valid rotation about r/|r| by the angle |r|. Documented:
-  // |r| itself is computed with rounding, and beyond ~1e16 rad one ulp of |r| exceeds 2π, so
-  // the angle carries no information there (unlike a huge Euler angle, which is exact), but
-  // the result is still a rotation about the given axis, never a NaN. The quaternion and
-  // matrix paths give the same rotation.
+  // A rotation vector's angle is |r| modulo 2π. Along a coordinate axis |r| is exact, so any
+  // length is accepted and exact (libm reduces sin/cos exactly): (1e300, 0, 0) = Rx(1e300).
+  const V3 rx(1e300, 0, 0);
+  const ld half = static_cast<ld>(1e300) / 2;  // the double 1e300 (not the literal 1e300L), halved exactly
+  const UnitQuaterniond qx = UnitQuaterniond::from_rotation_vector(rx);
+  EXPECT_LE(std::fabs(std::fabs(qx.w()) - std::fabs(std::cos(half))), 4 * eps);
+  EXPECT_LE(std::fabs(std::fabs(qx.x()) - std::fabs(std::sin(half))), 4 * eps);
+  EXPECT_LE(ref::rotation_error(RotationMatrixd::from_rotation_vector(rx).matrix().cast<ld>(),
+                                RotationMatrixd::Rx(1e300).matrix()),
+            4 * eps);
+  // In another direction |r| is irrational: beyond rotation_vector_length_limit (~9e21 rad
+  // on x86) its residue modulo 2π cannot be computed from the components, which used to give
+  // a rotation about the right axis by an arbitrary angle. Now a documented error naming the
+  // remedy (axis-angle, whose angle is reduced exactly).
   const V3 r(1e300, -1e300, 1e300);
-  const ref::Vec3 n = ref::Vec3(1, -1, 1) / std::sqrt(3.0L);
-  const M3 Rm = RotationMatrixd::from_rotation_vector(r).matrix();
-  const M3 Rq = UnitQuaterniond::from_rotation_vector(r).to_rotation_matrix().matrix();
-  for (const M3& R : {Rm, Rq}) {
-    EXPECT_TRUE(R.allFinite());
-    EXPECT_LE(ref::orthonormality_defect(R), 4 * eps);
-    EXPECT_LE((R.cast<ld>() * n - n).norm(), 4 * eps);  // the axis is fixed
+  for (const std::string& m :
+       {thrown_message<rotkit::invalid_input>([&] { RotationMatrixd::from_rotation_vector(r); }),
+        thrown_message<rotkit::invalid_input>([&] { UnitQuaterniond::from_rotation_vector(r); })}) {
+    EXPECT_TRUE(contains(m, "its angle modulo 2π cannot be determined from three components")) << m;
+    EXPECT_TRUE(contains(m, "Give the rotation as axis-angle")) << m;
   }
-  EXPECT_LE(ref::rotation_error(Rm.cast<ld>(), Rq), 8 * eps);
+  const double limit = rotkit::detail::rotation_vector_length_limit<double>();
+  EXPECT_GT(limit, 1e15);
+  EXPECT_NO_THROW(UnitQuaterniond::from_rotation_vector(V3(limit / 2, limit / 2, 0)));
+  EXPECT_THROW(UnitQuaterniond::from_rotation_vector(V3(limit, limit, 0)), rotkit::invalid_input);
+  // The axis-angle form of the same rotation is accepted, for any finite angle.
+  const UnitQuaterniond qa = UnitQuaterniond::from_axis_angle(V3(1, -1, 1) / std::sqrt(3.0), 1e300);
+  EXPECT_LE(std::fabs(qa.coeffs_wxyz().cast<ld>().norm() - 1), 4 * eps);
   // Regression (fuzz_rotvec): components near the largest double have a length that
   // overflows; exp returned NaN. Now a documented error.
   const std::string m =
@@ -525,6 +538,9 @@ RC_GTEST_PROP(BadInputContract, RotationVectorFromAnyBitsIsRotationOrNonFiniteEr
     RC_ASSERT(back.cast<ld>().norm() <= ref::pi * (1 + eps));
   } catch (const rotkit::non_finite_input&) {
     RC_ASSERT(!(r.allFinite() && std::isfinite(rotkit::detail::norm3(r[0], r[1], r[2]))));
+  } catch (const rotkit::invalid_input&) {  // too long to reduce modulo 2π, not along an axis
+    RC_ASSERT(rotkit::detail::norm3(r[0], r[1], r[2]) > rotkit::detail::rotation_vector_length_limit<double>());
+    RC_ASSERT((r[0] != 0) + (r[1] != 0) + (r[2] != 0) >= 2);
   }
 }
 

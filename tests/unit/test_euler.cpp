@@ -480,7 +480,10 @@ TEST(Angles, DegreeHelpers) {
   for (int n = 0; n < 500; ++n) {
     const double deg = rng.uniform(-720, 720);
     const ld e = static_cast<ld>(deg) * ref::pi / 180;
-    EXPECT_LE(std::fabs(rotkit::deg_to_rad(deg) - e), std::fabs(e) * eps / 2 + 1e-300) << deg;  // correctly rounded
+    EXPECT_LE(std::fabs(rotkit::deg_to_rad_linear(deg) - e), std::fabs(e) * eps / 2 + 1e-300) << deg;  // correctly rounded
+    // deg_to_rad reduces modulo 360° first (exact: fmod), then rounds once.
+    const ld er = static_cast<ld>(std::fmod(deg, 360.0)) * ref::pi / 180;
+    EXPECT_LE(std::fabs(rotkit::deg_to_rad(deg) - er), std::fabs(er) * eps / 2 + 1e-300) << deg;
     const double rad = rng.uniform(-10, 10);
     EXPECT_LE(std::fabs(rotkit::rad_to_deg(rad) - static_cast<ld>(rad) * 180 / ref::pi), std::fabs(rad) * 180 / ref::pi * eps);
   }

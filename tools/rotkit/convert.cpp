@@ -212,7 +212,8 @@ Rotation make_rotation(const Format& f, const std::vector<double>& v, const Conv
       return rot;
     }
     case Kind::rotvec: {
-      const Eigen::Vector3d r(ang(v[0]), ang(v[1]), ang(v[2]));
+      const Eigen::Vector3d r_in(v[0], v[1], v[2]);
+      const Eigen::Vector3d r = o.deg ? rotation_vector_deg_to_rad(r_in) : r_in;
       rot.q = UnitQuaterniond::from_rotation_vector(r);
       rot.R = RotationMatrixd::from_rotation_vector(r);
       return rot;
@@ -285,9 +286,12 @@ Output compute(const Format& f, const Rotation& rot, const ConvertOptions& o) {
       out.values = {c[0], c[1], c[2], c[3]};
       break;
     }
-    case Kind::rotvec:
-      out.values = out_angs(rot.from_matrix ? rot.R.to_rotation_vector() : rot.q.to_rotation_vector());
+    case Kind::rotvec: {
+      const Eigen::Vector3d r = rot.from_matrix ? rot.R.to_rotation_vector() : rot.q.to_rotation_vector();
+      const Eigen::Vector3d d = o.deg ? rotation_vector_rad_to_deg(r) : r;  // |r| <= 180° exactly
+      out.values = {d[0], d[1], d[2]};
       break;
+    }
     case Kind::axis_angle: {
       const AxisAngled aa = rot.from_matrix ? AxisAngled::from_rotation_matrix(rot.R) : AxisAngled::from_quaternion(rot.q);
       out.values = {aa.axis()[0], aa.axis()[1], aa.axis()[2], out_ang(aa.angle())};

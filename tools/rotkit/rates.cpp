@@ -47,6 +47,10 @@ Eigen::Vector3d parse3(const std::vector<std::string>& v, const std::string& fla
 Eigen::Vector3d to_rad(const Eigen::Vector3d& v, bool deg) {
   return deg ? Eigen::Vector3d(deg_to_rad(v[0]), deg_to_rad(v[1]), deg_to_rad(v[2])) : v;
 }
+// Rates and angular velocities (deg/s) are not reduced modulo 360.
+Eigen::Vector3d rate_to_rad(const Eigen::Vector3d& v, bool deg) {
+  return deg ? Eigen::Vector3d(deg_to_rad_linear(v[0]), deg_to_rad_linear(v[1]), deg_to_rad_linear(v[2])) : v;
+}
 std::vector<double> from_rad(const Eigen::Vector3d& v, bool deg) {
   if (!deg) return {v[0], v[1], v[2]};
   return {rad_to_deg(v[0]), rad_to_deg(v[1]), rad_to_deg(v[2])};
@@ -77,7 +81,7 @@ void run_rates(const RatesOptions& o) {
   const std::string unit = o.deg ? "deg/s" : "rad/s";
 
   if (!o.rates.empty()) {
-    const Eigen::Vector3d rates = to_rad(parse3(o.rates, "--rates"), o.deg);
+    const Eigen::Vector3d rates = rate_to_rad(parse3(o.rates, "--rates"), o.deg);
     const auto w_B = from_rad(angular_velocity_from_euler_rates(seq, angles, rates, VelocityFrame::body), o.deg);
     const auto w_A = from_rad(angular_velocity_from_euler_rates(seq, angles, rates, VelocityFrame::fixed), o.deg);
     if (o.json) {
@@ -91,7 +95,7 @@ void run_rates(const RatesOptions& o) {
 
   const bool body = !o.omega_body.empty();
   const VelocityFrame frame = body ? VelocityFrame::body : VelocityFrame::fixed;
-  const Eigen::Vector3d w = to_rad(parse3(body ? o.omega_body : o.omega_fixed, body ? "--omega-body" : "--omega-fixed"), o.deg);
+  const Eigen::Vector3d w = rate_to_rad(parse3(body ? o.omega_body : o.omega_fixed, body ? "--omega-body" : "--omega-fixed"), o.deg);
   Eigen::Vector3d rates;
   try {
     rates = euler_rates_from_angular_velocity(seq, angles, w, frame, tol);

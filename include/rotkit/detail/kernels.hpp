@@ -158,6 +158,18 @@ Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
     return rotvec_to_quat<W>(r.template cast<W>()).template cast<T>();
   }
   const T theta = norm3(r[0], r[1], r[2]);
+  if constexpr (std::is_floating_point_v<T>) {
+    if (theta > T(1024)) {
+      // A long vector: θ modulo 2π needs θ to more than T's precision (one rounding of θ costs
+      // eps·θ rad). θ = hi + lo as a double-length norm, and the half-angle sine and cosine by
+      // the angle-sum formulas, with libm's exact argument reduction of each part.
+      T hi, lo;
+      norm3_dd<T>(r[0], r[1], r[2], hi, lo);
+      const T sh = sin(hi / 2), ch = cos(hi / 2), sl = sin(lo / 2), cl = cos(lo / 2);
+      const T k = (sh * cl + ch * sl) / hi;
+      return Vec4<T>(ch * cl - sh * sl, k * r[0], k * r[1], k * r[2]);
+    }
+  }
   T k;  // sin(θ/2)/θ
   if (value_of(theta) < 1e-4) {
     const T t2 = theta * theta;
@@ -166,6 +178,25 @@ Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
     k = sin(theta / 2) / theta;
   }
   return Vec4<T>(cos(theta / 2), k * r[0], k * r[1], k * r[2]);
+}
+
+/// Axis-angle -> unit quaternion (cos(θ/2), sin(θ/2) n/‖n‖) for a non-zero finite axis n and
+/// any finite angle θ (radians). The axis is divided by its norm (detail::normalize3: exact
+/// for tiny and huge axes), so an axis accepted within tolerance rotates by exactly θ, and no
+/// product θ·n is formed, so θ = 1e308 or 1e20 is reduced exactly by sin and cos. Built-in
+/// floating-point T is computed in wide_t<T> and rounded once (numeric.hpp).
+template <typename T>
+Vec4<T> axis_angle_to_quat(const Vec3<T>& axis, const T& angle) {
+  using std::cos;
+  using std::sin;
+  if constexpr (has_wider_v<T>) {
+    using W = wide_t<T>;
+    return axis_angle_to_quat<W>(axis.template cast<W>(), W(angle)).template cast<T>();
+  }
+  T a = axis[0], b = axis[1], c = axis[2];
+  normalize3(a, b, c);
+  const T s = sin(angle / 2);
+  return Vec4<T>(cos(angle / 2), s * a, s * b, s * c);
 }
 
 /// log: unit quaternion -> rotation vector of length in [0, π] (θ = 2 atan2(|v|, |w|)).

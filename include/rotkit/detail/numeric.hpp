@@ -131,14 +131,19 @@ T quarter_turns_minus(int k, const T& t) {
   }
 }
 
-/// x · 2^k, exact whenever the result is normal, for any |k| up to ~2000. The power of two is
-/// applied in two halves: a single 2^k overflows for k >= 1024, which scaling a subnormal up
-/// to the unit range needs (2^-1074 needs 2^1074).
+/// x · 2^k for any k: exact whenever the result is normal, rounded once when it is subnormal,
+/// ±Inf when it overflows (0 · 2^k is 0 for every k, never NaN). Built-in types use ldexp;
+/// for jets the power of two is applied in two halves (a single 2^k overflows for k >= 1024,
+/// which scaling a subnormal up to the unit range needs: 2^-1074 needs 2^1074).
 template <typename T>
 T times_pow2(const T& x, int k) {
-  using R = real_t<T>;
-  const int h = k / 2;
-  return (x * std::ldexp(R(1), h)) * std::ldexp(R(1), k - h);
+  if constexpr (std::is_floating_point_v<T>) {
+    return std::ldexp(x, k);
+  } else {
+    using R = real_t<T>;
+    const int h = k / 2;
+    return (x * std::ldexp(R(1), h)) * std::ldexp(R(1), k - h);
+  }
 }
 
 /// Euclidean norm of a 3-vector without overflow or underflow (exact scaling by a power of
@@ -160,6 +165,70 @@ T norm3(const T& a, const T& b, const T& c) {
   std::frexp(m, &e);
   const T sa = times_pow2(a, -e), sb = times_pow2(b, -e), sc = times_pow2(c, -e);
   return times_pow2(T(sqrt(sa * sa + sb * sb + sc * sc)), e);
+}
+
+/// The error-free product x·y = p + e exactly (TwoProd with one FMA), built-in R only.
+template <typename R>
+void two_prod(R x, R y, R& p, R& e) {
+  p = x * y;
+  e = std::fma(x, y, -p);
+}
+
+/// s + e = a + b exactly (Knuth's TwoSum, no precondition on the magnitudes).
+template <typename R>
+void two_sum(R a, R b, R& s, R& e) {
+  s = a + b;
+  const R bb = s - a;
+  e = (a - (s - bb)) + (b - bb);
+}
+
+/// The length of (a, b, c) as an unevaluated sum hi + lo, accurate to ~2^-2p relative (p the
+/// significand bits of R), for lengths far beyond what one rounded norm can reduce modulo a
+/// full turn accurately. Components are scaled by a power of two first (exact), so any finite
+/// vector works; hi is ±Inf only when the length itself overflows. Built-in R only.
+template <typename R>
+void norm3_dd(R a, R b, R c, R& hi, R& lo) {
+  const R m = std::fmax(std::fabs(a), std::fmax(std::fabs(b), std::fabs(c)));
+  hi = m;
+  lo = 0;
+  if (m == 0 || !std::isfinite(m)) return;
+  int e = 0;
+  std::frexp(m, &e);
+  const R x[3] = {std::ldexp(a, -e), std::ldexp(b, -e), std::ldexp(c, -e)};
+  // Sum of squares in double-length arithmetic: each square exact as p + err (TwoProd), the
+  // three heads added with TwoSum, the tails added plainly (they are 2^-p smaller).
+  R s = 0, t = 0;
+  for (const R v : x) {
+    R p, pe, q, qe;
+    two_prod(v, v, p, pe);
+    two_sum(s, p, q, qe);
+    s = q;
+    t += pe + qe;
+  }
+  // sqrt(s + t) = h + (s − h² + t) / (2h), h = sqrt(s) rounded, h² − s computed exactly.
+  const R h = std::sqrt(s);
+  const R r = (std::fma(-h, h, s) + t) / (2 * h);
+  two_sum(h, r, hi, lo);
+  hi = std::ldexp(hi, e);
+  lo = std::ldexp(lo, e);
+}
+
+/// v / ‖v‖ for a non-zero finite 3-vector, exact in range (tiny, subnormal and huge vectors
+/// included: the vector is scaled by a power of two so its largest component is in [0.5, 1)).
+template <typename T>
+void normalize3(T& a, T& b, T& c) {
+  using std::sqrt;
+  using R = real_t<T>;
+  const R m = std::fmax(std::fabs(value_of(a)), std::fmax(std::fabs(value_of(b)), std::fabs(value_of(c))));
+  int e = 0;
+  std::frexp(m, &e);
+  a = times_pow2(a, -e);
+  b = times_pow2(b, -e);
+  c = times_pow2(c, -e);
+  const T n = sqrt(a * a + b * b + c * c);
+  a = a / n;
+  b = b / n;
+  c = c / n;
 }
 
 /// Shortest decimal string that reads back to the same value (for messages and the CLI).
