@@ -5,7 +5,8 @@ find_package(rapidcheck REQUIRED)
 file(GLOB ROTKIT_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(rotkit_tests ${ROTKIT_UNIT_SOURCES})
 target_link_libraries(rotkit_tests PRIVATE rotkit::rotkit rotkit_dev_flags
-                      GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest)
+                      GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
+                      quadmath)  # binary128 references (test_bad_input_magnitudes.cpp)
 target_include_directories(rotkit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME unit COMMAND rotkit_tests --gtest_brief=1)
 set_tests_properties(unit PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261212 max_success=200")
