@@ -9,11 +9,15 @@
 //  mode 3: a matrix of nine arbitrary doubles through nearest().
 // Invariants:
 //  - non-finite input throws non_finite_input (or invalid_quaternion / not_a_rotation for
-//    quaternion / matrix input), a non-unit axis throws invalid_input; nothing else throws;
+//    quaternion / matrix input), a non-unit axis throws invalid_input, a rotation vector
+//    beyond rotation_vector_length_limit (not along an axis) invalid_input; nothing else throws;
+//  - an accepted axis-angle is the rotation by exactly the angle about axis/‖axis‖ (long
+//    double cosl/sinl reference, any finite angle); AxisAngle::normalized gives axis/‖axis‖
+//    for every non-zero finite axis;
 //  - every result is a valid rotation; the quaternion and matrix versions are the same
 //    rotation; to_rotation_vector has length <= π, and exp(log(q)) reproduces q within
 //    16 eps (chordal); for |r| <= 3 log(exp(r)) reproduces r to 16 eps relative, even for
-//    subnormal r; a huge rotation vector is the rotation by |r| (rounded) mod 2π about r/|r|,
+//    subnormal r; a huge rotation vector is the rotation by |r| mod 2π about r/|r|,
 //    compared with a long double reference.
 #include "fuzz_common.hpp"
 
@@ -75,6 +79,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       fuzz::require(!finite3(r) || !std::isfinite(static_cast<double>(norm_ld(r))),
                     "from_rotation_vector refused a finite vector", ctx + "\n" + e.what());
       return 0;
+    } catch (const rotkit::invalid_input& e) {
+      // Documented: too long for its residue modulo 2π to be computed, and not along an axis.
+      const int nonzero = (r[0] != 0) + (r[1] != 0) + (r[2] != 0);
+      fuzz::require(nonzero >= 2 && norm_ld(r) > rotkit::detail::rotation_vector_length_limit<double>() * (1 - 4 * eps),
+                    "from_rotation_vector refused a vector below the length limit", ctx + "\n" + e.what());
+      return 0;
     } catch (...) {
       fuzz::check_documented_exception();
       fuzz::fail("from_rotation_vector threw something other than non_finite_input", ctx);
@@ -116,14 +126,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       fuzz::require(unit, "axis-angle accepted a non-unit or non-finite axis", ctx);
       fuzz::check_unit(q, "UnitQuaternion::from_axis_angle");
       fuzz::check_rotation(R, "RotationMatrix::from_axis_angle");
-      // The three paths may form angle·axis with different rounding (eps·|angle| radians of
-      // rotation, meaningless beyond |angle| ~ 1e16), so they agree to that conditioning.
-      const ld cond = std::fmax(1.0L, std::fabs(static_cast<ld>(angle)));
-      if (16 * eps * cond < 0.1L) {
-        fuzz::require(fuzz::mdist(q.to_rotation_matrix().matrix(), R.matrix()) <= 32 * eps * cond,
-                      "axis-angle q and R disagree", ctx);
-        fuzz::require(fuzz::qdist(aa.to_quaternion(), q) <= 16 * eps * cond, "AxisAngle::to_quaternion disagrees", ctx);
-      }
+      // An accepted axis is divided by its norm and no product angle·axis is formed, so every
+      // path is the rotation by exactly `angle` (any finite value, reduced exactly by cosl/sinl)
+      // about axis/‖axis‖ (issue 7, class 3).
+      const ld n = norm_ld(axis), h = static_cast<ld>(angle) / 2, sh = std::sin(h);
+      const Eigen::Matrix<ld, 4, 1> ref(std::cos(h), sh * (axis[0] / n), sh * (axis[1] / n), sh * (axis[2] / n));
+      fuzz::require(fuzz::qdist(q, ref) <= 4 * eps, "from_axis_angle is not the rotation about axis/|axis| by angle", ctx);
+      fuzz::require(fuzz::mdist(R.matrix(), fuzz::matrix_of(ref)) <= 8 * eps, "RotationMatrix::from_axis_angle differs", ctx);
+      fuzz::require(fuzz::qdist(aa.to_quaternion(), ref) <= 4 * eps, "AxisAngle::to_quaternion differs", ctx);
     } catch (const rotkit::non_finite_input&) {
       fuzz::require(!fin, "axis-angle refused finite input as non-finite", ctx);
     } catch (const rotkit::invalid_input& e) {
@@ -132,6 +142,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     } catch (...) {
       fuzz::check_documented_exception();
       fuzz::fail("axis-angle threw an unexpected exception", ctx);
+    }
+    // The explicit repair normalizes any non-zero finite axis exactly (subnormal and huge too).
+    try {
+      const rotkit::AxisAngled aa = rotkit::AxisAngled::normalized(axis, angle);
+      fuzz::require(fin && norm_ld(axis) > 0, "AxisAngle::normalized accepted a zero or non-finite axis", ctx);
+      const Eigen::Vector3d u = aa.axis();
+      const ld n = norm_ld(axis);
+      for (int i = 0; i < 3; ++i)
+        fuzz::require(std::fabs(u[i] - axis[i] / n) <= 2 * eps, "AxisAngle::normalized is not axis/|axis|", ctx);
+    } catch (const rotkit::non_finite_input&) {
+      fuzz::require(!fin, "AxisAngle::normalized refused finite input as non-finite", ctx);
+    } catch (const rotkit::invalid_input&) {
+      fuzz::require(fin && norm_ld(axis) == 0, "AxisAngle::normalized refused a non-zero axis", ctx);
+    } catch (...) {
+      fuzz::check_documented_exception();
+      fuzz::fail("AxisAngle::normalized threw an unexpected exception", ctx);
     }
     // Rx/Ry/Rz accept any finite angle; compare with cosl/sinl (exact argument reduction).
     try {
