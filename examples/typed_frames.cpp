@@ -4,6 +4,8 @@
 // nothing at run time (tests/compile_fail/zero_cost.cpp: identical -O2 code).
 #include <rotkit/rotkit.hpp>
 
+#include <type_traits>
+
 #include "check.hpp"
 
 using example::check;
@@ -27,6 +29,9 @@ int main() {
   check((p_W.coords() - Eigen::Vector3d(0, 2, 0)).norm() < 1e-15, "the optical axis points along world y");
   const Vec<Camera> back = (R_WB * R_BC).inverse() * p_W;  // Rot<Camera, World>
   check((back - p_C).norm() < 1e-15, "inverse() swaps the tags and undoes the rotation");
+  // Rot<World, Body> is the orientation *of* Body *expressed in* World: its member aliases say so.
+  using R_WB_t = Rot<World, Body>;
+  static_assert(std::is_same_v<R_WB_t::Of, Body> && std::is_same_v<R_WB_t::Expressed_in, World>);
   // These would not compile:
   //   R_BC * R_WB;   // static_assert: frame mismatch in Rot<A, B> * Rot<C, D> (Camera ≠ World)
   //   R_WB * p_C;    // static_assert: frame mismatch in Rot<A, B> * Vec<C> (Body ≠ Camera)

@@ -8,7 +8,12 @@
 //          ├─ rotkit::not_a_rotation        matrix not orthonormal, det ≠ +1, rank-deficient
 //          ├─ rotkit::invalid_quaternion    zero, non-finite or (where required) non-unit
 //          ├─ rotkit::invalid_euler_sequence  malformed sequence string
-//          └─ rotkit::non_finite_input      NaN or Inf in angles, axes or vectors
+//          ├─ rotkit::non_finite_input      NaN or Inf in angles, axes or vectors
+//          ├─ rotkit::unknown_frame         FrameGraph: no frame of that name
+//          ├─ rotkit::duplicate_frame       FrameGraph: the name is already taken
+//          ├─ rotkit::frame_cycle           FrameGraph: re-parenting would close a loop
+//          ├─ rotkit::disconnected_frames   FrameGraph: the two frames share no ancestor
+//          └─ rotkit::not_a_joint           FrameGraph: the frame has no joint variable
 //   std::domain_error
 //     └─ rotkit::singular_configuration     a map that is singular at its input (gimbal lock)
 #pragma once
@@ -74,6 +79,32 @@ class invalid_euler_sequence : public invalid_input {
 
 /// NaN or Inf where a finite number is required (angles, axes, rotation vectors, times).
 class non_finite_input : public invalid_input {
+ public:
+  using invalid_input::invalid_input;
+};
+
+/// A frame name that a FrameGraph does not contain.
+class unknown_frame : public invalid_input {
+ public:
+  using invalid_input::invalid_input;
+};
+/// FrameGraph: adding a frame under a name that is already taken.
+class duplicate_frame : public invalid_input {
+ public:
+  using invalid_input::invalid_input;
+};
+/// FrameGraph: re-parenting a frame under itself or one of its descendants (would close a loop).
+class frame_cycle : public invalid_input {
+ public:
+  using invalid_input::invalid_input;
+};
+/// FrameGraph: asking for the rotation between frames of two different trees (no common ancestor).
+class disconnected_frames : public invalid_input {
+ public:
+  using invalid_input::invalid_input;
+};
+/// FrameGraph: setting or reading the joint variable of a frame that is fixed to its parent (or a root).
+class not_a_joint : public invalid_input {
  public:
   using invalid_input::invalid_input;
 };

@@ -47,6 +47,7 @@
 #include "euler.hpp"
 #include "kinematics.hpp"
 #include "rotation_matrix.hpp"
+#include "tolerances.hpp"
 
 namespace rotkit {
 
@@ -55,18 +56,6 @@ enum class VelocityFrame {
   body,   ///< the moving frame B (w_B: what a body-mounted gyro measures)
   fixed,  ///< the fixed frame A (w_A = R_AB w_B)
 };
-
-/// Default tolerance of the inverse maps Θ̇ = E⁻¹ ω: the configuration is refused when the
-/// middle angle is within sqrt(eps) radians (1.5e-8 for double, 3.5e-4 for float) of gimbal
-/// lock (euler_lock_distance <= tol). |det E| = sin(distance), and the relative error of the
-/// computed rates grows like eps / sin(distance), so beyond this point at least half of the
-/// digits would be noise and the rates themselves exceed |ω| / sqrt(eps). Pass a larger
-/// tolerance to keep further away (Drake refuses |cos pitch| < 0.008, i.e. 0.46°).
-template <typename T>
-detail::real_t<T> euler_rate_lock_tolerance() {
-  using std::sqrt;
-  return sqrt(detail::eps<T>());
-}
 
 namespace detail {
 

@@ -21,8 +21,8 @@
 //   RotationMatrixd R_04 = g.rotation("0", "4");   // Rz(θ1) Rx(θ2) Rz(45°) Rx(θ3)
 //
 // Errors are exceptions derived from rotkit::invalid_input, one type per mistake
-// (unknown_frame, duplicate_frame, frame_cycle, disconnected_frames, not_a_joint), each with a
-// message naming the frames involved.
+// (unknown_frame, duplicate_frame, frame_cycle, disconnected_frames, not_a_joint; declared in
+// errors.hpp with the rest of the tree), each with a message naming the frames involved.
 #pragma once
 
 #include <Eigen/Core>
@@ -38,32 +38,6 @@
 #include "rotation_matrix.hpp"
 
 namespace rotkit {
-
-/// A frame name that the graph does not contain.
-class unknown_frame : public invalid_input {
- public:
-  using invalid_input::invalid_input;
-};
-/// Adding a frame under a name that is already taken.
-class duplicate_frame : public invalid_input {
- public:
-  using invalid_input::invalid_input;
-};
-/// Re-parenting a frame under itself or one of its descendants (would close a loop).
-class frame_cycle : public invalid_input {
- public:
-  using invalid_input::invalid_input;
-};
-/// Asking for the rotation between frames of two different trees (no common ancestor).
-class disconnected_frames : public invalid_input {
- public:
-  using invalid_input::invalid_input;
-};
-/// Setting or reading the joint variable of a frame that is fixed to its parent (or a root).
-class not_a_joint : public invalid_input {
- public:
-  using invalid_input::invalid_input;
-};
 
 /// A forest of named frames (usually one tree under a root such as "world"). Not thread-safe
 /// for concurrent modification; const queries may run concurrently.

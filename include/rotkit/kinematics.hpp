@@ -27,6 +27,7 @@
 #include "errors.hpp"
 #include "quaternion.hpp"
 #include "rotation_matrix.hpp"
+#include "tolerances.hpp"
 
 namespace rotkit {
 
@@ -60,17 +61,6 @@ Eigen::Matrix<typename Derived::Scalar, 3, 3> hat(const Eigen::MatrixBase<Derive
       w[2], T(0), -w[0],   //
       -w[1], w[0], T(0);
   return S;
-}
-
-/// Default relative tolerance of the skew-symmetry checks (vee, angular_velocity_*): a matrix
-/// M is accepted as skew when max|M + Mᵀ| <= tol · max|M|. sqrt(eps) (1.5e-8 for double,
-/// 3.5e-4 for float): products such as RᵀṘ computed by rotkit are skew to a few eps, and a
-/// central finite difference with step h has a symmetric part of relative size ~ (h|ω|)²,
-/// so this catches a wrong Ṙ (not tangent to SO(3) at R) without rejecting honest rounding.
-template <typename T>
-detail::real_t<T> skew_tolerance() {
-  using std::sqrt;
-  return sqrt(detail::eps<T>());
 }
 
 /// Relative asymmetry defect of M: max|M + Mᵀ| / max|M| (0 for M = 0). A skew matrix gives 0.

@@ -295,8 +295,9 @@ class UnitQuaternion {
   }
   /// Angular distance to `other` in [0, π] radians (q and −q are at distance 0).
   T angle_to(const UnitQuaternion& other) const { return (inverse() * other).angle(); }
-  /// True when the angular distance to `other` is <= tol radians.
-  bool is_approx(const UnitQuaternion& other, detail::real_t<T> tol = 1e3 * detail::eps<T>()) const {
+  /// True when the angular distance to `other` is <= tol radians (default
+  /// approx_tolerance<T>() = 1000 eps).
+  bool is_approx(const UnitQuaternion& other, detail::real_t<T> tol = approx_tolerance<T>()) const {
     return detail::value_of(angle_to(other)) <= tol;
   }
 

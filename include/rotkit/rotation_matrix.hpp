@@ -221,8 +221,9 @@ class RotationMatrix {
   /// The rotation angle of R itself (radians, in [0, π]).
   T angle() const { return RotationMatrix().angle_to(*this); }
 
-  /// True when the angular distance to `other` is <= `tol` radians.
-  bool is_approx(const RotationMatrix& other, detail::real_t<T> tol = 1e3 * detail::eps<T>()) const {
+  /// True when the angular distance to `other` is <= `tol` radians (default
+  /// approx_tolerance<T>() = 1000 eps).
+  bool is_approx(const RotationMatrix& other, detail::real_t<T> tol = approx_tolerance<T>()) const {
     return detail::value_of(angle_to(other)) <= tol;
   }
 

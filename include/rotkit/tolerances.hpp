@@ -5,7 +5,13 @@
 // rotkit's own conversions: rotkit's outputs pass its own checks with a wide margin, while
 // matrices typed to 9 significant digits or computed in float do not pass a double check
 // (project them with RotationMatrix::nearest). Conventions: docs/CONVENTIONS.md §6.
+//
+// Every tolerance rotkit uses as a default lives here, as a function template of the scalar:
+// the eps multiples are constexpr; the sqrt(eps) ones cannot be in C++17 (std::sqrt is not
+// constexpr) and are plain functions. This header includes nothing else of rotkit's public API.
 #pragma once
+
+#include <cmath>
 
 #include "detail/numeric.hpp"
 
@@ -39,6 +45,41 @@ constexpr detail::real_t<T> gimbal_lock_tolerance() {
 template <typename T>
 constexpr detail::real_t<T> rank_tolerance() {
   return 16 * detail::eps<T>();
+}
+
+/// Default tolerance of every `is_approx` (RotationMatrix, UnitQuaternion): two rotations
+/// are "approximately equal" when their angular distance is <= 1000 eps radians (2.2e-13 for
+/// double, 1.2e-4 for float). rotkit's conversions are accurate to a few eps (docs/accuracy.md:
+/// worst 7e-16 rad) and a product adds about one eps, so a rotation carried through every
+/// representation, or through hundreds of compositions, still compares equal, while any
+/// physically different rotation (an error of a microradian, say) does not. Pass an explicit
+/// tolerance for rotations read from text, computed in float, or integrated over many steps.
+template <typename T>
+constexpr detail::real_t<T> approx_tolerance() {
+  return 1000 * detail::eps<T>();
+}
+
+/// Default relative tolerance of the skew-symmetry checks (vee, angular_velocity_*): a matrix
+/// M is accepted as skew when max|M + Mᵀ| <= tol · max|M|. sqrt(eps) (1.5e-8 for double,
+/// 3.5e-4 for float): products such as RᵀṘ computed by rotkit are skew to a few eps, and a
+/// central finite difference with step h has a symmetric part of relative size ~ (h|ω|)²,
+/// so this catches a wrong Ṙ (not tangent to SO(3) at R) without rejecting honest rounding.
+template <typename T>
+detail::real_t<T> skew_tolerance() {
+  using std::sqrt;
+  return sqrt(detail::eps<T>());
+}
+
+/// Default tolerance of the inverse maps Θ̇ = E⁻¹ ω: the configuration is refused when the
+/// middle angle is within sqrt(eps) radians (1.5e-8 for double, 3.5e-4 for float) of gimbal
+/// lock (euler_lock_distance <= tol). |det E| = sin(distance), and the relative error of the
+/// computed rates grows like eps / sin(distance), so beyond this point at least half of the
+/// digits would be noise and the rates themselves exceed |ω| / sqrt(eps). Pass a larger
+/// tolerance to keep further away (Drake refuses |cos pitch| < 0.008, i.e. 0.46°).
+template <typename T>
+detail::real_t<T> euler_rate_lock_tolerance() {
+  using std::sqrt;
+  return sqrt(detail::eps<T>());
 }
 
 }  // namespace rotkit

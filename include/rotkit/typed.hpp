@@ -1,7 +1,8 @@
 // rotkit — compile-time frame checking: rotations and vectors tagged with their frames.
 //
-// Conventions: docs/CONVENTIONS.md §1. `Rot<A, B>` is R_AB (frame B seen from frame A);
-// `Vec<A>` is a vector expressed in A. The monogram rules become type rules:
+// Conventions: docs/CONVENTIONS.md §1. `Rot<A, B>` is R_AB, the orientation of frame B
+// expressed in frame A (member aliases `Of` = B, `Expressed_in` = A); `Vec<A>` is a vector
+// expressed in A (`Frame` = A). The monogram rules become type rules:
 //
 //   Rot<A, B> * Rot<B, C>  ->  Rot<A, C>        (inner frames cancel: R_AC = R_AB R_BC)
 //   Rot<A, B> * Vec<B>     ->  Vec<A>           (p_A = R_AB p_B)
@@ -120,8 +121,10 @@ class Vec {
 template <class A, class B, class T>
 class Rot {
  public:
-  using From = A;  ///< the frame the result of Rot * Vec is expressed in
-  using To = B;    ///< the frame a vector must be expressed in to be multiplied
+  /// R_AB is the orientation *of* frame B *expressed in* frame A (its columns are B's unit
+  /// vectors in A's coordinates), so Rot<A, B>::Of is B and Rot<A, B>::Expressed_in is A.
+  using Expressed_in = A;  ///< A: the frame the result of Rot * Vec is expressed in
+  using Of = B;            ///< B: the frame whose orientation this is; Rot * Vec takes a Vec<B>
   using Scalar = T;
 
   /// The identity (only meaningful when A and B coincide at this instant).
@@ -180,6 +183,8 @@ class Rot {
 template <class A, class B, class T>
 class Quat {
  public:
+  using Expressed_in = A;  ///< A, as Rot<A, B>::Expressed_in
+  using Of = B;            ///< B, as Rot<A, B>::Of
   using Scalar = T;
   Quat() = default;
   explicit Quat(const UnitQuaternion<T>& q_AB) : q_(q_AB) {}

@@ -4,6 +4,8 @@
 // compile, so the test cannot pass merely because of an unrelated error.
 #include <rotkit/typed.hpp>
 
+#include <type_traits>
+
 struct World {};
 struct Body {};
 struct Camera {};
@@ -18,6 +20,12 @@ int main() {
   const rotkit::Vec<World> q_W = R_WC * p_C + p_W;         // same-frame sum
   const rotkit::Rot<Camera, World> R_CW = R_WC.inverse();  // tags swap
   const rotkit::Vec<Camera> q_C = R_CW * q_W;
+  // R_WC is the orientation of Camera expressed in World.
+  static_assert(std::is_same_v<rotkit::Rot<World, Camera>::Of, Camera>);
+  static_assert(std::is_same_v<rotkit::Rot<World, Camera>::Expressed_in, World>);
+  static_assert(std::is_same_v<rotkit::Quat<World, Camera>::Of, Camera>);
+  static_assert(std::is_same_v<rotkit::Quat<World, Camera>::Expressed_in, World>);
+  static_assert(std::is_same_v<rotkit::Vec<World>::Frame, World>);
   return q_C.norm() > 0 ? 0 : 1;
 #elif defined(CASE_MISMATCH_ROT_ROT)
   const auto bad = R_BC * R_WB;  // Rot<Body, Camera> * Rot<World, Body>: Camera ≠ World
