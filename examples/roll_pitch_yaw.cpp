@@ -27,16 +27,19 @@ int main() {
   check((fwd - Vector3d(std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), -std::sin(pitch))).norm() < 1e-15,
         "the nose points at (cos y cos p, sin y cos p, −sin p): roll does not move it");
 
-  const auto back = rotkit::to_rpy(R);
-  std::printf("to_rpy: roll = %.6f°, pitch = %.6f°, yaw = %.6f°\n", rotkit::rad_to_deg(back.angles[0]),
-              rotkit::rad_to_deg(back.angles[1]), rotkit::rad_to_deg(back.angles[2]));
-  check((back.angles - Vector3d(roll, pitch, yaw)).norm() < 1e-15, "to_rpy recovers (10°, 20°, 30°)");
+  const rotkit::RollPitchYaw<double> back = rotkit::to_rpy(R);  // named fields: roll, pitch, yaw
+  std::printf("to_rpy: roll = %.6f°, pitch = %.6f°, yaw = %.6f°\n", rotkit::rad_to_deg(back.roll),
+              rotkit::rad_to_deg(back.pitch), rotkit::rad_to_deg(back.yaw));
+  check((back.vector() - Vector3d(roll, pitch, yaw)).norm() < 1e-15, "to_rpy recovers (10°, 20°, 30°)");
+  check(rotkit::rpy(back).angle_to(R) < 1e-15, "rpy(to_rpy(R)) = R");
+  const auto back_q = rotkit::to_rpy(rotkit::UnitQuaterniond::from_rotation_matrix(R));
+  check((back_q.vector() - Vector3d(roll, pitch, yaw)).norm() < 1e-15, "to_rpy of the quaternion gives the same angles");
 
   // Pitch ±90° is the lock: roll and yaw are no longer separable; yaw is set to 0.
   const auto lock = rotkit::to_rpy(rotkit::rpy(0.3, M_PI / 2, 0.2));
-  std::printf("at pitch = 90°: roll = %.6f, yaw = %.6f, lock reported: %s\n", lock.angles[0], lock.angles[2],
+  std::printf("at pitch = 90°: roll = %.6f, yaw = %.6f, lock reported: %s\n", lock.roll, lock.yaw,
               lock.gimbal_lock ? "yes" : "no");
-  check(lock.gimbal_lock && lock.angles[2] == 0.0 && std::fabs(lock.angles[0] - (0.3 - 0.2)) < 1e-15,
+  check(lock.gimbal_lock && lock.yaw == 0.0 && std::fabs(lock.roll - (0.3 - 0.2)) < 1e-15,
         "at pitch = 90° only roll − yaw is defined: yaw = 0, roll = 0.1");
   return example::report();
 }

@@ -10,6 +10,16 @@ target_include_directories(rotkit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME unit COMMAND rotkit_tests --gtest_brief=1)
 set_tests_properties(unit PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261212 max_success=200")
 
+# Heap allocations on the valid-input paths (a separate executable: it replaces operator new).
+# Not under the sanitizers, which own the allocator.
+if(NOT ROTKIT_SANITIZE)
+  add_executable(rotkit_alloc_tests ${CMAKE_CURRENT_SOURCE_DIR}/alloc/test_allocations.cpp)
+  target_link_libraries(rotkit_alloc_tests PRIVATE rotkit::rotkit rotkit_dev_flags)
+  add_test(NAME allocations COMMAND rotkit_alloc_tests)
+  set_tests_properties(allocations PROPERTIES PASS_REGULAR_EXPRESSION "all allocation checks passed"
+                       FAIL_REGULAR_EXPRESSION "FAILED")
+endif()
+
 # The command-line tool, driven as a user would (exit codes, text and JSON output).
 if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:rotkit_cli>)

@@ -22,6 +22,16 @@
 #include <string>
 #include <utility>
 
+/// Marks the out-of-line helpers that build a message and throw: never inlined into the
+/// checked function and laid out with the cold code, so the valid-input path stays small.
+#if defined(__GNUC__) || defined(__clang__)
+#define ROTKIT_COLD __attribute__((noinline, cold))
+#elif defined(_MSC_VER)
+#define ROTKIT_COLD __declspec(noinline)
+#else
+#define ROTKIT_COLD
+#endif
+
 namespace rotkit {
 
 namespace detail {

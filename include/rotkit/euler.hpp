@@ -28,6 +28,7 @@
 #include <cmath>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "angles.hpp"
 #include "detail/checks.hpp"
@@ -42,94 +43,109 @@ namespace rotkit {
 
 /// One of the 24 Euler-angle conventions: three axes (0 = x, 1 = y, 2 = z) with consecutive
 /// axes different, intrinsic or extrinsic. Parsed from strings such as "ZYX" or "zxz".
+///
+/// A literal type: sequences can be `constexpr` values (`constexpr EulerSequence zyx("ZYX");`,
+/// or the named constants in rotkit::sequences), and parsing a valid string allocates nothing
+/// (the message is built only when the string is refused). A malformed string in a constant
+/// expression does not compile.
 class EulerSequence {
  public:
   /// Parses a sequence string (CONVENTIONS §2).
   /// @throws invalid_euler_sequence if the string is not exactly three letters from
   ///   {x, y, z} (extrinsic) or {X, Y, Z} (intrinsic), mixes cases, or repeats an axis in
   ///   consecutive positions. The message names the offending character and the fix.
-  explicit EulerSequence(std::string_view s) {
-    const std::string quoted = quote(s);
-    const std::string prefix = "rotkit::EulerSequence: " + quoted + " is not an Euler sequence: ";
-    const std::string help =
-        ". A sequence is three axis letters, upper case for intrinsic rotations (about the moving "
-        "axes, e.g. \"ZYX\") or lower case for extrinsic ones (about the fixed axes, e.g. \"xyz\"), "
-        "with consecutive letters different";
-    if (s.size() != 3)
-      throw invalid_euler_sequence(prefix + "it has " + std::to_string(s.size()) +
-                                   " characters instead of 3" + help);
+  constexpr explicit EulerSequence(std::string_view s) {
+    if (s.size() != 3) refuse(s, problem::length, 0);
     int upper = 0;
     for (int n = 0; n < 3; ++n) {
       const char c = s[static_cast<size_t>(n)];
       if (c >= 'x' && c <= 'z') {
-        axes_[n] = c - 'x';
+        axes_[static_cast<size_t>(n)] = c - 'x';
       } else if (c >= 'X' && c <= 'Z') {
-        axes_[n] = c - 'X';
+        axes_[static_cast<size_t>(n)] = c - 'X';
         ++upper;
       } else {
-        throw invalid_euler_sequence(prefix + "character " + std::to_string(n + 1) + " (" +
-                                     quote(s.substr(static_cast<size_t>(n), 1), '\'') +
-                                     ") is not one of x, y, z, X, Y, Z" + help);
+        refuse(s, problem::character, n);
       }
     }
-    if (upper != 0 && upper != 3)
-      throw invalid_euler_sequence(prefix + "it mixes upper case (intrinsic) and lower case "
-                                   "(extrinsic) letters; write all three in one case" + help);
+    if (upper != 0 && upper != 3) refuse(s, problem::mixed_case, 0);
     intrinsic_ = upper == 3;
     for (int n = 0; n < 2; ++n)
-      if (axes_[n] == axes_[n + 1])
-        throw invalid_euler_sequence(prefix + "the axis '" + std::string(1, s[static_cast<size_t>(n)]) +
-                                     "' appears at positions " + std::to_string(n + 1) + " and " +
-                                     std::to_string(n + 2) +
-                                     "; consecutive rotations about the same axis merge into one" + help);
+      if (axes_[static_cast<size_t>(n)] == axes_[static_cast<size_t>(n + 1)]) refuse(s, problem::repeated_axis, n);
   }
 
-  /// All 24 conventions: the 12 intrinsic ones, then the 12 extrinsic ones.
-  static std::array<EulerSequence, 24> all() {
-    static const char* names[24] = {"XYZ", "YZX", "ZXY", "XZY", "ZYX", "YXZ", "ZXZ", "XYX",
-                                    "YZY", "ZYZ", "XZX", "YXY", "xyz", "yzx", "zxy", "xzy",
-                                    "zyx", "yxz", "zxz", "xyx", "yzy", "zyz", "xzx", "yxy"};
-    return {EulerSequence(names[0]),  EulerSequence(names[1]),  EulerSequence(names[2]),
-            EulerSequence(names[3]),  EulerSequence(names[4]),  EulerSequence(names[5]),
-            EulerSequence(names[6]),  EulerSequence(names[7]),  EulerSequence(names[8]),
-            EulerSequence(names[9]),  EulerSequence(names[10]), EulerSequence(names[11]),
-            EulerSequence(names[12]), EulerSequence(names[13]), EulerSequence(names[14]),
-            EulerSequence(names[15]), EulerSequence(names[16]), EulerSequence(names[17]),
-            EulerSequence(names[18]), EulerSequence(names[19]), EulerSequence(names[20]),
-            EulerSequence(names[21]), EulerSequence(names[22]), EulerSequence(names[23])};
+  /// All 24 conventions: the 12 intrinsic ones, then the 12 extrinsic ones (the same order as
+  /// rotkit::sequences). Usable in constant expressions.
+  static constexpr std::array<EulerSequence, 24> all() {
+    return {EulerSequence("XYZ"), EulerSequence("YZX"), EulerSequence("ZXY"), EulerSequence("XZY"),
+            EulerSequence("ZYX"), EulerSequence("YXZ"), EulerSequence("ZXZ"), EulerSequence("XYX"),
+            EulerSequence("YZY"), EulerSequence("ZYZ"), EulerSequence("XZX"), EulerSequence("YXY"),
+            EulerSequence("xyz"), EulerSequence("yzx"), EulerSequence("zxy"), EulerSequence("xzy"),
+            EulerSequence("zyx"), EulerSequence("yxz"), EulerSequence("zxz"), EulerSequence("xyx"),
+            EulerSequence("yzy"), EulerSequence("zyz"), EulerSequence("xzx"), EulerSequence("yxy")};
   }
 
   /// Axis of the n-th rotation (n = 0, 1, 2), as written: 0 = x, 1 = y, 2 = z.
-  int axis(int n) const { return axes_[n]; }
+  constexpr int axis(int n) const { return axes_[static_cast<size_t>(n)]; }
   /// About the moving axes (upper case)?
-  bool is_intrinsic() const { return intrinsic_; }
+  constexpr bool is_intrinsic() const { return intrinsic_; }
   /// About the fixed axes (lower case)?
-  bool is_extrinsic() const { return !intrinsic_; }
+  constexpr bool is_extrinsic() const { return !intrinsic_; }
   /// First and third axes equal (zxz, ...): middle angle in [0, π], lock at 0 and π.
-  bool is_proper_euler() const { return axes_[0] == axes_[2]; }
+  constexpr bool is_proper_euler() const { return axes_[0] == axes_[2]; }
   /// Three distinct axes (zyx, ...): middle angle in [−π/2, π/2], lock at ±π/2.
-  bool is_tait_bryan() const { return !is_proper_euler(); }
+  constexpr bool is_tait_bryan() const { return !is_proper_euler(); }
 
   /// The same rotation written the other way: intrinsic a-b-c with angles (α, β, γ) equals
   /// extrinsic c-b-a with angles (γ, β, α), and vice versa.
-  EulerSequence reversed() const {
-    EulerSequence r = *this;
-    r.axes_ = {axes_[2], axes_[1], axes_[0]};
-    r.intrinsic_ = !intrinsic_;
-    return r;
-  }
+  constexpr EulerSequence reversed() const { return EulerSequence(axes_[2], axes_[1], axes_[0], !intrinsic_); }
 
   /// The sequence as written, e.g. "ZYX".
   std::string to_string() const {
     std::string s(3, ' ');
-    for (int n = 0; n < 3; ++n) s[static_cast<size_t>(n)] = static_cast<char>((intrinsic_ ? 'X' : 'x') + axes_[n]);
+    for (int n = 0; n < 3; ++n) s[static_cast<size_t>(n)] = static_cast<char>((intrinsic_ ? 'X' : 'x') + axis(n));
     return s;
   }
 
-  bool operator==(const EulerSequence& o) const { return axes_ == o.axes_ && intrinsic_ == o.intrinsic_; }
-  bool operator!=(const EulerSequence& o) const { return !(*this == o); }
+  constexpr bool operator==(const EulerSequence& o) const {
+    return axes_[0] == o.axes_[0] && axes_[1] == o.axes_[1] && axes_[2] == o.axes_[2] && intrinsic_ == o.intrinsic_;
+  }
+  constexpr bool operator!=(const EulerSequence& o) const { return !(*this == o); }
 
  private:
+  enum class problem { length, character, mixed_case, repeated_axis };
+
+  constexpr EulerSequence(int a0, int a1, int a2, bool intrinsic) : axes_{{a0, a1, a2}}, intrinsic_(intrinsic) {}
+
+  /// The failure path of the constructor, kept out of line and cold: builds the message
+  /// (what was wrong, at which position, and the rule) and throws. Never reached in a
+  /// constant expression for a valid string; for an invalid one, it stops compilation.
+  [[noreturn]] ROTKIT_COLD static void refuse(std::string_view s, problem p, int n) {
+    std::string what = quote(s) + " is not an Euler sequence: ";
+    switch (p) {
+      case problem::length:
+        what += "it has " + std::to_string(s.size()) + " characters instead of 3";
+        break;
+      case problem::character:
+        what += "character " + std::to_string(n + 1) + " (" + quote(s.substr(static_cast<size_t>(n), 1), '\'') +
+                ") is not one of x, y, z, X, Y, Z";
+        break;
+      case problem::mixed_case:
+        what += "it mixes upper case (intrinsic) and lower case (extrinsic) letters; write all three in one case";
+        break;
+      case problem::repeated_axis:
+        what += "the axis '" + std::string(1, s[static_cast<size_t>(n)]) + "' appears at positions " +
+                std::to_string(n + 1) + " and " + std::to_string(n + 2) +
+                "; consecutive rotations about the same axis merge into one";
+        break;
+    }
+    what +=
+        ". A sequence is three axis letters, upper case for intrinsic rotations (about the moving "
+        "axes, e.g. \"ZYX\") or lower case for extrinsic ones (about the fixed axes, e.g. \"xyz\"), "
+        "with consecutive letters different";
+    throw invalid_euler_sequence("EulerSequence", std::move(what));
+  }
+
   /// The input as it appears in messages: quoted, control bytes and the quote character
   /// escaped (\xNN, \", \\), so that a NUL or newline cannot cut or garble the message;
   /// inputs longer than 32 bytes are shown by their first 32 bytes and their length.
@@ -157,6 +173,22 @@ class EulerSequence {
   std::array<int, 3> axes_{};
   bool intrinsic_ = true;
 };
+
+/// The 24 Euler sequences as named constants (CONVENTIONS §2): UPPER case = intrinsic (about
+/// the moving axes, R = R_a(α) R_b(β) R_c(γ)), lower case = extrinsic (about the fixed axes,
+/// R = R_c(γ) R_b(β) R_a(α)); e.g. `euler_to_rotation_matrix(sequences::ZYX, angles)`.
+/// `sequences::ZYX` is the roll–pitch–yaw sequence (angles yaw, pitch, roll), equal to
+/// `sequences::xyz` with the angles reversed.
+namespace sequences {
+// Intrinsic Tait–Bryan.
+inline constexpr EulerSequence XYZ{"XYZ"}, YZX{"YZX"}, ZXY{"ZXY"}, XZY{"XZY"}, ZYX{"ZYX"}, YXZ{"YXZ"};
+// Intrinsic proper Euler.
+inline constexpr EulerSequence ZXZ{"ZXZ"}, XYX{"XYX"}, YZY{"YZY"}, ZYZ{"ZYZ"}, XZX{"XZX"}, YXY{"YXY"};
+// Extrinsic Tait–Bryan.
+inline constexpr EulerSequence xyz{"xyz"}, yzx{"yzx"}, zxy{"zxy"}, xzy{"xzy"}, zyx{"zyx"}, yxz{"yxz"};
+// Extrinsic proper Euler.
+inline constexpr EulerSequence zxz{"zxz"}, xyx{"xyx"}, yzy{"yzy"}, zyz{"zyz"}, xzx{"xzx"}, yxy{"yxy"};
+}  // namespace sequences
 
 /// Which outer angle is set to zero at gimbal lock (CONVENTIONS §2). Both refer to the angles
 /// in the order the sequence is written.
@@ -501,22 +533,78 @@ T euler_lock_distance(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& an
              : (ab - T(half_pi)) - T(detail::pi_lo<detail::real_t<T>>() / 2);
 }
 
+/// Roll, pitch and yaw angles (radians), named: the angles of rpy(roll, pitch, yaw) =
+/// Rz(yaw) Ry(pitch) Rx(roll), i.e. intrinsic "ZYX" with (yaw, pitch, roll) (CONVENTIONS §2).
+template <typename T>
+struct RollPitchYawAngles {
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  T roll{0};   ///< about x, applied first to a vector (the last factor)
+  T pitch{0};  ///< about y
+  T yaw{0};    ///< about z, applied last (the first factor)
+  /// The angles as a vector in the order (roll, pitch, yaw) — the reverse of "ZYX"'s order.
+  Vector3 vector() const { return Vector3(roll, pitch, yaw); }
+};
+
+/// Result of to_rpy: the canonical roll, pitch, yaw (radians) with the lock flag and the
+/// other solution, every angle named (read `r.roll`, `r.alternate.yaw`, ...).
+///  - Ranges: roll and yaw in (−π, π], pitch in [−π/2, π/2].
+///  - gimbal_lock: pitch within the lock tolerance of ±π/2 (cos pitch <= gimbal_lock_tolerance<T>());
+///    only yaw − roll (pitch = +π/2) or yaw + roll (pitch = −π/2) is then defined, and the
+///    policy fixes one of them: GimbalLockPolicy::zero_first (default) sets yaw = 0 (the first
+///    angle of "ZYX", the lecture's / Craig's choice), zero_third sets roll = 0 (scipy's).
+///  - alternate: (roll + π, π − pitch, yaw + π), each wrapped to (−π, π], its pitch outside
+///    [−π/2, π/2]; at gimbal lock, the solution of the other policy.
+/// rpy(r) and rpy(r.alternate) both reproduce the rotation.
+template <typename T>
+struct RollPitchYaw : RollPitchYawAngles<T> {
+  bool gimbal_lock = false;           ///< see above
+  RollPitchYawAngles<T> alternate;    ///< the other solution (named fields too)
+};
+
 /// Roll–pitch–yaw (radians): rpy(roll, pitch, yaw) = intrinsic "ZYX" with (yaw, pitch, roll)
-/// = Rz(yaw) Ry(pitch) Rx(roll) (CONVENTIONS §2). @throws non_finite_input for NaN/Inf.
+/// = Rz(yaw) Ry(pitch) Rx(roll) (CONVENTIONS §2). Allocation-free.
+/// @throws non_finite_input for NaN/Inf.
 template <typename T>
 RotationMatrix<T> rpy(const T& roll, const T& pitch, const T& yaw) {
-  return euler_to_rotation_matrix<T>(EulerSequence("ZYX"), Eigen::Matrix<T, 3, 1>(yaw, pitch, roll));
+  return euler_to_rotation_matrix<T>(sequences::ZYX, Eigen::Matrix<T, 3, 1>(yaw, pitch, roll));
 }
 
-/// Roll, pitch, yaw (radians, in that order) of a rotation matrix: the intrinsic "ZYX"
-/// extraction with its angles reordered. Pitch in [−π/2, π/2]; at gimbal lock (pitch = ±π/2)
-/// the default policy zeroes yaw (the first angle of "ZYX").
+/// rpy(a.roll, a.pitch, a.yaw): the rotation of named angles, e.g. rpy(to_rpy(R_AB)) or
+/// rpy(to_rpy(R_AB).alternate). @throws non_finite_input for NaN/Inf.
 template <typename T>
-EulerSolution<T> to_rpy(const RotationMatrix<T>& R_AB, GimbalLockPolicy policy = GimbalLockPolicy::zero_first) {
-  EulerSolution<T> s = euler_from_rotation_matrix(R_AB, EulerSequence("ZYX"), policy);
-  s.angles = Eigen::Matrix<T, 3, 1>(s.angles[2], s.angles[1], s.angles[0]);
-  s.alternate = Eigen::Matrix<T, 3, 1>(s.alternate[2], s.alternate[1], s.alternate[0]);
-  return s;
+RotationMatrix<T> rpy(const RollPitchYawAngles<T>& a) {
+  return rpy<T>(a.roll, a.pitch, a.yaw);
+}
+
+namespace detail {
+/// An intrinsic "ZYX" solution (yaw, pitch, roll) with its angles named.
+template <typename T>
+RollPitchYaw<T> rpy_from_zyx(const EulerSolution<T>& s) {
+  RollPitchYaw<T> r;
+  r.roll = s.angles[2];
+  r.pitch = s.angles[1];
+  r.yaw = s.angles[0];
+  r.gimbal_lock = s.gimbal_lock;
+  r.alternate.roll = s.alternate[2];
+  r.alternate.pitch = s.alternate[1];
+  r.alternate.yaw = s.alternate[0];
+  return r;
+}
+}  // namespace detail
+
+/// Roll, pitch, yaw of a rotation matrix (radians; ranges, lock flag, policy and alternate as
+/// documented at RollPitchYaw): the intrinsic "ZYX" extraction euler_from_rotation_matrix
+/// with its angles named. At pitch = ±π/2 the default policy zeroes yaw.
+template <typename T>
+RollPitchYaw<T> to_rpy(const RotationMatrix<T>& R_AB, GimbalLockPolicy policy = GimbalLockPolicy::zero_first) {
+  return detail::rpy_from_zyx<T>(euler_from_rotation_matrix(R_AB, sequences::ZYX, policy));
+}
+
+/// Roll, pitch, yaw of a unit quaternion (radians; as to_rpy for a matrix), through the
+/// direct quaternion extraction euler_from_quaternion with "ZYX" (no matrix is formed).
+template <typename T>
+RollPitchYaw<T> to_rpy(const UnitQuaternion<T>& q_AB, GimbalLockPolicy policy = GimbalLockPolicy::zero_first) {
+  return detail::rpy_from_zyx<T>(euler_from_quaternion(q_AB, sequences::ZYX, policy));
 }
 
 }  // namespace rotkit

@@ -163,8 +163,8 @@ TEST(EulerLecture, ZYXGimbalLockRule) {
       // rpy reports the same lock with yaw (the first angle of "ZYX") zero.
       const auto rp = rotkit::to_rpy(R);
       EXPECT_TRUE(rp.gimbal_lock);
-      EXPECT_EQ(rp.angles[2], 0.0);
-      EXPECT_EQ(rp.angles[0], sol.angles[2]);
+      EXPECT_EQ(rp.yaw, 0.0);
+      EXPECT_EQ(rp.roll, sol.angles[2]);
     }
   }
 }
@@ -520,21 +520,39 @@ TEST(Euler, RollPitchYaw) {
     EXPECT_LE(ref::rotation_error(E, R.matrix()), 4 * eps);
     const auto s = rotkit::to_rpy(R);
     EXPECT_FALSE(s.gimbal_lock);
-    EXPECT_LE(ref::angle_diff(s.angles[0], roll), (4 + 4 / std::cos(pitch)) * eps);
-    EXPECT_LE(std::fabs(s.angles[1] - pitch), 4 * eps);
-    EXPECT_LE(ref::angle_diff(s.angles[2], yaw), (4 + 4 / std::cos(pitch)) * eps);
-    // The alternate, reordered the same way.
-    const ref::Mat3 A = ref::axis_matrix(2, s.alternate[2]) * ref::axis_matrix(1, s.alternate[1]) *
-                        ref::axis_matrix(0, s.alternate[0]);
+    EXPECT_LE(ref::angle_diff(s.roll, roll), (4 + 4 / std::cos(pitch)) * eps);
+    EXPECT_LE(std::fabs(s.pitch - pitch), 4 * eps);
+    EXPECT_LE(ref::angle_diff(s.yaw, yaw), (4 + 4 / std::cos(pitch)) * eps);
+    // The alternate, with its angles named the same way.
+    const ref::Mat3 A = ref::axis_matrix(2, s.alternate.yaw) * ref::axis_matrix(1, s.alternate.pitch) *
+                        ref::axis_matrix(0, s.alternate.roll);
     EXPECT_LE(ref::rotation_error(E, A), 8 * eps);
     const auto z = rotkit::euler_from_rotation_matrix(R, EulerSequence("ZYX"));
-    EXPECT_EQ(s.angles, V3(z.angles[2], z.angles[1], z.angles[0]));
+    EXPECT_EQ(s.vector(), V3(z.angles[2], z.angles[1], z.angles[0]));
+    EXPECT_EQ(s.alternate.vector(), V3(z.alternate[2], z.alternate[1], z.alternate[0]));
+    // rpy() of the named angles reproduces the rotation, for both solutions.
+    EXPECT_LE(ref::rotation_error(E, rotkit::rpy(s).matrix()), 8 * eps);
+    EXPECT_LE(ref::rotation_error(E, rotkit::rpy(s.alternate).matrix()), 8 * eps);
+    // The quaternion overload is the direct "ZYX" quaternion extraction, named.
+    const auto q = rotkit::UnitQuaterniond::from_rotation_matrix(R);
+    const auto sq = rotkit::to_rpy(q);
+    const auto zq = rotkit::euler_from_quaternion(q, EulerSequence("ZYX"));
+    EXPECT_EQ(sq.vector(), V3(zq.angles[2], zq.angles[1], zq.angles[0]));
+    EXPECT_EQ(sq.alternate.vector(), V3(zq.alternate[2], zq.alternate[1], zq.alternate[0]));
+    EXPECT_EQ(sq.gimbal_lock, zq.gimbal_lock);
   }
   // rpy with the zero_third policy at lock: roll (the third angle of "ZYX") zero.
   const auto t = rotkit::to_rpy(rotkit::rpy(0.3, ref::half_pi_d, 0.2), GimbalLockPolicy::zero_third);
   EXPECT_TRUE(t.gimbal_lock);
-  EXPECT_EQ(t.angles[0], 0.0);
-  EXPECT_NEAR(t.angles[2], 0.2 - 0.3, 4 * eps);
+  EXPECT_EQ(t.roll, 0.0);
+  EXPECT_NEAR(t.yaw, 0.2 - 0.3, 4 * eps);
+  // The alternate at lock is the other policy's solution (yaw zero).
+  EXPECT_EQ(t.alternate.yaw, 0.0);
+  const auto tq = rotkit::to_rpy(rotkit::UnitQuaterniond::from_rotation_matrix(rotkit::rpy(0.3, ref::half_pi_d, 0.2)),
+                                 GimbalLockPolicy::zero_third);
+  EXPECT_TRUE(tq.gimbal_lock);
+  EXPECT_EQ(tq.roll, 0.0);
+  EXPECT_NEAR(tq.yaw, 0.2 - 0.3, 4 * eps);
 }
 
 TEST(Euler, LockDistance) {

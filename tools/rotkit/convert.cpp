@@ -302,16 +302,9 @@ Output compute(const Format& f, const Rotation& rot, const ConvertOptions& o) {
       break;
     }
     case Kind::rpy: {
-      EulerSolution<double> s;
-      if (rot.from_matrix) {
-        s = to_rpy(rot.R, policy);
-      } else {
-        s = euler_from_quaternion(rot.q, EulerSequence("ZYX"), policy);
-        s.angles = Eigen::Vector3d(s.angles[2], s.angles[1], s.angles[0]);
-        s.alternate = Eigen::Vector3d(s.alternate[2], s.alternate[1], s.alternate[0]);
-      }
-      out.values = out_angs(s.angles);
-      out.alternate = out_angs(s.alternate);
+      const RollPitchYaw<double> s = rot.from_matrix ? to_rpy(rot.R, policy) : to_rpy(rot.q, policy);
+      out.values = out_angs(s.vector());
+      out.alternate = out_angs(s.alternate.vector());
       out.gimbal_lock = s.gimbal_lock;
       break;
     }
