@@ -38,9 +38,8 @@ int main() {
   check((w_A - R * w_B).norm() < 1e-9, "ω_A = R ω_B");
   // Independent check with the Euler-rate map: R(t) is intrinsic ZYX with
   // Θ = (0.5 t², sin t, 0.3 t), Θ̇ = (t, cos t, 0.3).
-  const Vector3d w_B_euler = rotkit::angular_velocity_from_euler_rates(
-      rotkit::EulerSequence("ZYX"), Vector3d(0.5 * t * t, std::sin(t), 0.3 * t), Vector3d(t, std::cos(t), 0.3),
-      rotkit::VelocityFrame::body);
+  const Vector3d w_B_euler = rotkit::angular_velocity_from_euler_rates_body(
+      rotkit::EulerSequence("ZYX"), Vector3d(0.5 * t * t, std::sin(t), 0.3 * t), Vector3d(t, std::cos(t), 0.3));
   std::printf("ω_B from the Euler rates: (%.8f, %.8f, %.8f); difference %.2g\n", w_B_euler[0], w_B_euler[1],
               w_B_euler[2], (w_B_euler - w_B).norm());
   check((w_B_euler - w_B).norm() < 1e-9, "agrees with ω_B = E(Θ) Θ̇");

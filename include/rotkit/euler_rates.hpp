@@ -9,6 +9,11 @@
 //   w_B = E_B(Θ) Θ̇     (expressed in the moving frame B: "body" rates)
 //   w_A = E_A(Θ) Θ̇     (expressed in the fixed frame A),   E_A = R_AB E_B.
 //
+// Names (docs/api-rules.md): as in kinematics.hpp, every function says its frame in its name,
+// …_body for w_B (and alpha_B) or …_fixed for w_A (alpha_A); the inverse maps that report
+// the singularity as a status instead of throwing add `_status` after the frame suffix
+// (euler_rates_from_angular_velocity_body_status).
+//
 // Derivation (one formula for all 24). Write the rotation as a product of three axis
 // rotations in multiplication order, R = P1(t1) P2(t2) P3(t3), P_k = R_{axis k}(t_k):
 // intrinsic a-b-c is P1 = R_a(α), P2 = R_b(β), P3 = R_c(γ); extrinsic a-b-c is
@@ -28,7 +33,7 @@
 // det E = ±cos β (Tait–Bryan) or ±sin β (proper Euler): E is singular exactly at gimbal lock
 // (euler_lock_distance = 0), where two of its columns become parallel. The inverse maps below
 // refuse a configuration closer to the lock than a tolerance (singular_configuration, or a
-// status with the _status variants); they never return inf or NaN.
+// status with the …_status variants); they never return inf or NaN.
 //
 // Second order: differentiating w = E(Θ) Θ̇ gives the angular acceleration
 // α = Ė(Θ, Θ̇) Θ̇ + E(Θ) Θ̈, hence Θ̈ = E⁻¹ (α − Ė Θ̇). The angular acceleration is the same
@@ -51,13 +56,12 @@
 
 namespace rotkit {
 
-/// Which frame an angular velocity is expressed in (CONVENTIONS §3).
-enum class VelocityFrame {
-  body,   ///< the moving frame B (w_B: what a body-mounted gyro measures)
-  fixed,  ///< the fixed frame A (w_A = R_AB w_B)
-};
-
 namespace detail {
+
+/// Which frame an angular velocity is expressed in (CONVENTIONS §3). Internal: the public
+/// functions carry the frame in their names (…_body: the moving frame B, w_B, what a
+/// body-mounted gyro measures; …_fixed: the fixed frame A, w_A = R_AB w_B).
+enum class RateFrame { body, fixed };
 
 /// The three factors P1 P2 P3 of an Euler sequence in multiplication order: axes and which
 /// user angle each one takes.
@@ -103,7 +107,7 @@ struct RateColumns {
 };
 
 template <typename T>
-RateColumns<T> rate_columns(const EulerFactors& f, const Vec3<T>& angles, const Vec3<T>* rates, VelocityFrame frame) {
+RateColumns<T> rate_columns(const EulerFactors& f, const Vec3<T>& angles, const Vec3<T>* rates, RateFrame frame) {
   RateColumns<T> out;
   T t[3], td[3];
   for (int k = 0; k < 3; ++k) {
@@ -111,7 +115,7 @@ RateColumns<T> rate_columns(const EulerFactors& f, const Vec3<T>& angles, const 
     td[k] = rates ? (*rates)[f.angle_index[k]] : T(0);
   }
   const Vec3<T> e1 = unit<T>(f.axis[0]), e2 = unit<T>(f.axis[1]), e3 = unit<T>(f.axis[2]);
-  if (frame == VelocityFrame::fixed) {
+  if (frame == RateFrame::fixed) {
     // w_A = e1 ṫ1 + P1 e2 ṫ2 + P1 P2 e3 ṫ3.
     const Mat3<T> P1 = axis_rotation<T>(f.axis[0], t[0]);
     const Mat3<T> P2 = axis_rotation<T>(f.axis[1], t[1]);
@@ -166,63 +170,132 @@ Mat3<T> inverse_from_columns(const Mat3<T>& E) {
   return inv;
 }
 
-inline const char* frame_name(VelocityFrame f) { return f == VelocityFrame::body ? "body" : "fixed"; }
+
+inline const char* frame_name(RateFrame f) { return f == RateFrame::body ? "body" : "fixed"; }
+
+// The shared bodies of the public functions below; `who` is the public name for messages.
+
+template <typename T>
+Mat3<T> rate_matrix(const EulerSequence& seq, const Vec3<T>& angles, RateFrame frame, const char* who) {
+  check_rate_input<T>(angles, nullptr, who, "");
+  const EulerFactors f = euler_factors(seq);
+  return place_columns<T>(f, rate_columns<T>(f, angles, nullptr, frame).c);
+}
+
+template <typename T>
+Mat3<T> rate_matrix_derivative(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& rates, RateFrame frame,
+                               const char* who) {
+  check_rate_input<T>(angles, &rates, who, "the Euler rates");
+  const EulerFactors f = euler_factors(seq);
+  return place_columns<T>(f, rate_columns<T>(f, angles, &rates, frame).dc);
+}
+
+template <typename T>
+Vec3<T> velocity_from_rates(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& rates, RateFrame frame,
+                            const char* who) {
+  check_rate_input<T>(angles, &rates, who, "the Euler rates");
+  return rate_matrix<T>(seq, angles, frame, who) * rates;
+}
+
+template <typename T>
+Vec3<T> acceleration_from_euler(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& rates,
+                                const Vec3<T>& accelerations, RateFrame frame, const char* who) {
+  check_rate_input<T>(angles, &accelerations, who, "the Euler accelerations");
+  return rate_matrix_derivative<T>(seq, angles, rates, frame, who) * rates +
+         rate_matrix<T>(seq, angles, frame, who) * accelerations;
+}
 
 }  // namespace detail
 
-/// E(Θ) with w = E(Θ) Θ̇ (see the file comment for the derivation), for the angular velocity
-/// expressed in `frame`. Angles in radians in the order the sequence is written; every
-/// sequence, intrinsic and extrinsic. Defined everywhere (also at gimbal lock, where it is
-/// singular).
+/// E_B(Θ), the Euler-rate matrix for the angular velocity expressed in the moving frame B:
+/// w_B = E_B(Θ) Θ̇ (see the file comment for the derivation; for intrinsic "ZYX" (ψ, θ, φ),
+/// ωx = φ̇ − ψ̇ sin θ, ...). Angles Θ in radians in the order the sequence is written; every
+/// sequence, intrinsic and extrinsic. Defined everywhere, also at gimbal lock, where it is
+/// singular (det E = ±cos β Tait–Bryan, ±sin β proper Euler).
 /// @throws non_finite_input for NaN/Inf angles.
 template <typename T>
-Eigen::Matrix<T, 3, 3> euler_rate_matrix(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
-                                         VelocityFrame frame) {
-  detail::check_rate_input<T>(angles, nullptr, "euler_rate_matrix", "");
-  const detail::EulerFactors f = detail::euler_factors(seq);
-  return detail::place_columns<T>(f, detail::rate_columns<T>(f, angles, nullptr, frame).c);
+Eigen::Matrix<T, 3, 3> euler_rate_matrix_body(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles) {
+  return detail::rate_matrix<T>(seq, angles, detail::RateFrame::body, "euler_rate_matrix_body");
 }
 
-/// Ė = dE/dt along a trajectory with angles Θ and rates Θ̇ (rad, rad/s), for `frame`.
-/// Used for the second-order map α = Ė Θ̇ + E Θ̈.
-/// @throws non_finite_input for NaN/Inf.
+/// E_A(Θ) = R_AB(Θ) E_B(Θ), the Euler-rate matrix for the angular velocity expressed in the
+/// fixed frame A: w_A = E_A(Θ) Θ̇. Otherwise as euler_rate_matrix_body.
+/// @throws non_finite_input for NaN/Inf angles.
 template <typename T>
-Eigen::Matrix<T, 3, 3> euler_rate_matrix_derivative(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
-                                                    const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates, VelocityFrame frame) {
-  detail::check_rate_input<T>(angles, &rates, "euler_rate_matrix_derivative", "the Euler rates");
-  const detail::EulerFactors f = detail::euler_factors(seq);
-  return detail::place_columns<T>(f, detail::rate_columns<T>(f, angles, &rates, frame).dc);
+Eigen::Matrix<T, 3, 3> euler_rate_matrix_fixed(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles) {
+  return detail::rate_matrix<T>(seq, angles, detail::RateFrame::fixed, "euler_rate_matrix_fixed");
 }
 
-/// Angular velocity from Euler rates: w = E(Θ) Θ̇ in `frame` (rad/s). Defined everywhere.
-/// @throws non_finite_input for NaN/Inf.
+/// Ė_B = dE_B/dt along a trajectory with angles Θ (rad) and rates Θ̇ (rad/s), in 1/s; used
+/// for the second-order map alpha_B = Ė_B Θ̇ + E_B Θ̈. Defined everywhere.
+/// @throws non_finite_input for NaN/Inf angles or rates.
 template <typename T>
-Eigen::Matrix<T, 3, 1> angular_velocity_from_euler_rates(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
-                                                         const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates, VelocityFrame frame) {
-  detail::check_rate_input<T>(angles, &rates, "angular_velocity_from_euler_rates", "the Euler rates");
-  return euler_rate_matrix<T>(seq, angles, frame) * rates;
+Eigen::Matrix<T, 3, 3> euler_rate_matrix_derivative_body(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                         const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates) {
+  return detail::rate_matrix_derivative<T>(seq, angles, rates, detail::RateFrame::body,
+                                           "euler_rate_matrix_derivative_body");
 }
 
-/// Angular acceleration from Euler angles, rates and accelerations: α = Ė Θ̇ + E Θ̈ in `frame`.
-/// @throws non_finite_input for NaN/Inf.
+/// Ė_A = dE_A/dt (1/s), for alpha_A = Ė_A Θ̇ + E_A Θ̈. Otherwise as the _body form.
+/// @throws non_finite_input for NaN/Inf angles or rates.
 template <typename T>
-Eigen::Matrix<T, 3, 1> angular_acceleration_from_euler(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
-                                                       const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
-                                                       const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& accelerations, VelocityFrame frame) {
-  detail::check_rate_input<T>(angles, &accelerations, "angular_acceleration_from_euler", "the Euler accelerations");
-  return euler_rate_matrix_derivative<T>(seq, angles, rates, frame) * rates +
-         euler_rate_matrix<T>(seq, angles, frame) * accelerations;
+Eigen::Matrix<T, 3, 3> euler_rate_matrix_derivative_fixed(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                          const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates) {
+  return detail::rate_matrix_derivative<T>(seq, angles, rates, detail::RateFrame::fixed,
+                                           "euler_rate_matrix_derivative_fixed");
+}
+
+/// The angular velocity in the moving frame B from Euler angles (rad) and rates (rad/s):
+/// w_B = E_B(Θ) Θ̇ (rad/s, what a body-mounted gyro measures). Defined everywhere.
+/// @throws non_finite_input for NaN/Inf angles or rates.
+template <typename T>
+Eigen::Matrix<T, 3, 1> angular_velocity_from_euler_rates_body(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                              const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates) {
+  return detail::velocity_from_rates<T>(seq, angles, rates, detail::RateFrame::body,
+                                        "angular_velocity_from_euler_rates_body");
+}
+
+/// The angular velocity in the fixed frame A: w_A = E_A(Θ) Θ̇ = R_AB w_B (rad/s). Defined
+/// everywhere. @throws non_finite_input for NaN/Inf angles or rates.
+template <typename T>
+Eigen::Matrix<T, 3, 1> angular_velocity_from_euler_rates_fixed(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                               const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates) {
+  return detail::velocity_from_rates<T>(seq, angles, rates, detail::RateFrame::fixed,
+                                        "angular_velocity_from_euler_rates_fixed");
+}
+
+/// The angular acceleration in the moving frame B from Euler angles (rad), rates (rad/s) and
+/// accelerations (rad/s²): alpha_B = dw_B/dt = Ė_B Θ̇ + E_B Θ̈ (rad/s²). Defined everywhere.
+/// @throws non_finite_input for NaN/Inf angles, rates or accelerations.
+template <typename T>
+Eigen::Matrix<T, 3, 1> angular_acceleration_from_euler_body(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                            const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
+                                                            const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& accelerations) {
+  return detail::acceleration_from_euler<T>(seq, angles, rates, accelerations, detail::RateFrame::body,
+                                            "angular_acceleration_from_euler_body");
+}
+
+/// The angular acceleration in the fixed frame A: alpha_A = dw_A/dt = Ė_A Θ̇ + E_A Θ̈
+/// = R_AB alpha_B (rad/s²). Defined everywhere.
+/// @throws non_finite_input for NaN/Inf angles, rates or accelerations.
+template <typename T>
+Eigen::Matrix<T, 3, 1> angular_acceleration_from_euler_fixed(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                             const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
+                                                             const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& accelerations) {
+  return detail::acceleration_from_euler<T>(seq, angles, rates, accelerations, detail::RateFrame::fixed,
+                                            "angular_acceleration_from_euler_fixed");
 }
 
 /// How close Θ is to gimbal lock for the rate maps: the distance of the middle angle from its
-/// singular value (radians, >= 0; the same as euler_lock_distance), with |det E| = sin(distance).
+/// singular value (radians, >= 0; the same as euler_lock_distance), with |det E| = sin(distance)
+/// in either frame.
 /// @throws non_finite_input for NaN/Inf angles.
 template <typename T>
 T euler_rate_lock_distance(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles) {
   return euler_lock_distance<T>(seq, angles);
 }
 
-/// True when the inverse rate maps refuse Θ: euler_rate_lock_distance <= tol.
+/// True when the inverse rate maps (either frame) refuse Θ: euler_rate_lock_distance <= tol.
 /// @throws non_finite_input for NaN/Inf angles.
 template <typename T>
 bool is_euler_rate_singular(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
@@ -230,7 +303,8 @@ bool is_euler_rate_singular(const EulerSequence& seq, const Eigen::Matrix<T, 3, 
   return detail::value_of(euler_lock_distance<T>(seq, angles)) <= tol;
 }
 
-/// Outcome of an inverse rate map that reports the singularity as a status.
+/// Outcome of an inverse rate map that reports the singularity as a status (the …_status
+/// functions).
 template <typename T>
 struct EulerRateResult {
   using Vector3 = Eigen::Matrix<T, 3, 1>;
@@ -244,7 +318,7 @@ namespace detail {
 
 template <typename T>
 EulerRateResult<T> rates_status(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& rhs,
-                                VelocityFrame frame, real_t<T> tol) {
+                                RateFrame frame, real_t<T> tol) {
   EulerRateResult<T> r;
   r.tolerance = tol;
   r.lock_distance = euler_lock_distance<T>(seq, angles);
@@ -259,81 +333,149 @@ EulerRateResult<T> rates_status(const EulerSequence& seq, const Vec3<T>& angles,
 }
 
 template <typename T>
-void throw_singular(const EulerSequence& seq, const Vec3<T>& angles, const EulerRateResult<T>& r, const char* who,
-                    VelocityFrame frame) {
+[[noreturn]] ROTKIT_COLD void throw_singular(const EulerSequence& seq, const Vec3<T>& angles, const EulerRateResult<T>& r,
+                                             const char* who, RateFrame frame) {
   if (value_of(r.lock_distance) > r.tolerance)
-    throw singular_configuration(std::string("rotkit::") + who + ": sequence \"" + seq.to_string() +
-                                 "\": the Euler rates overflow the scalar type (the input is too large for "
-                                 "the distance " + fmt(r.lock_distance) + " rad from gimbal lock); rescale it");
+    throw singular_configuration(who, "sequence \"" + seq.to_string() +
+                                          "\": the Euler rates overflow the scalar type (the input is too large for "
+                                          "the distance " + fmt(r.lock_distance) + " rad from gimbal lock); rescale it");
   const std::string middle = seq.is_tait_bryan() ? "±90°" : "0° or 180°";
   throw singular_configuration(
-      std::string("rotkit::") + who + ": sequence \"" + seq.to_string() + "\" at angles (" + fmt(angles[0]) + ", " +
-      fmt(angles[1]) + ", " + fmt(angles[2]) + ") rad is at gimbal lock (middle angle " + middle +
-      "): its distance from the lock, " + fmt(r.lock_distance) + " rad, is within the tolerance " +
-      shortest(r.tolerance) + " rad, so E(Θ) (" + frame_name(frame) +
-      " frame) is singular and the Euler rates are undefined or unbounded. Use quaternion kinematics "
-      "(quaternion_derivative_" + frame_name(frame) + ", rkmk4_step_" + frame_name(frame) +
-      ") or another Euler sequence whose lock is elsewhere");
+      who, "sequence \"" + seq.to_string() + "\" at angles (" + fmt(angles[0]) + ", " + fmt(angles[1]) + ", " +
+               fmt(angles[2]) + ") rad is at gimbal lock (middle angle " + middle + "): its distance from the lock, " +
+               fmt(r.lock_distance) + " rad, is within the tolerance " + shortest(r.tolerance) + " rad, so E(Θ) (" +
+               frame_name(frame) +
+               " frame) is singular and the Euler rates are undefined or unbounded. Use quaternion kinematics "
+               "(quaternion_derivative_" + frame_name(frame) + ", rkmk4_step_" + frame_name(frame) +
+               ") or another Euler sequence whose lock is elsewhere");
+}
+
+template <typename T>
+EulerRateResult<T> rates_from_velocity_status(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& w,
+                                              RateFrame frame, real_t<T> tol, const char* who) {
+  check_rate_input<T>(angles, &w, who, "the angular velocity");
+  return rates_status<T>(seq, angles, w, frame, tol);
+}
+
+template <typename T>
+Vec3<T> rates_from_velocity(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& w, RateFrame frame,
+                            real_t<T> tol, const char* who) {
+  const EulerRateResult<T> r = rates_from_velocity_status<T>(seq, angles, w, frame, tol, who);
+  if (!r.ok) throw_singular<T>(seq, angles, r, who, frame);
+  return r.value;
+}
+
+template <typename T>
+EulerRateResult<T> accelerations_from_acceleration_status(const EulerSequence& seq, const Vec3<T>& angles,
+                                                          const Vec3<T>& rates, const Vec3<T>& alpha, RateFrame frame,
+                                                          real_t<T> tol, const char* who) {
+  check_rate_input<T>(angles, &rates, who, "the Euler rates");
+  require_finite_vector(alpha, who, "the angular acceleration");
+  const Vec3<T> rhs = alpha - rate_matrix_derivative<T>(seq, angles, rates, frame, who) * rates;
+  return rates_status<T>(seq, angles, rhs, frame, tol);
+}
+
+template <typename T>
+Vec3<T> accelerations_from_acceleration(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& rates,
+                                        const Vec3<T>& alpha, RateFrame frame, real_t<T> tol, const char* who) {
+  const EulerRateResult<T> r = accelerations_from_acceleration_status<T>(seq, angles, rates, alpha, frame, tol, who);
+  if (!r.ok) throw_singular<T>(seq, angles, r, who, frame);
+  return r.value;
 }
 
 }  // namespace detail
 
-/// Euler rates from an angular velocity: Θ̇ = E(Θ)⁻¹ w (rad/s), w expressed in `frame`.
+/// Euler rates from the angular velocity in the moving frame B: Θ̇ = E_B(Θ)⁻¹ w_B (rad/s, in
+/// the order the sequence is written). Angles in radians.
 /// @param tol refuse when euler_rate_lock_distance(seq, Θ) <= tol (radians; default
-///   euler_rate_lock_tolerance<T>() = sqrt(eps)).
+///   euler_rate_lock_tolerance<T>() = sqrt(eps), 1.5e-8 for double).
 /// @throws singular_configuration at or near gimbal lock (the message gives the distance to the
-///   lock, the tolerance and the alternatives); non_finite_input for NaN/Inf.
+///   lock, the tolerance and the alternatives) or when the rates overflow; non_finite_input
+///   for NaN/Inf.
 template <typename T>
-Eigen::Matrix<T, 3, 1> euler_rates_from_angular_velocity(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
-                                                         const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& w, VelocityFrame frame,
-                                                         detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
-  const char* who = "euler_rates_from_angular_velocity";
-  detail::check_rate_input<T>(angles, &w, who, "the angular velocity");
-  const EulerRateResult<T> r = detail::rates_status<T>(seq, angles, w, frame, tol);
-  if (!r.ok) detail::throw_singular<T>(seq, angles, r, who, frame);
-  return r.value;
+Eigen::Matrix<T, 3, 1> euler_rates_from_angular_velocity_body(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                              const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& w_B,
+                                                              detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  return detail::rates_from_velocity<T>(seq, angles, w_B, detail::RateFrame::body, tol,
+                                        "euler_rates_from_angular_velocity_body");
 }
 
-/// As euler_rates_from_angular_velocity, but reports the singularity as a status instead of
-/// throwing: result.ok is false (and result.value zero) within `tol` of gimbal lock.
+/// Euler rates from the angular velocity in the fixed frame A: Θ̇ = E_A(Θ)⁻¹ w_A (rad/s).
+/// @param tol as for euler_rates_from_angular_velocity_body.
+/// @throws as euler_rates_from_angular_velocity_body.
+template <typename T>
+Eigen::Matrix<T, 3, 1> euler_rates_from_angular_velocity_fixed(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
+                                                               const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& w_A,
+                                                               detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  return detail::rates_from_velocity<T>(seq, angles, w_A, detail::RateFrame::fixed, tol,
+                                        "euler_rates_from_angular_velocity_fixed");
+}
+
+/// As euler_rates_from_angular_velocity_body, but reports the singularity as a status instead
+/// of throwing: result.ok is false (and result.value zero, never inf/NaN) within `tol` of
+/// gimbal lock or when the rates overflow; result.lock_distance and result.tolerance say why.
 /// @throws non_finite_input for NaN/Inf (bad input is not a status).
 template <typename T>
-EulerRateResult<T> euler_rates_from_angular_velocity_status(const EulerSequence& seq,
-                                                            const Eigen::Matrix<T, 3, 1>& angles,
-                                                            const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& w, VelocityFrame frame,
-                                                            detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
-  detail::check_rate_input<T>(angles, &w, "euler_rates_from_angular_velocity_status", "the angular velocity");
-  return detail::rates_status<T>(seq, angles, w, frame, tol);
+EulerRateResult<T> euler_rates_from_angular_velocity_body_status(const EulerSequence& seq,
+                                                                 const Eigen::Matrix<T, 3, 1>& angles,
+                                                                 const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& w_B,
+                                                                 detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  return detail::rates_from_velocity_status<T>(seq, angles, w_B, detail::RateFrame::body, tol,
+                                               "euler_rates_from_angular_velocity_body_status");
 }
 
-/// Euler accelerations from an angular acceleration: Θ̈ = E⁻¹ (α − Ė Θ̇) (rad/s²), α expressed
-/// in `frame` (the derivative of w in that frame's coordinates).
-/// @throws singular_configuration near gimbal lock (as euler_rates_from_angular_velocity);
+/// As euler_rates_from_angular_velocity_fixed, with the singularity reported as a status (see
+/// euler_rates_from_angular_velocity_body_status). @throws non_finite_input for NaN/Inf.
+template <typename T>
+EulerRateResult<T> euler_rates_from_angular_velocity_fixed_status(const EulerSequence& seq,
+                                                                  const Eigen::Matrix<T, 3, 1>& angles,
+                                                                  const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& w_A,
+                                                                  detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  return detail::rates_from_velocity_status<T>(seq, angles, w_A, detail::RateFrame::fixed, tol,
+                                               "euler_rates_from_angular_velocity_fixed_status");
+}
+
+/// Euler accelerations from the angular acceleration in the moving frame B (alpha_B = dw_B/dt,
+/// rad/s²): Θ̈ = E_B⁻¹ (alpha_B − Ė_B Θ̇) (rad/s²). Angles in radians, rates in rad/s.
+/// @param tol as for euler_rates_from_angular_velocity_body.
+/// @throws singular_configuration near gimbal lock (as euler_rates_from_angular_velocity_body);
 ///   non_finite_input for NaN/Inf.
 template <typename T>
-Eigen::Matrix<T, 3, 1> euler_accelerations_from_angular_acceleration(
+Eigen::Matrix<T, 3, 1> euler_accelerations_from_angular_acceleration_body(
     const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles, const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
-    const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& alpha, VelocityFrame frame, detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
-  const char* who = "euler_accelerations_from_angular_acceleration";
-  detail::check_rate_input<T>(angles, &rates, who, "the Euler rates");
-  detail::require_finite_vector(alpha, who, "the angular acceleration");
-  const Eigen::Matrix<T, 3, 1> rhs = alpha - euler_rate_matrix_derivative<T>(seq, angles, rates, frame) * rates;
-  const EulerRateResult<T> r = detail::rates_status<T>(seq, angles, rhs, frame, tol);
-  if (!r.ok) detail::throw_singular<T>(seq, angles, r, who, frame);
-  return r.value;
+    const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& alpha_B, detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  return detail::accelerations_from_acceleration<T>(seq, angles, rates, alpha_B, detail::RateFrame::body, tol,
+                                                    "euler_accelerations_from_angular_acceleration_body");
 }
 
-/// Status variant of euler_accelerations_from_angular_acceleration (never throws for the
+/// Euler accelerations from the angular acceleration in the fixed frame A (alpha_A = dw_A/dt):
+/// Θ̈ = E_A⁻¹ (alpha_A − Ė_A Θ̇) (rad/s²). @throws as the _body form.
+template <typename T>
+Eigen::Matrix<T, 3, 1> euler_accelerations_from_angular_acceleration_fixed(
+    const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles, const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
+    const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& alpha_A, detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  return detail::accelerations_from_acceleration<T>(seq, angles, rates, alpha_A, detail::RateFrame::fixed, tol,
+                                                    "euler_accelerations_from_angular_acceleration_fixed");
+}
+
+/// Status variant of euler_accelerations_from_angular_acceleration_body: never throws for the
+/// singularity (result.ok false, value zero). @throws non_finite_input for NaN/Inf.
+template <typename T>
+EulerRateResult<T> euler_accelerations_from_angular_acceleration_body_status(
+    const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles, const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
+    const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& alpha_B, detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  return detail::accelerations_from_acceleration_status<T>(seq, angles, rates, alpha_B, detail::RateFrame::body, tol,
+                                                           "euler_accelerations_from_angular_acceleration_body_status");
+}
+
+/// Status variant of euler_accelerations_from_angular_acceleration_fixed (never throws for the
 /// singularity). @throws non_finite_input for NaN/Inf.
 template <typename T>
-EulerRateResult<T> euler_accelerations_from_angular_acceleration_status(
+EulerRateResult<T> euler_accelerations_from_angular_acceleration_fixed_status(
     const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles, const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& rates,
-    const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& alpha, VelocityFrame frame, detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
-  const char* who = "euler_accelerations_from_angular_acceleration_status";
-  detail::check_rate_input<T>(angles, &rates, who, "the Euler rates");
-  detail::require_finite_vector(alpha, who, "the angular acceleration");
-  const Eigen::Matrix<T, 3, 1> rhs = alpha - euler_rate_matrix_derivative<T>(seq, angles, rates, frame) * rates;
-  return detail::rates_status<T>(seq, angles, rhs, frame, tol);
+    const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& alpha_A, detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  return detail::accelerations_from_acceleration_status<T>(seq, angles, rates, alpha_A, detail::RateFrame::fixed, tol,
+                                                           "euler_accelerations_from_angular_acceleration_fixed_status");
 }
 
 }  // namespace rotkit

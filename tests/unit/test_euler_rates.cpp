@@ -19,13 +19,58 @@
 namespace {
 
 using rotkit::EulerSequence;
-using rotkit::VelocityFrame;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using Vector3ld = Eigen::Matrix<long double, 3, 1>;
 using Matrix3ld = Eigen::Matrix<long double, 3, 3>;
 
 constexpr double kPi = 3.14159265358979323846;
+
+// The API names the frame (…_body / …_fixed); the tests that loop over both frames pick the
+// function here.
+enum class Frame { body, fixed };
+template <typename T>
+using V3 = Eigen::Matrix<T, 3, 1>;
+template <typename T>
+Eigen::Matrix<T, 3, 3> rate_matrix(const EulerSequence& s, const V3<T>& a, Frame f) {
+  return f == Frame::body ? rotkit::euler_rate_matrix_body<T>(s, a) : rotkit::euler_rate_matrix_fixed<T>(s, a);
+}
+template <typename T>
+Eigen::Matrix<T, 3, 3> rate_matrix_derivative(const EulerSequence& s, const V3<T>& a, const V3<T>& r, Frame f) {
+  return f == Frame::body ? rotkit::euler_rate_matrix_derivative_body<T>(s, a, r)
+                          : rotkit::euler_rate_matrix_derivative_fixed<T>(s, a, r);
+}
+template <typename T>
+V3<T> velocity_from_rates(const EulerSequence& s, const V3<T>& a, const V3<T>& r, Frame f) {
+  return f == Frame::body ? rotkit::angular_velocity_from_euler_rates_body<T>(s, a, r)
+                          : rotkit::angular_velocity_from_euler_rates_fixed<T>(s, a, r);
+}
+template <typename T>
+V3<T> acceleration_from_euler(const EulerSequence& s, const V3<T>& a, const V3<T>& r, const V3<T>& rr, Frame f) {
+  return f == Frame::body ? rotkit::angular_acceleration_from_euler_body<T>(s, a, r, rr)
+                          : rotkit::angular_acceleration_from_euler_fixed<T>(s, a, r, rr);
+}
+template <typename T>
+V3<T> rates_from_velocity(const EulerSequence& s, const V3<T>& a, const V3<T>& w, Frame f) {
+  return f == Frame::body ? rotkit::euler_rates_from_angular_velocity_body<T>(s, a, w)
+                          : rotkit::euler_rates_from_angular_velocity_fixed<T>(s, a, w);
+}
+template <typename T>
+rotkit::EulerRateResult<T> rates_from_velocity_status(const EulerSequence& s, const V3<T>& a, const V3<T>& w, Frame f) {
+  return f == Frame::body ? rotkit::euler_rates_from_angular_velocity_body_status<T>(s, a, w)
+                          : rotkit::euler_rates_from_angular_velocity_fixed_status<T>(s, a, w);
+}
+template <typename T>
+V3<T> accelerations_from_acceleration(const EulerSequence& s, const V3<T>& a, const V3<T>& r, const V3<T>& al, Frame f) {
+  return f == Frame::body ? rotkit::euler_accelerations_from_angular_acceleration_body<T>(s, a, r, al)
+                          : rotkit::euler_accelerations_from_angular_acceleration_fixed<T>(s, a, r, al);
+}
+template <typename T>
+rotkit::EulerRateResult<T> accelerations_from_acceleration_status(const EulerSequence& s, const V3<T>& a, const V3<T>& r,
+                                                                  const V3<T>& al, Frame f) {
+  return f == Frame::body ? rotkit::euler_accelerations_from_angular_acceleration_body_status<T>(s, a, r, al)
+                          : rotkit::euler_accelerations_from_angular_acceleration_fixed_status<T>(s, a, r, al);
+}
 
 // Random angles at least `margin` radians from the lock of `seq` (middle angle in range).
 Vector3d random_angles(std::mt19937& rng, const EulerSequence& seq, double margin) {
@@ -79,7 +124,7 @@ TEST(EulerRatesZYX, ForwardMapIsTheLectureClosedForm) {
     const Vector3d w_expected(phi_d - psi_d * std::sin(th),                                   //
                               psi_d * std::cos(th) * std::sin(phi) + th_d * std::cos(phi),    //
                               psi_d * std::cos(th) * std::cos(phi) - th_d * std::sin(phi));
-    const Vector3d w = rotkit::angular_velocity_from_euler_rates(zyx, a, r, VelocityFrame::body);
+    const Vector3d w = rotkit::angular_velocity_from_euler_rates_body(zyx, a, r);
     EXPECT_LE((w - w_expected).norm(), 1e-15 * 8) << "angles " << a.transpose();
   }
 }
@@ -93,7 +138,7 @@ TEST(EulerRatesZYX, InverseMapIsTheLectureClosedForm) {
     const double phi_d = w[0] + w[1] * std::sin(phi) * std::tan(th) + w[2] * std::cos(phi) * std::tan(th);
     const double th_d = w[1] * std::cos(phi) - w[2] * std::sin(phi);
     const double psi_d = (w[1] * std::sin(phi) + w[2] * std::cos(phi)) / std::cos(th);
-    const Vector3d rates = rotkit::euler_rates_from_angular_velocity(zyx, a, w, VelocityFrame::body);
+    const Vector3d rates = rotkit::euler_rates_from_angular_velocity_body(zyx, a, w);
     EXPECT_LE((rates - Vector3d(psi_d, th_d, phi_d)).norm(), 1e-13) << "angles " << a.transpose();
   }
 }
@@ -103,7 +148,7 @@ TEST(EulerRatesZYX, SingularAtOddMultiplesOfHalfPi) {
   const Vector3d w(0.1, 0.2, 0.3);
   for (double th : {kPi / 2, -kPi / 2, 3 * kPi / 2, -5 * kPi / 2}) {
     EXPECT_TRUE(rotkit::is_euler_rate_singular(zyx, Vector3d(0.3, th, -0.2))) << th;
-    EXPECT_THROW(rotkit::euler_rates_from_angular_velocity(zyx, Vector3d(0.3, th, -0.2), w, VelocityFrame::body),
+    EXPECT_THROW(rotkit::euler_rates_from_angular_velocity_body(zyx, Vector3d(0.3, th, -0.2), w),
                  rotkit::singular_configuration)
         << th;
   }
@@ -121,8 +166,8 @@ TEST(EulerRatesAll24, ForwardMapMatchesFiniteDifferencesInBothFrames) {
     for (int n = 0; n < 40; ++n) {
       Trajectory tr{random_angles(rng, seq, 0.05), random_vector(rng, 1.5), random_vector(rng, 1.0)};
       const FdOmega ref = fd_omega(seq, tr, 0);
-      const Vector3d w_B = rotkit::angular_velocity_from_euler_rates(seq, tr.th0, tr.thd0, VelocityFrame::body);
-      const Vector3d w_A = rotkit::angular_velocity_from_euler_rates(seq, tr.th0, tr.thd0, VelocityFrame::fixed);
+      const Vector3d w_B = rotkit::angular_velocity_from_euler_rates_body(seq, tr.th0, tr.thd0);
+      const Vector3d w_A = rotkit::angular_velocity_from_euler_rates_fixed(seq, tr.th0, tr.thd0);
       const double eB = (w_B.cast<long double>() - ref.w_B).norm(), eA = (w_A.cast<long double>() - ref.w_A).norm();
       if (eB > worst_B) worst_B = eB, worst_seq = seq.to_string();
       worst_A = std::max(worst_A, eA);
@@ -140,8 +185,8 @@ TEST(EulerRatesAll24, BodyAndFixedAreRelatedByTheRotation) {
     for (int n = 0; n < 20; ++n) {
       const Vector3d a = random_angles(rng, seq, 0.0);
       const Matrix3d R = rotkit::euler_to_rotation_matrix(seq, a).matrix();
-      const Matrix3d EB = rotkit::euler_rate_matrix(seq, a, VelocityFrame::body);
-      const Matrix3d EA = rotkit::euler_rate_matrix(seq, a, VelocityFrame::fixed);
+      const Matrix3d EB = rotkit::euler_rate_matrix_body(seq, a);
+      const Matrix3d EA = rotkit::euler_rate_matrix_fixed(seq, a);
       EXPECT_LE((EA - R * EB).cwiseAbs().maxCoeff(), 1e-15 * 4) << seq.to_string();
       // |det E| = sin(distance to the lock), in both frames.
       const double s = std::sin(rotkit::euler_rate_lock_distance(seq, a));
@@ -158,9 +203,9 @@ TEST(EulerRatesAll24, IntrinsicEqualsReversedExtrinsic) {
   for (const EulerSequence& seq : EulerSequence::all()) {
     const Vector3d a = random_angles(rng, seq, 0.0);
     const Vector3d ar(a[2], a[1], a[0]);
-    for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
-      const Matrix3d E = rotkit::euler_rate_matrix(seq, a, f);
-      const Matrix3d Er = rotkit::euler_rate_matrix(seq.reversed(), ar, f);
+    for (Frame f : {Frame::body, Frame::fixed}) {
+      const Matrix3d E = rate_matrix(seq, a, f);
+      const Matrix3d Er = rate_matrix(seq.reversed(), ar, f);
       EXPECT_LE((E.col(0) - Er.col(2)).norm() + (E.col(1) - Er.col(1)).norm() + (E.col(2) - Er.col(0)).norm(), 1e-15 * 4)
           << seq.to_string();
     }
@@ -172,12 +217,12 @@ TEST(EulerRatesAll24, InverseRoundTripsAwayFromTheLock) {
   for (const EulerSequence& seq : EulerSequence::all()) {
     for (int n = 0; n < 30; ++n) {
       const Vector3d a = random_angles(rng, seq, 1e-3), rates = random_vector(rng, 2);
-      for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
-        const Vector3d w = rotkit::angular_velocity_from_euler_rates(seq, a, rates, f);
-        const Vector3d back = rotkit::euler_rates_from_angular_velocity(seq, a, w, f);
+      for (Frame f : {Frame::body, Frame::fixed}) {
+        const Vector3d w = velocity_from_rates(seq, a, rates, f);
+        const Vector3d back = rates_from_velocity(seq, a, w, f);
         // Condition number of E ~ 1/sin(distance) <= 1e3.
         EXPECT_LE((back - rates).norm(), 2e-12) << seq.to_string() << " " << a.transpose();
-        const auto st = rotkit::euler_rates_from_angular_velocity_status(seq, a, w, f);
+        const auto st = rates_from_velocity_status(seq, a, w, f);
         EXPECT_TRUE(st.ok);
         EXPECT_EQ(st.value, back);
       }
@@ -194,11 +239,11 @@ TEST(EulerRatesAll24, EdotAndAngularAccelerationMatchFiniteDifferences) {
   for (const EulerSequence& seq : EulerSequence::all()) {
     for (int n = 0; n < 10; ++n) {
       const Trajectory tr{random_angles(rng, seq, 0.1), random_vector(rng, 1.5), random_vector(rng, 1.0)};
-      for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
+      for (Frame f : {Frame::body, Frame::fixed}) {
         // Ė by central differences of E(Θ(t)); α by central differences of ω(t) = E Θ̇(t).
         const double h = 1e-4;
         const auto E_at = [&](double t) {
-          return rotkit::euler_rate_matrix(seq, Vector3d(tr.angles(t).cast<double>()), f);
+          return rate_matrix(seq, Vector3d(tr.angles(t).cast<double>()), f);
         };
         const auto w_at = [&](double t) {
           const Vector3d thd = tr.thd0 + tr.thdd0 * t;
@@ -206,13 +251,13 @@ TEST(EulerRatesAll24, EdotAndAngularAccelerationMatchFiniteDifferences) {
         };
         const Matrix3d Ed_fd = (-E_at(2 * h) + 8 * E_at(h) - 8 * E_at(-h) + E_at(-2 * h)) / (12 * h);
         const Vector3d al_fd = (-w_at(2 * h) + 8 * w_at(h) - 8 * w_at(-h) + w_at(-2 * h)) / (12 * h);
-        const Matrix3d Ed = rotkit::euler_rate_matrix_derivative(seq, tr.th0, tr.thd0, f);
-        const Vector3d al = rotkit::angular_acceleration_from_euler(seq, tr.th0, tr.thd0, tr.thdd0, f);
+        const Matrix3d Ed = rate_matrix_derivative(seq, tr.th0, tr.thd0, f);
+        const Vector3d al = acceleration_from_euler(seq, tr.th0, tr.thd0, tr.thdd0, f);
         EXPECT_LE((Ed - Ed_fd).cwiseAbs().maxCoeff(), 1e-10) << seq.to_string();
         EXPECT_LE((al - al_fd).norm(), 1e-10) << seq.to_string();
         worst = std::max(worst, (al - al_fd).norm());
         // Inverse: Θ̈ = E⁻¹ (α − Ė Θ̇).
-        const Vector3d thdd = rotkit::euler_accelerations_from_angular_acceleration(seq, tr.th0, tr.thd0, al, f);
+        const Vector3d thdd = accelerations_from_acceleration(seq, tr.th0, tr.thd0, al, f);
         EXPECT_LE((thdd - tr.thdd0).norm(), 1e-12) << seq.to_string();
       }
     }
@@ -225,8 +270,8 @@ TEST(EulerRates, AngularAccelerationIsTheSameVectorInBothFrames) {
   std::mt19937 rng(18);
   for (const EulerSequence& seq : EulerSequence::all()) {
     const Vector3d a = random_angles(rng, seq, 0.1), r = random_vector(rng, 2), rr = random_vector(rng, 2);
-    const Vector3d aB = rotkit::angular_acceleration_from_euler(seq, a, r, rr, VelocityFrame::body);
-    const Vector3d aA = rotkit::angular_acceleration_from_euler(seq, a, r, rr, VelocityFrame::fixed);
+    const Vector3d aB = rotkit::angular_acceleration_from_euler_body(seq, a, r, rr);
+    const Vector3d aA = rotkit::angular_acceleration_from_euler_fixed(seq, a, r, rr);
     EXPECT_LE((aA - rotkit::euler_to_rotation_matrix(seq, a) * aB).norm(), 1e-14) << seq.to_string();
   }
 }
@@ -239,9 +284,9 @@ TEST(EulerRatesAll24, AtGimbalLockTheInverseRefusesWithAClearMessageOrStatus) {
     const double lock = seq.is_tait_bryan() ? kPi / 2 : 0.0;
     for (double beta : {lock, -lock, seq.is_tait_bryan() ? -kPi / 2 : kPi, lock + 1e-9}) {
       const Vector3d a(0.4, beta, -1.0), w(0.3, -0.2, 0.1);
-      for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
+      for (Frame f : {Frame::body, Frame::fixed}) {
         try {
-          rotkit::euler_rates_from_angular_velocity(seq, a, w, f);
+          rates_from_velocity(seq, a, w, f);
           FAIL() << seq.to_string() << " beta " << beta << ": no exception at gimbal lock";
         } catch (const rotkit::singular_configuration& e) {
           const std::string m = e.what();
@@ -250,16 +295,16 @@ TEST(EulerRatesAll24, AtGimbalLockTheInverseRefusesWithAClearMessageOrStatus) {
           EXPECT_NE(m.find("tolerance 1.4901161193847656e-08"), std::string::npos) << m;
           EXPECT_NE(m.find("quaternion"), std::string::npos) << m;
         }
-        const auto st = rotkit::euler_rates_from_angular_velocity_status(seq, a, w, f);
+        const auto st = rates_from_velocity_status(seq, a, w, f);
         EXPECT_FALSE(st.ok);
         EXPECT_EQ(st.value, Vector3d::Zero());
         EXPECT_LE(st.lock_distance, 1.1e-9);
         EXPECT_EQ(st.tolerance, std::sqrt(2.220446049250313e-16));
-        EXPECT_THROW(rotkit::euler_accelerations_from_angular_acceleration(seq, a, w, w, f),
+        EXPECT_THROW(accelerations_from_acceleration(seq, a, w, w, f),
                      rotkit::singular_configuration);
-        EXPECT_FALSE(rotkit::euler_accelerations_from_angular_acceleration_status(seq, a, w, w, f).ok);
+        EXPECT_FALSE(accelerations_from_acceleration_status(seq, a, w, w, f).ok);
         // The forward map is defined at the lock.
-        EXPECT_TRUE(rotkit::angular_velocity_from_euler_rates(seq, a, w, f).allFinite());
+        EXPECT_TRUE(velocity_from_rates(seq, a, w, f).allFinite());
       }
     }
   }
@@ -270,10 +315,10 @@ TEST(EulerRatesAll24, JustOutsideTheToleranceTheRatesAreFiniteAndExactlyInvertib
     const double lock = seq.is_tait_bryan() ? kPi / 2 : 0.0;
     const Vector3d a(0.4, lock - (seq.is_tait_bryan() ? 1e-6 : -1e-6), -1.0), w(0.3, -0.2, 0.1);
     ASSERT_NEAR(rotkit::euler_rate_lock_distance(seq, a), 1e-6, 1e-15);
-    const Vector3d r = rotkit::euler_rates_from_angular_velocity(seq, a, w, VelocityFrame::body);
+    const Vector3d r = rotkit::euler_rates_from_angular_velocity_body(seq, a, w);
     EXPECT_TRUE(r.allFinite());
     EXPECT_GT(r.norm(), 1e3);  // ~|ω⊥| / 1e-6: the rates blow up near the lock
-    EXPECT_LE((rotkit::euler_rate_matrix(seq, a, VelocityFrame::body) * r - w).norm(), 1e-9) << seq.to_string();
+    EXPECT_LE((rotkit::euler_rate_matrix_body(seq, a) * r - w).norm(), 1e-9) << seq.to_string();
   }
 }
 
@@ -283,20 +328,20 @@ TEST(EulerRates, CustomToleranceAndQuery) {
   EXPECT_NEAR(rotkit::euler_rate_lock_distance(zyx, a), 0.005, 1e-15);
   EXPECT_FALSE(rotkit::is_euler_rate_singular(zyx, a));
   EXPECT_TRUE(rotkit::is_euler_rate_singular(zyx, a, 0.008));  // Drake's 0.46° margin
-  EXPECT_THROW(rotkit::euler_rates_from_angular_velocity(zyx, a, w, VelocityFrame::body, 0.008),
+  EXPECT_THROW(rotkit::euler_rates_from_angular_velocity_body(zyx, a, w, 0.008),
                rotkit::singular_configuration);
   // ψ̇ = ωz cos φ / cos θ = 1 / sin(0.005).
-  EXPECT_NEAR(rotkit::euler_rates_from_angular_velocity(zyx, a, w, VelocityFrame::body)[0], 1 / std::sin(0.005), 1e-9);
+  EXPECT_NEAR(rotkit::euler_rates_from_angular_velocity_body(zyx, a, w)[0], 1 / std::sin(0.005), 1e-9);
 }
 
 TEST(EulerRates, HugeInputsNeverGiveInfOrNaN) {
   const EulerSequence zyx("ZYX");
   const Vector3d a(0, kPi / 2 - 1e-6, 0), w(0, 1e305, 1e305);
-  const auto st = rotkit::euler_rates_from_angular_velocity_status(zyx, a, w, VelocityFrame::body);
+  const auto st = rotkit::euler_rates_from_angular_velocity_body_status(zyx, a, w);
   EXPECT_FALSE(st.ok);
   EXPECT_TRUE(st.value.allFinite());
   try {
-    rotkit::euler_rates_from_angular_velocity(zyx, a, w, VelocityFrame::body);
+    rotkit::euler_rates_from_angular_velocity_body(zyx, a, w);
     FAIL();
   } catch (const rotkit::singular_configuration& e) {
     EXPECT_NE(std::string(e.what()).find("overflow"), std::string::npos) << e.what();
@@ -305,23 +350,21 @@ TEST(EulerRates, HugeInputsNeverGiveInfOrNaN) {
 
 TEST(EulerRates, NonFiniteInputIsAnInputErrorNotAStatus) {
   const EulerSequence s("zxz");
-  EXPECT_THROW(rotkit::euler_rate_matrix(s, Vector3d(0, NAN, 0), VelocityFrame::body), rotkit::non_finite_input);
-  EXPECT_THROW(rotkit::angular_velocity_from_euler_rates(s, Vector3d(0, 1, 0), Vector3d(INFINITY, 0, 0),
-                                                         VelocityFrame::fixed),
+  EXPECT_THROW(rotkit::euler_rate_matrix_body(s, Vector3d(0, NAN, 0)), rotkit::non_finite_input);
+  EXPECT_THROW(rotkit::angular_velocity_from_euler_rates_fixed(s, Vector3d(0, 1, 0), Vector3d(INFINITY, 0, 0)),
                rotkit::non_finite_input);
-  EXPECT_THROW(rotkit::euler_rates_from_angular_velocity_status(s, Vector3d(0, 1, 0), Vector3d(0, NAN, 0),
-                                                                VelocityFrame::body),
+  EXPECT_THROW(rotkit::euler_rates_from_angular_velocity_body_status(s, Vector3d(0, 1, 0), Vector3d(0, NAN, 0)),
                rotkit::non_finite_input);
-  EXPECT_THROW(rotkit::euler_accelerations_from_angular_acceleration(s, Vector3d(0, 1, 0), Vector3d(0, 0, 0),
-                                                                     Vector3d(0, 0, NAN), VelocityFrame::body),
+  EXPECT_THROW(rotkit::euler_accelerations_from_angular_acceleration_body(s, Vector3d(0, 1, 0), Vector3d(0, 0, 0),
+                                                                     Vector3d(0, 0, NAN)),
                rotkit::non_finite_input);
 }
 
 TEST(EulerRates, FloatWorksWithItsOwnTolerance) {
   const EulerSequence zyx("ZYX");
   const Eigen::Vector3f a(0.1f, 0.2f, 0.3f), r(0.5f, -0.25f, 1.0f);
-  const Eigen::Vector3f w = rotkit::angular_velocity_from_euler_rates(zyx, a, r, VelocityFrame::body);
-  EXPECT_LE((rotkit::euler_rates_from_angular_velocity(zyx, a, w, VelocityFrame::body) - r).norm(), 1e-5f);
+  const Eigen::Vector3f w = rotkit::angular_velocity_from_euler_rates_body(zyx, a, r);
+  EXPECT_LE((rotkit::euler_rates_from_angular_velocity_body(zyx, a, w) - r).norm(), 1e-5f);
   EXPECT_TRUE(rotkit::is_euler_rate_singular(zyx, Eigen::Vector3f(0, 1.5705f, 0)));  // within sqrt(eps_f) = 3.5e-4
 }
 
@@ -329,14 +372,14 @@ TEST(EulerRates, LongDoubleAgreesWithDouble) {
   std::mt19937 rng(19);
   for (const EulerSequence& seq : EulerSequence::all()) {
     const Vector3d a = random_angles(rng, seq, 0.1), r = random_vector(rng, 2);
-    for (VelocityFrame f : {VelocityFrame::body, VelocityFrame::fixed}) {
-      const Matrix3ld El = rotkit::euler_rate_matrix<long double>(seq, a.cast<long double>(), f);
-      EXPECT_LE((El.cast<double>() - rotkit::euler_rate_matrix(seq, a, f)).cwiseAbs().maxCoeff(), 1e-15 * 4);
-      const Vector3ld wl = rotkit::angular_velocity_from_euler_rates<long double>(seq, a.cast<long double>(),
+    for (Frame f : {Frame::body, Frame::fixed}) {
+      const Matrix3ld El = rate_matrix<long double>(seq, a.cast<long double>(), f);
+      EXPECT_LE((El.cast<double>() - rate_matrix(seq, a, f)).cwiseAbs().maxCoeff(), 1e-15 * 4);
+      const Vector3ld wl = velocity_from_rates<long double>(seq, a.cast<long double>(),
                                                                                   r.cast<long double>(), f);
-      const Vector3ld back = rotkit::euler_rates_from_angular_velocity<long double>(seq, a.cast<long double>(), wl, f);
+      const Vector3ld back = rates_from_velocity<long double>(seq, a.cast<long double>(), wl, f);
       EXPECT_LE((back - r.cast<long double>()).norm(), 1e-16L) << seq.to_string();
-      EXPECT_TRUE(rotkit::euler_rate_matrix_derivative<long double>(seq, a.cast<long double>(), r.cast<long double>(), f)
+      EXPECT_TRUE(rate_matrix_derivative<long double>(seq, a.cast<long double>(), r.cast<long double>(), f)
                       .allFinite());
     }
   }

@@ -78,8 +78,8 @@ void run_rates(const RatesOptions& o) {
 
   if (!o.rates.empty()) {
     const Eigen::Vector3d rates = to_rad(parse3(o.rates, "--rates"), o.deg);
-    const auto w_B = from_rad(angular_velocity_from_euler_rates(seq, angles, rates, VelocityFrame::body), o.deg);
-    const auto w_A = from_rad(angular_velocity_from_euler_rates(seq, angles, rates, VelocityFrame::fixed), o.deg);
+    const auto w_B = from_rad(angular_velocity_from_euler_rates_body(seq, angles, rates), o.deg);
+    const auto w_A = from_rad(angular_velocity_from_euler_rates_fixed(seq, angles, rates), o.deg);
     if (o.json) {
       std::cout << JsonObject().add("omega_body", json_array(w_B)).add("omega_fixed", json_array(w_A)).str() << "\n";
     } else {
@@ -90,11 +90,11 @@ void run_rates(const RatesOptions& o) {
   }
 
   const bool body = !o.omega_body.empty();
-  const VelocityFrame frame = body ? VelocityFrame::body : VelocityFrame::fixed;
   const Eigen::Vector3d w = to_rad(parse3(body ? o.omega_body : o.omega_fixed, body ? "--omega-body" : "--omega-fixed"), o.deg);
   Eigen::Vector3d rates;
   try {
-    rates = euler_rates_from_angular_velocity(seq, angles, w, frame, tol);
+    rates = (body ? euler_rates_from_angular_velocity_body<double> : euler_rates_from_angular_velocity_fixed<double>)(
+        seq, angles, w, tol);
   } catch (const singular_configuration& e) {
     throw invalid_input_error("singular configuration: " + strip_library_prefix(e.what()));
   }
