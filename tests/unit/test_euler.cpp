@@ -181,6 +181,31 @@ TEST(EulerLecture, OrderMatters) {
 // =======================================================================================
 // Sequences.
 
+TEST(EulerSequence, NamedConstantsAreTheParsedSequences) {
+  namespace sq = rotkit::sequences;
+  const EulerSequence named[24] = {sq::XYZ, sq::YZX, sq::ZXY, sq::XZY, sq::ZYX, sq::YXZ, sq::ZXZ, sq::XYX,
+                                   sq::YZY, sq::ZYZ, sq::XZX, sq::YXY, sq::xyz, sq::yzx, sq::zxy, sq::xzy,
+                                   sq::zyx, sq::yxz, sq::zxz, sq::xyx, sq::yzy, sq::zyz, sq::xzx, sq::yxy};
+  for (size_t n = 0; n < 24; ++n) {
+    EXPECT_EQ(named[n], EulerSequence(ref::all_sequences()[n])) << ref::all_sequences()[n];
+    EXPECT_EQ(named[n].to_string(), ref::all_sequences()[n]);
+    EXPECT_EQ(named[n], EulerSequence::all()[n]);
+  }
+  static_assert(sq::ZYX.reversed() == sq::xyz && sq::zxz.reversed() == sq::ZXZ);
+  constexpr EulerSequence parsed("yzy");
+  static_assert(parsed == sq::yzy && parsed.is_proper_euler() && parsed.axis(1) == 2);
+  // The refusal carries its parts apart; what() is unchanged.
+  try {
+    const EulerSequence bad("ZZX");
+    (void)bad;
+    FAIL();
+  } catch (const rotkit::invalid_euler_sequence& e) {
+    EXPECT_EQ(e.function(), "EulerSequence");
+    EXPECT_EQ(std::string(e.what()), "rotkit::EulerSequence: " + e.message());
+    EXPECT_EQ(e.message().rfind("\"ZZX\" is not an Euler sequence: the axis 'Z' appears at positions 1 and 2", 0), 0u);
+  }
+}
+
 TEST(EulerSequence, ParsesAll24AndAnswersQueries) {
   const auto all = EulerSequence::all();
   ASSERT_EQ(all.size(), 24u);

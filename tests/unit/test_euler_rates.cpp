@@ -386,3 +386,68 @@ TEST(EulerRates, LongDoubleAgreesWithDouble) {
 }
 
 }  // namespace
+
+namespace {
+
+// The messages name the public function that was called, frame suffix included.
+template <typename E, typename F>
+std::string what_of(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "(nothing thrown)";
+}
+
+TEST(EulerRates, MessagesNameTheCalledFunction) {
+  const EulerSequence zyx("ZYX");
+  const Vector3d lock(0, kPi / 2, 0), ok(0.1, 0.2, 0.3), w(0.1, 0.2, 0.3), nan(0, NAN, 0);
+  const auto starts = [](const std::string& m, const std::string& fn) { return m.rfind("rotkit::" + fn + ": ", 0) == 0; };
+  using rotkit::non_finite_input;
+  using rotkit::singular_configuration;
+  EXPECT_TRUE(starts(what_of<singular_configuration>([&] { rotkit::euler_rates_from_angular_velocity_body(zyx, lock, w); }),
+                     "euler_rates_from_angular_velocity_body"));
+  EXPECT_TRUE(starts(what_of<singular_configuration>([&] { rotkit::euler_rates_from_angular_velocity_fixed(zyx, lock, w); }),
+                     "euler_rates_from_angular_velocity_fixed"));
+  EXPECT_TRUE(starts(what_of<singular_configuration>(
+                         [&] { rotkit::euler_accelerations_from_angular_acceleration_body(zyx, lock, w, w); }),
+                     "euler_accelerations_from_angular_acceleration_body"));
+  EXPECT_TRUE(starts(what_of<singular_configuration>(
+                         [&] { rotkit::euler_accelerations_from_angular_acceleration_fixed(zyx, lock, w, w); }),
+                     "euler_accelerations_from_angular_acceleration_fixed"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>([&] { rotkit::euler_rate_matrix_body(zyx, nan); }), "euler_rate_matrix_body"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>([&] { rotkit::euler_rate_matrix_fixed(zyx, nan); }), "euler_rate_matrix_fixed"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>([&] { rotkit::euler_rate_matrix_derivative_body(zyx, ok, nan); }),
+                     "euler_rate_matrix_derivative_body"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>([&] { rotkit::euler_rate_matrix_derivative_fixed(zyx, ok, nan); }),
+                     "euler_rate_matrix_derivative_fixed"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>([&] { rotkit::angular_velocity_from_euler_rates_body(zyx, ok, nan); }),
+                     "angular_velocity_from_euler_rates_body"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>([&] { rotkit::angular_velocity_from_euler_rates_fixed(zyx, ok, nan); }),
+                     "angular_velocity_from_euler_rates_fixed"));
+  // NaN rates: named after the called function, not the internal Ė it computes.
+  EXPECT_TRUE(starts(what_of<non_finite_input>([&] { rotkit::angular_acceleration_from_euler_body(zyx, ok, nan, w); }),
+                     "angular_acceleration_from_euler_body"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>([&] { rotkit::angular_acceleration_from_euler_fixed(zyx, ok, nan, w); }),
+                     "angular_acceleration_from_euler_fixed"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>([&] { rotkit::euler_rates_from_angular_velocity_body_status(zyx, ok, nan); }),
+                     "euler_rates_from_angular_velocity_body_status"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>([&] { rotkit::euler_rates_from_angular_velocity_fixed_status(zyx, ok, nan); }),
+                     "euler_rates_from_angular_velocity_fixed_status"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>(
+                         [&] { rotkit::euler_accelerations_from_angular_acceleration_body_status(zyx, ok, w, nan); }),
+                     "euler_accelerations_from_angular_acceleration_body_status"));
+  EXPECT_TRUE(starts(what_of<non_finite_input>(
+                         [&] { rotkit::euler_accelerations_from_angular_acceleration_fixed_status(zyx, ok, w, nan); }),
+                     "euler_accelerations_from_angular_acceleration_fixed_status"));
+  // The singular_configuration parts are stored apart (two-argument form).
+  try {
+    rotkit::euler_rates_from_angular_velocity_body(zyx, lock, w);
+  } catch (const singular_configuration& e) {
+    EXPECT_EQ(e.function(), "euler_rates_from_angular_velocity_body");
+    EXPECT_EQ(std::string(e.what()), "rotkit::" + e.function() + ": " + e.message());
+  }
+}
+
+}  // namespace
