@@ -46,39 +46,44 @@ TEST(Magnitudes, OverflowingRatesAreRefusedInEverySequenceAndFrame) {
   int refused = 0;
   for (const std::string& s : ref::all_sequences()) {
     const EulerSequence seq(s);
-    for (const auto frame : {rotkit::VelocityFrame::body, rotkit::VelocityFrame::fixed}) {
+    for (const bool body : {true, false}) {
+      const auto velocity = body ? rotkit::angular_velocity_from_euler_rates_body<double>
+                                 : rotkit::angular_velocity_from_euler_rates_fixed<double>;
+      const auto acceleration = body ? rotkit::angular_acceleration_from_euler_body<double>
+                                     : rotkit::angular_acceleration_from_euler_fixed<double>;
+      const auto derivative = body ? rotkit::euler_rate_matrix_derivative_body<double>
+                                   : rotkit::euler_rate_matrix_derivative_fixed<double>;
+      const std::string suffix = body ? "_body" : "_fixed";
       const V3 angles(0.3, -1.5, 0.7);
       for (const double big : {1.7e308, 1e308, 9e307}) {
         const V3 rates(big, -big, big);
         try {
-          const V3 w = rotkit::angular_velocity_from_euler_rates(seq, angles, rates, frame);
+          const V3 w = velocity(seq, angles, rates);
           EXPECT_TRUE(w.allFinite()) << s;
         } catch (const rotkit::invalid_input& e) {
-          EXPECT_TRUE(contains(e.what(), "angular_velocity_from_euler_rates: the angular velocity overflows")) << e.what();
-          EXPECT_EQ(e.function(), "angular_velocity_from_euler_rates");
+          EXPECT_TRUE(contains(e.what(), "angular_velocity_from_euler_rates" + suffix + ": the angular velocity overflows"))
+              << e.what();
+          EXPECT_EQ(e.function(), "angular_velocity_from_euler_rates" + suffix);
           ++refused;
         }
       }
       // Ė Θ̇ is quadratic in the rates: 1e200 overflows, 1e100 does not.
       const V3 zero = V3::Zero();
-      EXPECT_THROW(rotkit::angular_acceleration_from_euler(seq, angles, V3(1e200, 1e200, 1e200), zero, frame),
-                   rotkit::invalid_input)
-          << s;
-      const V3 a = rotkit::angular_acceleration_from_euler(seq, angles, V3(1e100, 1e100, 1e100), zero, frame);
+      EXPECT_THROW(acceleration(seq, angles, V3(1e200, 1e200, 1e200), zero), rotkit::invalid_input) << s;
+      const V3 a = acceleration(seq, angles, V3(1e100, 1e100, 1e100), zero);
       EXPECT_TRUE(a.allFinite()) << s;
       // Ė is linear in the rates: finite or refused, never Inf.
       try {
-        EXPECT_TRUE(rotkit::euler_rate_matrix_derivative(seq, angles, V3(dmax, dmax, dmax), frame).allFinite());
+        EXPECT_TRUE(derivative(seq, angles, V3(dmax, dmax, dmax)).allFinite());
       } catch (const rotkit::invalid_input& e) {
-        EXPECT_TRUE(contains(e.what(), "euler_rate_matrix_derivative: Ė overflows")) << e.what();
+        EXPECT_TRUE(contains(e.what(), "euler_rate_matrix_derivative" + suffix + ": Ė overflows")) << e.what();
       }
     }
   }
   EXPECT_GT(refused, 48);  // at least the 1.7e308 case everywhere
   // The example: ZYX at θ = −1.5 with rates (1.7e308, 0, 1.7e308).
   const std::string m = thrown_message<rotkit::invalid_input>([] {
-    rotkit::angular_velocity_from_euler_rates(EulerSequence("ZYX"), V3(0, -1.5, 0), V3(1.7e308, 0, 1.7e308),
-                                              rotkit::VelocityFrame::body);
+    rotkit::angular_velocity_from_euler_rates_body(EulerSequence("ZYX"), V3(0, -1.5, 0), V3(1.7e308, 0, 1.7e308));
   });
   EXPECT_TRUE(contains(m, "rescale them")) << m;
 }
