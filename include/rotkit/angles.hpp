@@ -7,6 +7,8 @@
 #include <type_traits>
 
 #include "detail/checks.hpp"
+#include "detail/kernels/angle.hpp"
+#include "detail/kernels/precision.hpp"
 #include "errors.hpp"
 #include "detail/numeric.hpp"
 
@@ -140,14 +142,8 @@ Eigen::Matrix<T, 3, 1> rotation_vector_rad_to_deg(const Eigen::Matrix<T, 3, 1>& 
 /// @throws non_finite_input for NaN/Inf.
 template <typename T>
 T wrap_to_pi(const T& a) {
-  using std::atan2;
-  using std::cos;
-  using std::sin;
-  using R = detail::real_t<T>;
   detail::require_finite(a, "wrap_to_pi", "the angle");
-  const R v = detail::value_of(a);
-  if (v > -detail::pi_hi<R>() && v <= detail::pi_hi<R>()) return a + T(0);  // +0 for −0
-  return detail::wrap_to_pi<T>(atan2(sin(a), cos(a)));
+  return detail::compute_plain<T>([](const auto& x) { return detail::wrap_angle(x); }, a);
 }
 
 }  // namespace rotkit

@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "detail/checks.hpp"
-#include "detail/kernels.hpp"
+#include "detail/kernels/kernels.hpp"
 #include "quaternion.hpp"
 #include "rotation_matrix.hpp"
 

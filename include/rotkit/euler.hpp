@@ -31,7 +31,7 @@
 
 #include "angles.hpp"
 #include "detail/checks.hpp"
-#include "detail/kernels.hpp"
+#include "detail/kernels/kernels.hpp"
 #include "detail/numeric.hpp"
 #include "errors.hpp"
 #include "quaternion.hpp"
@@ -183,49 +183,29 @@ struct EulerSolution {
 
 namespace detail {
 
-// A sequence reduced to intrinsic form R = R_i(α) R_j(β) R_l(γ) with l = i (proper) or
-// l = k (Tait–Bryan), k = 3 − i − j the remaining axis, and eps = +1 if (i, j, k) is cyclic.
-struct IntrinsicAxes {
-  int i, j, k, eps;
-  bool proper;
-  bool reversed;  // extrinsic input: user angles are (γ, β, α)
-};
-
-inline IntrinsicAxes intrinsic_axes(const EulerSequence& s) {
-  const EulerSequence n = s.is_intrinsic() ? s : s.reversed();
-  IntrinsicAxes a{};
-  a.i = n.axis(0);
-  a.j = n.axis(1);
-  a.k = 3 - a.i - a.j;
-  a.eps = ((a.j - a.i + 3) % 3 == 1) ? 1 : -1;
-  a.proper = s.is_proper_euler();
-  a.reversed = s.is_extrinsic();
-  return a;
+/// The sequence as plain data for the kernels.
+inline EulerAxes euler_axes(const EulerSequence& s) {
+  return EulerAxes{{s.axis(0), s.axis(1), s.axis(2)}, s.is_intrinsic()};
 }
 
+/// A kernel's extraction as the public solution type.
 template <typename T>
-Vec3<T> user_order(const IntrinsicAxes& ax, const T& alpha, const T& beta, const T& gamma) {
-  return ax.reversed ? Vec3<T>(gamma, beta, alpha) : Vec3<T>(alpha, beta, gamma);
+EulerSolution<T> to_solution(const EulerResult<T>& r) {
+  EulerSolution<T> s;
+  s.angles = r.angles;
+  s.gimbal_lock = r.gimbal_lock;
+  s.alternate = r.alternate;
+  return s;
 }
 
-/// a + π wrapped to (−π, π], compensated.
-template <typename T>
-T add_pi(const T& a) {
-  using R = real_t<T>;
-  const R hi = pi_hi<R>(), lo = pi_lo<R>();
-  return value_of(a) > 0 ? wrap_to_pi<T>((a - hi) - lo) : wrap_to_pi<T>((a + hi) + lo);
-}
-
-/// The other solution (see EulerSolution::alternate), from intrinsic-order angles.
-template <typename T>
-Vec3<T> alternate_solution(bool proper, const T& alpha, const T& beta, const T& gamma) {
-  T b;
-  if (proper) {
-    b = -beta;
-  } else {
-    b = value_of(beta) >= 0 ? quarter_turns_minus<T>(2, beta) : -quarter_turns_minus<T>(2, -beta);
-  }
-  return Vec3<T>(add_pi<T>(alpha), b + T(0), add_pi<T>(gamma));
+/// Runs an extraction kernel, kernel(input, axes, zero_first, lock tolerance), through
+/// compute<T>; the lock tolerance is T's, whatever the working type.
+template <typename T, typename Kernel, typename In>
+EulerSolution<T> extract(const EulerSequence& seq, GimbalLockPolicy policy, Kernel kernel, const In& in) {
+  const EulerAxes ax = euler_axes(seq);
+  const bool zero_first = policy == GimbalLockPolicy::zero_first;
+  const real_t<T> tol = gimbal_lock_tolerance<T>();
+  return to_solution<T>(compute<T>([&](const auto& x) { return kernel(x, ax, zero_first, tol); }, in));
 }
 
 template <typename T>
@@ -241,216 +221,22 @@ void check_angles(const Vec3<T>& angles, const char* who) {
 /// @throws non_finite_input if an angle is NaN or Inf.
 template <typename T>
 RotationMatrix<T> euler_to_rotation_matrix(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles) {
-  using std::cos;
-  using std::sin;
-  if constexpr (detail::has_wider_v<T>) {  // computed in the wider working type, rounded once
-    using W = detail::wide_t<T>;
-    return RotationMatrix<T>::make_unchecked(
-        euler_to_rotation_matrix<W>(seq, angles.template cast<W>()).matrix().template cast<T>());
-  }
   detail::check_angles(angles, "euler_to_rotation_matrix");
-  const detail::IntrinsicAxes ax = detail::intrinsic_axes(seq);
-  const T a = ax.reversed ? angles[2] : angles[0];
-  const T b = angles[1];
-  const T g = ax.reversed ? angles[0] : angles[2];
-  const T e(ax.eps);
-  // R = P M Pᵀ with P e_x = e_i, P e_y = e_j, P e_z = e_k, and the angles' signs flipped
-  // when P is a reflection (eps = −1): rotations conjugated by P turn the other way.
-  const T ca = cos(a), sa = e * sin(a), cb = cos(b), sb = e * sin(b), cg = cos(g), sg = e * sin(g);
-  Eigen::Matrix<T, 3, 3> M;
-  if (ax.proper) {  // Rx(a) Ry(b) Rx(g)
-    M << cb, sb * sg, sb * cg,                                 //
-        sa * sb, ca * cg - sa * cb * sg, -ca * sg - sa * cb * cg,  //
-        -ca * sb, sa * cg + ca * cb * sg, ca * cb * cg - sa * sg;
-  } else {  // Rx(a) Ry(b) Rz(g)
-    M << cb * cg, -cb * sg, sb,                                //
-        ca * sg + sa * sb * cg, ca * cg - sa * sb * sg, -sa * cb,  //
-        sa * sg - ca * sb * cg, sa * cg + ca * sb * sg, ca * cb;
-  }
-  const int p[3] = {ax.i, ax.j, ax.k};
-  Eigen::Matrix<T, 3, 3> R;
-  for (int m = 0; m < 3; ++m)
-    for (int n = 0; n < 3; ++n) R(p[m], p[n]) = M(m, n);
-  return RotationMatrix<T>::make_unchecked(R);
+  const detail::EulerAxes ax = detail::euler_axes(seq);
+  return RotationMatrix<T>::make_unchecked(
+      detail::compute<T>([ax](const auto& a) { return detail::euler_to_matrix(ax, a); }, angles));
 }
 
 /// The unit quaternion of Euler angles (radians): the product of the three axis quaternions
 /// in the same order as the matrices. @throws non_finite_input if an angle is NaN or Inf.
 template <typename T>
 UnitQuaternion<T> euler_to_quaternion(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles) {
-  if constexpr (detail::has_wider_v<T>) {  // computed in the wider working type, rounded once
-    using W = detail::wide_t<T>;
-    return euler_to_quaternion<W>(seq, angles.template cast<W>()).template cast<T>();
-  }
   detail::check_angles(angles, "euler_to_quaternion");
-  UnitQuaternion<T> q;
-  const auto axis_quat = [](int axis, const T& angle) {
-    return axis == 0 ? UnitQuaternion<T>::Rx(angle)
-                     : axis == 1 ? UnitQuaternion<T>::Ry(angle) : UnitQuaternion<T>::Rz(angle);
-  };
-  for (int n = 0; n < 3; ++n) {
-    const UnitQuaternion<T> qn = axis_quat(seq.axis(n), angles[n]);
-    q = seq.is_intrinsic() ? q * qn : qn * q;
-  }
-  return q;
+  const detail::EulerAxes ax = detail::euler_axes(seq);
+  const Eigen::Matrix<T, 4, 1> q =
+      detail::compute<T>([ax](const auto& a) { return detail::euler_to_quat(ax, a); }, angles);
+  return UnitQuaternion<T>::make_unchecked(Quaternion<T>::from_wxyz(q[0], q[1], q[2], q[3]));
 }
-
-namespace detail {
-
-// The two extractions below are computed in the wider working type W = wide_t<T> (numeric.hpp)
-// and rounded once, which keeps the middle angle within ~0.5 ulp (in T, the atan2 and the
-// half-norms it is formed from cost up to 1.5 ulp, 3.4e-16 rad). The gimbal-lock test is
-// made against the tolerance of the caller's scalar T, so which inputs count as locked does
-// not depend on the working type.
-
-/// A solution in the working type rounded to T; outer angles stay in (−π, π] (−pi_hi, the
-/// rounding of −π + tiny, is reported as +pi_hi exactly as wrap_to_pi does).
-template <typename T, typename W>
-EulerSolution<T> round_solution(const EulerSolution<W>& s) {
-  if constexpr (std::is_same_v<T, W>) {
-    return s;
-  } else {
-    const auto round = [](const Eigen::Matrix<W, 3, 1>& a) {
-      const Eigen::Matrix<T, 3, 1> r = a.template cast<T>();
-      return Eigen::Matrix<T, 3, 1>(wrap_to_pi<T>(r[0]), r[1] + T(0), wrap_to_pi<T>(r[2]));
-    };
-    EulerSolution<T> out;
-    out.angles = round(s.angles);
-    out.alternate = round(s.alternate);
-    out.gimbal_lock = s.gimbal_lock;
-    return out;
-  }
-}
-
-/// euler_from_rotation_matrix in the working type T, lock tolerance `lock_tol`.
-template <typename T>
-EulerSolution<T> euler_from_matrix_impl(const Eigen::Matrix<T, 3, 3>& M, const EulerSequence& seq,
-                                        GimbalLockPolicy policy, real_t<T> lock_tol) {
-  using std::atan2;
-  using std::cos;
-  using std::hypot;
-  using std::sin;
-  const detail::IntrinsicAxes ax = detail::intrinsic_axes(seq);
-  const int i = ax.i, j = ax.j, k = ax.k;
-  const T e(ax.eps);
-  const auto r = [&M](int row, int col) { return M(row, col); };
-  // Zeroing the user's first angle means zeroing the intrinsic third one for extrinsic input.
-  const bool zero_alpha = (policy == GimbalLockPolicy::zero_first) != ax.reversed;
-
-  // γ from α through row j of R_i(α)ᵀ R, and α from γ through column j of R R_l(γ)ᵀ
-  // (the residual rotations; see docs/derivations.md).
-  const auto gamma_of = [&](const T& a) {
-    const T ca = cos(a), sa = sin(a);
-    return ax.proper ? atan2(-e * ca * r(j, k) - sa * r(k, k), ca * r(j, j) + e * sa * r(k, j))
-                     : atan2(e * ca * r(j, i) + sa * r(k, i), ca * r(j, j) + e * sa * r(k, j));
-  };
-  const auto alpha_of = [&](const T& g) {
-    const T cg = cos(g), sg = sin(g);
-    return ax.proper ? atan2(e * cg * r(k, j) - sg * r(k, k), cg * r(j, j) - e * sg * r(j, k))
-                     : atan2(sg * r(k, i) + e * cg * r(k, j), e * sg * r(j, i) + cg * r(j, j));
-  };
-  T alpha, beta, gamma, lock_measure;
-  if (ax.proper) {
-    lock_measure = hypot(r(i, j), r(i, k));  // sin β
-    beta = atan2(lock_measure, r(i, i));
-    alpha = atan2(r(j, i), -e * r(k, i));
-  } else {
-    lock_measure = hypot(r(j, k), r(k, k));  // cos β
-    beta = atan2(e * r(i, k), lock_measure);
-    alpha = atan2(-e * r(j, k), r(k, k));
-  }
-  EulerSolution<T> out;
-  out.gimbal_lock = detail::value_of(lock_measure) <= lock_tol;
-  if (!out.gimbal_lock) {
-    alpha = detail::wrap_to_pi<T>(alpha);
-    gamma = detail::wrap_to_pi<T>(gamma_of(alpha));
-    out.angles = detail::user_order<T>(ax, alpha, beta + T(0), gamma);
-    const detail::Vec3<T> alt = detail::alternate_solution<T>(ax.proper, alpha, beta, gamma);
-    out.alternate = detail::user_order<T>(ax, alt[0], alt[1], alt[2]);
-    return out;
-  }
-  const T a0(0), g0 = detail::wrap_to_pi<T>(gamma_of(T(0)));   // α = 0 solution
-  const T g1(0), a1 = detail::wrap_to_pi<T>(alpha_of(T(0)));   // γ = 0 solution
-  const detail::Vec3<T> s_alpha0 = detail::user_order<T>(ax, a0, beta + T(0), g0);
-  const detail::Vec3<T> s_gamma0 = detail::user_order<T>(ax, a1, beta + T(0), g1);
-  out.angles = zero_alpha ? s_alpha0 : s_gamma0;
-  out.alternate = zero_alpha ? s_gamma0 : s_alpha0;
-  return out;
-}
-
-/// euler_from_quaternion in the working type T, lock tolerance `lock_tol`.
-template <typename T>
-EulerSolution<T> euler_from_quaternion_impl(const UnitQuaternion<T>& q_AB, const EulerSequence& seq,
-                                            GimbalLockPolicy policy, real_t<T> lock_tol) {
-  using std::atan2;
-  using std::hypot;
-  const detail::IntrinsicAxes ax = detail::intrinsic_axes(seq);
-  const T e(ax.eps);
-  const T w = q_AB.w();
-  const Eigen::Matrix<T, 3, 1> v = q_AB.vec();
-  const T vi = v[ax.i], vj = v[ax.j], vk = v[ax.k];
-  // Proper form: w = C cos σ, b = C sin σ, c = S cos δ, d = S sin δ with C = cos(β'/2),
-  // S = sin(β'/2), σ = (α + γ')/2, δ = (α − γ')/2. Tait–Bryan input is first multiplied by
-  // (1 + e_j) (a quarter turn about j, unnormalized), giving β' = β + π/2 and γ' = −eps γ.
-  T a, b, c, d;
-  if (ax.proper) {
-    a = w;
-    b = vi;
-    c = vj;
-    d = e * vk;
-  } else {
-    a = w - vj;
-    b = vi - e * vk;
-    c = vj + w;
-    d = vi + e * vk;
-  }
-  const T h_ab = hypot(a, b), h_cd = hypot(c, d);
-  const T sigma = atan2(b, a), delta = atan2(d, c);
-  const bool near_zero = detail::value_of(h_cd) <= detail::value_of(h_ab);  // β' <= π/2
-  T beta;
-  if (ax.proper) {
-    beta = near_zero ? 2 * atan2(h_cd, h_ab) : detail::quarter_turns_minus<T>(2, 2 * atan2(h_ab, h_cd));
-  } else {
-    // β = β' − π/2 = 2 atan2(h_cd − h_ab, h_cd + h_ab) = 2 atan2(h_cd² − h_ab², (h_ab + h_cd)²)
-    // with h_cd² − h_ab² = 4 (w vj + eps vi vk) free of cancellation; near ±π/2 use the
-    // complement of the small half-angle instead.
-    const T num = 4 * (w * vj + e * vi * vk);
-    const T den = (h_ab + h_cd) * (h_ab + h_cd);
-    if (2 * std::fabs(detail::value_of(num)) <= detail::value_of(den)) {
-      beta = 2 * atan2(num, den);
-    } else if (detail::value_of(num) > 0) {
-      beta = detail::quarter_turns_minus<T>(1, 2 * atan2(h_ab, h_cd));
-    } else {
-      beta = -detail::quarter_turns_minus<T>(1, 2 * atan2(h_cd, h_ab));
-    }
-  }
-  // Lock measure: sin β' = 2 h_ab h_cd / (h_ab² + h_cd²), i.e. sin β (proper) or cos β (TB).
-  const T lock_measure = 2 * (h_ab / (h_ab * h_ab + h_cd * h_cd)) * h_cd;
-  const auto third = [&](const T& g_proper) { return ax.proper ? g_proper : -e * g_proper; };
-
-  EulerSolution<T> out;
-  out.gimbal_lock = detail::value_of(lock_measure) <= lock_tol;
-  if (!out.gimbal_lock) {
-    const T alpha = detail::wrap_to_pi<T>(sigma + delta);
-    const T gamma = detail::wrap_to_pi<T>(third(sigma - delta));
-    out.angles = detail::user_order<T>(ax, alpha, beta + T(0), gamma);
-    const detail::Vec3<T> alt = detail::alternate_solution<T>(ax.proper, alpha, beta, gamma);
-    out.alternate = detail::user_order<T>(ax, alt[0], alt[1], alt[2]);
-    return out;
-  }
-  // Near β' = 0 only α + γ' = 2σ is defined; near β' = π only α − γ' = 2δ.
-  const T free_angle = detail::wrap_to_pi<T>(near_zero ? 2 * sigma : 2 * delta);
-  const T g_when_a0 = third(near_zero ? free_angle : -free_angle);
-  const detail::Vec3<T> s_alpha0 =
-      detail::user_order<T>(ax, T(0), beta + T(0), detail::wrap_to_pi<T>(g_when_a0));
-  const detail::Vec3<T> s_gamma0 = detail::user_order<T>(ax, free_angle, beta + T(0), T(0));
-  const bool zero_alpha = (policy == GimbalLockPolicy::zero_first) != ax.reversed;
-  out.angles = zero_alpha ? s_alpha0 : s_gamma0;
-  out.alternate = zero_alpha ? s_gamma0 : s_alpha0;
-  return out;
-}
-
-}  // namespace detail
 
 /// Euler angles of a rotation matrix (radians, canonical ranges, CONVENTIONS §2).
 /// The first angle comes from one column, the middle from atan2(sin, cos) of matrix
@@ -462,9 +248,8 @@ EulerSolution<T> euler_from_quaternion_impl(const UnitQuaternion<T>& q_AB, const
 template <typename T>
 EulerSolution<T> euler_from_rotation_matrix(const RotationMatrix<T>& R_AB, const EulerSequence& seq,
                                             GimbalLockPolicy policy = GimbalLockPolicy::zero_first) {
-  using W = detail::wide_t<T>;
-  return detail::round_solution<T, W>(detail::euler_from_matrix_impl<W>(
-      R_AB.matrix().template cast<W>(), seq, policy, gimbal_lock_tolerance<T>()));
+  return detail::extract<T>(seq, policy, [](const auto&... a) { return detail::euler_from_matrix(a...); },
+                            R_AB.matrix());
 }
 
 /// Euler angles of a unit quaternion (radians, canonical ranges, CONVENTIONS §2), by the
@@ -475,9 +260,8 @@ EulerSolution<T> euler_from_rotation_matrix(const RotationMatrix<T>& R_AB, const
 template <typename T>
 EulerSolution<T> euler_from_quaternion(const UnitQuaternion<T>& q_AB, const EulerSequence& seq,
                                        GimbalLockPolicy policy = GimbalLockPolicy::zero_first) {
-  using W = detail::wide_t<T>;
-  return detail::round_solution<T, W>(detail::euler_from_quaternion_impl<W>(
-      q_AB.template cast<W>(), seq, policy, gimbal_lock_tolerance<T>()));
+  return detail::extract<T>(seq, policy, [](const auto&... a) { return detail::euler_from_quat(a...); },
+                            detail::unit_quat_in(q_AB.coeffs_wxyz()));
 }
 
 /// Distance (radians, >= 0) of the middle angle of `angles` from the nearest gimbal-lock
@@ -485,20 +269,9 @@ EulerSolution<T> euler_from_quaternion(const UnitQuaternion<T>& q_AB, const Eule
 /// @throws non_finite_input if an angle is NaN or Inf.
 template <typename T>
 T euler_lock_distance(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles) {
-  using std::abs;
   detail::check_angles(angles, "euler_lock_distance");
-  const T b = wrap_to_pi<T>(angles[1]);
-  const detail::real_t<T> half_pi = detail::pi_hi<detail::real_t<T>>() / 2;
-  if (seq.is_proper_euler()) {
-    const T ab = abs(b);
-    return detail::value_of(ab) <= half_pi ? ab : detail::quarter_turns_minus<T>(2, ab);
-  }
-  const T ab = abs(b);  // distance to ±π/2 within (−π, π]
-  // Beyond π/2: ab − π/2 = (ab − hi/2) − lo/2, the first difference exact (Sterbenz), so the
-  // distance keeps its relative accuracy on this side of the lock too.
-  return detail::value_of(ab) <= half_pi
-             ? detail::quarter_turns_minus<T>(1, ab)
-             : (ab - T(half_pi)) - T(detail::pi_lo<detail::real_t<T>>() / 2);
+  const bool proper = seq.is_proper_euler();
+  return detail::compute_plain<T>([proper](const auto& b) { return detail::euler_lock_distance(proper, b); }, angles[1]);
 }
 
 /// Roll–pitch–yaw (radians): rpy(roll, pitch, yaw) = intrinsic "ZYX" with (yaw, pitch, roll)

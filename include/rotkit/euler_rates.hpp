@@ -71,111 +71,10 @@ detail::real_t<T> euler_rate_lock_tolerance() {
 
 namespace detail {
 
-/// The three factors P1 P2 P3 of an Euler sequence in multiplication order: axes and which
-/// user angle each one takes.
-struct EulerFactors {
-  int axis[3];
-  int angle_index[3];
-};
-
-inline EulerFactors euler_factors(const EulerSequence& s) {
-  EulerFactors f{};
-  for (int k = 0; k < 3; ++k) {
-    const int n = s.is_intrinsic() ? k : 2 - k;
-    f.axis[k] = s.axis(n);
-    f.angle_index[k] = n;
-  }
-  return f;
-}
-
-template <typename T>
-Mat3<T> axis_rotation(int axis, const T& t) {
-  switch (axis) {
-    case 0:
-      return RotationMatrix<T>::Rx(t).matrix();
-    case 1:
-      return RotationMatrix<T>::Ry(t).matrix();
-    default:
-      return RotationMatrix<T>::Rz(t).matrix();
-  }
-}
-
-template <typename T>
-Vec3<T> unit(int axis) {
-  Vec3<T> e = Vec3<T>::Zero();
-  e[axis] = T(1);
-  return e;
-}
-
-/// Columns of E (in multiplication order) and, if rates are given, of Ė.
-template <typename T>
-struct RateColumns {
-  Vec3<T> c[3];   // the vector multiplying ṫ_k
-  Vec3<T> dc[3];  // its time derivative (only if rates were given)
-};
-
-template <typename T>
-RateColumns<T> rate_columns(const EulerFactors& f, const Vec3<T>& angles, const Vec3<T>* rates, VelocityFrame frame) {
-  RateColumns<T> out;
-  T t[3], td[3];
-  for (int k = 0; k < 3; ++k) {
-    t[k] = angles[f.angle_index[k]];
-    td[k] = rates ? (*rates)[f.angle_index[k]] : T(0);
-  }
-  const Vec3<T> e1 = unit<T>(f.axis[0]), e2 = unit<T>(f.axis[1]), e3 = unit<T>(f.axis[2]);
-  if (frame == VelocityFrame::fixed) {
-    // w_A = e1 ṫ1 + P1 e2 ṫ2 + P1 P2 e3 ṫ3.
-    const Mat3<T> P1 = axis_rotation<T>(f.axis[0], t[0]);
-    const Mat3<T> P2 = axis_rotation<T>(f.axis[1], t[1]);
-    out.c[0] = e1;
-    out.c[1] = P1 * e2;
-    out.c[2] = P1 * (P2 * e3);
-    if (rates) {
-      // d/dt (P1 x) = (e1 ṫ1) × P1 x; d/dt (P1 P2 x) = (e1 ṫ1 + P1 e2 ṫ2) × P1 P2 x.
-      out.dc[0] = Vec3<T>::Zero();
-      out.dc[1] = (e1 * td[0]).cross(out.c[1]);
-      out.dc[2] = (e1 * td[0] + out.c[1] * td[1]).cross(out.c[2]);
-    }
-  } else {
-    // w_B = P3ᵀ P2ᵀ e1 ṫ1 + P3ᵀ e2 ṫ2 + e3 ṫ3.
-    const Mat3<T> P2 = axis_rotation<T>(f.axis[1], t[1]);
-    const Mat3<T> P3 = axis_rotation<T>(f.axis[2], t[2]);
-    out.c[2] = e3;
-    out.c[1] = P3.transpose() * e2;
-    out.c[0] = P3.transpose() * (P2.transpose() * e1);
-    if (rates) {
-      // d/dt (P3ᵀ x) = −(e3 ṫ3) × P3ᵀ x; d/dt ((P2 P3)ᵀ x) = −(P3ᵀ e2 ṫ2 + e3 ṫ3) × (P2 P3)ᵀ x.
-      out.dc[2] = Vec3<T>::Zero();
-      out.dc[1] = -(e3 * td[2]).cross(out.c[1]);
-      out.dc[0] = -(out.c[1] * td[1] + e3 * td[2]).cross(out.c[0]);
-    }
-  }
-  return out;
-}
-
-template <typename T>
-Mat3<T> place_columns(const EulerFactors& f, const Vec3<T> (&c)[3]) {
-  Mat3<T> E;
-  for (int k = 0; k < 3; ++k) E.col(f.angle_index[k]) = c[k];
-  return E;
-}
-
 template <typename T>
 void check_rate_input(const Vec3<T>& angles, const Vec3<T>* v, const char* who, const char* what) {
   require_finite_vector(angles, who, "the Euler angles");
   if (v) require_finite_vector(*v, who, what);
-}
-
-/// E⁻¹ from the columns: the rows of the inverse are (c1 × c2, c2 × c0, c0 × c1) / det.
-template <typename T>
-Mat3<T> inverse_from_columns(const Mat3<T>& E) {
-  const Vec3<T> r0 = E.col(1).cross(E.col(2)), r1 = E.col(2).cross(E.col(0)), r2 = E.col(0).cross(E.col(1));
-  const T det = E.col(0).dot(r0);
-  Mat3<T> inv;
-  inv.row(0) = r0.transpose() / det;
-  inv.row(1) = r1.transpose() / det;
-  inv.row(2) = r2.transpose() / det;
-  return inv;
 }
 
 inline const char* frame_name(VelocityFrame f) { return f == VelocityFrame::body ? "body" : "fixed"; }
@@ -184,8 +83,10 @@ inline const char* frame_name(VelocityFrame f) { return f == VelocityFrame::body
 template <typename T>
 Mat3<T> rate_matrix_derivative(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& rates,
                                VelocityFrame frame) {
-  const EulerFactors f = euler_factors(seq);
-  return place_columns<T>(f, rate_columns<T>(f, angles, &rates, frame).dc);
+  const EulerAxes ax = euler_axes(seq);
+  const bool fixed = frame == VelocityFrame::fixed;
+  return compute_plain<T>(
+      [&](const auto& a, const auto& r) { return euler_rate_matrix_derivative(ax, a, r, fixed); }, angles, rates);
 }
 
 /// Results of finite input can still overflow (rates near the largest double): refused as
@@ -211,8 +112,9 @@ template <typename T>
 Eigen::Matrix<T, 3, 3> euler_rate_matrix(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
                                          VelocityFrame frame) {
   detail::check_rate_input<T>(angles, nullptr, "euler_rate_matrix", "");
-  const detail::EulerFactors f = detail::euler_factors(seq);
-  return detail::place_columns<T>(f, detail::rate_columns<T>(f, angles, nullptr, frame).c);
+  const detail::EulerAxes ax = detail::euler_axes(seq);
+  const bool fixed = frame == VelocityFrame::fixed;
+  return detail::compute_plain<T>([&](const auto& a) { return detail::euler_rate_matrix(ax, a, fixed); }, angles);
 }
 
 /// Ė = dE/dt along a trajectory with angles Θ and rates Θ̇ (rad, rad/s), for `frame`.
@@ -285,16 +187,15 @@ namespace detail {
 template <typename T>
 EulerRateResult<T> rates_status(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& rhs,
                                 VelocityFrame frame, real_t<T> tol) {
+  const EulerAxes ax = euler_axes(seq);
+  const bool fixed = frame == VelocityFrame::fixed;
+  const RateSolve<T> s = compute_plain<T>(
+      [&](const auto& a, const auto& b) { return euler_rates_solve(ax, a, b, fixed, tol); }, angles, rhs);
   EulerRateResult<T> r;
   r.tolerance = tol;
-  r.lock_distance = euler_lock_distance<T>(seq, angles);
-  if (value_of(r.lock_distance) <= tol) return r;
-  const EulerFactors f = euler_factors(seq);
-  const Mat3<T> E = place_columns<T>(f, rate_columns<T>(f, angles, nullptr, frame).c);
-  const Vec3<T> v = inverse_from_columns<T>(E) * rhs;
-  if (!all_finite(v)) return r;  // overflow for huge inputs: refused too, never inf/NaN
-  r.value = v;
-  r.ok = true;
+  r.lock_distance = s.lock_distance;
+  r.ok = s.status == RateStatus::ok;
+  r.value = s.value;
   return r;
 }
 

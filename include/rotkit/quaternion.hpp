@@ -14,7 +14,7 @@
 #include <string>
 
 #include "detail/checks.hpp"
-#include "detail/kernels.hpp"
+#include "detail/kernels/kernels.hpp"
 #include "detail/numeric.hpp"
 #include "errors.hpp"
 #include "rotation_matrix.hpp"
@@ -71,7 +71,9 @@ class Quaternion {
   friend Quaternion operator*(const T& s, const Quaternion& q) { return q * s; }
   Quaternion operator/(const T& s) const { return Quaternion(q_ / s); }
   /// Hamilton product (non-commutative): (a ⊗ b).
-  Quaternion operator*(const Quaternion& o) const { return Quaternion(detail::quat_mul<T>(q_, o.q_)); }
+  Quaternion operator*(const Quaternion& o) const {
+    return Quaternion(detail::compute_plain<T>([](const auto& a, const auto& b) { return detail::quat_mul(a, b); }, q_, o.q_));
+  }
   bool operator==(const Quaternion& o) const { return q_ == o.q_; }
   bool operator!=(const Quaternion& o) const { return !(*this == o); }
 
@@ -80,7 +82,7 @@ class Quaternion {
   /// ‖q‖² = w² + x² + y² + z².
   T squared_norm() const { return q_.squaredNorm(); }
   /// ‖q‖, without overflow or underflow.
-  T norm() const { return detail::norm4<T>(q_); }
+  T norm() const { return detail::compute_plain<T>([](const auto& q) { return detail::norm4(q); }, q_); }
   /// Euclidean inner product of the coefficients (cosine of half the angle between two
   /// unit quaternions, up to sign).
   T dot(const Quaternion& o) const { return q_.dot(o.q_); }
@@ -94,32 +96,16 @@ class Quaternion {
 
   /// exp(q) = e^w (cos‖v‖ + sin‖v‖ v/‖v‖). @throws invalid_quaternion for non-finite q.
   Quaternion exp() const {
-    using std::cos;
-    using std::exp;
-    using std::sin;
     require_finite("Quaternion::exp");
-    const T a = detail::norm3(q_[1], q_[2], q_[3]);
-    const T k = detail::value_of(a) < 1e-4 ? T(1) - a * a / T(6) + a * a * a * a / T(120)
-                                           : sin(a) / a;  // sin(a)/a, exact for tiny a
-    const T ew = exp(q_[0]);
-    return Quaternion(Vector4(ew * cos(a), ew * k * q_[1], ew * k * q_[2], ew * k * q_[3]));
+    return Quaternion(detail::compute_plain<T>([](const auto& q) { return detail::quat_exp(q); }, q_));
   }
 
   /// Principal logarithm log(q) = ln‖q‖ + atan2(‖v‖, w) v/‖v‖, with vector part of length
   /// in [0, π]. For a negative real q (v = 0, w < 0) the axis is ambiguous; x is used.
   /// @throws invalid_quaternion for zero or non-finite q.
   Quaternion log() const {
-    using std::atan2;
-    using std::log;
     require_nonzero_finite("Quaternion::log");
-    const T n = norm();
-    const T a = detail::norm3(q_[1], q_[2], q_[3]);
-    if (detail::value_of(a) == 0) {
-      if (detail::value_of(q_[0]) > 0) return real(log(n));
-      return Quaternion(Vector4(log(n), T(detail::pi_hi<detail::real_t<T>>()), T(0), T(0)));
-    }
-    const T k = atan2(a, q_[0]) / a;
-    return Quaternion(Vector4(log(n), k * q_[1], k * q_[2], k * q_[3]));
+    return Quaternion(detail::compute_plain<T>([](const auto& q) { return detail::quat_log(q); }, q_));
   }
 
   /// q^t = exp(t log q) (principal branch). @throws invalid_quaternion for zero or
@@ -197,7 +183,7 @@ class UnitQuaternion {
     if (detail::value_of(q.norm()) == 0)
       throw invalid_quaternion("rotkit::UnitQuaternion::normalized: the quaternion is zero; it "
                                "has no direction and represents no rotation");
-    const Vector4 n = detail::quat_normalized<T>(q.coeffs_wxyz());
+    const Vector4 n = detail::compute_plain<T>([](const auto& c) { return detail::quat_normalized(c); }, q.coeffs_wxyz());
     return UnitQuaternion(Quaternion<T>::from_wxyz(n[0], n[1], n[2], n[3]));
   }
   /// normalized(), scalar first. @throws as normalized.
@@ -215,7 +201,7 @@ class UnitQuaternion {
   /// The canonical unit quaternion of a rotation matrix (Shepperd's four-branch method:
   /// accurate for every angle, including exactly π).
   static UnitQuaternion from_rotation_matrix(const RotationMatrix<T>& R_AB) {
-    return from_coeffs(detail::matrix_to_quat<T>(R_AB.matrix()));
+    return from_coeffs(detail::compute<T>([](const auto& R) { return detail::matrix_to_quat(R); }, R_AB.matrix()));
   }
 
   /// Rotation by `angle` (radians, any finite value, reduced exactly) about the unit vector
@@ -223,7 +209,8 @@ class UnitQuaternion {
   /// @throws non_finite_input for NaN/Inf; invalid_input for a non-unit axis.
   static UnitQuaternion from_axis_angle(const Vector3& axis, const T& angle) {
     const Vector3 n = detail::require_axis_angle<T>(axis, angle, "UnitQuaternion::from_axis_angle");
-    return from_coeffs(detail::axis_angle_to_quat<T>(n, angle));
+    return from_coeffs(
+        detail::compute<T>([](const auto& a, const auto& t) { return detail::axis_angle_to_quat(a, t); }, n, angle));
   }
 
   /// exp map: rotation by |r| radians about r/|r|. Tiny vectors (down to subnormals) keep
@@ -231,7 +218,7 @@ class UnitQuaternion {
   ///   ones whose length |r| overflows.
   static UnitQuaternion from_rotation_vector(const Vector3& r) {
     detail::require_rotation_vector(r, "UnitQuaternion::from_rotation_vector", "the rotation vector");
-    return from_coeffs(detail::rotvec_to_quat<T>(r));
+    return from_coeffs(rotvec_quat(r));
   }
 
   /// Rotation about x, y or z by `theta` radians. @throws non_finite_input for NaN/Inf.
@@ -252,10 +239,13 @@ class UnitQuaternion {
 
   /// R_AB as a matrix (orthonormal to ~1 ulp per entry).
   RotationMatrix<T> to_rotation_matrix() const {
-    return RotationMatrix<T>::make_unchecked(detail::quat_to_matrix<T>(q_.coeffs_wxyz()));
+    return RotationMatrix<T>::make_unchecked(
+        detail::compute<T>([](const auto& q) { return detail::quat_to_matrix(q); }, q_.coeffs_wxyz()));
   }
   /// log map: rotation vector with length in [0, π] (sign at exactly π per the canonical form).
-  Vector3 to_rotation_vector() const { return detail::quat_to_rotvec<T>(q_.coeffs_wxyz()); }
+  Vector3 to_rotation_vector() const {
+    return detail::compute<T>([](const auto& q) { return detail::quat_to_rotvec(q); }, q_.coeffs_wxyz());
+  }
 
   /// q_BA = q_AB* (the inverse of a unit quaternion is its conjugate).
   UnitQuaternion inverse() const { return UnitQuaternion(q_.conjugate()); }
@@ -264,30 +254,26 @@ class UnitQuaternion {
   /// Composition q_AC = q_AB ⊗ q_BC. The product is renormalized when rounding has moved
   /// its norm more than 8 eps from 1, so long chains keep the invariant.
   UnitQuaternion operator*(const UnitQuaternion& q_BC) const {
-    Vector4 p = detail::quat_mul<T>(q_.coeffs_wxyz(), q_BC.q_.coeffs_wxyz());
-    using std::sqrt;
-    const T n2 = p.squaredNorm();
-    if (std::fabs(detail::value_of(n2) - 1) > 8 * detail::eps<T>()) p /= sqrt(n2);
-    return from_coeffs(p);
+    return from_coeffs(detail::compute_plain<T>([](const auto& a, const auto& b) { return detail::unit_quat_mul(a, b); },
+                                                q_.coeffs_wxyz(), q_BC.q_.coeffs_wxyz()));
   }
   UnitQuaternion& operator*=(const UnitQuaternion& q_BC) { return *this = *this * q_BC; }
 
   /// Rotates a vector: v_A = q_AB v_B q_AB* = v + 2w (u × v) + 2 u × (u × v), u = vec().
   Vector3 operator*(const Vector3& v_B) const { return rotate(v_B); }
   Vector3 rotate(const Vector3& v_B) const {
-    const Vector3 u = q_.vec();
-    const Vector3 t = 2 * u.cross(v_B);
-    return v_B + q_.w() * t + u.cross(t);
+    return detail::compute_plain<T>([](const auto& q, const auto& v) { return detail::quat_rotate(q, v); },
+                                    q_.coeffs_wxyz(), v_B);
   }
 
   /// The representative with w >= 0 (and, where w = 0, first non-zero of x, y, z > 0).
-  UnitQuaternion canonical() const { return from_coeffs(detail::quat_canonical<T>(q_.coeffs_wxyz())); }
+  UnitQuaternion canonical() const {
+    return from_coeffs(detail::compute_plain<T>([](const auto& q) { return detail::quat_canonical(q); }, q_.coeffs_wxyz()));
+  }
 
   /// Rotation angle in [0, π] radians: 2 atan2(‖v‖, |w|).
   T angle() const {
-    using std::abs;
-    using std::atan2;
-    return 2 * atan2(detail::norm3(q_.x(), q_.y(), q_.z()), abs(q_.w()));
+    return detail::compute_plain<T>([](const auto& q) { return detail::quat_angle(q); }, q_.coeffs_wxyz());
   }
   /// Angular distance to `other` in [0, π] radians (q and −q are at distance 0).
   T angle_to(const UnitQuaternion& other) const { return (inverse() * other).angle(); }
@@ -303,7 +289,7 @@ class UnitQuaternion {
     detail::require_finite(t, "UnitQuaternion::pow", "the exponent");
     const Vector3 r = to_rotation_vector() * t;
     detail::require_rotation_vector(r, "UnitQuaternion::pow", "the exponent t times the rotation vector");
-    return from_coeffs(detail::rotvec_to_quat<T>(r));
+    return from_coeffs(rotvec_quat(r));
   }
 
   /// Spherical linear interpolation along the shorter arc: q0 ⊗ (q0* ⊗ q1)^t, with q1
@@ -314,19 +300,12 @@ class UnitQuaternion {
   ///   q1 overflows (|t| > ~5e307).
   static UnitQuaternion slerp(const UnitQuaternion& q0, const UnitQuaternion& q1, const T& t) {
     detail::require_finite(t, "UnitQuaternion::slerp", "t");
-    // Every step in the wider working type W (numeric.hpp, wide_t; W = T where there is
-    // none), rounded once at the end: done in T, the five roundings of log, scale, exp,
-    // product and normalization added up to 1e-15 rad.
-    using W = detail::wide_t<T>;
-    const Eigen::Matrix<W, 4, 1> a = q0.q_.coeffs_wxyz().template cast<W>();
-    Eigen::Matrix<W, 4, 1> b = q1.q_.coeffs_wxyz().template cast<W>();
-    if (detail::value_of(q0.q_.dot(q1.q_)) < 0) b = -b;
-    const Eigen::Matrix<W, 4, 1> d = detail::quat_mul<W>(Eigen::Matrix<W, 4, 1>(a[0], -a[1], -a[2], -a[3]), b);
-    const Eigen::Matrix<W, 3, 1> r = detail::quat_to_rotvec<W>(d) * W(t);
-    detail::require_rotation_vector(Vector3(r.template cast<T>()), "UnitQuaternion::slerp",
-                                    "t times the rotation vector from q0 to q1");
-    const Eigen::Matrix<W, 4, 1> p = detail::quat_mul<W>(a, detail::rotvec_to_quat<W>(r));
-    return from_coeffs(detail::quat_normalized<W>(p).template cast<T>());
+    const Vector4 a = q0.q_.coeffs_wxyz(), b = q1.q_.coeffs_wxyz();
+    const bool flip = detail::slerp_flips<T>(a, b);
+    const detail::SlerpResult<T> s = detail::compute<T>(
+        [flip](const auto& qa, const auto& qb, const auto& tw) { return detail::slerp(qa, qb, tw, flip); }, a, b, t);
+    detail::require_rotation_vector(s.tangent, "UnitQuaternion::slerp", "t times the rotation vector from q0 to q1");
+    return from_coeffs(s.q);
   }
 
   /// Casts to another scalar; casting to a more precise scalar renormalizes.
@@ -367,12 +346,12 @@ class UnitQuaternion {
   }
 
   static UnitQuaternion about_axis(int axis, const T& theta) {
-    using std::cos;
-    using std::sin;
     detail::require_finite(theta, "UnitQuaternion::Rx/Ry/Rz", "the angle");
-    Vector4 c(cos(theta / 2), T(0), T(0), T(0));
-    c[1 + axis] = sin(theta / 2);
-    return from_coeffs(c);
+    return from_coeffs(detail::compute_plain<T>([axis](const auto& t) { return detail::axis_quat(axis, t); }, theta));
+  }
+
+  static Vector4 rotvec_quat(const Vector3& r) {
+    return detail::compute<T>([](const auto& v) { return detail::rotvec_to_quat(v); }, r);
   }
 
   Quaternion<T> q_;

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "detail/checks.hpp"
+#include "detail/kernels/angle.hpp"
 #include "detail/numeric.hpp"
 #include "errors.hpp"
 #include "tolerances.hpp"
@@ -58,7 +59,7 @@ class Rotation2 {
   /// The angle in (−π, π] radians.
   T angle() const {
     using std::atan2;
-    return detail::wrap_to_pi<T>(atan2(s_, c_));
+    return detail::reduce_to_pi<T>(atan2(s_, c_));
   }
   /// [c −s; s c].
   Matrix2 matrix() const {

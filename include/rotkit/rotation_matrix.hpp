@@ -13,7 +13,7 @@
 #include <string>
 
 #include "detail/checks.hpp"
-#include "detail/kernels.hpp"
+#include "detail/kernels/kernels.hpp"
 #include "detail/numeric.hpp"
 #include "errors.hpp"
 #include "tolerances.hpp"
@@ -106,44 +106,29 @@ class RotationMatrix {
     // largest entry lie in [0.5, 1): the determinant of entries near 1e103 and beyond would
     // overflow (to NaN, hiding a reflection), and subnormal entries would lose precision.
     detail::real_t<T> m = 0;
-    for (int i = 0; i < 9; ++i) m = std::fmax(m, std::fabs(value_of(M(i))));
+    int e = 0;
+    const Matrix3 Ms = detail::scaled_to_unit_max<T>(M, e, &m);
     if (!(m > 0))
       throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is zero; it has no "
                            "nearest rotation");
-    int e = 0;
-    std::frexp(m, &e);
-    Matrix3 Ms;
-    for (int i = 0; i < 9; ++i) Ms(i) = detail::times_pow2(M(i), -e);
-    // The SVD and U Vᵀ in the wider working type (numeric.hpp, wide_t), rounded once: in
-    // double the product of the two Jacobi factors ends up to 1.7e-15 from the polar factor.
-    using W = detail::wide_t<T>;
-    Eigen::JacobiSVD<Eigen::Matrix<W, 3, 3>> svd(Ms.template cast<W>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
-    // Eigen's early return for non-finite input leaves the singular values unset, which
-    // g++ -O2 reports as maybe-uninitialized; Ms is finite here, so copy them explicitly.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-    const Vector3 sv = svd.singularValues().template cast<T>();
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
-    if (value_of(sv[2]) <= rank_tolerance<T>() * value_of(sv[0]))
+    using R = detail::real_t<T>;
+    const R tol = rank_tolerance<T>();
+    const detail::PolarResult<T> p =
+        detail::compute<T>([tol](const auto& A) { return detail::polar_factor<R>(A, tol); }, Ms);
+    const Vector3& sv = p.singular_values;
+    if (p.status == detail::PolarStatus::rank_deficient)
       throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is rank-deficient "
                            "(singular values " + fmt(detail::times_pow2(sv[0], e)) + ", " +
                            fmt(detail::times_pow2(sv[1], e)) + ", " + fmt(detail::times_pow2(sv[2], e)) +
                            "; smallest/largest = " + fmt(sv[2] / sv[0]) + " <= " +
                            fmt(rank_tolerance<T>()) + "), so its nearest rotation is not unique");
-    // The sign of det M is det U · det V (Σ >= 0): computed from the orthogonal factors it
-    // is reliable even where det M itself (of size σ1σ2σ3) is below its rounding error.
-    const Eigen::Matrix<W, 3, 3> Q = svd.matrixU() * svd.matrixV().transpose();
-    if (value_of(Q.determinant()) < 0)
+    if (p.status == detail::PolarStatus::reflection)
       throw not_a_rotation("rotkit::RotationMatrix::nearest: det = " +
                            fmt(detail::times_pow2(T(-(sv[0] * sv[1] * sv[2])), 3 * e)) +
                            " < 0: the matrix is (close to) a reflection, and its nearest "
                            "orthogonal matrix is not a rotation. Check the handedness of the "
                            "input (e.g. a flipped axis)");
-    return RotationMatrix(Q.template cast<T>(), Unchecked{});
+    return RotationMatrix(p.Q, Unchecked{});
   }
 
   /// Rotation by `theta` (radians, any finite value) about x: Rx(θ) = [1 0 0; 0 c −s; 0 s c].
@@ -162,10 +147,8 @@ class RotationMatrix {
   ///   (normalize the axis first, or use from_rotation_vector(angle * axis.normalized())).
   static RotationMatrix from_axis_angle(const Vector3& axis, const T& angle) {
     const Vector3 n = detail::require_axis_angle<T>(axis, angle, "RotationMatrix::from_axis_angle");
-    // Quaternion and matrix in the wider working type (numeric.hpp, wide_t), rounded once.
-    using W = detail::wide_t<T>;
     return RotationMatrix(
-        detail::quat_to_matrix<W>(detail::axis_angle_to_quat<W>(n.template cast<W>(), W(angle))).template cast<T>(),
+        detail::compute<T>([](const auto& a, const auto& t) { return detail::axis_angle_to_matrix(a, t); }, n, angle),
         Unchecked{});
   }
 
@@ -174,20 +157,17 @@ class RotationMatrix {
   ///   components, or finite ones whose length |r| overflows.
   static RotationMatrix from_rotation_vector(const Vector3& r) {
     detail::require_rotation_vector(r, "RotationMatrix::from_rotation_vector", "the rotation vector");
-    // Both conversions in the wider working type (numeric.hpp, wide_t), rounded once: with
-    // a rounded quaternion in between, tiny angles lost up to 2 ulp of relative accuracy.
-    using W = detail::wide_t<T>;
-    return RotationMatrix(
-        detail::quat_to_matrix<W>(detail::rotvec_to_quat<W>(r.template cast<W>())).template cast<T>(), Unchecked{});
+    // One kernel for both steps, so the quaternion in between is not rounded (with a rounded
+    // quaternion, tiny angles lost up to 2 ulp of relative accuracy).
+    return RotationMatrix(detail::compute<T>([](const auto& v) { return detail::rotvec_to_matrix(v); }, r),
+                          Unchecked{});
   }
 
   /// log map: rotation vector θ n with θ in [0, π] (at exactly π the sign of n follows the
   /// canonical quaternion, CONVENTIONS §4). Relative accuracy is kept for tiny angles.
   Vector3 to_rotation_vector() const {
-    // Both conversions in the wider working type (numeric.hpp, wide_t), rounded once with
-    // the length kept <= π (detail::round_rotvec).
-    using W = detail::wide_t<T>;
-    return detail::round_rotvec<T, W>(detail::quat_to_rotvec<W>(detail::matrix_to_quat<W>(R_.template cast<W>())));
+    // Both steps in one kernel, rounded once with the length kept <= π.
+    return detail::compute<T>([](const auto& R) { return detail::matrix_to_rotvec(R); }, R_);
   }
 
   /// The underlying 3x3 matrix.
@@ -215,12 +195,8 @@ class RotationMatrix {
   /// Angular distance (radians, in [0, π]): the angle of the rotation R_ABᵀ R_other.
   /// Computed as atan2(‖vee(M − Mᵀ)‖/2, (tr M − 1)/2), accurate at every angle.
   T angle_to(const RotationMatrix& other) const {
-    using std::atan2;
-    const Matrix3 M = R_.transpose() * other.R_;
-    const T sx = M(2, 1) - M(1, 2), sy = M(0, 2) - M(2, 0), sz = M(1, 0) - M(0, 1);
-    const T s = detail::norm3(sx, sy, sz) / 2;
-    const T c = (M(0, 0) + M(1, 1) + M(2, 2) - 1) / 2;
-    return atan2(s, c);
+    return detail::compute_plain<T>([](const auto& A, const auto& B) { return detail::matrix_angle_between(A, B); },
+                                    R_, other.R_);
   }
 
   /// The rotation angle of R itself (radians, in [0, π]).
@@ -246,12 +222,8 @@ class RotationMatrix {
       d.determinant_sign = 0;
       return d;
     }
-    detail::real_t<T> m = 0;
-    for (int i = 0; i < 9; ++i) m = std::fmax(m, std::fabs(detail::value_of(M(i))));
     int e = 0;
-    if (m > 0) std::frexp(m, &e);
-    Matrix3 Ms;
-    for (int i = 0; i < 9; ++i) Ms(i) = detail::times_pow2(M(i), -e);
+    const Matrix3 Ms = detail::scaled_to_unit_max<T>(M, e);
     // Scaling by powers of two is exact in the normal range, so for a matrix near a rotation
     // these are bit for bit the unscaled MᵀM and det M.
     const Matrix3 G = Ms.transpose() * Ms;
@@ -307,18 +279,9 @@ class RotationMatrix {
   }
 
   static RotationMatrix axis_rotation(int axis, const T& theta) {
-    using std::cos;
-    using std::sin;
     detail::require_finite(theta, "RotationMatrix::Rx/Ry/Rz", "the angle");
-    const T c = cos(theta), s = sin(theta);
-    const int j = (axis + 1) % 3, k = (axis + 2) % 3;
-    Matrix3 M = Matrix3::Zero();
-    M(axis, axis) = T(1);
-    M(j, j) = c;
-    M(k, k) = c;
-    M(j, k) = -s;
-    M(k, j) = s;
-    return RotationMatrix(M, Unchecked{});
+    return RotationMatrix(
+        detail::compute_plain<T>([axis](const auto& t) { return detail::axis_matrix(axis, t); }, theta), Unchecked{});
   }
 
   template <typename>

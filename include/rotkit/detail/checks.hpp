@@ -9,6 +9,7 @@
 
 #include "../errors.hpp"
 #include "../tolerances.hpp"
+#include "kernels/norm.hpp"
 #include "numeric.hpp"
 
 namespace rotkit::detail {

@@ -1,0 +1,92 @@
+// rotkit kernels: rotation matrices — the nearest rotation (orthogonal polar factor,
+// CONVENTIONS §6), power-of-two scaling to the unit range, and the angle between two rotations.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include "../numeric.hpp"
+#include "norm.hpp"
+#include "types.hpp"
+
+namespace rotkit::detail {
+
+/// M / 2^e with the largest |entry| of M in [0.5, 1) (exact); e = 0 for a zero matrix.
+/// `max_abs` receives the largest |entry| (0 for a zero matrix, NaN-free for finite M).
+template <typename T>
+Mat3<T> scaled_to_unit_max(const Mat3<T>& M, int& e, real_t<T>* max_abs = nullptr) {
+  real_t<T> m = 0;
+  for (int i = 0; i < 9; ++i) m = std::fmax(m, std::fabs(value_of(M(i))));
+  if (max_abs) *max_abs = m;
+  e = 0;
+  if (m > 0) std::frexp(m, &e);
+  Mat3<T> Ms;
+  for (int i = 0; i < 9; ++i) Ms(i) = times_pow2(M(i), -e);
+  return Ms;
+}
+
+/// Angular distance (radians, in [0, π]) between rotations A and B: the angle of M = AᵀB,
+/// atan2(‖vee(M − Mᵀ)‖/2, (tr M − 1)/2), accurate at every angle.
+template <typename T>
+T matrix_angle_between(const Mat3<T>& A, const Mat3<T>& B) {
+  using std::atan2;
+  const Mat3<T> M = A.transpose() * B;
+  const T sx = M(2, 1) - M(1, 2), sy = M(0, 2) - M(2, 0), sz = M(1, 0) - M(0, 1);
+  const T s = norm3(sx, sy, sz) / 2;
+  const T c = (M(0, 0) + M(1, 1) + M(2, 2) - 1) / 2;
+  return atan2(s, c);
+}
+
+/// Why a polar factor is not a rotation.
+enum class PolarStatus { ok, rank_deficient, reflection };
+
+/// The orthogonal polar factor Q = U Vᵀ of M = U Σ Vᵀ, the singular values Σ, and whether Q
+/// is the nearest *rotation*.
+template <typename T>
+struct PolarResult {
+  PolarStatus status = PolarStatus::ok;
+  Mat3<T> Q = Mat3<T>::Zero();
+  Vec3<T> singular_values = Vec3<T>::Zero();
+};
+
+template <typename T, typename W>
+PolarResult<T> narrow(const PolarResult<W>& p) {
+  PolarResult<T> out;
+  out.status = p.status;
+  out.Q = narrow<T>(p.Q);
+  out.singular_values = narrow<T>(p.singular_values);
+  return out;
+}
+
+/// Nearest rotation to a finite M scaled to unit max (scaled_to_unit_max). Rank-deficient
+/// when σ3 <= rank_tol · σ1, the singular values being compared as rounded to the caller's
+/// real type R (so the verdict does not depend on the working type); a reflection when
+/// det U · det V < 0, which is reliable where det M (of size σ1σ2σ3) is below its rounding
+/// error. Called through compute<T>: in double the product of the two Jacobi factors ends up
+/// to 1.7e-15 from the polar factor.
+template <typename R, typename T>
+PolarResult<T> polar_factor(const Mat3<T>& Ms, R rank_tol) {
+  PolarResult<T> out;
+  Eigen::JacobiSVD<Mat3<T>> svd(Ms, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  // Eigen's early return for non-finite input leaves the singular values unset, which
+  // g++ -O2 reports as maybe-uninitialized; Ms is finite here, so copy them explicitly.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+  out.singular_values = svd.singularValues();
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+  const Vec3<T>& sv = out.singular_values;
+  if (static_cast<R>(value_of(sv[2])) <= rank_tol * static_cast<R>(value_of(sv[0]))) {
+    out.status = PolarStatus::rank_deficient;
+    return out;
+  }
+  out.Q = svd.matrixU() * svd.matrixV().transpose();
+  if (value_of(out.Q.determinant()) < 0) out.status = PolarStatus::reflection;
+  return out;
+}
+
+}  // namespace rotkit::detail
