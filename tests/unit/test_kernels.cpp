@@ -1,0 +1,137 @@
+// Kernel-level tests: the kernels (include/rotkit/detail/kernels/) and the one precision
+// mechanism (detail::compute / compute_plain) that the public types call them through.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "rotkit/rotkit.hpp"
+
+namespace {
+
+using namespace rotkit;
+namespace d = rotkit::detail;
+
+TEST(Kernels, ComputeWidensRunsAndRoundsOnce) {
+  using W = d::work_t<double>;
+  const d::Vec4<double> q(0.5, -0.5, 0.5, 0.5);
+  const d::Mat3<double> viaCompute = d::compute<double>([](const auto& x) { return d::quat_to_matrix(x); }, q);
+  const d::Mat3<double> byHand = d::quat_to_matrix<W>(q.cast<W>()).cast<double>();
+  EXPECT_EQ(viaCompute, byHand);
+  // The public type goes through the same call: bit for bit the same matrix.
+  EXPECT_EQ(UnitQuaterniond::from_wxyz(0.5, -0.5, 0.5, 0.5).to_rotation_matrix().matrix(), viaCompute);
+}
+
+TEST(Kernels, ComputePlainDoesNotWiden) {
+  const d::Vec4<double> a(0.6, 0.8, 0, 0), b(0, 0, 0.6, 0.8);
+  const d::Vec4<double> p = d::compute_plain<double>([](const auto& x, const auto& y) { return d::quat_mul(x, y); }, a, b);
+  EXPECT_EQ(p, d::quat_mul<double>(a, b));
+}
+
+TEST(Kernels, CanonicalQuatIsSignedAfterRounding) {
+  const d::CanonicalQuat<double> c{d::Vec4<double>(-0.0, -1.0, 0.0, 0.0)};
+  const d::Vec4<float> q = d::narrow<float>(c);
+  EXPECT_GT(q[1], 0.0f);
+}
+
+TEST(Kernels, RotationVectorNarrowingKeepsLengthAtMostPi) {
+  // q = (0, 1, 1, 1)/√3: exactly π about (1, 1, 1)/√3.
+  const double s = 1 / std::sqrt(3.0);
+  const Eigen::Vector3d r =
+      d::compute<double>([](const auto& q) { return d::quat_to_rotvec(q); }, d::Vec4<double>(0, s, s, s));
+  EXPECT_LE(r.norm(), pi<double>());
+  EXPECT_LE(d::norm3(r[0], r[1], r[2]), pi<double>());
+}
+
+TEST(Kernels, EulerNarrowingKeepsOuterAnglesInRange) {
+  d::EulerResult<long double> s;
+  s.angles = d::Vec3<long double>(-3.14159265358979323846L + 1e-19L, 0.5L, 1.0L);
+  s.alternate = s.angles;
+  const d::EulerResult<double> r = d::narrow<double>(s);
+  EXPECT_GT(r.angles[0], -pi<double>());
+  EXPECT_LE(r.angles[0], pi<double>());
+}
+
+TEST(Kernels, EulerLockEndingAppliesThePolicyOnce) {
+  const d::EulerAxes zyx{{2, 1, 0}, true};
+  const d::IntrinsicAxes ax = d::intrinsic_axes(zyx);
+  const d::EulerResult<double> first = d::euler_lock_solution<double>(ax, true, 1.5, 0.25, 0.75);
+  const d::EulerResult<double> third = d::euler_lock_solution<double>(ax, false, 1.5, 0.25, 0.75);
+  EXPECT_TRUE(first.gimbal_lock);
+  EXPECT_EQ(first.angles, Eigen::Vector3d(0, 1.5, 0.25));
+  EXPECT_EQ(third.angles, Eigen::Vector3d(0.75, 1.5, 0));
+  EXPECT_EQ(first.alternate, third.angles);
+}
+
+TEST(Kernels, AxisRotationsAgreeBetweenMatrixAndQuaternion) {
+  for (int axis = 0; axis < 3; ++axis) {
+    const double t = 0.3 + axis;
+    const d::Mat3<double> M = d::axis_matrix<double>(axis, t);
+    const d::Mat3<double> Mq = d::quat_to_matrix<double>(d::axis_quat<double>(axis, t));
+    EXPECT_LT((M - Mq).cwiseAbs().maxCoeff(), 4e-16);
+  }
+}
+
+TEST(Kernels, PolarFactorReportsStatus) {
+  using R = double;
+  const auto run = [](const d::Mat3<double>& M) {
+    int e = 0;
+    const d::Mat3<double> Ms = d::scaled_to_unit_max<double>(M, e);
+    const R tol = rank_tolerance<double>();
+    return d::compute<double>([tol](const auto& A) { return d::polar_factor<R>(A, tol); }, Ms);
+  };
+  EXPECT_EQ(run(d::Mat3<double>::Identity() * 3).status, d::PolarStatus::ok);
+  EXPECT_EQ(run(Eigen::Vector3d(1, 1, 0).asDiagonal()).status, d::PolarStatus::rank_deficient);
+  EXPECT_EQ(run(Eigen::Vector3d(1, 1, -1).asDiagonal()).status, d::PolarStatus::reflection);
+}
+
+TEST(Kernels, RateSolveReportsStatus) {
+  const d::EulerAxes zyx{{2, 1, 0}, true};
+  const double tol = euler_rate_lock_tolerance<double>();
+  const d::Vec3<double> w(1, 2, 3);
+  EXPECT_EQ(d::euler_rates_solve<double>(zyx, d::Vec3<double>(0, 0.1, 0), w, false, tol).status, d::RateStatus::ok);
+  EXPECT_EQ(d::euler_rates_solve<double>(zyx, d::Vec3<double>(0, pi<double>() / 2, 0), w, false, tol).status,
+            d::RateStatus::singular);
+  const double big = std::numeric_limits<double>::max();
+  EXPECT_EQ(d::euler_rates_solve<double>(zyx, d::Vec3<double>(0, 1.5, 0), d::Vec3<double>(big, big, big), false, tol)
+                .status,
+            d::RateStatus::overflow);
+}
+
+TEST(Kernels, NormsShareOneScalingRule) {
+  const double tiny = 1e-310, huge = 1e300;
+  EXPECT_DOUBLE_EQ(d::norm3(tiny, 0.0, 0.0), tiny);
+  EXPECT_DOUBLE_EQ(d::norm3(huge, huge, 0.0), huge * std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(d::norm4<double>(d::Vec4<double>(huge, huge, huge, huge)), 2 * huge);
+  const d::Vec4<double> n = d::quat_normalized<double>(d::Vec4<double>(tiny, 0, 0, 0));
+  EXPECT_EQ(n[0], 1.0);
+}
+
+// Every public conversion instantiates for every built-in scalar (a build with
+// -mlong-double-64, where work_t<double> is double, compiles this file too).
+template <typename T>
+void instantiate_all() {
+  const Eigen::Matrix<T, 3, 1> r(T(0.1), T(0.2), T(0.3));
+  const UnitQuaternion<T> q = UnitQuaternion<T>::from_rotation_vector(r);
+  const RotationMatrix<T> R = RotationMatrix<T>::from_rotation_vector(r);
+  const EulerSequence seq("ZYX");
+  (void)q.to_rotation_matrix();
+  (void)q.to_rotation_vector();
+  (void)R.to_rotation_vector();
+  (void)UnitQuaternion<T>::from_rotation_matrix(R);
+  (void)UnitQuaternion<T>::slerp(q, UnitQuaternion<T>(), T(0.3));
+  (void)RotationMatrix<T>::nearest(R.matrix());
+  (void)euler_from_rotation_matrix(R, seq);
+  (void)euler_from_quaternion(q, seq);
+  (void)euler_to_rotation_matrix<T>(seq, r);
+  (void)euler_to_quaternion<T>(seq, r);
+  (void)wrap_to_pi(T(4));
+}
+
+TEST(Kernels, EveryScalarInstantiates) {
+  instantiate_all<float>();
+  instantiate_all<double>();
+  instantiate_all<long double>();
+}
+
+}  // namespace
