@@ -1,13 +1,18 @@
-# The rotkit command-line tool (binary: <build>/tools/rotkit). Each subcommand lives in its
-# own .cpp under rotkit/ and is registered from main.cpp (declarations in rotkit/common.hpp).
+# The rotkit command-line tool (binary: <build>/tools/rotkit): a small library (rotkit_cli_lib,
+# rotkit::cli::run in rotkit/cli.hpp; each subcommand in its own .cpp, declared in
+# rotkit/common.hpp) plus a main that hands it argv. The CLI fuzzer links the same library.
 find_package(CLI11 CONFIG REQUIRED)
 
-add_executable(rotkit_cli
-  rotkit/main.cpp
+add_library(rotkit_cli_lib STATIC
+  rotkit/run.cpp
   rotkit/convert.cpp
   rotkit/rates.cpp)
+target_include_directories(rotkit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rotkit)
+target_link_libraries(rotkit_cli_lib PUBLIC rotkit::rotkit CLI11::CLI11 PRIVATE rotkit_dev_flags)
+target_compile_definitions(rotkit_cli_lib PRIVATE ROTKIT_VERSION="${PROJECT_VERSION}")
+
+add_executable(rotkit_cli rotkit/main.cpp)
 set_target_properties(rotkit_cli PROPERTIES OUTPUT_NAME rotkit)
-target_link_libraries(rotkit_cli PRIVATE rotkit::rotkit rotkit_dev_flags CLI11::CLI11)
-target_compile_definitions(rotkit_cli PRIVATE ROTKIT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(rotkit_cli PRIVATE rotkit_cli_lib rotkit_dev_flags)
 
 install(TARGETS rotkit_cli)

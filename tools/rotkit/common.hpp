@@ -1,27 +1,35 @@
 // rotkit command-line tool — helpers shared by every subcommand.
 //
-// - cli_error: an error with its exit code (exit_usage = 2, exit_invalid = 3); main() prints
-//   "rotkit: error: <message>" on stderr and exits with the code.
+// - cli_error: an error with its exit code (exit_usage = 2, exit_invalid = 3); run() prints
+//   "rotkit: error: <message>" on the error stream and returns the code.
+// - Context: the output and error streams of one run() (cli.hpp).
 // - parse_number: strict decimal parsing (the whole token, no "1.5x", no hex, finite only).
 // - shortest: numbers in shortest round-trip form (std::to_chars), so printing loses nothing.
-// - JSON writing: a minimal object/array builder producing valid JSON (no NaN/Inf ever).
+// - require_finite_output: every number printed is checked (a result that overflows is
+//   invalid input, exit 3, never an "inf" on the output).
+// - JsonObject: the one JSON writer (one line, or one member per line), valid JSON only.
 // - register_*: one function per subcommand, each defined in its own .cpp file.
 //
-// Conventions of the numbers printed: docs/CONVENTIONS.md.
+// Conversion policy, validation and messages are the library's (rotkit/conversion.hpp);
+// conventions of the numbers printed: docs/CONVENTIONS.md.
 #pragma once
 
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <ostream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <system_error>
 #include <vector>
 
+#include <rotkit/conversion.hpp>
+
 namespace CLI {
 class App;
-}
+class Option;
+}  // namespace CLI
 
 namespace rotkit::cli {
 
@@ -33,8 +41,8 @@ enum exit_code : int {
   exit_invalid = 3,   ///< the values parse but are not acceptable (not a rotation, NaN/Inf, ...)
 };
 
-/// An error that ends the program with `code()`; what() is the message without the
-/// "rotkit: error: " prefix (main adds it).
+/// An error that ends the run with `code()`; what() is the message without the
+/// "rotkit: error: " prefix (run adds it).
 class cli_error : public std::runtime_error {
  public:
   cli_error(int code, const std::string& message) : std::runtime_error(message), code_(code) {}
@@ -49,14 +57,15 @@ inline cli_error usage_error(const std::string& message) { return cli_error(exit
 /// An invalid-input error (exit 3): the values are well-formed but unacceptable.
 inline cli_error invalid_input_error(const std::string& message) { return cli_error(exit_invalid, message); }
 
+/// The streams a subcommand prints to (run's `out` and `err`).
+struct Context {
+  std::ostream& out;
+  std::ostream& err;
+};
+
 /// Shortest decimal text that reads back to exactly `x` (std::to_chars), with −0 printed
 /// as 0. Non-finite values are printed as nan / inf (only ever used in messages).
-inline std::string shortest(double x) {
-  if (x == 0) x = 0.0;  // −0 → 0
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, x);
-  return std::string(buf, res.ptr);
-}
+inline std::string shortest(double x) { return rotkit::detail::number_text(x); }
 
 /// Parses one command-line number strictly: the whole token must be a decimal floating-point
 /// literal (optional sign, digits with optional '.', optional exponent), as read by
@@ -96,6 +105,46 @@ inline std::vector<std::string> split_commas(const std::string& s) {
   }
 }
 
+// ---- command-line tokens: negative non-finite values ------------------------------------
+//
+// CLI11 takes "-inf" or "-nan" for a short option, so that "--angles 1 -inf 2" would end the
+// option after one value. run() rewrites such tokens (before "--") into a protected form
+// that CLI11 takes as a value, and every value is restored before it is parsed, so that it is
+// refused as a non-finite value, named, like any other (exit 3). The marker starts with
+// "-0" (a negative number to CLI11) and contains a NUL byte, which no argv token can.
+
+/// "-inf", "-infinity", "-nan", "-nan(...)" in any case: a value a user meant, not an option.
+inline bool is_negative_non_finite(const std::string& token) {
+  std::string a;
+  for (const char c : token) a += static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+  return a == "-inf" || a == "-infinity" || a.rfind("-nan", 0) == 0;
+}
+inline const std::string& value_marker() {
+  static const std::string m("-0\0", 3);
+  return m;
+}
+/// The token as CLI11 is to see it.
+inline std::string protect_value(const std::string& token) { return value_marker() + token; }
+/// The token as typed: every marker removed (values and CLI11's messages).
+inline std::string restore_value(std::string s) {
+  for (auto p = s.find(value_marker()); p != std::string::npos; p = s.find(value_marker(), p)) s.erase(p, 3);
+  return s;
+}
+/// Makes an option restore its values before they are stored (see above).
+void restores_values(CLI::Option* option);
+
+// ---- output ------------------------------------------------------------------------------
+
+/// @throws cli_error exit_invalid if a number to be printed is NaN or Inf: the result
+///   overflows (e.g. huge rates, or rad/s that exceed the largest double in deg/s).
+inline void require_finite_output(const std::vector<double>& xs, const std::string& what, const std::string& unit) {
+  for (size_t n = 0; n < xs.size(); ++n)
+    if (!std::isfinite(xs[n]))
+      throw invalid_input_error("the result overflows: " + what + " value " + std::to_string(n + 1) + " is " +
+                                shortest(xs[n]) + " (" + unit + "), beyond the largest double (" +
+                                shortest(1.7976931348623157e308) + "); the input is too large for it");
+}
+
 /// A JSON string literal for `s` (quotes, backslashes and control characters escaped).
 inline std::string json_string(std::string_view s) {
   std::string out = "\"";
@@ -120,7 +169,7 @@ inline std::string json_string(std::string_view s) {
 }
 
 /// A JSON number in shortest round-trip form. @throws cli_error exit_internal for NaN/Inf
-/// (JSON has no such numbers; rotkit never produces them from valid input).
+/// (JSON has no such numbers; every printed number is checked before: require_finite_output).
 inline std::string json_number(double x) {
   if (!std::isfinite(x)) throw cli_error(exit_internal, "internal error: a non-finite number reached the JSON output");
   return shortest(x);
@@ -133,25 +182,33 @@ inline std::string json_array(const std::vector<double>& xs) {
   return out + "]";
 }
 
-/// A JSON object built member by member; values are JSON text (json_array, json_number,
-/// another JsonObject's str(), "true"/"false").
+/// The JSON writer: an object built member by member; values are JSON text (json_array,
+/// json_number, another JsonObject's str(), "true"/"false"). One line ({"a": 1, "b": 2}), or
+/// with `one_member_per_line` each member on its own line, indented by two spaces.
 class JsonObject {
  public:
+  explicit JsonObject(bool one_member_per_line = false) : multiline_(one_member_per_line) {}
   JsonObject& add(std::string_view key, const std::string& json_value) {
-    body_ += (body_.empty() ? "" : ", ") + json_string(key) + ": " + json_value;
+    body_ += (body_.empty() ? "" : multiline_ ? ",\n  " : ", ") + json_string(key) + ": " + json_value;
     return *this;
   }
-  std::string str() const { return "{" + body_ + "}"; }
+  std::string str() const { return multiline_ ? "{\n  " + body_ + "\n}" : "{" + body_ + "}"; }
 
  private:
+  bool multiline_;
   std::string body_;
 };
+
+/// A library exception's message for the user (no "rotkit::" prefix).
+inline std::string library_message(const rotkit::detail::message_parts& e) {
+  return rotkit::detail::pending::message_of(e);  // TEMPORARY: e.message() after merging main
+}
 
 // ---- subcommands (each defined in its own .cpp) ----------------------------------------
 
 /// `rotkit convert`: between rotation representations (convert.cpp).
-void register_convert(CLI::App& app);
+void register_convert(CLI::App& app, const Context& ctx);
 /// `rotkit rates`: Euler rates <-> angular velocity (rates.cpp).
-void register_rates(CLI::App& app);
+void register_rates(CLI::App& app, const Context& ctx);
 
 }  // namespace rotkit::cli

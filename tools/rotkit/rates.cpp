@@ -5,11 +5,13 @@
 //
 // Given an angular velocity (body or fixed frame) it prints the Euler rates Θ̇ = E(Θ)⁻¹ ω;
 // given the rates it prints ω_B = E_B(Θ) Θ̇ and ω_A = E_A(Θ) Θ̇. The inverse map refuses
-// configurations within the tolerance of gimbal lock (exit 3, with the distance to the lock).
-// Conventions: docs/CONVENTIONS.md §2–3; derivation: docs/kinematics.md.
+// configurations within the tolerance of gimbal lock (exit 3, with the distance to the lock);
+// a result that overflows (in rad/s, or in deg/s after the conversion) is refused too (exit 3).
+// Parse the arguments, call the library, check and print. Units: angles through deg_to_rad
+// (reduced modulo 360°), rates and angular velocities through deg_to_rad_linear (deg/s are
+// not reduced). Conventions: docs/CONVENTIONS.md §2–3; derivation: docs/kinematics.md.
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
-#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,44 +33,43 @@ struct RatesOptions {
   std::string tolerance;
 };
 
-std::string strip_library_prefix(const std::string& msg) {
-  if (msg.rfind("rotkit::", 0) != 0) return msg;
-  const auto colon = msg.find(": ");
-  return colon == std::string::npos ? msg : msg.substr(colon + 2);
-}
-
 Eigen::Vector3d parse3(const std::vector<std::string>& v, const std::string& flag) {
-  if (v.size() != 3)
-    throw usage_error(flag + " needs 3 values, got " + std::to_string(v.size()));
+  if (v.size() != 3) throw usage_error(flag + " needs 3 values, got " + std::to_string(v.size()));
   return Eigen::Vector3d(parse_number(v[0], flag + " value 1"), parse_number(v[1], flag + " value 2"),
                          parse_number(v[2], flag + " value 3"));
 }
 
-Eigen::Vector3d to_rad(const Eigen::Vector3d& v, bool deg) {
+Eigen::Vector3d angles_to_rad(const Eigen::Vector3d& v, bool deg) {
   return deg ? Eigen::Vector3d(deg_to_rad(v[0]), deg_to_rad(v[1]), deg_to_rad(v[2])) : v;
 }
-std::vector<double> from_rad(const Eigen::Vector3d& v, bool deg) {
-  if (!deg) return {v[0], v[1], v[2]};
-  return {rad_to_deg(v[0]), rad_to_deg(v[1]), rad_to_deg(v[2])};
+Eigen::Vector3d rates_to_rad(const Eigen::Vector3d& v, bool deg) {
+  return deg ? Eigen::Vector3d(deg_to_rad_linear(v[0]), deg_to_rad_linear(v[1]), deg_to_rad_linear(v[2])) : v;
+}
+/// A result in the output unit, checked: every number printed is finite.
+std::vector<double> output(const Eigen::Vector3d& v, bool deg, const std::string& what) {
+  const std::vector<double> out =
+      deg ? std::vector<double>{rad_to_deg(v[0]), rad_to_deg(v[1]), rad_to_deg(v[2])} : std::vector<double>{v[0], v[1], v[2]};
+  require_finite_output(out, what, deg ? "deg/s" : "rad/s");
+  return out;
 }
 
 std::string text_vector(const std::vector<double>& v) {
   return shortest(v[0]) + " " + shortest(v[1]) + " " + shortest(v[2]);
 }
 
-void run_rates(const RatesOptions& o) {
+void run_rates(const RatesOptions& o, const Context& ctx) {
   EulerSequence seq("ZYX");
   try {
     seq = EulerSequence(o.seq);
   } catch (const invalid_euler_sequence& e) {
-    throw usage_error("--seq: " + strip_library_prefix(e.what()));
+    throw usage_error("--seq: " + library_message(e));
   }
   const int given = !o.omega_body.empty() + !o.omega_fixed.empty() + !o.rates.empty();
   if (given != 1)
     throw usage_error(std::string(given == 0 ? "nothing to convert" : "more than one input") +
                       ": give exactly one of --omega-body X Y Z, --omega-fixed X Y Z (angular velocity -> Euler "
                       "rates) or --rates A B C (Euler rates -> angular velocity)");
-  const Eigen::Vector3d angles = to_rad(parse3(o.angles, "--angles"), o.deg);
+  const Eigen::Vector3d angles = angles_to_rad(parse3(o.angles, "--angles"), o.deg);
   double tol = euler_rate_lock_tolerance<double>();
   if (!o.tolerance.empty()) {
     tol = parse_number(o.tolerance, "--tolerance");
@@ -77,33 +78,35 @@ void run_rates(const RatesOptions& o) {
   const std::string unit = o.deg ? "deg/s" : "rad/s";
 
   if (!o.rates.empty()) {
-    const Eigen::Vector3d rates = to_rad(parse3(o.rates, "--rates"), o.deg);
-    const auto w_B = from_rad(angular_velocity_from_euler_rates(seq, angles, rates, VelocityFrame::body), o.deg);
-    const auto w_A = from_rad(angular_velocity_from_euler_rates(seq, angles, rates, VelocityFrame::fixed), o.deg);
+    const Eigen::Vector3d rates = rates_to_rad(parse3(o.rates, "--rates"), o.deg);
+    const auto w_B = output(angular_velocity_from_euler_rates(seq, angles, rates, VelocityFrame::body), o.deg, "omega_body");
+    const auto w_A =
+        output(angular_velocity_from_euler_rates(seq, angles, rates, VelocityFrame::fixed), o.deg, "omega_fixed");
     if (o.json) {
-      std::cout << JsonObject().add("omega_body", json_array(w_B)).add("omega_fixed", json_array(w_A)).str() << "\n";
+      ctx.out << JsonObject().add("omega_body", json_array(w_B)).add("omega_fixed", json_array(w_A)).str() << "\n";
     } else {
-      std::cout << "omega_body  (" << unit << ", moving frame): " << text_vector(w_B) << "\n"
-                << "omega_fixed (" << unit << ", fixed frame):  " << text_vector(w_A) << "\n";
+      ctx.out << "omega_body  (" << unit << ", moving frame): " << text_vector(w_B) << "\n"
+              << "omega_fixed (" << unit << ", fixed frame):  " << text_vector(w_A) << "\n";
     }
     return;
   }
 
   const bool body = !o.omega_body.empty();
   const VelocityFrame frame = body ? VelocityFrame::body : VelocityFrame::fixed;
-  const Eigen::Vector3d w = to_rad(parse3(body ? o.omega_body : o.omega_fixed, body ? "--omega-body" : "--omega-fixed"), o.deg);
+  const Eigen::Vector3d w =
+      rates_to_rad(parse3(body ? o.omega_body : o.omega_fixed, body ? "--omega-body" : "--omega-fixed"), o.deg);
   Eigen::Vector3d rates;
   try {
     rates = euler_rates_from_angular_velocity(seq, angles, w, frame, tol);
   } catch (const singular_configuration& e) {
-    throw invalid_input_error("singular configuration: " + strip_library_prefix(e.what()));
+    throw invalid_input_error("singular configuration: " + library_message(e));
   }
-  const auto r = from_rad(rates, o.deg);
+  const auto r = output(rates, o.deg, "rates");
   if (o.json) {
-    std::cout << JsonObject().add("rates", json_array(r)).str() << "\n";
+    ctx.out << JsonObject().add("rates", json_array(r)).str() << "\n";
   } else {
-    std::cout << "rates (" << seq.to_string() << ", " << unit << ", in the order of the angles): " << text_vector(r)
-              << "\n";
+    ctx.out << "rates (" << seq.to_string() << ", " << unit << ", in the order of the angles): " << text_vector(r)
+            << "\n";
   }
 }
 
@@ -125,21 +128,23 @@ Exit codes: 0 ok, 2 usage error, 3 invalid input (including gimbal lock).)";
 
 }  // namespace
 
-void register_rates(CLI::App& app) {
+void register_rates(CLI::App& app, const Context& ctx) {
   auto opts = std::make_shared<RatesOptions>();
   CLI::App* sub = app.add_subcommand("rates", "Euler rates <-> angular velocity for any Euler sequence");
-  sub->add_option("--seq", opts->seq, "Euler sequence, e.g. ZYX (intrinsic) or zxz (extrinsic)")->required();
-  sub->add_option("--angles", opts->angles, "The three Euler angles")->required()->expected(3);
-  sub->add_option("--omega-body", opts->omega_body, "Angular velocity in the moving (body) frame -> Euler rates")
-      ->expected(3);
-  sub->add_option("--omega-fixed", opts->omega_fixed, "Angular velocity in the fixed frame -> Euler rates")->expected(3);
-  sub->add_option("--rates", opts->rates, "Euler rates -> angular velocity in both frames")->expected(3);
+  restores_values(sub->add_option("--seq", opts->seq, "Euler sequence, e.g. ZYX (intrinsic) or zxz (extrinsic)")->required());
+  restores_values(sub->add_option("--angles", opts->angles, "The three Euler angles")->required()->expected(3));
+  restores_values(
+      sub->add_option("--omega-body", opts->omega_body, "Angular velocity in the moving (body) frame -> Euler rates")
+          ->expected(3));
+  restores_values(
+      sub->add_option("--omega-fixed", opts->omega_fixed, "Angular velocity in the fixed frame -> Euler rates")->expected(3));
+  restores_values(sub->add_option("--rates", opts->rates, "Euler rates -> angular velocity in both frames")->expected(3));
   sub->add_flag("--deg", opts->deg, "Angles in degrees, rates and angular velocities in deg/s (in and out)");
   sub->add_flag("--json", opts->json, "Print one JSON object");
-  sub->add_option("--tolerance", opts->tolerance,
-                  "Refuse when the middle angle is within this many radians of gimbal lock (default sqrt(eps))");
+  restores_values(sub->add_option("--tolerance", opts->tolerance,
+                                  "Refuse when the middle angle is within this many radians of gimbal lock (default sqrt(eps))"));
   sub->footer(rates_footer);
-  sub->callback([opts] { run_rates(*opts); });
+  sub->callback([opts, ctx] { run_rates(*opts, ctx); });
 }
 
 }  // namespace rotkit::cli
