@@ -33,19 +33,25 @@ foreach(t ${ROTKIT_FUZZ_TARGETS})
   target_link_options(${t} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()
 
-# The command-line tool (tools/rotkit): its sources are compiled in with main renamed, so the
-# target drives the real CLI11 application in-process (fuzz_cli.cpp). Built when CLI11 is
-# available and the tool's sources exist.
-file(GLOB ROTKIT_CLI_SOURCES ${ROTKIT_ROOT}/tools/rotkit/*.cpp)
+# The command-line tool (tools/rotkit): its library part (rotkit_cli_lib: run.cpp and the
+# subcommands, everything but main.cpp) is built here with the fuzz flags, and fuzz_cli calls
+# rotkit::cli::run(args, out, err) in-process (fuzz_cli.cpp). Built when CLI11 is available and
+# the tool's sources exist.
+set(ROTKIT_CLI_DIR ${ROTKIT_ROOT}/tools/rotkit)
 find_package(CLI11 CONFIG QUIET)
-if(CLI11_FOUND AND ROTKIT_CLI_SOURCES)
-  add_executable(fuzz_cli fuzz_cli.cpp ${ROTKIT_CLI_SOURCES})
-  target_compile_features(fuzz_cli PRIVATE cxx_std_17)
-  target_include_directories(fuzz_cli PRIVATE ${ROTKIT_ROOT}/include ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(fuzz_cli PRIVATE Eigen3::Eigen CLI11::CLI11)
+if(CLI11_FOUND AND EXISTS ${ROTKIT_CLI_DIR}/cli.hpp)
+  add_library(rotkit_cli_lib STATIC ${ROTKIT_CLI_DIR}/run.cpp ${ROTKIT_CLI_DIR}/convert.cpp ${ROTKIT_CLI_DIR}/rates.cpp)
+  target_compile_features(rotkit_cli_lib PUBLIC cxx_std_17)
+  target_include_directories(rotkit_cli_lib PUBLIC ${ROTKIT_ROOT}/include ${ROTKIT_CLI_DIR})
+  target_link_libraries(rotkit_cli_lib PUBLIC Eigen3::Eigen CLI11::CLI11)
+  target_compile_definitions(rotkit_cli_lib PRIVATE ROTKIT_VERSION="fuzz")
+  target_compile_options(rotkit_cli_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                         -fno-omit-frame-pointer -Wall -Wextra -Wpedantic -Werror)
+
+  add_executable(fuzz_cli fuzz_cli.cpp)
+  target_include_directories(fuzz_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fuzz_cli PRIVATE rotkit_cli_lib)
   target_compile_options(fuzz_cli PRIVATE ${ROTKIT_FUZZ_FLAGS})
   target_link_options(fuzz_cli PRIVATE -fsanitize=fuzzer,address,undefined)
-  set_source_files_properties(${ROTKIT_ROOT}/tools/rotkit/main.cpp PROPERTIES COMPILE_DEFINITIONS
-                              "main=rotkit_cli_main;ROTKIT_VERSION=\"fuzz\"")
   list(APPEND ROTKIT_FUZZ_TARGETS fuzz_cli)
 endif()

@@ -1,7 +1,7 @@
 // libFuzzer target: the rotkit command-line tool's number and argument parsing
-// (tools/rotkit: parse_number in common.hpp, the CLI11 application of main.cpp with its
-// subcommands). main.cpp is compiled into this target with main renamed to
-// rotkit_cli_main (fuzz/CMakeLists.txt), and std::cout / std::cerr are captured.
+// (tools/rotkit: parse_number in common.hpp, the CLI11 application of run.cpp with its
+// subcommands). The target links the tool's library part (rotkit_cli_lib, fuzz/CMakeLists.txt)
+// and calls rotkit::cli::run(args, out, err) with string streams.
 //
 // Input: a mode byte, then
 //  mode 0: one token for parse_number;
@@ -23,10 +23,9 @@
 #include <sstream>
 #include <vector>
 
-#include "../tools/rotkit/common.hpp"
+#include "cli.hpp"
+#include "common.hpp"
 #include "fuzz_common.hpp"
-
-int rotkit_cli_main(int argc, char** argv);
 
 using fuzz::eps;
 using fuzz::ld;
@@ -95,24 +94,13 @@ struct Run {
 };
 
 Run run_cli(const std::vector<std::string>& args) {
-  std::vector<std::string> storage = {"rotkit"};
-  storage.insert(storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& s : storage) argv.push_back(s.data());
-  argv.push_back(nullptr);
   std::ostringstream out, err;
-  auto* old_out = std::cout.rdbuf(out.rdbuf());
-  auto* old_err = std::cerr.rdbuf(err.rdbuf());
   int rc = -1;
   try {
-    rc = rotkit_cli_main(static_cast<int>(storage.size()), argv.data());
+    rc = rotkit::cli::run(args, out, err);
   } catch (...) {
-    std::cout.rdbuf(old_out);
-    std::cerr.rdbuf(old_err);
-    fuzz::fail("an exception escaped the CLI's main");
+    fuzz::fail("an exception escaped rotkit::cli::run");
   }
-  std::cout.rdbuf(old_out);
-  std::cerr.rdbuf(old_err);
   return {rc, out.str(), err.str()};
 }
 
