@@ -13,6 +13,10 @@ set_tests_properties(unit PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261212 max_su
 # The command-line tool, driven as a user would (exit codes, text and JSON output).
 if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:rotkit_cli>)
+  add_test(NAME cli_rates COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_rates.py $<TARGET_FILE:rotkit_cli>)
+  # issue 7: the bad input that used to get through the CLI, over sequences, formats and magnitudes
+  add_test(NAME cli_bad_input
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input_cli.py $<TARGET_FILE:rotkit_cli>)
 endif()
 
 # find_package(rotkit) from a fresh install prefix, and add_subdirectory from the source tree.

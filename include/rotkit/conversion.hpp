@@ -69,7 +69,7 @@ enum class ConversionStatus {
   // the values:
   non_finite,           ///< a value is NaN or Inf
   not_a_rotation,       ///< matrix not orthonormal within orthonormality_tolerance (`project` repairs it)
-  reflection,           ///< matrix with det <= 0: a reflection or singular (nothing repairs it)
+  reflection,           ///< matrix with det < 0: a reflection (nothing repairs it)
   projection_failed,    ///< `project`: RotationMatrix::nearest refused (zero, rank-deficient, reflection)
   zero_quaternion,      ///< the quaternion is zero (`normalize` cannot fix it)
   non_unit_quaternion,  ///< |‖q‖ − 1| > unit_norm_tolerance (`normalize` repairs it)
@@ -233,8 +233,8 @@ std::string conversion_message(const Representation& in, const ConversionDiagnos
                                    number_text(orthonormality_tolerance<T>()) + "), det M = " +
                                    number_text(d.defect.determinant);
       if (d.status == ConversionStatus::reflection)
-        return "the matrix is not a rotation: " + measured + "; det <= 0 means it is (close to) a reflection or "
-               "singular, which " + project + " cannot turn into a rotation. Check the handedness of its axes "
+        return "the matrix is not a rotation: " + measured + "; det < 0 means it is (close to) a reflection, "
+               "which " + project + " cannot turn into a rotation. Check the handedness of its axes "
                "(e.g. a flipped sign) and the row-major order";
       return "the matrix is not a rotation: it is not orthonormal, " + measured + ". Pass " + project +
              " to use the nearest rotation (the distance moved is reported), or give the entries to full double "
@@ -313,8 +313,10 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
           const RotationDefect<T> d = RotationMatrix<T>::measure(M);
           if (!d.is_rotation(orthonormality_tolerance<T>())) {
             if (diag) diag->defect = d;
-            return detail::fail(diag, detail::value_of(d.determinant) <= 0 ? ConversionStatus::reflection
-                                                                           : ConversionStatus::not_a_rotation);
+            // Only a negative determinant is a reflection; a positive, zero (underflowed) or NaN
+            // (overflowed) one leaves the repair to nearest(), which refuses what it cannot repair.
+            return detail::fail(diag, detail::value_of(d.determinant) < 0 ? ConversionStatus::reflection
+                                                                          : ConversionStatus::not_a_rotation);
           }
           rot.R_AB = RotationMatrix<T>(M);
         }

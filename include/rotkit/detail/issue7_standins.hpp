@@ -39,7 +39,12 @@ Eigen::Matrix<T, 3, 1> rotation_vector_deg_to_rad(const Eigen::Matrix<T, 3, 1>& 
 template <typename T>
 Eigen::Matrix<T, 3, 1> rotation_vector_rad_to_deg(const Eigen::Matrix<T, 3, 1>& r_rad) {
   Eigen::Matrix<T, 3, 1> d(rad_to_deg(r_rad[0]), rad_to_deg(r_rad[1]), rad_to_deg(r_rad[2]));
-  for (int k = 0; k < 8 && detail::norm3(d[0], d[1], d[2]) > T(180); ++k)
+  const auto too_long = [&d] {
+    long double s = 0;
+    for (int i = 0; i < 3; ++i) s += static_cast<long double>(d[i]) * static_cast<long double>(d[i]);
+    return s > 32400.0L;
+  };
+  for (int k = 0; k < 8 && too_long(); ++k)
     for (int i = 0; i < 3; ++i) d[i] = std::nextafter(d[i], T(0));
   return d;
 }
