@@ -39,7 +39,6 @@
 
 #include "angles.hpp"
 #include "axis_angle.hpp"
-#include "detail/issue7_standins.hpp"  // TEMPORARY (engine branch): see that file
 #include "detail/numeric.hpp"
 #include "errors.hpp"
 #include "euler.hpp"
@@ -76,7 +75,9 @@ enum class ConversionStatus {
   zero_axis,            ///< the axis is zero (`normalize` cannot fix it)
   non_unit_axis,        ///< |‖axis‖ − 1| > unit_norm_tolerance (`normalize` repairs it)
   norm_overflow,        ///< `normalize` / `project`: the norm or distance to report exceeds the largest double
-  overflow,             ///< finite values whose conversion overflows (e.g. angle × axis near 1.8e308)
+  overflow,             ///< finite values the library refuses to convert: the result overflows (e.g. a
+                        ///< rotation vector near 1.8e308 long), or its angle cannot be determined
+                        ///< (a rotation vector in degrees beyond ~1e23° long)
 };
 
 /// The status as an identifier ("ok", "not_a_rotation", ...), for logs and bindings.
@@ -115,7 +116,7 @@ struct ConversionDiagnostic {
   T norm{0};                     ///< non_unit_*, norm_overflow of a quaternion or axis: its norm
   std::size_t value_count = 0;   ///< wrong_value_count: the number given
   int value_index = -1;          ///< non_finite: the first non-finite value (0-based)
-  std::string library_message;   ///< projection_failed, overflow: the library's message()
+  std::string library_message;   ///< projection_failed, overflow: the library's message() (no prefix)
 };
 
 /// How a front end spells the options in messages (the CLI's flags by default; a binding
@@ -300,7 +301,7 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
           try {
             rot.R_AB = RotationMatrix<T>::nearest(M);
           } catch (const not_a_rotation& e) {
-            if (diag) diag->library_message = detail::pending::message_of(e);
+            if (diag) diag->library_message = e.message();
             return detail::fail(diag, ConversionStatus::projection_failed);
           }
           const Matrix3 D = M - rot.R_AB.matrix();
@@ -313,10 +314,10 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
           const RotationDefect<T> d = RotationMatrix<T>::measure(M);
           if (!d.is_rotation(orthonormality_tolerance<T>())) {
             if (diag) diag->defect = d;
-            // Only a negative determinant is a reflection; a positive, zero (underflowed) or NaN
-            // (overflowed) one leaves the repair to nearest(), which refuses what it cannot repair.
-            return detail::fail(diag, detail::value_of(d.determinant) < 0 ? ConversionStatus::reflection
-                                                                          : ConversionStatus::not_a_rotation);
+            // Only a negative determinant (measure's reliable sign) is a reflection; a positive or
+            // zero one leaves the repair to nearest(), which refuses what it cannot repair.
+            return detail::fail(diag, d.determinant_sign < 0 ? ConversionStatus::reflection
+                                                             : ConversionStatus::not_a_rotation);
           }
           rot.R_AB = RotationMatrix<T>(M);
         }
@@ -359,7 +360,7 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
         if (diag) diag->norm = n;
         AxisAngle<T> aa;
         try {
-          aa = o.normalize ? detail::pending::axis_angle_normalized(axis, angle) : AxisAngle<T>(axis, angle);
+          aa = o.normalize ? AxisAngle<T>::normalized(axis, angle) : AxisAngle<T>(axis, angle);
         } catch (const invalid_input&) {
           return detail::fail(diag, detail::value_of(n) == 0 ? ConversionStatus::zero_axis
                                                              : ConversionStatus::non_unit_axis);
@@ -381,14 +382,14 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
       }
       case RepresentationKind::rpy: {
         const T roll = ang(values[0]), pitch = ang(values[1]), yaw = ang(values[2]);
-        rot.q_AB = euler_to_quaternion(in.sequence(), Vector3(yaw, pitch, roll));  // rpy is ZYX reversed
+        rot.q_AB = euler_to_quaternion(sequences::ZYX, Vector3(yaw, pitch, roll));  // rpy is ZYX reversed
         rot.R_AB = rpy(roll, pitch, yaw);
         return ConversionStatus::ok;
       }
     }
   } catch (const invalid_input& e) {
     // Finite values that the library refuses: their conversion overflows (e.g. angle × axis).
-    if (diag) diag->library_message = detail::pending::message_of(e);
+    if (diag) diag->library_message = e.message();
     return detail::fail(diag, ConversionStatus::overflow);
   }
   return detail::fail(diag, ConversionStatus::overflow);  // unreachable: every kind is handled
@@ -451,20 +452,16 @@ ConversionStatus try_write_rotation(const Representation& out, const ConvertedRo
                                        : euler_from_quaternion(rot.q_AB, out.sequence(), o.policy));
         break;
       case RepresentationKind::rpy: {
-        if (rot.from_matrix()) {
-          put_solution(to_rpy(rot.R_AB, o.policy));
-        } else {
-          // rpy (roll, pitch, yaw) is ZYX (yaw, pitch, roll): the ZYX solution, reversed.
-          EulerSolution<T> s = euler_from_quaternion(rot.q_AB, out.sequence(), o.policy);
-          s.angles = Vector3(s.angles[2], s.angles[1], s.angles[0]);
-          s.alternate = Vector3(s.alternate[2], s.alternate[1], s.alternate[0]);
-          put_solution(s);
-        }
+        const RollPitchYaw<T> s = rot.from_matrix() ? to_rpy(rot.R_AB, o.policy) : to_rpy(rot.q_AB, o.policy);
+        put3(s.vector());
+        const Vector3 alt = s.alternate.vector();
+        for (int n = 0; n < 3; ++n) result.alternate[static_cast<std::size_t>(n)] = out_ang(alt[n]);
+        result.gimbal_lock = s.gimbal_lock;
         break;
       }
     }
   } catch (const invalid_input& e) {
-    if (diag) diag->library_message = detail::pending::message_of(e);
+    if (diag) diag->library_message = e.message();
     return detail::fail(diag, ConversionStatus::overflow);
   }
   for (int n = 0; n < result.count; ++n)

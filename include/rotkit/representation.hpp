@@ -25,7 +25,6 @@
 #include <string_view>
 #include <vector>
 
-#include "detail/issue7_standins.hpp"  // TEMPORARY (engine branch): see that file
 #include "errors.hpp"
 #include "euler.hpp"
 
@@ -248,7 +247,7 @@ inline Representation::LookupResult Representation::lookup(std::string_view name
       r.status = Lookup::found;
     } catch (const invalid_euler_sequence& e) {
       r.status = Lookup::invalid_sequence;
-      r.message = detail::pending::message_of(e);  // TEMPORARY: e.message() after merging main
+      r.message = e.message();
     }
   }
   return r;

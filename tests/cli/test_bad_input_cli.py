@@ -282,11 +282,20 @@ for fmt in ("quat-wxyz", "quat-xyzw"):
 o = ok_json("convert", "--from", "quat-wxyz", "--to", "quat-wxyz", "--json", "--", 1.0000000000000284, 0, 0, 0)
 if o:
     check(o["quat-wxyz"] == [1, 0, 0, 0], f"1.0000000000000284 0 0 0 written as {o['quat-wxyz']}")
-for args in (["axis-angle", 1.00000000000002, 0, 0, 1.7976931348623157e308],
-             ["axis-angle", 0, 0, 1.00000000000001, -1.7976931348623157e308],
-             ["rotvec", 1.7e308, 1.7e308, 0], ["rotvec", -1.5e308, 1.5e308, 0]):
+# finite input whose conversion the library refuses: its message, without a prefix
+for args in (["rotvec", 1.7e308, 1.7e308, 0], ["rotvec", -1.5e308, 1.5e308, 0], ["rotvec", 1e300, -1e300, 1e300, "--deg"]):
     for to in ("matrix", "quat-wxyz,rpy"):
-        refused(3, ["convert", "--from", args[0], "--to", to, "--", *args[1:]])
+        refused(3, ["convert", "--from", args[0], "--to", to, *args[4:], "--", *args[1:4]])
+# an axis within tolerance with the largest finite angle: the rotation about its direction by that angle
+for axis, unit in (((1.00000000000002, 0, 0), (1, 0, 0)), ((0, 0, 1.00000000000001), (0, 0, 1))):
+    for angle in (1.7976931348623157e308, -1.7976931348623157e308):
+        o1 = ok_json("convert", "--from", "axis-angle", "--to", "matrix,quat-wxyz", "--json", "--", *axis, angle)
+        o2 = ok_json("convert", "--from", "axis-angle", "--to", "matrix,quat-wxyz", "--json", "--", *unit, angle)
+        if o1 and o2:
+            check(max_diff(o1["matrix"], o2["matrix"]) < 4e-16, f"axis {axis} angle {angle}: {o1} vs {o2}")
+# --project's refusal of a reflection names no library function
+for k in (1, 1e200, 1e-200):
+    refused(3, ["convert", "--from", "matrix", "--to", "rpy", "--project", "--", k, 0, 0, 0, k, 0, 0, 0, -k], "reflection")
 
 print(f"{checks} checks, {len(failures)} failed")
 sys.exit(1 if failures else 0)

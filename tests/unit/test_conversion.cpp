@@ -197,10 +197,22 @@ TEST(Conversion, ValueStatusesAndMessages) {
   EXPECT_TRUE(contains(message("axis-angle", {1, 1, 0, 0.5}), "‖axis‖ = 1.4142135623730951"));
   EXPECT_EQ(read("axis-angle", {1.5e308, 1.5e308, 0, 1}, normalize).status, ConversionStatus::norm_overflow);
   // finite values whose conversion overflows: the library's message, no prefix
-  r = read("axis-angle", {1.00000000000002, 0, 0, 1.7976931348623157e308});
+  r = read("rotvec", {1.7e308, 1.7e308, 0});
   EXPECT_EQ(r.status, ConversionStatus::overflow);
-  EXPECT_FALSE(contains(conversion_message(rep("axis-angle"), r.diag), "rotkit::"));
-  EXPECT_FALSE(conversion_message(rep("axis-angle"), r.diag).empty());
+  EXPECT_FALSE(contains(conversion_message(rep("rotvec"), r.diag), "rotkit::"));
+  EXPECT_TRUE(contains(conversion_message(rep("rotvec"), r.diag), "overflows"));
+  // any finite axis-angle angle is reduced exactly (from_axis_angle): DBL_MAX about x is accepted
+  EXPECT_EQ(read("axis-angle", {1.00000000000002, 0, 0, 1.7976931348623157e308}).status, ConversionStatus::ok);
+  // a rotation vector in degrees too long for its length modulo 360° to be known
+  const ConversionOptions deg{true, false, false, GimbalLockPolicy::zero_first};
+  r = read("rotvec", {1e300, 1e300, 1e300}, deg);
+  EXPECT_EQ(r.status, ConversionStatus::overflow);
+  EXPECT_TRUE(contains(conversion_message(rep("rotvec"), r.diag), "axis-angle"));
+  EXPECT_FALSE(contains(conversion_message(rep("rotvec"), r.diag), "rotkit::"));
+  // --project's refusal names no function
+  r = read("matrix", {1, 0, 0, 0, 1, 0, 0, 0, -1}, project);
+  EXPECT_EQ(r.status, ConversionStatus::projection_failed);
+  EXPECT_EQ(conversion_message(rep("matrix"), r.diag).rfind("--project cannot repair this matrix: det = -1 < 0", 0), 0u);
   // every message of a failure is prefix-free and not "ok"
   for (const char* n : {"matrix", "quat-wxyz", "axis-angle"}) {
     Read f = read(n, std::vector<double>(static_cast<size_t>(rep(n).value_count()), 0.0));
@@ -254,8 +266,10 @@ TEST(Conversion, PathsAreTheLibrarys) {
   Read rm = read("matrix", m);
   ASSERT_EQ(rm.status, ConversionStatus::ok);
   EXPECT_TRUE(rm.rot.from_matrix());
-  const EulerSolution<double> sr = to_rpy(R);
-  EXPECT_EQ(values(write_rotation(rep("rpy"), rm.rot, o)), (std::vector<double>{sr.angles[0], sr.angles[1], sr.angles[2]}));
+  const RollPitchYaw<double> sr = to_rpy(R);
+  EXPECT_EQ(values(write_rotation(rep("rpy"), rm.rot, o)), (std::vector<double>{sr.roll, sr.pitch, sr.yaw}));
+  const RollPitchYaw<double> sq = to_rpy(q);
+  EXPECT_EQ(values(p), (std::vector<double>{sq.roll, sq.pitch, sq.yaw}));
   const Eigen::Vector3d r_R = R.to_rotation_vector();
   EXPECT_EQ(values(write_rotation(rep("rotvec"), rm.rot, o)), (std::vector<double>{r_R[0], r_R[1], r_R[2]}));
   // degrees: Euler angles through deg_to_rad / rad_to_deg

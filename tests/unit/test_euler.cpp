@@ -163,8 +163,8 @@ TEST(EulerLecture, ZYXGimbalLockRule) {
       // rpy reports the same lock with yaw (the first angle of "ZYX") zero.
       const auto rp = rotkit::to_rpy(R);
       EXPECT_TRUE(rp.gimbal_lock);
-      EXPECT_EQ(rp.angles[2], 0.0);
-      EXPECT_EQ(rp.angles[0], sol.angles[2]);
+      EXPECT_EQ(rp.yaw, 0.0);
+      EXPECT_EQ(rp.roll, sol.angles[2]);
     }
   }
 }
@@ -180,6 +180,31 @@ TEST(EulerLecture, OrderMatters) {
 
 // =======================================================================================
 // Sequences.
+
+TEST(EulerSequence, NamedConstantsAreTheParsedSequences) {
+  namespace sq = rotkit::sequences;
+  const EulerSequence named[24] = {sq::XYZ, sq::YZX, sq::ZXY, sq::XZY, sq::ZYX, sq::YXZ, sq::ZXZ, sq::XYX,
+                                   sq::YZY, sq::ZYZ, sq::XZX, sq::YXY, sq::xyz, sq::yzx, sq::zxy, sq::xzy,
+                                   sq::zyx, sq::yxz, sq::zxz, sq::xyx, sq::yzy, sq::zyz, sq::xzx, sq::yxy};
+  for (size_t n = 0; n < 24; ++n) {
+    EXPECT_EQ(named[n], EulerSequence(ref::all_sequences()[n])) << ref::all_sequences()[n];
+    EXPECT_EQ(named[n].to_string(), ref::all_sequences()[n]);
+    EXPECT_EQ(named[n], EulerSequence::all()[n]);
+  }
+  static_assert(sq::ZYX.reversed() == sq::xyz && sq::zxz.reversed() == sq::ZXZ);
+  constexpr EulerSequence parsed("yzy");
+  static_assert(parsed == sq::yzy && parsed.is_proper_euler() && parsed.axis(1) == 2);
+  // The refusal carries its parts apart; what() is unchanged.
+  try {
+    const EulerSequence bad("ZZX");
+    (void)bad;
+    FAIL();
+  } catch (const rotkit::invalid_euler_sequence& e) {
+    EXPECT_EQ(e.function(), "EulerSequence");
+    EXPECT_EQ(std::string(e.what()), "rotkit::EulerSequence: " + e.message());
+    EXPECT_EQ(e.message().rfind("\"ZZX\" is not an Euler sequence: the axis 'Z' appears at positions 1 and 2", 0), 0u);
+  }
+}
 
 TEST(EulerSequence, ParsesAll24AndAnswersQueries) {
   const auto all = EulerSequence::all();
@@ -480,7 +505,10 @@ TEST(Angles, DegreeHelpers) {
   for (int n = 0; n < 500; ++n) {
     const double deg = rng.uniform(-720, 720);
     const ld e = static_cast<ld>(deg) * ref::pi / 180;
-    EXPECT_LE(std::fabs(rotkit::deg_to_rad(deg) - e), std::fabs(e) * eps / 2 + 1e-300) << deg;  // correctly rounded
+    EXPECT_LE(std::fabs(rotkit::deg_to_rad_linear(deg) - e), std::fabs(e) * eps / 2 + 1e-300) << deg;  // correctly rounded
+    // deg_to_rad reduces modulo 360° first (exact: fmod), then rounds once.
+    const ld er = static_cast<ld>(std::fmod(deg, 360.0)) * ref::pi / 180;
+    EXPECT_LE(std::fabs(rotkit::deg_to_rad(deg) - er), std::fabs(er) * eps / 2 + 1e-300) << deg;
     const double rad = rng.uniform(-10, 10);
     EXPECT_LE(std::fabs(rotkit::rad_to_deg(rad) - static_cast<ld>(rad) * 180 / ref::pi), std::fabs(rad) * 180 / ref::pi * eps);
   }
@@ -520,21 +548,39 @@ TEST(Euler, RollPitchYaw) {
     EXPECT_LE(ref::rotation_error(E, R.matrix()), 4 * eps);
     const auto s = rotkit::to_rpy(R);
     EXPECT_FALSE(s.gimbal_lock);
-    EXPECT_LE(ref::angle_diff(s.angles[0], roll), (4 + 4 / std::cos(pitch)) * eps);
-    EXPECT_LE(std::fabs(s.angles[1] - pitch), 4 * eps);
-    EXPECT_LE(ref::angle_diff(s.angles[2], yaw), (4 + 4 / std::cos(pitch)) * eps);
-    // The alternate, reordered the same way.
-    const ref::Mat3 A = ref::axis_matrix(2, s.alternate[2]) * ref::axis_matrix(1, s.alternate[1]) *
-                        ref::axis_matrix(0, s.alternate[0]);
+    EXPECT_LE(ref::angle_diff(s.roll, roll), (4 + 4 / std::cos(pitch)) * eps);
+    EXPECT_LE(std::fabs(s.pitch - pitch), 4 * eps);
+    EXPECT_LE(ref::angle_diff(s.yaw, yaw), (4 + 4 / std::cos(pitch)) * eps);
+    // The alternate, with its angles named the same way.
+    const ref::Mat3 A = ref::axis_matrix(2, s.alternate.yaw) * ref::axis_matrix(1, s.alternate.pitch) *
+                        ref::axis_matrix(0, s.alternate.roll);
     EXPECT_LE(ref::rotation_error(E, A), 8 * eps);
     const auto z = rotkit::euler_from_rotation_matrix(R, EulerSequence("ZYX"));
-    EXPECT_EQ(s.angles, V3(z.angles[2], z.angles[1], z.angles[0]));
+    EXPECT_EQ(s.vector(), V3(z.angles[2], z.angles[1], z.angles[0]));
+    EXPECT_EQ(s.alternate.vector(), V3(z.alternate[2], z.alternate[1], z.alternate[0]));
+    // rpy() of the named angles reproduces the rotation, for both solutions.
+    EXPECT_LE(ref::rotation_error(E, rotkit::rpy(s).matrix()), 8 * eps);
+    EXPECT_LE(ref::rotation_error(E, rotkit::rpy(s.alternate).matrix()), 8 * eps);
+    // The quaternion overload is the direct "ZYX" quaternion extraction, named.
+    const auto q = rotkit::UnitQuaterniond::from_rotation_matrix(R);
+    const auto sq = rotkit::to_rpy(q);
+    const auto zq = rotkit::euler_from_quaternion(q, EulerSequence("ZYX"));
+    EXPECT_EQ(sq.vector(), V3(zq.angles[2], zq.angles[1], zq.angles[0]));
+    EXPECT_EQ(sq.alternate.vector(), V3(zq.alternate[2], zq.alternate[1], zq.alternate[0]));
+    EXPECT_EQ(sq.gimbal_lock, zq.gimbal_lock);
   }
   // rpy with the zero_third policy at lock: roll (the third angle of "ZYX") zero.
   const auto t = rotkit::to_rpy(rotkit::rpy(0.3, ref::half_pi_d, 0.2), GimbalLockPolicy::zero_third);
   EXPECT_TRUE(t.gimbal_lock);
-  EXPECT_EQ(t.angles[0], 0.0);
-  EXPECT_NEAR(t.angles[2], 0.2 - 0.3, 4 * eps);
+  EXPECT_EQ(t.roll, 0.0);
+  EXPECT_NEAR(t.yaw, 0.2 - 0.3, 4 * eps);
+  // The alternate at lock is the other policy's solution (yaw zero).
+  EXPECT_EQ(t.alternate.yaw, 0.0);
+  const auto tq = rotkit::to_rpy(rotkit::UnitQuaterniond::from_rotation_matrix(rotkit::rpy(0.3, ref::half_pi_d, 0.2)),
+                                 GimbalLockPolicy::zero_third);
+  EXPECT_TRUE(tq.gimbal_lock);
+  EXPECT_EQ(tq.roll, 0.0);
+  EXPECT_NEAR(tq.yaw, 0.2 - 0.3, 4 * eps);
 }
 
 TEST(Euler, LockDistance) {

@@ -201,7 +201,7 @@ class JsonObject {
 
 /// A library exception's message for the user (no "rotkit::" prefix).
 inline std::string library_message(const rotkit::detail::message_parts& e) {
-  return rotkit::detail::pending::message_of(e);  // TEMPORARY: e.message() after merging main
+  return e.message();
 }
 
 // ---- subcommands (each defined in its own .cpp) ----------------------------------------

@@ -79,9 +79,9 @@ void run_rates(const RatesOptions& o, const Context& ctx) {
 
   if (!o.rates.empty()) {
     const Eigen::Vector3d rates = rates_to_rad(parse3(o.rates, "--rates"), o.deg);
-    const auto w_B = output(angular_velocity_from_euler_rates(seq, angles, rates, VelocityFrame::body), o.deg, "omega_body");
+    const auto w_B = output(angular_velocity_from_euler_rates_body(seq, angles, rates), o.deg, "omega_body");
     const auto w_A =
-        output(angular_velocity_from_euler_rates(seq, angles, rates, VelocityFrame::fixed), o.deg, "omega_fixed");
+        output(angular_velocity_from_euler_rates_fixed(seq, angles, rates), o.deg, "omega_fixed");
     if (o.json) {
       ctx.out << JsonObject().add("omega_body", json_array(w_B)).add("omega_fixed", json_array(w_A)).str() << "\n";
     } else {
@@ -92,12 +92,12 @@ void run_rates(const RatesOptions& o, const Context& ctx) {
   }
 
   const bool body = !o.omega_body.empty();
-  const VelocityFrame frame = body ? VelocityFrame::body : VelocityFrame::fixed;
   const Eigen::Vector3d w =
       rates_to_rad(parse3(body ? o.omega_body : o.omega_fixed, body ? "--omega-body" : "--omega-fixed"), o.deg);
   Eigen::Vector3d rates;
   try {
-    rates = euler_rates_from_angular_velocity(seq, angles, w, frame, tol);
+    rates = body ? euler_rates_from_angular_velocity_body(seq, angles, w, tol)
+                 : euler_rates_from_angular_velocity_fixed(seq, angles, w, tol);
   } catch (const singular_configuration& e) {
     throw invalid_input_error("singular configuration: " + library_message(e));
   }
