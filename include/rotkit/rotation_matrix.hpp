@@ -100,7 +100,7 @@ class RotationMatrix {
     using detail::fmt;
     using detail::value_of;
     if (!detail::all_finite(M))
-      throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix has a NaN or Inf entry; "
+      throw not_a_rotation("RotationMatrix::nearest", "the matrix has a NaN or Inf entry; "
                            "no rotation can be recovered from it");
     // The answer is scale-invariant, so first scale by a power of two (exact) to make the
     // largest entry lie in [0.5, 1): the determinant of entries near 1e103 and beyond would
@@ -109,7 +109,7 @@ class RotationMatrix {
     int e = 0;
     const Matrix3 Ms = detail::scaled_to_unit_max<T>(M, e, &m);
     if (!(m > 0))
-      throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is zero; it has no "
+      throw not_a_rotation("RotationMatrix::nearest", "the matrix is zero; it has no "
                            "nearest rotation");
     using R = detail::real_t<T>;
     const R tol = rank_tolerance<T>();
@@ -117,13 +117,13 @@ class RotationMatrix {
         detail::compute<T>([tol](const auto& A) { return detail::polar_factor<R>(A, tol); }, Ms);
     const Vector3& sv = p.singular_values;
     if (p.status == detail::PolarStatus::rank_deficient)
-      throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is rank-deficient "
+      throw not_a_rotation("RotationMatrix::nearest", "the matrix is rank-deficient "
                            "(singular values " + fmt(detail::times_pow2(sv[0], e)) + ", " +
                            fmt(detail::times_pow2(sv[1], e)) + ", " + fmt(detail::times_pow2(sv[2], e)) +
                            "; smallest/largest = " + fmt(sv[2] / sv[0]) + " <= " +
                            fmt(rank_tolerance<T>()) + "), so its nearest rotation is not unique");
     if (p.status == detail::PolarStatus::reflection)
-      throw not_a_rotation("rotkit::RotationMatrix::nearest: det = " +
+      throw not_a_rotation("RotationMatrix::nearest", "det = " +
                            fmt(detail::times_pow2(T(-(sv[0] * sv[1] * sv[2])), 3 * e)) +
                            " < 0: the matrix is (close to) a reflection, and its nearest "
                            "orthogonal matrix is not a rotation. Check the handedness of the "
@@ -265,16 +265,15 @@ class RotationMatrix {
     const auto tol = orthonormality_tolerance<T>();
     if (d.is_rotation(tol)) return;
     using detail::fmt;
-    const std::string prefix = std::string("rotkit::") + who + ": ";
     if (!d.finite)
-      throw not_a_rotation(prefix + "the matrix has a NaN or Inf entry; it is not a rotation");
+      throw not_a_rotation(who, "the matrix has a NaN or Inf entry; it is not a rotation");
     if (detail::value_of(d.orthonormality) > tol)
-      throw not_a_rotation(prefix + "the matrix is not orthonormal: max|RᵀR − I| = " +
+      throw not_a_rotation(who, "the matrix is not orthonormal: max|RᵀR − I| = " +
                            fmt(d.orthonormality) + " exceeds the tolerance " + fmt(tol) +
                            " (det = " + fmt(d.determinant) +
                            "). Use RotationMatrix::nearest() to project it onto the nearest "
                            "rotation, or RotationMatrix::make_unchecked() if it is trusted");
-    throw not_a_rotation(prefix + "det = " + fmt(d.determinant) +
+    throw not_a_rotation(who, "det = " + fmt(d.determinant) +
                          " is not +1: the matrix is a reflection (an improper rotation), "
                          "not a rotation. Check the handedness of its axes");
   }
