@@ -59,7 +59,7 @@ struct ConversionOptions {
 };
 
 /// The outcome of reading or writing one rotation.
-enum class ConversionStatus {
+enum class ConversionStatus : int {
   ok,
   // the request itself (a front end's usage error):
   wrong_value_count,         ///< not value_count() values
@@ -159,18 +159,6 @@ struct RepresentationValues {
   int count = 0;
   bool gimbal_lock = false;
   std::array<T, 3> alternate{};
-};
-
-/// A conversion that failed (the scalar API: read_rotation, write_rotation, convert): the
-/// message of conversion_message() and the status the per-element API returns.
-class conversion_error : public invalid_input {
- public:
-  conversion_error(std::string function, std::string message, ConversionStatus status)
-      : invalid_input(std::move(function), std::move(message)), status_(status) {}
-  ConversionStatus status() const noexcept { return status_; }
-
- private:
-  ConversionStatus status_;
 };
 
 namespace detail {

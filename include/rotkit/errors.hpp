@@ -13,7 +13,8 @@
 //          ├─ rotkit::duplicate_frame       FrameGraph: the name is already taken
 //          ├─ rotkit::frame_cycle           FrameGraph: re-parenting would close a loop
 //          ├─ rotkit::disconnected_frames   FrameGraph: the two frames share no ancestor
-//          └─ rotkit::not_a_joint           FrameGraph: the frame has no joint variable
+//          ├─ rotkit::not_a_joint           FrameGraph: the frame has no joint variable
+//          └─ rotkit::conversion_error      the conversion engine's scalar API (with its status)
 //   std::domain_error
 //     └─ rotkit::singular_configuration     a map that is singular at its input (gimbal lock)
 #pragma once
@@ -117,6 +118,22 @@ class disconnected_frames : public invalid_input {
 class not_a_joint : public invalid_input {
  public:
   using invalid_input::invalid_input;
+};
+
+/// Per-element outcome of the conversion engine (defined in conversion.hpp).
+enum class ConversionStatus : int;
+
+/// A conversion that failed in the engine's scalar API (read_rotation, write_rotation,
+/// convert in conversion.hpp): the message of conversion_message() and the status the
+/// per-element API (try_read_rotation, try_write_rotation) returns for the same input.
+class conversion_error : public invalid_input {
+ public:
+  conversion_error(std::string function, std::string message, ConversionStatus status)
+      : invalid_input(std::move(function), std::move(message)), status_(status) {}
+  ConversionStatus status() const noexcept { return status_; }
+
+ private:
+  ConversionStatus status_;
 };
 
 /// The requested map is singular at the given input (e.g. Euler rates at gimbal lock).
