@@ -9,8 +9,9 @@
 #include "detail/checks.hpp"
 #include "detail/kernels/angle.hpp"
 #include "detail/kernels/precision.hpp"
-#include "errors.hpp"
+#include "detail/kernels/rotation_vector.hpp"
 #include "detail/numeric.hpp"
+#include "errors.hpp"
 
 namespace rotkit {
 
@@ -21,15 +22,11 @@ constexpr detail::real_t<T> pi() {
 }
 
 namespace detail {
-/// x · π/180 (or 180/π) rounded once: computed in long double for float and double, so e.g.
-/// 90° gives the correctly rounded π/2.
+/// x · k rounded once: the product is formed in the kernels' working type (compute<T>:
+/// long double for double on x86), so e.g. 90° gives the correctly rounded π/2.
 template <typename T>
 T scale_by(const T& x, long double k) {
-  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
-    return static_cast<T>(static_cast<long double>(x) * k);
-  } else {
-    return x * static_cast<real_t<T>>(k);
-  }
+  return compute<T>([k](const auto& v) { return v * static_cast<std::decay_t<decltype(v)>>(k); }, x);
 }
 constexpr long double rad_per_deg = 3.14159265358979323846264338327950288L / 180.0L;
 constexpr long double deg_per_rad = 180.0L / 3.14159265358979323846264338327950288L;
@@ -93,28 +90,19 @@ Eigen::Matrix<T, 3, 1> rotation_vector_deg_to_rad(const Eigen::Matrix<T, 3, 1>& 
   if constexpr (!std::is_floating_point_v<T>) {
     return linear;
   } else {
-    using W = detail::wide_t<T>;
     if (!detail::all_finite(r_deg) || !(detail::norm3(r_deg[0], r_deg[1], r_deg[2]) > 360)) return linear;
-    W hi, lo;
-    detail::norm3_dd<W>(r_deg[0], r_deg[1], r_deg[2], hi, lo);
-    if (!std::isfinite(hi)) return linear;  // the length overflows: the caller refuses it
-    const int zeros = (r_deg[0] == 0) + (r_deg[1] == 0) + (r_deg[2] == 0);
-    // The double-length norm is within ~2^(3 − 2p)·|r| of the true length (p = W's digits).
-    const W err = std::ldexp(hi, 3 - 2 * std::numeric_limits<W>::digits);
-    if (zeros < 2 && !(err <= W(detail::eps<T>()) * 180))
+    const T max_error = detail::eps<T>() * 180;
+    const detail::RotvecDegToRad<T> red = detail::compute<T>(
+        [](const auto& r, const auto& tol) { return detail::rotvec_deg_to_rad_reduced(r, tol); }, r_deg, max_error);
+    if (red.overflow) return linear;  // the length overflows: the caller refuses it
+    if (red.too_long)
       throw invalid_input("rotation_vector_deg_to_rad",
                           "the rotation vector (" + detail::fmt(r_deg[0]) + ", " + detail::fmt(r_deg[1]) + ", " +
-                              detail::fmt(r_deg[2]) + ")° is " + detail::fmt(T(hi)) +
-                              "° long: beyond ~" + detail::fmt(T(W(detail::eps<T>()) * 180 / std::ldexp(W(1), 3 - 2 * std::numeric_limits<W>::digits))) +
+                              detail::fmt(r_deg[2]) + ")° is " + detail::fmt(red.length_deg) + "° long: beyond ~" +
+                              detail::fmt(T(detail::rotvec_deg_length_limit<detail::work_t<T>>(max_error))) +
                               "° its length modulo 360° cannot be determined from three components. "
                               "Give the rotation as axis-angle (its angle is reduced exactly), or reduce the length first");
-    W rem = std::fmod(hi, W(360)) + std::fmod(lo, W(360));  // in (−360, 720)
-    if (rem > 180) rem -= 360;
-    if (rem > 180) rem -= 360;
-    if (rem <= -180) rem += 360;
-    // rem may be negative: the direction then flips, and the length stays <= 180°.
-    const W k = rem * W(detail::rad_per_deg) / hi;
-    return V(T(W(r_deg[0]) * k), T(W(r_deg[1]) * k), T(W(r_deg[2]) * k));
+    return red.r;
   }
 }
 

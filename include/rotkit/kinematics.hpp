@@ -23,6 +23,7 @@
 #include <type_traits>
 
 #include "detail/checks.hpp"
+#include "detail/kernels/kinematics.hpp"
 #include "detail/numeric.hpp"
 #include "errors.hpp"
 #include "quaternion.hpp"
@@ -239,9 +240,8 @@ struct is_rotation_state<UnitQuaternion<T>> : std::true_type {};
 /// X (3I − XᵀX) / 2. For a matrix at distance δ from SO(3) the result is at ~(3/2)δ² + eps.
 template <typename T>
 RotationMatrix<T> renormalize(const RotationMatrix<T>& R) {
-  const Mat3<T>& X = R.matrix();
-  const Mat3<T> XtX = X.transpose() * X;
-  return RotationMatrix<T>::make_unchecked(X * (Mat3<T>::Identity() * T(1.5) - XtX * T(0.5)));
+  return RotationMatrix<T>::make_unchecked(
+      compute_plain<T>([](const auto& X) { return newton_schulz_step(X); }, R.matrix()));
 }
 template <typename T>
 UnitQuaternion<T> renormalize(const UnitQuaternion<T>& q) {
@@ -252,13 +252,6 @@ UnitQuaternion<T> renormalize(const UnitQuaternion<T>& q) {
 /// Ṙ = R S(w) ⇔ θ̇ = J_r(θ)⁻¹ w ≈ w + ½ θ × w + (1/12) θ × (θ × w). The truncation error is
 /// O(|θ|³|w|) = O(h³), which keeps RKMK4 of order 4 (Munthe-Kaas 1999; Iserles et al., "Lie-group
 /// methods", Acta Numerica 2000, §4). The fixed (left) form flips the sign of the ½ term.
-template <typename T>
-Vec3<T> dexpinv(const Vec3<T>& theta, const Vec3<T>& w, bool body) {
-  const Vec3<T> tw = theta.cross(w);
-  const T half = body ? T(0.5) : T(-0.5);
-  return w + half * tw + theta.cross(tw) / T(12);
-}
-
 template <typename State, typename T>
 State exp_update(const State& X, const Vec3<T>& theta, bool body) {
   const State D = State::from_rotation_vector(theta);
@@ -278,12 +271,8 @@ State rkmk4_step(const State& X, Fn&& w_of_t, const typename State::Scalar& t, c
     require_finite_vector(v, who, "the angular velocity returned by w(t)");
     return v;
   };
-  const T h2 = h / 2;
-  const Vec3<T> k1 = w(t);
-  const Vec3<T> k2 = dexpinv<T>(h2 * k1, w(t + h2), body);
-  const Vec3<T> k3 = dexpinv<T>(h2 * k2, w(t + h2), body);
-  const Vec3<T> k4 = dexpinv<T>(h * k3, w(t + h), body);
-  const Vec3<T> theta = (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
+  const Vec3<T> theta = compute_plain<T>(
+      [&](const auto& t0, const auto& step) { return rkmk4_increment<T>(w, t0, step, body); }, t, h);
   return renormalize(exp_update<State, T>(X, theta, body));
 }
 

@@ -223,18 +223,10 @@ class RotationMatrix {
       d.determinant_sign = 0;
       return d;
     }
-    int e = 0;
-    const Matrix3 Ms = detail::scaled_to_unit_max<T>(M, e);
-    // Scaling by powers of two is exact in the normal range, so for a matrix near a rotation
-    // these are bit for bit the unscaled MᵀM and det M.
-    const Matrix3 G = Ms.transpose() * Ms;
-    Matrix3 D;
-    for (int i = 0; i < 9; ++i) D(i) = detail::times_pow2(G(i), 2 * e);
-    d.orthonormality = (D - Matrix3::Identity()).cwiseAbs().maxCoeff();
-    const T det_s = Ms.determinant();
-    const auto sv = detail::value_of(det_s);
-    d.determinant_sign = sv > 0 ? 1 : sv < 0 ? -1 : 0;
-    d.determinant = detail::times_pow2(det_s, 3 * e);
+    const detail::Defect<T> k = detail::compute_plain<T>([](const auto& A) { return detail::rotation_defect(A); }, M);
+    d.orthonormality = k.orthonormality;
+    d.determinant = k.determinant;
+    d.determinant_sign = k.determinant_sign;
     return d;
   }
 

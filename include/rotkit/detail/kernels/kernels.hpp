@@ -42,6 +42,7 @@
 #include "axis.hpp"
 #include "euler.hpp"
 #include "euler_rates.hpp"
+#include "kinematics.hpp"
 #include "norm.hpp"
 #include "polar.hpp"
 #include "precision.hpp"

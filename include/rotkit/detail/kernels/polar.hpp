@@ -26,6 +26,40 @@ Mat3<T> scaled_to_unit_max(const Mat3<T>& M, int& e, real_t<T>* max_abs = nullpt
   return Ms;
 }
 
+/// How far a finite M is from a rotation: max|MᵀM − I|, det M and its sign, computed on M
+/// scaled to unit max (exact) and scaled back, so nothing overflows or underflows in the
+/// intermediate products: the results saturate to ±Inf or round towards 0 only at the end,
+/// never NaN, and the sign is that of the scaled determinant (always right). Scaling by
+/// powers of two is exact in the normal range, so near a rotation these are bit for bit the
+/// unscaled MᵀM and det M. In the caller's scalar (compute_plain).
+template <typename T>
+struct Defect {
+  T orthonormality{0};
+  T determinant{1};
+  int determinant_sign = 1;
+};
+
+template <typename T, typename W>
+Defect<T> narrow(const Defect<W>& d) {
+  return {T(d.orthonormality), T(d.determinant), d.determinant_sign};
+}
+
+template <typename T>
+Defect<T> rotation_defect(const Mat3<T>& M) {
+  int e = 0;
+  const Mat3<T> Ms = scaled_to_unit_max<T>(M, e);
+  const Mat3<T> G = Ms.transpose() * Ms;
+  Mat3<T> D;
+  for (int i = 0; i < 9; ++i) D(i) = times_pow2(G(i), 2 * e);
+  Defect<T> d;
+  d.orthonormality = (D - Mat3<T>::Identity()).cwiseAbs().maxCoeff();
+  const T det_s = Ms.determinant();
+  const auto sv = value_of(det_s);
+  d.determinant_sign = sv > 0 ? 1 : sv < 0 ? -1 : 0;
+  d.determinant = times_pow2(det_s, 3 * e);
+  return d;
+}
+
 /// Angular distance (radians, in [0, π]) between rotations A and B: the angle of M = AᵀB,
 /// atan2(‖vee(M − Mᵀ)‖/2, (tr M − 1)/2), accurate at every angle.
 template <typename T>

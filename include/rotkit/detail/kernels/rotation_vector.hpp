@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "../numeric.hpp"
@@ -104,6 +105,58 @@ Mat3<T> axis_angle_to_matrix(const Vec3<T>& axis, const T& angle) {
 template <typename T>
 RotationVector<T> matrix_to_rotvec(const Mat3<T>& R) {
   return quat_to_rotvec<T>(matrix_to_quat<T>(R).q);
+}
+
+/// A rotation vector in degrees reduced by its *length* modulo 360° (never per component,
+/// which would change the rotation), converted to radians with length in [0, π]. The length
+/// is a double-length norm (norm3_dd: within ~2^(3 − 2p)·|r| of the true length, p = T's
+/// digits), so the reduction is exact to that; `too_long` reports when that error exceeds
+/// `max_error_deg` and the vector is not along a coordinate axis (whose length is exact).
+/// `overflow`: the length itself is not finite. Called through compute<T> (T = the working
+/// type); `length_deg` is the rounded length, for messages.
+template <typename T>
+struct RotvecDegToRad {
+  Vec3<T> r;
+  T length_deg{0};
+  bool too_long = false;
+  bool overflow = false;
+};
+
+template <typename T, typename W>
+RotvecDegToRad<T> narrow(const RotvecDegToRad<W>& x) {
+  return {x.r.template cast<T>(), T(x.length_deg), x.too_long, x.overflow};
+}
+
+template <typename T>
+RotvecDegToRad<T> rotvec_deg_to_rad_reduced(const Vec3<T>& r_deg, const T& max_error_deg) {
+  RotvecDegToRad<T> out;
+  T hi, lo;
+  norm3_dd<T>(r_deg[0], r_deg[1], r_deg[2], hi, lo);
+  out.length_deg = hi;
+  if (!std::isfinite(hi)) {
+    out.overflow = true;
+    return out;
+  }
+  const int zeros = (r_deg[0] == 0) + (r_deg[1] == 0) + (r_deg[2] == 0);
+  const T err = std::ldexp(hi, 3 - 2 * std::numeric_limits<T>::digits);
+  if (zeros < 2 && !(err <= max_error_deg)) {
+    out.too_long = true;
+    return out;
+  }
+  T rem = std::fmod(hi, T(360)) + std::fmod(lo, T(360));  // in (−360, 720)
+  if (rem > 180) rem -= 360;
+  if (rem > 180) rem -= 360;
+  if (rem <= -180) rem += 360;
+  // rem may be negative: the direction then flips, and the length stays <= 180°.
+  const T k = rem * T(3.14159265358979323846264338327950288L / 180.0L) / hi;
+  out.r = Vec3<T>(r_deg[0] * k, r_deg[1] * k, r_deg[2] * k);
+  return out;
+}
+
+/// The length beyond which rotvec_deg_to_rad_reduced reports too_long for an error bound.
+template <typename W>
+W rotvec_deg_length_limit(W max_error_deg) {
+  return max_error_deg / std::ldexp(W(1), 3 - 2 * std::numeric_limits<W>::digits);
 }
 
 }  // namespace rotkit::detail
