@@ -68,9 +68,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       fuzz::require(std::string(e.what()).find("times the rotation vector") != std::string::npos,
                     "overflow message does not explain", e.what());
     return 0;
+  } catch (const rotkit::invalid_input& e) {
+    // Documented (issue 7): t·θ beyond rotation_vector_length_limit (9.4e21 rad), where its
+    // residue modulo 2π cannot be determined; θ <= π, so only for |t| > limit / π.
+    fuzz::require(std::fabs(t) > rotkit::detail::rotation_vector_length_limit<double>() / 3.2,
+                  "slerp/pow refused a t below the length limit", ctx + "\n" + e.what());
+    fuzz::require(std::string(e.what()).find("cannot be determined") != std::string::npos, "too-long message",
+                  e.what());
+    return 0;
   } catch (...) {
     fuzz::check_documented_exception();
-    fuzz::fail("slerp/pow threw something other than non_finite_input", ctx);
+    fuzz::fail("slerp/pow threw something other than non_finite_input or invalid_input", ctx);
   }
   fuzz::check_unit(s, "slerp result", 8 * eps);
   fuzz::check_unit(p, "pow result", 8 * eps);
