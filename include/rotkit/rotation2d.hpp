@@ -42,15 +42,15 @@ class Rotation2 {
   static Rotation2 from_matrix(const Matrix2& M) {
     using detail::fmt;
     if (!detail::all_finite(M))
-      throw not_a_rotation("rotkit::Rotation2::from_matrix: the matrix has a NaN or Inf entry");
+      throw not_a_rotation("Rotation2::from_matrix", "the matrix has a NaN or Inf entry");
     const T defect = (M.transpose() * M - Matrix2::Identity()).cwiseAbs().maxCoeff();
     const T det = M.determinant();
     if (!(detail::value_of(defect) <= orthonormality_tolerance<T>()))
-      throw not_a_rotation("rotkit::Rotation2::from_matrix: the matrix is not orthonormal: max|RᵀR − I| = " +
+      throw not_a_rotation("Rotation2::from_matrix", "the matrix is not orthonormal: max|RᵀR − I| = " +
                            fmt(defect) + " exceeds the tolerance " + fmt(orthonormality_tolerance<T>()) +
                            " (det = " + fmt(det) + ")");
     if (!(detail::value_of(det) > 0))
-      throw not_a_rotation("rotkit::Rotation2::from_matrix: det = " + fmt(det) +
+      throw not_a_rotation("Rotation2::from_matrix", "det = " + fmt(det) +
                            ": the matrix is a reflection, not a rotation");
     return Rotation2(M(0, 0), M(1, 0));
   }

@@ -73,7 +73,7 @@ class RotationMatrix {
     M.col(0) = Bx_A;
     M.col(1) = By_A;
     M.col(2) = Bz_A;
-    return RotationMatrix(M);
+    return checked(M, "RotationMatrix::from_columns");
   }
 
   /// Checked construction from the direction cosines between two frames whose unit vectors
@@ -87,7 +87,7 @@ class RotationMatrix {
     Matrix3 M;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) M(i, j) = B[j]->dot(*A[i]);
-    return RotationMatrix(M);
+    return checked(M, "RotationMatrix::from_direction_cosines");
   }
 
   /// The rotation nearest to M in the Frobenius norm: the orthogonal polar factor U Vᵀ of
@@ -96,11 +96,18 @@ class RotationMatrix {
   /// @throws not_a_rotation for non-finite entries, for rank-deficient M (smallest singular
   ///   value <= rank_tolerance() × largest: no unique answer), and for det M < 0 (the nearest
   ///   orthogonal matrix is a reflection, not a rotation).
-  static RotationMatrix nearest(const Matrix3& M) {
+  static RotationMatrix nearest(const Matrix3& M) { return nearest(M, "RotationMatrix::nearest"); }
+
+ private:
+  template <class, class, class>
+  friend class Rot;  // typed.hpp: Rot::from_matrix checks through checked(M, "Rot::from_matrix")
+
+  /// nearest(M), with `who` (the public function the caller called) named in the messages.
+  static RotationMatrix nearest(const Matrix3& M, const char* who) {
     using detail::fmt;
     using detail::value_of;
     if (!detail::all_finite(M))
-      throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix has a NaN or Inf entry; "
+      throw not_a_rotation(who, "the matrix has a NaN or Inf entry; "
                            "no rotation can be recovered from it");
     // The answer is scale-invariant, so first scale by a power of two (exact) to make the
     // largest entry lie in [0.5, 1): the determinant of entries near 1e103 and beyond would
@@ -108,7 +115,7 @@ class RotationMatrix {
     detail::real_t<T> m = 0;
     for (int i = 0; i < 9; ++i) m = std::fmax(m, std::fabs(value_of(M(i))));
     if (!(m > 0))
-      throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is zero; it has no "
+      throw not_a_rotation(who, "the matrix is zero; it has no "
                            "nearest rotation");
     int e = 0;
     std::frexp(m, &e);
@@ -129,7 +136,7 @@ class RotationMatrix {
 #pragma GCC diagnostic pop
 #endif
     if (value_of(sv[2]) <= rank_tolerance<T>() * value_of(sv[0]))
-      throw not_a_rotation("rotkit::RotationMatrix::nearest: the matrix is rank-deficient "
+      throw not_a_rotation(who, "the matrix is rank-deficient "
                            "(singular values " + fmt(detail::times_pow2(sv[0], e)) + ", " +
                            fmt(detail::times_pow2(sv[1], e)) + ", " + fmt(detail::times_pow2(sv[2], e)) +
                            "; smallest/largest = " + fmt(sv[2] / sv[0]) + " <= " +
@@ -138,7 +145,7 @@ class RotationMatrix {
     // is reliable even where det M itself (of size σ1σ2σ3) is below its rounding error.
     const Eigen::Matrix<W, 3, 3> Q = svd.matrixU() * svd.matrixV().transpose();
     if (value_of(Q.determinant()) < 0)
-      throw not_a_rotation("rotkit::RotationMatrix::nearest: det = " +
+      throw not_a_rotation(who, "det = " +
                            fmt(detail::times_pow2(T(-(sv[0] * sv[1] * sv[2])), 3 * e)) +
                            " < 0: the matrix is (close to) a reflection, and its nearest "
                            "orthogonal matrix is not a rotation. Check the handedness of the "
@@ -146,13 +153,15 @@ class RotationMatrix {
     return RotationMatrix(Q.template cast<T>(), Unchecked{});
   }
 
+ public:
+
   /// Rotation by `theta` (radians, any finite value) about x: Rx(θ) = [1 0 0; 0 c −s; 0 s c].
   /// @throws non_finite_input for NaN/Inf.
-  static RotationMatrix Rx(const T& theta) { return axis_rotation(0, theta); }
+  static RotationMatrix Rx(const T& theta) { return axis_rotation(0, theta, "RotationMatrix::Rx"); }
   /// Ry(θ) = [c 0 s; 0 1 0; −s 0 c]. @throws non_finite_input for NaN/Inf.
-  static RotationMatrix Ry(const T& theta) { return axis_rotation(1, theta); }
+  static RotationMatrix Ry(const T& theta) { return axis_rotation(1, theta, "RotationMatrix::Ry"); }
   /// Rz(θ) = [c −s 0; s c 0; 0 0 1]. @throws non_finite_input for NaN/Inf.
-  static RotationMatrix Rz(const T& theta) { return axis_rotation(2, theta); }
+  static RotationMatrix Rz(const T& theta) { return axis_rotation(2, theta, "RotationMatrix::Rz"); }
 
   /// Rotation by `angle` (radians, right-hand rule) about the unit vector `axis`
   /// (Rodrigues: R = I + sin θ S(n) + (1 − cos θ) S(n)², computed through the half-angle
@@ -278,7 +287,7 @@ class RotationMatrix {
     if constexpr (std::is_same_v<S, T>) {
       return *this;
     } else if constexpr (detail::eps<S>() < detail::eps<T>()) {
-      return RotationMatrix<S>::nearest(R_.template cast<S>());
+      return RotationMatrix<S>::nearest(R_.template cast<S>(), "RotationMatrix::cast");
     } else {
       return RotationMatrix<S>::make_unchecked(R_.template cast<S>());
     }
@@ -293,24 +302,29 @@ class RotationMatrix {
     const auto tol = orthonormality_tolerance<T>();
     if (d.is_rotation(tol)) return;
     using detail::fmt;
-    const std::string prefix = std::string("rotkit::") + who + ": ";
     if (!d.finite)
-      throw not_a_rotation(prefix + "the matrix has a NaN or Inf entry; it is not a rotation");
+      throw not_a_rotation(who, "the matrix has a NaN or Inf entry; it is not a rotation");
     if (detail::value_of(d.orthonormality) > tol)
-      throw not_a_rotation(prefix + "the matrix is not orthonormal: max|RᵀR − I| = " +
+      throw not_a_rotation(who, "the matrix is not orthonormal: max|RᵀR − I| = " +
                            fmt(d.orthonormality) + " exceeds the tolerance " + fmt(tol) +
                            " (det = " + fmt(d.determinant) +
                            "). Use RotationMatrix::nearest() to project it onto the nearest "
                            "rotation, or RotationMatrix::make_unchecked() if it is trusted");
-    throw not_a_rotation(prefix + "det = " + fmt(d.determinant) +
+    throw not_a_rotation(who, "det = " + fmt(d.determinant) +
                          " is not +1: the matrix is a reflection (an improper rotation), "
                          "not a rotation. Check the handedness of its axes");
   }
 
-  static RotationMatrix axis_rotation(int axis, const T& theta) {
+  /// The checked construction of a factory: throw_unless_rotation naming `who`.
+  static RotationMatrix checked(const Matrix3& M, const char* who) {
+    throw_unless_rotation(M, who);
+    return RotationMatrix(M, Unchecked{});
+  }
+
+  static RotationMatrix axis_rotation(int axis, const T& theta, const char* who) {
     using std::cos;
     using std::sin;
-    detail::require_finite(theta, "RotationMatrix::Rx/Ry/Rz", "the angle");
+    detail::require_finite(theta, who, "the angle");
     const T c = cos(theta), s = sin(theta);
     const int j = (axis + 1) % 3, k = (axis + 2) % 3;
     Matrix3 M = Matrix3::Zero();

@@ -173,7 +173,7 @@ class Rot {
   // RotationMatrix temporary is copied into the member (guaranteed elision of the prvalue).
   Rot(detail::typed_product, const RotationMatrix<T>& a, const RotationMatrix<T>& b) : R_(a * b) {}
   Rot(detail::typed_inverse, const RotationMatrix<T>& a) : R_(a.inverse()) {}
-  Rot(detail::typed_checked, const Eigen::Matrix<T, 3, 3>& M) : R_(M) {}
+  Rot(detail::typed_checked, const Eigen::Matrix<T, 3, 3>& M) : R_(RotationMatrix<T>::checked(M, "Rot::from_matrix")) {}
   Rot(detail::typed_unchecked, const Eigen::Matrix<T, 3, 3>& M) : R_(RotationMatrix<T>::make_unchecked(M)) {}
 
   RotationMatrix<T> R_;
