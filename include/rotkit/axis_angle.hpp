@@ -79,8 +79,16 @@ class AxisAngle {
   Vector3 to_rotation_vector() const { return axis_ * angle_; }
   /// The same rotation as a unit quaternion / a rotation matrix (from_axis_angle: any finite
   /// angle is reduced exactly; no product angle·axis is formed).
-  UnitQuaternion<T> to_quaternion() const { return UnitQuaternion<T>::from_axis_angle(axis_, angle_); }
-  RotationMatrix<T> to_rotation_matrix() const { return RotationMatrix<T>::from_axis_angle(axis_, angle_); }
+  /// @throws non_finite_input if the angle is Inf (from_rotation_vector of a vector whose
+  ///   length overflows); the axis is always unit.
+  UnitQuaternion<T> to_quaternion() const {
+    detail::require_finite(angle_, "AxisAngle::to_quaternion", "the angle");  // what from_axis_angle refuses
+    return UnitQuaternion<T>::from_axis_angle(axis_, angle_);
+  }
+  RotationMatrix<T> to_rotation_matrix() const {
+    detail::require_finite(angle_, "AxisAngle::to_rotation_matrix", "the angle");  // what from_axis_angle refuses
+    return RotationMatrix<T>::from_axis_angle(axis_, angle_);
+  }
 
  private:
   struct Unchecked {};

@@ -126,7 +126,10 @@ class Quaternion {
   /// non-finite q; non_finite_input for non-finite t.
   Quaternion pow(const T& t) const {
     detail::require_finite(t, "Quaternion::pow", "the exponent");
-    return (log() * t).exp();
+    require_nonzero_finite("Quaternion::pow");  // what log() would refuse, named for pow
+    const Quaternion lt = log() * t;
+    lt.require_finite("Quaternion::pow");  // what exp() would refuse (t log q overflows), named for pow
+    return lt.exp();
   }
 
   /// Is every coefficient finite?
@@ -147,13 +150,12 @@ class Quaternion {
 
   void require_finite(const char* who) const {
     if (!is_finite())
-      throw invalid_quaternion(std::string("rotkit::") + who + ": the quaternion " + to_string() +
-                               " has a NaN or Inf component");
+      throw invalid_quaternion(who, "the quaternion " + to_string() + " has a NaN or Inf component");
   }
   void require_nonzero_finite(const char* who) const {
     require_finite(who);
     if (detail::value_of(norm()) == 0)
-      throw invalid_quaternion(std::string("rotkit::") + who + ": the quaternion is zero");
+      throw invalid_quaternion(who, "the quaternion is zero");
   }
 
   Vector4 q_;  // (w, x, y, z)
@@ -179,34 +181,43 @@ class UnitQuaternion {
   ///   |‖q‖ − 1| > unit_norm_tolerance (the message gives ‖q‖ and names
   ///   from_wxyz_normalized as the explicit repair).
   static UnitQuaternion from_wxyz(const T& w, const T& x, const T& y, const T& z) {
-    return checked(Quaternion<T>::from_wxyz(w, x, y, z), "from_wxyz");
+    return checked(Quaternion<T>::from_wxyz(w, x, y, z), "UnitQuaternion::from_wxyz");
   }
   /// Checked construction, scalar last (x, y, z, w). @throws as from_wxyz.
   static UnitQuaternion from_xyzw(const T& x, const T& y, const T& z, const T& w) {
-    return checked(Quaternion<T>::from_wxyz(w, x, y, z), "from_xyzw");
+    return checked(Quaternion<T>::from_wxyz(w, x, y, z), "UnitQuaternion::from_xyzw");
   }
   /// Checked construction from a general quaternion. @throws as from_wxyz.
-  static UnitQuaternion from_quaternion(const Quaternion<T>& q) { return checked(q, "from_quaternion"); }
+  static UnitQuaternion from_quaternion(const Quaternion<T>& q) { return checked(q, "UnitQuaternion::from_quaternion"); }
 
   /// Explicit repair: q/‖q‖ for any non-zero finite q (tiny and huge norms included).
   /// @throws invalid_quaternion if q is zero or has a NaN/Inf component.
-  static UnitQuaternion normalized(const Quaternion<T>& q) {
+  static UnitQuaternion normalized(const Quaternion<T>& q) { return normalized(q, "UnitQuaternion::normalized"); }
+
+ private:
+  template <typename>
+  friend class UnitQuaternion;  // cast<S>() normalizes through UnitQuaternion<S>::normalized(q, who)
+
+  /// normalized(q), with `who` (the public function the caller called) named in the messages.
+  static UnitQuaternion normalized(const Quaternion<T>& q, const char* who) {
     if (!q.is_finite())
-      throw invalid_quaternion("rotkit::UnitQuaternion::normalized: the quaternion " + q.to_string() +
-                               " has a NaN or Inf component; it cannot be normalized");
+      throw invalid_quaternion(who, "the quaternion " + q.to_string() +
+                                        " has a NaN or Inf component; it cannot be normalized");
     if (detail::value_of(q.norm()) == 0)
-      throw invalid_quaternion("rotkit::UnitQuaternion::normalized: the quaternion is zero; it "
-                               "has no direction and represents no rotation");
+      throw invalid_quaternion(who, "the quaternion is zero; it "
+                                    "has no direction and represents no rotation");
     const Vector4 n = detail::quat_normalized<T>(q.coeffs_wxyz());
     return UnitQuaternion(Quaternion<T>::from_wxyz(n[0], n[1], n[2], n[3]));
   }
+
+ public:
   /// normalized(), scalar first. @throws as normalized.
   static UnitQuaternion from_wxyz_normalized(const T& w, const T& x, const T& y, const T& z) {
-    return normalized(Quaternion<T>::from_wxyz(w, x, y, z));
+    return normalized(Quaternion<T>::from_wxyz(w, x, y, z), "UnitQuaternion::from_wxyz_normalized");
   }
   /// normalized(), scalar last. @throws as normalized.
   static UnitQuaternion from_xyzw_normalized(const T& x, const T& y, const T& z, const T& w) {
-    return normalized(Quaternion<T>::from_wxyz(w, x, y, z));
+    return normalized(Quaternion<T>::from_wxyz(w, x, y, z), "UnitQuaternion::from_xyzw_normalized");
   }
 
   /// (Advanced) Wraps q without any check; the caller promises ‖q‖ = 1.
@@ -235,9 +246,9 @@ class UnitQuaternion {
   }
 
   /// Rotation about x, y or z by `theta` radians. @throws non_finite_input for NaN/Inf.
-  static UnitQuaternion Rx(const T& theta) { return about_axis(0, theta); }
-  static UnitQuaternion Ry(const T& theta) { return about_axis(1, theta); }
-  static UnitQuaternion Rz(const T& theta) { return about_axis(2, theta); }
+  static UnitQuaternion Rx(const T& theta) { return about_axis(0, theta, "UnitQuaternion::Rx"); }
+  static UnitQuaternion Ry(const T& theta) { return about_axis(1, theta, "UnitQuaternion::Ry"); }
+  static UnitQuaternion Rz(const T& theta) { return about_axis(2, theta, "UnitQuaternion::Rz"); }
 
   /// The coefficients: scalar part w, vector part x, y, z (vec()), or all four in a named order.
   T w() const { return q_.w(); }
@@ -336,7 +347,7 @@ class UnitQuaternion {
     const Vector4 c = q_.coeffs_wxyz();
     const Eigen::Matrix<S, 4, 1> s = c.template cast<S>();
     if constexpr (detail::eps<S>() < detail::eps<T>()) {
-      return UnitQuaternion<S>::normalized(Quaternion<S>::from_wxyz(s[0], s[1], s[2], s[3]));
+      return UnitQuaternion<S>::normalized(Quaternion<S>::from_wxyz(s[0], s[1], s[2], s[3]), "UnitQuaternion::cast");
     } else {
       return UnitQuaternion<S>::make_unchecked(Quaternion<S>::from_wxyz(s[0], s[1], s[2], s[3]));
     }
@@ -349,17 +360,16 @@ class UnitQuaternion {
   }
 
   static UnitQuaternion checked(const Quaternion<T>& q, const char* who) {
-    const std::string prefix = std::string("rotkit::UnitQuaternion::") + who + ": ";
     if (!q.is_finite())
-      throw invalid_quaternion(prefix + "the quaternion " + q.to_string() +
+      throw invalid_quaternion(who, "the quaternion " + q.to_string() +
                                " has a NaN or Inf component; it is not a rotation");
     const T n = q.norm();
     if (detail::value_of(n) == 0)
-      throw invalid_quaternion(prefix + "the quaternion is zero; it represents no rotation "
-                               "(the identity is (w, x, y, z) = (1, 0, 0, 0))");
+      throw invalid_quaternion(who, "the quaternion is zero; it represents no rotation "
+                                    "(the identity is (w, x, y, z) = (1, 0, 0, 0))");
     const auto defect = std::fabs(detail::value_of(n) - 1);
     if (!(defect <= unit_norm_tolerance<T>()))
-      throw invalid_quaternion(prefix + "the quaternion " + q.to_string() + " is not of unit norm: ‖q‖ = " +
+      throw invalid_quaternion(who, "the quaternion " + q.to_string() + " is not of unit norm: ‖q‖ = " +
                                detail::fmt(n) + ", |‖q‖ − 1| = " + detail::shortest(defect) +
                                " exceeds the tolerance " + detail::fmt(unit_norm_tolerance<T>()) +
                                ". Use UnitQuaternion::normalized() (or from_wxyz_normalized / from_xyzw_normalized) "
@@ -367,10 +377,10 @@ class UnitQuaternion {
     return UnitQuaternion(q);
   }
 
-  static UnitQuaternion about_axis(int axis, const T& theta) {
+  static UnitQuaternion about_axis(int axis, const T& theta, const char* who) {
     using std::cos;
     using std::sin;
-    detail::require_finite(theta, "UnitQuaternion::Rx/Ry/Rz", "the angle");
+    detail::require_finite(theta, who, "the angle");
     Vector4 c(cos(theta / 2), T(0), T(0), T(0));
     c[1 + axis] = sin(theta / 2);
     return from_coeffs(c);

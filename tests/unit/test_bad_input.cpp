@@ -79,7 +79,7 @@ TEST(BadInput, ZeroQuaternion) {
   EXPECT_TRUE(contains(m, "(1, 0, 0, 0)"));  // what the identity is, if that was meant
   // The repair cannot repair it either.
   m = thrown_message<rotkit::invalid_quaternion>([] { UnitQuaterniond::from_xyzw_normalized(0, 0, 0, 0); });
-  EXPECT_TRUE(contains(m, "rotkit::UnitQuaternion::normalized: the quaternion is zero"));
+  EXPECT_TRUE(contains(m, "rotkit::UnitQuaternion::from_xyzw_normalized: the quaternion is zero"));
   // −0 is zero too.
   thrown_message<rotkit::invalid_quaternion>([] { UnitQuaterniond::from_wxyz_normalized(-0.0, 0, -0.0, 0); });
 }
