@@ -566,7 +566,9 @@ struct RollPitchYaw : RollPitchYawAngles<T> {
 /// @throws non_finite_input for NaN/Inf.
 template <typename T>
 RotationMatrix<T> rpy(const T& roll, const T& pitch, const T& yaw) {
-  return euler_to_rotation_matrix<T>(sequences::ZYX, Eigen::Matrix<T, 3, 1>(yaw, pitch, roll));
+  const Eigen::Matrix<T, 3, 1> angles(yaw, pitch, roll);
+  detail::check_angles(angles, "rpy");  // what euler_to_rotation_matrix refuses, named for rpy
+  return euler_to_rotation_matrix<T>(sequences::ZYX, angles);
 }
 
 /// rpy(a.roll, a.pitch, a.yaw): the rotation of named angles, e.g. rpy(to_rpy(R_AB)) or

@@ -317,6 +317,7 @@ Eigen::Matrix<T, 3, 1> angular_acceleration_from_euler_fixed(const EulerSequence
 /// @throws non_finite_input for NaN/Inf angles.
 template <typename T>
 T euler_rate_lock_distance(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles) {
+  detail::check_angles(angles, "euler_rate_lock_distance");  // what euler_lock_distance refuses, named here
   return euler_lock_distance<T>(seq, angles);
 }
 
@@ -325,6 +326,7 @@ T euler_rate_lock_distance(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1
 template <typename T>
 bool is_euler_rate_singular(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
                             detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
+  detail::check_angles(angles, "is_euler_rate_singular");  // what euler_lock_distance refuses, named here
   return detail::value_of(euler_lock_distance<T>(seq, angles)) <= tol;
 }
 
