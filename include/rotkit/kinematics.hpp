@@ -82,12 +82,10 @@ namespace detail {
 template <typename T>
 Vec3<T> checked_vee(const Mat3<T>& M, real_t<T> tol, const char* who, const char* what) {
   if (!all_finite(M))
-    throw non_finite_input(std::string("rotkit::") + who + ": " + what +
-                           " has a NaN or Inf entry; finite values are required");
+    throw non_finite_input(who, std::string(what) + " has a NaN or Inf entry; finite values are required");
   const real_t<T> d = skew_defect<T>(M);
   if (!(d <= tol))
-    throw invalid_input(std::string("rotkit::") + who + ": " + what +
-                        " is not skew-symmetric: max|M + Mᵀ| / max|M| = " + shortest(d) +
+    throw invalid_input(who, std::string(what) + " is not skew-symmetric: max|M + Mᵀ| / max|M| = " + shortest(d) +
                         " exceeds the tolerance " + shortest(tol) +
                         ". The derivative is not tangent to SO(3) at the given rotation (check that "
                         "Ṙ belongs to this R, and its units), or pass a larger tolerance");
@@ -174,12 +172,12 @@ Vec3<T> quat_rate_to_omega(const Quaternion<T>& p, real_t<T> tol, const char* wh
   // p = q* ⊗ q̇ (body) or q̇ ⊗ q* (fixed); its scalar part is q · q̇ = ½ d‖q‖²/dt, zero for
   // a derivative along the unit sphere.
   if (!p.is_finite())
-    throw non_finite_input(std::string("rotkit::") + who + ": q̇ has a NaN or Inf component");
+    throw non_finite_input(who, "q̇ has a NaN or Inf component");
   const real_t<T> s = std::fabs(value_of(p.w()));
   const real_t<T> mag = std::fmax(s, value_of(p.norm()));
   if (mag != 0 && !(s <= tol * mag))
-    throw invalid_input(std::string("rotkit::") + who + ": q̇ is not tangent to the unit sphere at q: " +
-                        "|q · q̇| / ‖q̇‖ = " + shortest(s / mag) + " exceeds the tolerance " + shortest(tol) +
+    throw invalid_input(who, "q̇ is not tangent to the unit sphere at q: |q · q̇| / ‖q̇‖ = " + shortest(s / mag) +
+                                 " exceeds the tolerance " + shortest(tol) +
                         ". q̇ = ½ q ⊗ (0, ω) must satisfy q · q̇ = 0; check that q̇ belongs to this q, or pass "
                         "a larger tolerance");
   return p.vec() * T(2);
@@ -259,8 +257,10 @@ Vec3<T> dexpinv(const Vec3<T>& theta, const Vec3<T>& w, bool body) {
   return w + half * tw + theta.cross(tw) / T(12);
 }
 
+/// X exp(S(θ)) (body) or exp(S(θ)) X (fixed); refuses θ as from_rotation_vector would, naming `who`.
 template <typename State, typename T>
-State exp_update(const State& X, const Vec3<T>& theta, bool body) {
+State exp_update(const State& X, const Vec3<T>& theta, bool body, const char* who) {
+  require_rotation_vector(theta, who, "the rotation vector");  // what from_rotation_vector refuses
   const State D = State::from_rotation_vector(theta);
   return body ? X * D : D * X;
 }
@@ -284,7 +284,7 @@ State rkmk4_step(const State& X, Fn&& w_of_t, const typename State::Scalar& t, c
   const Vec3<T> k3 = dexpinv<T>(h2 * k2, w(t + h2), body);
   const Vec3<T> k4 = dexpinv<T>(h * k3, w(t + h), body);
   const Vec3<T> theta = (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
-  return renormalize(exp_update<State, T>(X, theta, body));
+  return renormalize(exp_update<State, T>(X, theta, body, who));
 }
 
 }  // namespace detail
@@ -299,7 +299,7 @@ State exp_step_body(const State& X_AB, const Eigen::Matrix<typename State::Scala
   static_assert(detail::is_rotation_state<State>::value, "rotkit: exp_step_body takes a RotationMatrix or UnitQuaternion");
   detail::require_finite(dt, "exp_step_body", "dt");
   detail::require_finite_vector(w_B, "exp_step_body", "w_B");
-  return detail::renormalize(detail::exp_update<State, typename State::Scalar>(X_AB, w_B * dt, true));
+  return detail::renormalize(detail::exp_update<State, typename State::Scalar>(X_AB, w_B * dt, true, "exp_step_body"));
 }
 
 /// Exact step for an angular velocity w_A (fixed frame) held constant over dt:
@@ -311,7 +311,7 @@ State exp_step_fixed(const State& X_AB, const Eigen::Matrix<typename State::Scal
   static_assert(detail::is_rotation_state<State>::value, "rotkit: exp_step_fixed takes a RotationMatrix or UnitQuaternion");
   detail::require_finite(dt, "exp_step_fixed", "dt");
   detail::require_finite_vector(w_A, "exp_step_fixed", "w_A");
-  return detail::renormalize(detail::exp_update<State, typename State::Scalar>(X_AB, w_A * dt, false));
+  return detail::renormalize(detail::exp_update<State, typename State::Scalar>(X_AB, w_A * dt, false, "exp_step_fixed"));
 }
 
 /// One step of the fourth-order Runge–Kutta–Munthe-Kaas method (RKMK4) for Ṙ = R S(w_B(t)),
@@ -349,12 +349,12 @@ template <typename State, typename Fn>
 State integrate_body(const State& X0_AB, Fn&& w_B_of_t, const typename State::Scalar& t0,
                      const typename State::Scalar& t1, long steps) {
   using T = typename State::Scalar;
-  if (steps < 1) throw invalid_input("rotkit::integrate_body: steps = " + std::to_string(steps) + " must be >= 1");
+  if (steps < 1) throw invalid_input("integrate_body", "steps = " + std::to_string(steps) + " must be >= 1");
   detail::require_finite(t0, "integrate_body", "t0");
   detail::require_finite(t1, "integrate_body", "t1");
   const T h = (t1 - t0) / T(steps);
   State X = X0_AB;
-  for (long n = 0; n < steps; ++n) X = rkmk4_step_body(X, w_B_of_t, t0 + T(n) * h, h);
+  for (long n = 0; n < steps; ++n) X = detail::rkmk4_step(X, w_B_of_t, t0 + T(n) * h, h, true, "integrate_body");
   return X;
 }
 
@@ -363,12 +363,12 @@ template <typename State, typename Fn>
 State integrate_fixed(const State& X0_AB, Fn&& w_A_of_t, const typename State::Scalar& t0,
                       const typename State::Scalar& t1, long steps) {
   using T = typename State::Scalar;
-  if (steps < 1) throw invalid_input("rotkit::integrate_fixed: steps = " + std::to_string(steps) + " must be >= 1");
+  if (steps < 1) throw invalid_input("integrate_fixed", "steps = " + std::to_string(steps) + " must be >= 1");
   detail::require_finite(t0, "integrate_fixed", "t0");
   detail::require_finite(t1, "integrate_fixed", "t1");
   const T h = (t1 - t0) / T(steps);
   State X = X0_AB;
-  for (long n = 0; n < steps; ++n) X = rkmk4_step_fixed(X, w_A_of_t, t0 + T(n) * h, h);
+  for (long n = 0; n < steps; ++n) X = detail::rkmk4_step(X, w_A_of_t, t0 + T(n) * h, h, false, "integrate_fixed");
   return X;
 }
 
