@@ -51,20 +51,20 @@ class FrameGraph {
 
   /// A graph with one root frame (identity orientation; it has no parent).
   /// @throws invalid_input for an empty name.
-  explicit FrameGraph(const std::string& root = "world") { add_root(root); }
+  explicit FrameGraph(const std::string& root = "world") { insert(root, npos, Edge{}, "FrameGraph"); }
 
   /// Adds another root: a frame with no parent, starting a separate tree. Rotations between
   /// frames of different trees are undefined (disconnected_frames) until one tree is attached
   /// to the other with reparent().
   /// @throws duplicate_frame if the name exists; invalid_input for an empty name.
-  void add_root(const std::string& name) { insert(name, npos, Edge{}); }
+  void add_root(const std::string& name) { insert(name, npos, Edge{}, "FrameGraph::add_root"); }
 
   /// Adds frame `name` under `parent`, rigidly rotated by R_parent_name.
   /// @throws duplicate_frame, unknown_frame (parent), invalid_input (empty name).
   void add_fixed_frame(const std::string& name, const std::string& parent, const RotationMatrix<T>& R_parent_name) {
     Edge e;
     e.offset = R_parent_name;
-    insert(name, index_of(parent, "add_fixed_frame"), e);
+    insert(name, index_of(parent, "FrameGraph::add_fixed_frame"), e, "FrameGraph::add_fixed_frame");
   }
 
   /// Adds a revolute joint frame: R_parent_name(q) = R_offset · Rot(axis, q), the rotation by
@@ -84,7 +84,7 @@ class FrameGraph {
     for (int k = 0; k < 3; ++k)
       if (axis == Vector3::Unit(k)) e.axis_code = k;
     e.q = q0;
-    insert(name, index_of(parent, "add_joint_frame"), e);
+    insert(name, index_of(parent, "FrameGraph::add_joint_frame"), e, "FrameGraph::add_joint_frame");
   }
 
   /// Adds a joint frame of general form: R_parent_name = f(q) (e.g. a coupled or geared joint).
@@ -93,34 +93,34 @@ class FrameGraph {
   /// @throws duplicate_frame, unknown_frame, invalid_input (empty name or empty f),
   ///   non_finite_input (NaN/Inf q0).
   void add_joint_frame(const std::string& name, const std::string& parent, JointFunction f, const T& q0 = T(0)) {
-    if (!f) throw invalid_input("rotkit::FrameGraph::add_joint_frame: the joint function for \"" + name + "\" is empty");
+    if (!f) throw invalid_input("FrameGraph::add_joint_frame", "the joint function for \"" + name + "\" is empty");
     detail::require_finite(q0, "FrameGraph::add_joint_frame", "the joint variable");
     Edge e;
     e.joint = true;
     e.fn = std::move(f);
     e.q = q0;
-    insert(name, index_of(parent, "add_joint_frame"), e);
+    insert(name, index_of(parent, "FrameGraph::add_joint_frame"), e, "FrameGraph::add_joint_frame");
   }
 
   /// Sets the joint variable of frame `name` (radians for revolute joints).
   /// @throws unknown_frame; not_a_joint if the frame is fixed or a root; non_finite_input.
   void set_joint(const std::string& name, const T& q) {
     detail::require_finite(q, "FrameGraph::set_joint", "the joint variable");
-    Node& n = nodes_[joint_index(name, "set_joint")];
+    Node& n = nodes_[joint_index(name, "FrameGraph::set_joint")];
     n.edge.q = q;
   }
 
   /// The joint variable of frame `name`. @throws unknown_frame, not_a_joint.
-  T joint(const std::string& name) const { return nodes_[joint_index(name, "joint")].edge.q; }
+  T joint(const std::string& name) const { return nodes_[joint_index(name, "FrameGraph::joint")].edge.q; }
 
   /// Moves frame `name` (with its subtree) under `new_parent` with the fixed rotation
   /// R_newparent_name, making it a fixed frame (e.g. an object picked up by a gripper).
   /// @throws unknown_frame; frame_cycle if new_parent is `name` or one of its descendants.
   void reparent(const std::string& name, const std::string& new_parent, const RotationMatrix<T>& R_newparent_name) {
-    const size_t c = index_of(name, "reparent"), p = index_of(new_parent, "reparent");
+    const size_t c = index_of(name, "FrameGraph::reparent"), p = index_of(new_parent, "FrameGraph::reparent");
     for (size_t a = p; a != npos; a = nodes_[a].parent)
       if (a == c)
-        throw frame_cycle("rotkit::FrameGraph::reparent: attaching \"" + name + "\" under \"" + new_parent + "\" " +
+        throw frame_cycle("FrameGraph::reparent", "attaching \"" + name + "\" under \"" + new_parent + "\" " +
                           (p == c ? std::string("(itself)") : "(one of its descendants: " + path_string(p, c) + ")") +
                           " would create a cycle; a frame's parent chain must end at a root");
     nodes_[c].parent = p;
@@ -132,7 +132,7 @@ class FrameGraph {
   bool has_frame(const std::string& name) const { return index_.count(name) != 0; }
   /// The parent's name ("" for a root). @throws unknown_frame.
   std::string parent(const std::string& name) const {
-    const size_t p = nodes_[index_of(name, "parent")].parent;
+    const size_t p = nodes_[index_of(name, "FrameGraph::parent")].parent;
     return p == npos ? std::string() : nodes_[p].name;
   }
   /// Names of all frames, in insertion order.
@@ -145,9 +145,9 @@ class FrameGraph {
   /// The rotation of `parent`-to-`name` at the current joint variable: R_parent_name.
   /// @throws unknown_frame; invalid_input for a root (it has no parent).
   RotationMatrix<T> rotation_to_parent(const std::string& name) const {
-    const size_t i = index_of(name, "rotation_to_parent");
+    const size_t i = index_of(name, "FrameGraph::rotation_to_parent");
     if (nodes_[i].parent == npos)
-      throw invalid_input("rotkit::FrameGraph::rotation_to_parent: \"" + name + "\" is a root; it has no parent");
+      throw invalid_input("FrameGraph::rotation_to_parent", "\"" + name + "\" is a root; it has no parent");
     return edge_rotation(i);
   }
 
@@ -155,11 +155,22 @@ class FrameGraph {
   /// through the lowest common ancestor.
   /// @throws unknown_frame; disconnected_frames if A and B are in different trees.
   RotationMatrix<T> rotation(const std::string& A, const std::string& B) const {
-    const size_t a = index_of(A, "rotation"), b = index_of(B, "rotation");
+    return rotation(A, B, "FrameGraph::rotation");
+  }
+
+  /// Re-expresses a vector: p_A = R_AB p_B. @throws as rotation().
+  Vector3 express(const Vector3& p_B, const std::string& B, const std::string& A) const {
+    return rotation(A, B, "FrameGraph::express") * p_B;
+  }
+
+ private:
+  /// rotation(A, B), with `who` (the public function the caller called) named in the messages.
+  RotationMatrix<T> rotation(const std::string& A, const std::string& B, const char* who) const {
+    const size_t a = index_of(A, who), b = index_of(B, who);
     if (a == b) return RotationMatrix<T>();
     const size_t l = common_ancestor(a, b);
     if (l == npos)
-      throw disconnected_frames("rotkit::FrameGraph::rotation: \"" + A + "\" (tree of \"" + nodes_[root_of(a)].name +
+      throw disconnected_frames(who, "\"" + A + "\" (tree of \"" + nodes_[root_of(a)].name +
                                 "\") and \"" + B + "\" (tree of \"" + nodes_[root_of(b)].name +
                                 "\") have no common ancestor, so no rotation relates them. Attach one tree to the "
                                 "other with reparent()");
@@ -168,10 +179,6 @@ class FrameGraph {
     return down_product(l, a).inverse() * down_product(l, b);
   }
 
-  /// Re-expresses a vector: p_A = R_AB p_B. @throws as rotation().
-  Vector3 express(const Vector3& p_B, const std::string& B, const std::string& A) const { return rotation(A, B) * p_B; }
-
- private:
   static constexpr size_t npos = static_cast<size_t>(-1);
 
   struct Edge {
@@ -188,10 +195,10 @@ class FrameGraph {
     Edge edge;
   };
 
-  void insert(const std::string& name, size_t parent, Edge e) {
-    if (name.empty()) throw invalid_input("rotkit::FrameGraph: a frame name must not be empty");
+  void insert(const std::string& name, size_t parent, Edge e, const char* who) {
+    if (name.empty()) throw invalid_input(who, "a frame name must not be empty");
     if (has_frame(name))
-      throw duplicate_frame("rotkit::FrameGraph: a frame named \"" + name + "\" already exists (parent \"" +
+      throw duplicate_frame(who, "a frame named \"" + name + "\" already exists (parent \"" +
                             parent_name(index_.at(name)) + "\"); frame names must be unique");
     index_.emplace(name, nodes_.size());
     nodes_.push_back(Node{name, parent, std::move(e)});
@@ -207,7 +214,7 @@ class FrameGraph {
       std::string known;
       for (size_t i = 0; i < nodes_.size() && i < 12; ++i) known += (i ? ", \"" : "\"") + nodes_[i].name + "\"";
       if (nodes_.size() > 12) known += ", ...";
-      throw unknown_frame(std::string("rotkit::FrameGraph::") + who + ": no frame named \"" + name +
+      throw unknown_frame(who, "no frame named \"" + name +
                           "\" (known frames: " + known + ")");
     }
     return it->second;
@@ -216,7 +223,7 @@ class FrameGraph {
   size_t joint_index(const std::string& name, const char* who) const {
     const size_t i = index_of(name, who);
     if (!nodes_[i].edge.joint)
-      throw not_a_joint(std::string("rotkit::FrameGraph::") + who + ": frame \"" + name + "\" is " +
+      throw not_a_joint(who, "frame \"" + name + "\" is " +
                         (nodes_[i].parent == npos ? "a root" : "fixed to its parent") + "; it has no joint variable");
     return i;
   }
