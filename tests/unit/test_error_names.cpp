@@ -94,6 +94,24 @@ const std::vector<Row> kRows = {
     {"axis_angle.hpp", "AxisAngle::to_rotation_matrix", "inf_angle", is<non_finite_input>,
      [] { (void)AxisAngled::from_rotation_vector(overflowing).to_rotation_matrix(); }},
 
+    // ---- conversion.hpp
+    {"conversion.hpp", "read_rotation", "not_unit", is<conversion_error>, [] {
+       (void)read_rotation(Representation::from_name("quat-wxyz"), std::vector<double>{2, 0, 0, 0}, ConversionOptions{});
+     }},
+    {"conversion.hpp", "write_rotation", "unchecked_nan", is<conversion_error>, [] {
+       ConvertedRotation<double> rot;
+       rot.R_AB = RotationMatrixd::make_unchecked(nan_matrix());
+       (void)write_rotation(Representation::from_name("matrix"), rot, ConversionOptions{});
+     }},
+    {"conversion.hpp", "convert", "reflection", is<conversion_error>, [] {
+       (void)convert(Representation::from_name("matrix"), std::vector<double>{1, 0, 0, 0, 1, 0, 0, 0, -1},
+                     Representation::from_name("rpy"));
+     }},
+    {"conversion.hpp", "convert", "nan_angle", is<conversion_error>, [] {
+       (void)convert(Representation::from_name("euler-zxz"), std::vector<double>{0, nan, 0},
+                     Representation::from_name("quat-xyzw"));
+     }},
+
     // ---- euler.hpp
     {"euler.hpp", "EulerSequence", "repeated_axis", is<invalid_euler_sequence>, [] { EulerSequence s("ZZX"); }},
     {"euler.hpp", "EulerSequence", "length", is<invalid_euler_sequence>, [] { EulerSequence s("ZYXZ"); }},
@@ -267,6 +285,12 @@ const std::vector<Row> kRows = {
     {"quaternion.hpp", "UnitQuaternion::cast", "unchecked_zero", is<invalid_quaternion>,
      [] { (void)UnitQuaternionf::make_unchecked(Quaternionf()).cast<double>(); }},
 
+    // ---- representation.hpp
+    {"representation.hpp", "Representation::from_name", "unknown", is<invalid_input>,
+     [] { (void)Representation::from_name("quaternion"); }},
+    {"representation.hpp", "Representation::from_name", "bad_sequence", is<invalid_euler_sequence>,
+     [] { (void)Representation::from_name("euler-ZZX"); }},
+
     // ---- rotation2d.hpp
     {"rotation2d.hpp", "Rotation2", "nan", is<non_finite_input>, [] { Rotation2d r(nan); }},
     {"rotation2d.hpp", "Rotation2::from_matrix", "reflection", is<not_a_rotation>,
@@ -307,6 +331,7 @@ const std::map<std::string, std::set<std::string>> kThrowingFunctions = {
     {"axis_angle.hpp",
      {"AxisAngle", "AxisAngle::normalized", "AxisAngle::from_rotation_vector", "AxisAngle::to_quaternion",
       "AxisAngle::to_rotation_matrix"}},
+    {"conversion.hpp", {"read_rotation", "write_rotation", "convert"}},
     {"euler.hpp", {"EulerSequence", "euler_to_rotation_matrix", "euler_to_quaternion", "euler_lock_distance", "rpy"}},
     {"euler_rates.hpp",
      {"euler_rate_matrix_body", "euler_rate_matrix_fixed", "euler_rate_matrix_derivative_body",
@@ -332,6 +357,7 @@ const std::map<std::string, std::set<std::string>> kThrowingFunctions = {
       "UnitQuaternion::from_axis_angle", "UnitQuaternion::from_rotation_vector", "UnitQuaternion::Rx",
       "UnitQuaternion::Ry", "UnitQuaternion::Rz", "UnitQuaternion::pow", "UnitQuaternion::slerp",
       "UnitQuaternion::cast"}},
+    {"representation.hpp", {"Representation::from_name"}},
     {"rotation2d.hpp", {"Rotation2", "Rotation2::from_matrix"}},
     {"rotation_matrix.hpp",
      {"RotationMatrix", "RotationMatrix::from_columns", "RotationMatrix::from_direction_cosines",
@@ -394,7 +420,7 @@ TEST(ErrorNamesTable, TableCoversEveryThrowingFunction) {
           << header << ": " << f << " has a row but is not in kThrowingFunctions";
   size_t listed = 0;
   for (const auto& entry : kThrowingFunctions) listed += entry.second.size();
-  EXPECT_EQ(listed, 81u);  // the number of throwing public functions (update with the list)
+  EXPECT_EQ(listed, 85u);  // the number of throwing public functions (update with the list)
 }
 
 }  // namespace
