@@ -459,29 +459,45 @@ ConversionStatus try_write_rotation(const Representation& out, const ConvertedRo
   return ConversionStatus::ok;
 }
 
+namespace detail {
+// The scalar API's bodies; `who` is the public function the caller called (convert names
+// itself, not the read_rotation / write_rotation it is made of).
+template <typename T>
+ConvertedRotation<T> read_rotation(const Representation& in, const std::vector<T>& values, const ConversionOptions& o,
+                                   ConversionReport<T>* report, const char* who) {
+  ConvertedRotation<T> rot;
+  ConversionReport<T> rep;
+  ConversionDiagnostic<T> diag;
+  const ConversionStatus s = try_read_rotation(in, values.data(), values.size(), o, rot, rep, &diag);
+  if (s != ConversionStatus::ok) throw conversion_error(who, conversion_message(in, diag), s);
+  if (report) *report = rep;
+  return rot;
+}
+
+template <typename T>
+RepresentationValues<T> write_rotation(const Representation& out, const ConvertedRotation<T>& rot,
+                                       const ConversionOptions& o, const char* who) {
+  RepresentationValues<T> v;
+  ConversionDiagnostic<T> diag;
+  const ConversionStatus s = try_write_rotation(out, rot, o, v, &diag);
+  if (s != ConversionStatus::ok) throw conversion_error(who, conversion_message(out, diag), s);
+  return v;
+}
+}  // namespace detail
+
 /// try_read_rotation as the scalar API: the rotation, or conversion_error with the message
 /// (ConversionOptionNames' default spelling) and the status.
 template <typename T>
 ConvertedRotation<T> read_rotation(const Representation& in, const std::vector<T>& values, const ConversionOptions& o,
                                    ConversionReport<T>* report = nullptr) {
-  ConvertedRotation<T> rot;
-  ConversionReport<T> rep;
-  ConversionDiagnostic<T> diag;
-  const ConversionStatus s = try_read_rotation(in, values.data(), values.size(), o, rot, rep, &diag);
-  if (s != ConversionStatus::ok) throw conversion_error("read_rotation", conversion_message(in, diag), s);
-  if (report) *report = rep;
-  return rot;
+  return detail::read_rotation<T>(in, values, o, report, "read_rotation");
 }
 
 /// try_write_rotation as the scalar API. @throws conversion_error (overflow).
 template <typename T>
 RepresentationValues<T> write_rotation(const Representation& out, const ConvertedRotation<T>& rot,
                                        const ConversionOptions& o) {
-  RepresentationValues<T> v;
-  ConversionDiagnostic<T> diag;
-  const ConversionStatus s = try_write_rotation(out, rot, o, v, &diag);
-  if (s != ConversionStatus::ok) throw conversion_error("write_rotation", conversion_message(out, diag), s);
-  return v;
+  return detail::write_rotation<T>(out, rot, o, "write_rotation");
 }
 
 /// The values of `in` converted to `out` (e.g. convert(Representation::from_name("euler-ZYX"),
@@ -489,7 +505,7 @@ RepresentationValues<T> write_rotation(const Representation& out, const Converte
 template <typename T>
 RepresentationValues<T> convert(const Representation& in, const std::vector<T>& values, const Representation& out,
                                 const ConversionOptions& o = {}) {
-  return write_rotation(out, read_rotation(in, values, o), o);
+  return detail::write_rotation<T>(out, detail::read_rotation<T>(in, values, o, nullptr, "convert"), o, "convert");
 }
 
 }  // namespace rotkit

@@ -73,7 +73,7 @@ class RotationMatrix {
     M.col(0) = Bx_A;
     M.col(1) = By_A;
     M.col(2) = Bz_A;
-    return RotationMatrix(M);
+    return checked(M, "RotationMatrix::from_columns");
   }
 
   /// Checked construction from the direction cosines between two frames whose unit vectors
@@ -87,7 +87,7 @@ class RotationMatrix {
     Matrix3 M;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) M(i, j) = B[j]->dot(*A[i]);
-    return RotationMatrix(M);
+    return checked(M, "RotationMatrix::from_direction_cosines");
   }
 
   /// The rotation nearest to M in the Frobenius norm: the orthogonal polar factor U Vᵀ of
@@ -96,11 +96,18 @@ class RotationMatrix {
   /// @throws not_a_rotation for non-finite entries, for rank-deficient M (smallest singular
   ///   value <= rank_tolerance() × largest: no unique answer), and for det M < 0 (the nearest
   ///   orthogonal matrix is a reflection, not a rotation).
-  static RotationMatrix nearest(const Matrix3& M) {
+  static RotationMatrix nearest(const Matrix3& M) { return nearest(M, "RotationMatrix::nearest"); }
+
+ private:
+  template <class, class, class>
+  friend class Rot;  // typed.hpp: Rot::from_matrix checks through checked(M, "Rot::from_matrix")
+
+  /// nearest(M), with `who` (the public function the caller called) named in the messages.
+  static RotationMatrix nearest(const Matrix3& M, const char* who) {
     using detail::fmt;
     using detail::value_of;
     if (!detail::all_finite(M))
-      throw not_a_rotation("RotationMatrix::nearest", "the matrix has a NaN or Inf entry; "
+      throw not_a_rotation(who, "the matrix has a NaN or Inf entry; "
                            "no rotation can be recovered from it");
     // The answer is scale-invariant, so first scale by a power of two (exact) to make the
     // largest entry lie in [0.5, 1): the determinant of entries near 1e103 and beyond would
@@ -109,7 +116,7 @@ class RotationMatrix {
     int e = 0;
     const Matrix3 Ms = detail::scaled_to_unit_max<T>(M, e, &m);
     if (!(m > 0))
-      throw not_a_rotation("RotationMatrix::nearest", "the matrix is zero; it has no "
+      throw not_a_rotation(who, "the matrix is zero; it has no "
                            "nearest rotation");
     using R = detail::real_t<T>;
     const R tol = rank_tolerance<T>();
@@ -117,13 +124,13 @@ class RotationMatrix {
         detail::compute<T>([tol](const auto& A) { return detail::polar_factor<R>(A, tol); }, Ms);
     const Vector3& sv = p.singular_values;
     if (p.status == detail::PolarStatus::rank_deficient)
-      throw not_a_rotation("RotationMatrix::nearest", "the matrix is rank-deficient "
+      throw not_a_rotation(who, "the matrix is rank-deficient "
                            "(singular values " + fmt(detail::times_pow2(sv[0], e)) + ", " +
                            fmt(detail::times_pow2(sv[1], e)) + ", " + fmt(detail::times_pow2(sv[2], e)) +
                            "; smallest/largest = " + fmt(sv[2] / sv[0]) + " <= " +
                            fmt(rank_tolerance<T>()) + "), so its nearest rotation is not unique");
     if (p.status == detail::PolarStatus::reflection)
-      throw not_a_rotation("RotationMatrix::nearest", "det = " +
+      throw not_a_rotation(who, "det = " +
                            fmt(detail::times_pow2(T(-(sv[0] * sv[1] * sv[2])), 3 * e)) +
                            " < 0: the matrix is (close to) a reflection, and its nearest "
                            "orthogonal matrix is not a rotation. Check the handedness of the "
@@ -131,13 +138,14 @@ class RotationMatrix {
     return RotationMatrix(p.Q, Unchecked{});
   }
 
+ public:
   /// Rotation by `theta` (radians, any finite value) about x: Rx(θ) = [1 0 0; 0 c −s; 0 s c].
   /// @throws non_finite_input for NaN/Inf.
-  static RotationMatrix Rx(const T& theta) { return axis_rotation(0, theta); }
+  static RotationMatrix Rx(const T& theta) { return axis_rotation(0, theta, "RotationMatrix::Rx"); }
   /// Ry(θ) = [c 0 s; 0 1 0; −s 0 c]. @throws non_finite_input for NaN/Inf.
-  static RotationMatrix Ry(const T& theta) { return axis_rotation(1, theta); }
+  static RotationMatrix Ry(const T& theta) { return axis_rotation(1, theta, "RotationMatrix::Ry"); }
   /// Rz(θ) = [c −s 0; s c 0; 0 0 1]. @throws non_finite_input for NaN/Inf.
-  static RotationMatrix Rz(const T& theta) { return axis_rotation(2, theta); }
+  static RotationMatrix Rz(const T& theta) { return axis_rotation(2, theta, "RotationMatrix::Rz"); }
 
   /// Rotation by `angle` (radians, right-hand rule) about the unit vector `axis`
   /// (Rodrigues: R = I + sin θ S(n) + (1 − cos θ) S(n)², computed through the half-angle
@@ -242,7 +250,7 @@ class RotationMatrix {
     if constexpr (std::is_same_v<S, T>) {
       return *this;
     } else if constexpr (detail::eps<S>() < detail::eps<T>()) {
-      return RotationMatrix<S>::nearest(R_.template cast<S>());
+      return RotationMatrix<S>::nearest(R_.template cast<S>(), "RotationMatrix::cast");
     } else {
       return RotationMatrix<S>::make_unchecked(R_.template cast<S>());
     }
@@ -270,8 +278,14 @@ class RotationMatrix {
                          "not a rotation. Check the handedness of its axes");
   }
 
-  static RotationMatrix axis_rotation(int axis, const T& theta) {
-    detail::require_finite(theta, "RotationMatrix::Rx/Ry/Rz", "the angle");
+  /// The checked construction of a factory: throw_unless_rotation naming `who`.
+  static RotationMatrix checked(const Matrix3& M, const char* who) {
+    throw_unless_rotation(M, who);
+    return RotationMatrix(M, Unchecked{});
+  }
+
+  static RotationMatrix axis_rotation(int axis, const T& theta, const char* who) {
+    detail::require_finite(theta, who, "the angle");
     return RotationMatrix(
         detail::compute_plain<T>([axis](const auto& t) { return detail::axis_matrix(axis, t); }, theta), Unchecked{});
   }
