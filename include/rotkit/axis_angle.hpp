@@ -52,9 +52,12 @@ class AxisAngle {
   }
 
   /// From a rotation vector r = θ n: θ = |r|, n = r/|r| (x for r = 0).
-  /// @throws non_finite_input for NaN/Inf.
+  /// @throws non_finite_input for NaN/Inf components or a length that overflows; invalid_input
+  ///   beyond rotation_vector_length_limit (as UnitQuaternion::from_rotation_vector).
   static AxisAngle from_rotation_vector(const Vector3& r) {
-    detail::require_finite_vector(r, "AxisAngle::from_rotation_vector", "the rotation vector");
+    // A finite vector whose length overflows, or whose residue modulo 2π cannot be computed,
+    // would give an infinite or meaningless angle: refused as by the other from_rotation_vector.
+    detail::require_rotation_vector(r, "AxisAngle::from_rotation_vector", "the rotation vector");
     const T theta = detail::norm3(r[0], r[1], r[2]);
     if (detail::value_of(theta) == 0) return AxisAngle();
     Vector3 n = r;
@@ -82,11 +85,9 @@ class AxisAngle {
   /// @throws non_finite_input if the angle is Inf (from_rotation_vector of a vector whose
   ///   length overflows); the axis is always unit.
   UnitQuaternion<T> to_quaternion() const {
-    detail::require_finite(angle_, "AxisAngle::to_quaternion", "the angle");  // what from_axis_angle refuses
     return UnitQuaternion<T>::from_axis_angle(axis_, angle_);
   }
   RotationMatrix<T> to_rotation_matrix() const {
-    detail::require_finite(angle_, "AxisAngle::to_rotation_matrix", "the angle");  // what from_axis_angle refuses
     return RotationMatrix<T>::from_axis_angle(axis_, angle_);
   }
 

@@ -89,10 +89,8 @@ const std::vector<Row> kRows = {
      [] { (void)AxisAngled::normalized(zero3, 1.0); }},
     {"axis_angle.hpp", "AxisAngle::from_rotation_vector", "nan", is<non_finite_input>,
      [] { (void)AxisAngled::from_rotation_vector(nan3); }},
-    {"axis_angle.hpp", "AxisAngle::to_quaternion", "inf_angle", is<non_finite_input>,
-     [] { (void)AxisAngled::from_rotation_vector(overflowing).to_quaternion(); }},
-    {"axis_angle.hpp", "AxisAngle::to_rotation_matrix", "inf_angle", is<non_finite_input>,
-     [] { (void)AxisAngled::from_rotation_vector(overflowing).to_rotation_matrix(); }},
+    {"axis_angle.hpp", "AxisAngle::from_rotation_vector", "overflowing_length", is<non_finite_input>,
+     [] { (void)AxisAngled::from_rotation_vector(overflowing); }},
 
     // ---- conversion.hpp
     {"conversion.hpp", "read_rotation", "not_unit", is<conversion_error>, [] {
@@ -329,8 +327,7 @@ const std::vector<Row> kRows = {
 const std::map<std::string, std::set<std::string>> kThrowingFunctions = {
     {"angles.hpp", {"rotation_vector_deg_to_rad", "wrap_to_pi"}},
     {"axis_angle.hpp",
-     {"AxisAngle", "AxisAngle::normalized", "AxisAngle::from_rotation_vector", "AxisAngle::to_quaternion",
-      "AxisAngle::to_rotation_matrix"}},
+     {"AxisAngle", "AxisAngle::normalized", "AxisAngle::from_rotation_vector"}},
     {"conversion.hpp", {"read_rotation", "write_rotation", "convert"}},
     {"euler.hpp", {"EulerSequence", "euler_to_rotation_matrix", "euler_to_quaternion", "euler_lock_distance", "rpy"}},
     {"euler_rates.hpp",
@@ -420,7 +417,7 @@ TEST(ErrorNamesTable, TableCoversEveryThrowingFunction) {
           << header << ": " << f << " has a row but is not in kThrowingFunctions";
   size_t listed = 0;
   for (const auto& entry : kThrowingFunctions) listed += entry.second.size();
-  EXPECT_EQ(listed, 85u);  // the number of throwing public functions (update with the list)
+  EXPECT_EQ(listed, 83u);  // the number of throwing public functions (update with the list)
 }
 
 }  // namespace
