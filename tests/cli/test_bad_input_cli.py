@@ -16,6 +16,8 @@ import subprocess
 import sys
 from fractions import Fraction
 
+from closed_forms import Rx, Ry, Rz, euler_matrix, flat, matmul, max_diff
+
 if len(sys.argv) != 2:
     print("usage: test_bad_input_cli.py path/to/rotkit", file=sys.stderr)
     sys.exit(2)
@@ -68,49 +70,12 @@ def refused(code, args, *needles):
 
 # ---- closed forms (CONVENTIONS §1, §2, §4, §5) ------------------------------------------------
 
-def matmul(A, B):
-    return [[sum(A[i][k] * B[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-
-
-def Rx(t):
-    c, s = math.cos(t), math.sin(t)
-    return [[1, 0, 0], [0, c, -s], [0, s, c]]
-
-
-def Ry(t):
-    c, s = math.cos(t), math.sin(t)
-    return [[c, 0, s], [0, 1, 0], [-s, 0, c]]
-
-
-def Rz(t):
-    c, s = math.cos(t), math.sin(t)
-    return [[c, -s, 0], [s, c, 0], [0, 0, 1]]
-
-
-AXIS_R = {"x": Rx, "y": Ry, "z": Rz}
-
-
-def euler_matrix(seq, angles):
-    Ms = [AXIS_R[ch.lower()](a) for ch, a in zip(seq, angles)]
-    if seq.isupper():
-        return matmul(matmul(Ms[0], Ms[1]), Ms[2])
-    return matmul(matmul(Ms[2], Ms[1]), Ms[0])
-
-
 def axis_angle_matrix(n, t):
     """Rodrigues for a unit axis n (CONVENTIONS §5)."""
     S = [[0, -n[2], n[1]], [n[2], 0, -n[0]], [-n[1], n[0], 0]]
     S2 = matmul(S, S)
     return [[(1 if i == j else 0) + math.sin(t) * S[i][j] + (1 - math.cos(t)) * S2[i][j] for j in range(3)]
             for i in range(3)]
-
-
-def flat(M):
-    return [M[i][j] for i in range(3) for j in range(3)]
-
-
-def max_diff(a, b):
-    return max(abs(x - y) for x, y in zip(a, b))
 
 
 def deg_residue(x):

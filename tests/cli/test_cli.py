@@ -16,6 +16,8 @@ import re
 import subprocess
 import sys
 
+from closed_forms import Rx, Ry, Rz, euler_matrix, flat, matmul, max_diff, transpose
+
 if len(sys.argv) != 2:
     print("usage: test_cli.py path/to/rotkit", file=sys.stderr)
     sys.exit(2)
@@ -65,40 +67,6 @@ def convert_json(*args):
 
 
 # ---- independent math (CONVENTIONS.md) ------------------------------------------------------
-
-def matmul(A, B):
-    return [[sum(A[i][k] * B[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-
-
-def transpose(A):
-    return [[A[j][i] for j in range(3)] for i in range(3)]
-
-
-def Rx(t):  # CONVENTIONS §1
-    c, s = math.cos(t), math.sin(t)
-    return [[1, 0, 0], [0, c, -s], [0, s, c]]
-
-
-def Ry(t):
-    c, s = math.cos(t), math.sin(t)
-    return [[c, 0, s], [0, 1, 0], [-s, 0, c]]
-
-
-def Rz(t):
-    c, s = math.cos(t), math.sin(t)
-    return [[c, -s, 0], [s, c, 0], [0, 0, 1]]
-
-
-AXIS_R = {"x": Rx, "y": Ry, "z": Rz}
-
-
-def euler_matrix(seq, angles):
-    """CONVENTIONS §2: intrinsic abc = Ra(α) Rb(β) Rc(γ); extrinsic abc = Rc(γ) Rb(β) Ra(α)."""
-    Ms = [AXIS_R[ch.lower()](a) for ch, a in zip(seq, angles)]
-    if seq.isupper():
-        return matmul(matmul(Ms[0], Ms[1]), Ms[2])
-    return matmul(matmul(Ms[2], Ms[1]), Ms[0])
-
 
 def quat_matrix(w, x, y, z):
     """Rotation matrix of a unit Hamilton quaternion (CONVENTIONS §4)."""
@@ -160,14 +128,6 @@ def rotvec_matrix(r):
 
 def mat_from_flat(v):
     return [v[0:3], v[3:6], v[6:9]]
-
-
-def flat(M):
-    return [M[i][j] for i in range(3) for j in range(3)]
-
-
-def max_diff(a, b):
-    return max(abs(x - y) for x, y in zip(a, b))
 
 
 def rot_angle_between(A, B):

@@ -17,6 +17,8 @@ import re
 import subprocess
 import sys
 
+from closed_forms import euler_matrix as euler_R, matmul as mul, matvec as mv, transpose as tr
+
 if len(sys.argv) != 2:
     print("usage: test_rates.py path/to/rotkit", file=sys.stderr)
     sys.exit(2)
@@ -67,43 +69,6 @@ def rates_json(*args):
 
 
 # ---- independent math (CONVENTIONS §1-2) ------------------------------------------------------
-
-def rx(t):
-    c, s = math.cos(t), math.sin(t)
-    return [[1, 0, 0], [0, c, -s], [0, s, c]]
-
-
-def ry(t):
-    c, s = math.cos(t), math.sin(t)
-    return [[c, 0, s], [0, 1, 0], [-s, 0, c]]
-
-
-def rz(t):
-    c, s = math.cos(t), math.sin(t)
-    return [[c, -s, 0], [s, c, 0], [0, 0, 1]]
-
-
-AXIS = {"x": rx, "y": ry, "z": rz}
-
-
-def mul(A, B):
-    return [[sum(A[i][k] * B[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-
-
-def tr(A):
-    return [[A[j][i] for j in range(3)] for i in range(3)]
-
-
-def mv(A, v):
-    return [sum(A[i][k] * v[k] for k in range(3)) for i in range(3)]
-
-
-def euler_R(seq, a):
-    Ms = [AXIS[ch.lower()](x) for ch, x in zip(seq, a)]
-    if seq.isupper():  # intrinsic: R = R_a R_b R_c
-        return mul(mul(Ms[0], Ms[1]), Ms[2])
-    return mul(mul(Ms[2], Ms[1]), Ms[0])  # extrinsic: R = R_c R_b R_a
-
 
 def fd_omega(seq, a, rates, h=1e-5):
     """ω_B and ω_A from central differences of R(Θ + Θ̇ t) at t = 0."""
