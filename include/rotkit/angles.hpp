@@ -114,7 +114,7 @@ Eigen::Matrix<T, 3, 1> rotation_vector_rad_to_deg(const Eigen::Matrix<T, 3, 1>& 
   using V = Eigen::Matrix<T, 3, 1>;
   V d(rad_to_deg(r_rad[0]), rad_to_deg(r_rad[1]), rad_to_deg(r_rad[2]));
   if constexpr (std::is_floating_point_v<T>) {
-    using W = detail::wide_t<T>;
+    using W = detail::work_t<T>;  // the exact length is judged in the kernels' working type
     if (!(detail::norm3(r_rad[0], r_rad[1], r_rad[2]) <= detail::pi_hi<T>())) return d;
     const auto too_long = [](const V& v) {
       return detail::norm3<W>(v[0], v[1], v[2]) > 180 || detail::norm3(v[0], v[1], v[2]) > 180 || v.norm() > 180;

@@ -10,6 +10,7 @@
 #include "../errors.hpp"
 #include "../tolerances.hpp"
 #include "kernels/norm.hpp"
+#include "kernels/precision.hpp"
 #include "numeric.hpp"
 
 namespace rotkit::detail {
@@ -42,7 +43,7 @@ void require_finite_vector(const Eigen::MatrixBase<Derived>& v, const char* who,
 /// coordinate axis has an exact length and no limit.
 template <typename T>
 real_t<T> rotation_vector_length_limit() {
-  using W = real_t<wide_t<T>>;
+  using W = real_t<work_t<T>>;
   return static_cast<real_t<T>>(W(eps<T>()) / std::ldexp(W(1), 3 - 2 * std::numeric_limits<W>::digits));
 }
 
