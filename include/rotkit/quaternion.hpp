@@ -321,6 +321,8 @@ class UnitQuaternion {
   }
 
   /// Casts to another scalar; casting to a more precise scalar renormalizes.
+  /// @throws invalid_quaternion (naming UnitQuaternion::cast) only for a quaternion that
+  ///   bypassed the checks through make_unchecked and is zero or not finite.
   template <typename S>
   UnitQuaternion<S> cast() const {
     const Vector4 c = q_.coeffs_wxyz();

@@ -245,6 +245,8 @@ class RotationMatrix {
 
   /// Casts to another scalar (float, long double, jets). Casting to a more precise scalar
   /// re-projects with nearest() so the result meets the new scalar's tolerance.
+  /// @throws not_a_rotation (naming RotationMatrix::cast) only for a matrix that bypassed the
+  ///   checks through make_unchecked and is not finite or not close to a rotation.
   template <typename S>
   RotationMatrix<S> cast() const {
     if constexpr (std::is_same_v<S, T>) {
