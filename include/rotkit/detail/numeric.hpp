@@ -70,8 +70,6 @@ struct wider<double> {
 };
 template <typename T>
 using wide_t = typename wider<T>::type;
-template <typename T>
-constexpr bool has_wider_v = !std::is_same_v<wide_t<T>, T>;
 
 // pi = pi_hi + pi_lo. The tail is exact to well below the head's last bit for every type
 // (long double gets its own tail: 64-bit significand on x86).
