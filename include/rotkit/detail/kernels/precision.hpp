@@ -36,8 +36,11 @@
 namespace rotkit::detail {
 
 /// The working scalar of the kernels for a caller's scalar T.
+/// double for float (float may compute in double); T itself for double (the double path uses
+/// no long double: its accuracy comes from error-free transformations, lane.hpp), long double
+/// and jets.
 template <typename T>
-using work_t = wide_t<T>;
+using work_t = std::conditional_t<std::is_same_v<T, float>, double, T>;
 
 /// A canonical unit quaternion (w, x, y, z): narrowed by rounding, then canonical sign.
 template <typename T>

@@ -1,0 +1,142 @@
+// rotkit batch engine: the conversions of the scalar API over arrays of n elements, with SIMD
+// (chosen at run time: AVX-512, AVX2 + FMA, SSE2) and threads.
+//
+// Every function runs the same kernels as the scalar API (include/rotkit/detail/kernels/,
+// written once on a lane type: `double` for the scalar API, a SIMD batch of doubles here), so
+// the accuracy report's targets hold for both, element by element.
+//
+// Layouts (all row-major, elements contiguous, no padding):
+//   quaternions  n × 4 in the named order (QuatOrder::wxyz: w x y z; QuatOrder::xyzw: x y z w)
+//   matrices     n × 9, each R_AB row-major (R[9i + 3r + c] = R_i(r, c))
+//   angles       n × 3 radians, in the sequence's written order (CONVENTIONS §2)
+//   vectors      n × 3 (rotation vectors in radians, CONVENTIONS §5; points for `rotate`)
+//
+// Validation is the scalar API's: an element is refused when the scalar constructor would
+// throw (a NaN or Inf value; a quaternion whose norm is off 1 by more than
+// unit_norm_tolerance, unless Options::normalize; a zero quaternion; a matrix with
+// max|RᵀR − I| > orthonormality_tolerance or det < 0; a rotation vector whose length overflows
+// or is too long to reduce modulo 2π). A refused element never throws and never stops the
+// batch: its outputs are NaN, its status (if asked for) is its reason, and the Report counts
+// it. Outputs are canonical as in the scalar API (quaternions with w >= 0, CONVENTIONS §4;
+// rotation vectors of length <= π; Euler angles in the canonical ranges, CONVENTIONS §2).
+//
+// Aliasing: an output may be the same array as an input of the same layout (in place:
+// quat_to_rotvec/rotvec_to_quat no, they differ in width; multiply `out` may be `a` or `b`;
+// rotate `out` may be `v`; slerp `out` may be `q0` or `q1`; matrix_to_quat cannot alias). Any
+// other overlap is undefined. Pointers must be non-null when n > 0 (else invalid_input is
+// thrown before any work).
+//
+// Threads: Options::threads = 1 runs on the calling thread; 0 uses every hardware thread;
+// batches too small to gain from threads (< 16384 elements per thread) use fewer. Results do
+// not depend on the number of threads.
+//
+// The engine is compiled code (part of the rotkit::rotkit CMake target); the scalar core
+// stays header-only.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "conversion.hpp"
+#include "euler.hpp"
+#include "quaternion.hpp"
+#include "rotation_matrix.hpp"
+
+namespace rotkit::batch {
+
+/// Storage order of the four components of each quaternion.
+enum class QuatOrder { wxyz, xyzw };
+
+/// Per-element status codes: the values of rotkit::ConversionStatus (conversion.hpp), one
+/// list of reasons for the scalar conversion engine, the batch engine and the CLI.
+///   0  ok
+///   4  non_finite            a value is NaN or Inf
+///   5  not_a_rotation        matrix: max|RᵀR − I| > orthonormality_tolerance
+///   6  reflection            matrix: det < 0
+///   8  zero_quaternion       quaternion of norm 0 (or too small to divide by), even with normalize
+///   9  non_unit_quaternion   |‖q‖ − 1| > unit_norm_tolerance and not Options::normalize
+///   13 overflow              a rotation vector whose length overflows or exceeds
+///                            rotation_vector_length_limit; slerp: t·angle overflows
+using Status = ConversionStatus;
+
+/// Per-call options.
+struct Options {
+  unsigned threads = 1;                  ///< 0 = all hardware threads; small batches stay single-threaded
+  bool normalize = false;                ///< quaternion inputs divided by their norm instead of refused
+  GimbalLockPolicy policy = GimbalLockPolicy::zero_first;  ///< Euler outputs at gimbal lock
+  std::uint8_t* status = nullptr;        ///< optional, n entries: 0 = ok, else a Status code (above)
+  std::uint8_t* gimbal_lock = nullptr;   ///< optional, n entries: 1 where an Euler output is at gimbal lock
+};
+
+/// What happened in one call: how many elements were refused (outputs NaN), how many Euler
+/// outputs are at gimbal lock, and the index of the first refused element (SIZE_MAX if none).
+struct Report {
+  std::size_t invalid = 0, gimbal_lock = 0, first_invalid = SIZE_MAX;
+};
+
+/// R = R(q) (CONVENTIONS §4).
+Report quat_to_matrix(const double* q, QuatOrder order, double* R, std::size_t n, const Options& = {});
+/// q of R (Shepperd's method), canonical sign.
+Report matrix_to_quat(const double* R, double* q, QuatOrder order, std::size_t n, const Options& = {});
+/// R of Euler angles (radians) in sequence `seq`.
+Report euler_to_matrix(const EulerSequence& seq, const double* angles, double* R, std::size_t n,
+                       const Options& = {});
+/// q of Euler angles (radians) in sequence `seq`, canonical sign.
+Report euler_to_quat(const EulerSequence& seq, const double* angles, double* q, QuatOrder order, std::size_t n,
+                     const Options& = {});
+/// Euler angles (radians, canonical ranges) of R; at gimbal lock the policy's solution.
+Report matrix_to_euler(const double* R, const EulerSequence& seq, double* angles, std::size_t n,
+                       const Options& = {});
+/// Euler angles (radians, canonical ranges) of q; at gimbal lock the policy's solution.
+Report quat_to_euler(const double* q, QuatOrder order, const EulerSequence& seq, double* angles, std::size_t n,
+                     const Options& = {});
+/// exp: rotation vector (radians) -> canonical unit quaternion.
+Report rotvec_to_quat(const double* r, double* q, QuatOrder order, std::size_t n, const Options& = {});
+/// log: quaternion -> rotation vector of length <= π.
+Report quat_to_rotvec(const double* q, QuatOrder order, double* r, std::size_t n, const Options& = {});
+/// exp: rotation vector (radians) -> matrix.
+Report rotvec_to_matrix(const double* r, double* R, std::size_t n, const Options& = {});
+/// log: matrix -> rotation vector of length <= π.
+Report matrix_to_rotvec(const double* R, double* r, std::size_t n, const Options& = {});
+/// out_i = a_i ⊗ b_i (Hamilton product of unit quaternions, canonical sign).
+Report multiply(const double* a, const double* b, QuatOrder order, double* out, std::size_t n,
+                const Options& = {});
+/// out_i = R(q_i) v_i.
+Report rotate(const double* q, QuatOrder order, const double* v, double* out, std::size_t n,
+              const Options& = {});
+/// out_i = slerp(q0_i, q1_i, t) along the shorter arc, canonical sign; t finite (else
+/// invalid_input is thrown before any work).
+Report slerp(const double* q0, const double* q1, QuatOrder order, double t, double* out, std::size_t n,
+             const Options& = {});
+
+// ---- the same operations on containers of rotkit types -----------------------------------
+// Outputs are resized to the input's size. Elements of rotkit types are valid by construction,
+// so the status of these overloads is always ok except for rotate (NaN/Inf points).
+
+/// R(q_i) for a vector of unit quaternions.
+Report quat_to_matrix(const std::vector<UnitQuaternion<double>>& q, std::vector<RotationMatrix<double>>& R,
+                      const Options& = {});
+/// q(R_i) for a vector of rotation matrices.
+Report matrix_to_quat(const std::vector<RotationMatrix<double>>& R, std::vector<UnitQuaternion<double>>& q,
+                      const Options& = {});
+/// Euler angles (radians) of a vector of unit quaternions, one Eigen::Vector3d each.
+Report quat_to_euler(const std::vector<UnitQuaternion<double>>& q, const EulerSequence& seq,
+                     std::vector<Eigen::Vector3d>& angles, const Options& = {});
+/// Euler angles (radians) of a vector of rotation matrices.
+Report matrix_to_euler(const std::vector<RotationMatrix<double>>& R, const EulerSequence& seq,
+                       std::vector<Eigen::Vector3d>& angles, const Options& = {});
+/// Rotation matrices of Euler angles (radians); refused elements (NaN/Inf) are reported and
+/// left as the identity (a RotationMatrix cannot hold NaN).
+Report euler_to_matrix(const EulerSequence& seq, const std::vector<Eigen::Vector3d>& angles,
+                       std::vector<RotationMatrix<double>>& R, const Options& = {});
+/// R(q_i) v_i.
+Report rotate(const std::vector<UnitQuaternion<double>>& q, const std::vector<Eigen::Vector3d>& v,
+              std::vector<Eigen::Vector3d>& out, const Options& = {});
+
+/// The instruction set the engine runs on in this process ("avx512", "avx2", "sse2" or
+/// "scalar"); the environment variable ROTKIT_SIMD=avx512|avx2|sse2|scalar caps it (for tests
+/// and benchmarks).
+const char* simd_level();
+
+}  // namespace rotkit::batch

@@ -1,0 +1,117 @@
+// rotkit kernels: the lane type. Every kernel is one template on a lane type L, instantiated
+// with a scalar (double, float, long double, autodiff jets: one element) by the scalar API and
+// with a SIMD batch of doubles (xsimd::batch, 2/4/8 elements) by the batch engine (src/batch).
+// Kernels never branch on values: a regime switch (Shepperd's four cases, gimbal lock, small
+// angles, near π) computes a mask and blends, so one kernel serves both.
+//
+// Everything a kernel needs beyond + − × ÷ goes through lane_ops<L>:
+//
+//   mask                  the type of a comparison (bool for scalars)
+//   select(m, a, b)       m ? a : b, lane by lane
+//   any(m), all(m)        reductions of a mask (for skipping work no lane needs)
+//   land, lor, lnot       mask logic
+//   sqrt, abs, sin, cos, sincos, atan2, fmin, fmax
+//   two_prod(a, b, p, e)  p + e = a·b exactly (FMA where the lane has it, else Dekker's split):
+//                         the only way a kernel may rely on an exact product
+//   fma(a, b, c)          a·b + c, fused where the hardware has it: a speed hint, never relied
+//                         on for exactness (SSE2 lanes and jets do not fuse)
+//
+// The batch specialization lives in src/batch/lane_simd.hpp (xsimd for the arithmetic, SLEEF's
+// 1-ulp functions for sin/cos/atan2); the library's header-only core needs only this file.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <type_traits>
+
+#include "../numeric.hpp"
+
+namespace rotkit::detail {
+
+/// Lane operations of a scalar (one element per lane). Built-in types use <cmath>; jets and
+/// other scalars find their functions by ADL (ceres::Jet has sqrt, sin, cos, atan2, abs).
+template <typename L, typename Enable = void>
+struct lane_ops {
+  using mask = bool;
+  static constexpr int width = 1;
+
+  static L select(mask m, const L& a, const L& b) { return m ? a : b; }
+  static bool any(mask m) { return m; }
+  static bool all(mask m) { return m; }
+  static mask land(mask a, mask b) { return a && b; }
+  static mask lor(mask a, mask b) { return a || b; }
+  static mask lnot(mask a) { return !a; }
+
+  static L sqrt(const L& x) {
+    using std::sqrt;
+    return sqrt(x);
+  }
+  static L abs(const L& x) {
+    using std::abs;
+    return abs(x);
+  }
+  static L sin(const L& x) {
+    using std::sin;
+    return sin(x);
+  }
+  static L cos(const L& x) {
+    using std::cos;
+    return cos(x);
+  }
+  static void sincos(const L& x, L& s, L& c) {
+    s = sin(x);
+    c = cos(x);
+  }
+  static L atan2(const L& y, const L& x) {
+    using std::atan2;
+    return atan2(y, x);
+  }
+  static L fmin(const L& a, const L& b) { return value_of(b) < value_of(a) ? b : a; }
+  static L fmax(const L& a, const L& b) { return value_of(a) < value_of(b) ? b : a; }
+
+  static void two_prod(const L& a, const L& b, L& p, L& e) {
+    p = a * b;
+    if constexpr (std::is_floating_point_v<L>) {
+#if defined(__FMA__) || defined(__aarch64__) || defined(__ARM_FEATURE_FMA)
+      e = std::fma(a, b, -p);  // one instruction
+#else
+      // Dekker's product (Veltkamp split into 26-bit halves): exact as long as a·b does not
+      // overflow, and inline, where std::fma without the instruction is a library call.
+      constexpr L split = L((1ull << ((std::numeric_limits<L>::digits + 1) / 2)) + 1);
+      const L ca = split * a, cb = split * b;
+      const L ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
+      e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+#endif
+    } else {
+      e = L(0);  // jets: the derivative parts carry no rounding error to recover
+    }
+  }
+  static L fma(const L& a, const L& b, const L& c) {
+    if constexpr (std::is_floating_point_v<L>) {
+#if defined(__FMA__) || defined(__aarch64__) || defined(__ARM_FEATURE_FMA)
+      return std::fma(a, b, c);
+#else
+      return a * b + c;
+#endif
+    } else {
+      return a * b + c;
+    }
+  }
+};
+
+/// s + e = a + b exactly (Knuth's TwoSum, no precondition on the magnitudes), for any lane.
+template <typename L>
+void lane_two_sum(const L& a, const L& b, L& s, L& e) {
+  s = a + b;
+  const L bb = s - a;
+  e = (a - (s - bb)) + (b - bb);
+}
+
+/// s + e = a + b exactly when |a| >= |b| or a == 0 (Dekker's FastTwoSum).
+template <typename L>
+void lane_fast_two_sum(const L& a, const L& b, L& s, L& e) {
+  s = a + b;
+  e = b - (s - a);
+}
+
+}  // namespace rotkit::detail

@@ -1,0 +1,122 @@
+// rotkit batch engine: lane_ops for SIMD batches of doubles (see
+// include/rotkit/detail/kernels/lane.hpp for what a lane type provides).
+//
+// Why these libraries (measured on this project's machine, issue 9; docs/architecture.md):
+// - xsimd (header-only, Debian libxsimd-dev) for the lane type: arithmetic, comparisons,
+//   masks and blends compile to the plain intrinsics of each instruction set, with one
+//   C++ type per instruction set, which is what a kernel written once on a lane type needs.
+// - SLEEF (Debian libsleef-dev) for sin, cos, sincos and atan2: its u10 functions are
+//   evaluated in double-double internally and documented (and measured) within 1 ulp, so a
+//   kernel loses no more to them than the scalar path loses to glibc; xsimd's own
+//   trigonometry is a 2–4 ulp polynomial set, too loose for the accuracy targets.
+//
+// This header is included only by the per-instruction-set translation units of the engine,
+// each compiled with its own -m flags (src/batch/CMakeLists.txt); nothing of it is public.
+#pragma once
+
+#include <sleef.h>
+
+#include <Eigen/Core>
+#include <xsimd/xsimd.hpp>
+
+#include "rotkit/detail/kernels/lane.hpp"
+
+namespace rotkit::detail {
+
+/// SLEEF's functions for one instruction set (the translation unit's -m flags decide which exist).
+template <typename A>
+struct sleef_fns;
+
+#if defined(__AVX512F__)
+template <>
+struct sleef_fns<xsimd::avx512f> {
+  using reg = __m512d;
+  static reg sin(reg x) { return Sleef_sind8_u10avx512f(x); }
+  static reg cos(reg x) { return Sleef_cosd8_u10avx512f(x); }
+  static Sleef___m512d_2 sincos(reg x) { return Sleef_sincosd8_u10avx512f(x); }
+  static reg atan2(reg y, reg x) { return Sleef_atan2d8_u10avx512f(y, x); }
+  static constexpr bool fused = true;
+};
+#endif
+#if defined(__AVX2__) && defined(__FMA__)
+template <>
+struct sleef_fns<xsimd::fma3<xsimd::avx2>> {
+  using reg = __m256d;
+  static reg sin(reg x) { return Sleef_sind4_u10avx2(x); }
+  static reg cos(reg x) { return Sleef_cosd4_u10avx2(x); }
+  static Sleef___m256d_2 sincos(reg x) { return Sleef_sincosd4_u10avx2(x); }
+  static reg atan2(reg y, reg x) { return Sleef_atan2d4_u10avx2(y, x); }
+  static constexpr bool fused = true;
+};
+#endif
+template <>
+struct sleef_fns<xsimd::sse2> {
+  using reg = __m128d;
+  static reg sin(reg x) { return Sleef_sind2_u10sse2(x); }
+  static reg cos(reg x) { return Sleef_cosd2_u10sse2(x); }
+  static Sleef___m128d_2 sincos(reg x) { return Sleef_sincosd2_u10sse2(x); }
+  static reg atan2(reg y, reg x) { return Sleef_atan2d2_u10sse2(y, x); }
+  static constexpr bool fused = false;
+};
+
+template <typename A>
+struct lane_ops<xsimd::batch<double, A>> {
+  using L = xsimd::batch<double, A>;
+  using mask = xsimd::batch_bool<double, A>;
+  using fns = sleef_fns<A>;
+  static constexpr int width = static_cast<int>(L::size);
+
+  static L select(const mask& m, const L& a, const L& b) { return xsimd::select(m, a, b); }
+  static bool any(const mask& m) { return xsimd::any(m); }
+  static bool all(const mask& m) { return xsimd::all(m); }
+  static mask land(const mask& a, const mask& b) { return a && b; }
+  static mask lor(const mask& a, const mask& b) { return a || b; }
+  static mask lnot(const mask& a) { return !a; }
+
+  static L sqrt(const L& x) { return xsimd::sqrt(x); }
+  static L abs(const L& x) { return xsimd::abs(x); }
+  static L sin(const L& x) { return L(fns::sin(x)); }
+  static L cos(const L& x) { return L(fns::cos(x)); }
+  static void sincos(const L& x, L& s, L& c) {
+    const auto r = fns::sincos(x);
+    s = L(r.x);
+    c = L(r.y);
+  }
+  static L atan2(const L& y, const L& x) { return L(fns::atan2(y, x)); }
+  static L fmin(const L& a, const L& b) { return xsimd::select(b < a, b, a); }
+  static L fmax(const L& a, const L& b) { return xsimd::select(a < b, b, a); }
+
+  static void two_prod(const L& a, const L& b, L& p, L& e) {
+    p = a * b;
+    if constexpr (fns::fused) {
+      e = xsimd::fms(a, b, p);  // a·b − p, one fused instruction
+    } else {
+      const L split(134217729.0);  // 2^27 + 1: Veltkamp's split into 26-bit halves
+      const L ca = split * a, cb = split * b;
+      const L ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
+      e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    }
+  }
+  static L fma(const L& a, const L& b, const L& c) {
+    if constexpr (fns::fused) {
+      return xsimd::fma(a, b, c);
+    } else {
+      return a * b + c;
+    }
+  }
+};
+
+}  // namespace rotkit::detail
+
+namespace Eigen {
+/// Lets Eigen's fixed-size containers hold lanes (element access and coefficient-wise
+/// arithmetic only; kernels never call Eigen reductions on lanes).
+template <typename A>
+struct NumTraits<xsimd::batch<double, A>> : NumTraits<double> {
+  using Real = xsimd::batch<double, A>;
+  using NonInteger = Real;
+  using Nested = Real;
+  using Literal = double;
+  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 1, AddCost = 1, MulCost = 1 };
+};
+}  // namespace Eigen
