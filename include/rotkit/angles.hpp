@@ -22,14 +22,20 @@ constexpr detail::real_t<T> pi() {
 }
 
 namespace detail {
-/// x · k rounded once: the product is formed in the kernels' working type (compute<T>:
-/// long double for double on x86), so e.g. 90° gives the correctly rounded π/2.
+/// x·k rounded (nearly) once, k = π/180 or 180/π as a double-length constant
+/// (kernels/degrees.hpp: scale_dd), in the kernels' working type (compute<T>), so e.g. 90°
+/// gives the correctly rounded π/2 without a wider type.
+enum class DegScale { rad_per_deg, deg_per_rad };
 template <typename T>
-T scale_by(const T& x, long double k) {
-  return compute<T>([k](const auto& v) { return v * static_cast<std::decay_t<decltype(v)>>(k); }, x);
+T scale_by(const T& x, DegScale k) {
+  return compute<T>(
+      [k](const auto& v) {
+        using R = real_t<std::decay_t<decltype(v)>>;
+        return k == DegScale::rad_per_deg ? scale_dd(v, rad_per_deg_hi<R>(), rad_per_deg_lo<R>())
+                                          : scale_dd(v, deg_per_rad_hi<R>(), deg_per_rad_lo<R>());
+      },
+      x);
 }
-constexpr long double rad_per_deg = 3.14159265358979323846264338327950288L / 180.0L;
-constexpr long double deg_per_rad = 180.0L / 3.14159265358979323846264338327950288L;
 
 /// `deg` reduced modulo 360 into (−360, 360), exactly (fmod is exact; jets keep their
 /// derivative). Angles already in that range are returned unchanged.
@@ -55,21 +61,20 @@ T reduce_deg(const T& deg) {
 /// deg_to_rad_linear, which does not reduce. NaN and Inf propagate (callers validate).
 template <typename T>
 T deg_to_rad(const T& deg) {
-  return detail::scale_by(detail::reduce_deg(deg), detail::rad_per_deg);
+  return detail::scale_by(detail::reduce_deg(deg), detail::DegScale::rad_per_deg);
 }
 
 /// x · π/180 rounded once, without reduction: for angular rates (deg/s → rad/s) and
 /// accelerations, where 720°/s is not 0. NaN and Inf propagate.
 template <typename T>
 T deg_to_rad_linear(const T& x) {
-  return detail::scale_by(x, detail::rad_per_deg);
+  return detail::scale_by(x, detail::DegScale::rad_per_deg);
 }
 
-/// Radians to degrees: rad · 180/π, rounded once (computed in long double for float and
-/// double). No reduction: rates convert as they are, and rotkit's angles are already in range.
+/// Radians to degrees: rad · 180/π, rounded (nearly) once (a double-length constant). No reduction: rates convert as they are, and rotkit's angles are already in range.
 template <typename T>
 T rad_to_deg(const T& rad) {
-  return detail::scale_by(rad, detail::deg_per_rad);
+  return detail::scale_by(rad, detail::DegScale::deg_per_rad);
 }
 
 /// A rotation vector in degrees (length = angle in degrees, as scipy's degrees=True) to

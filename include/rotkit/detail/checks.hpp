@@ -37,14 +37,15 @@ void require_finite_vector(const Eigen::MatrixBase<Derived>& v, const char* who,
 }
 
 /// Lengths of a rotation vector (radians) beyond which its angle modulo 2π cannot be
-/// determined from its three components: the double-length norm rotvec_to_quat uses is within
-/// ~2^(3 − 2p)·|r| of the true length (p = the working type's digits), which must stay below
-/// eps. ~9e21 rad for double on x86, 2e15 where long double is double. A vector along a
-/// coordinate axis has an exact length and no limit.
+/// determined from its three components: the long-vector norm rotvec_to_quat uses
+/// (norm3_long, triple-length) is within long_length_relative_error (2^-125) of the true
+/// length, which must stay below eps: 2^73 ≈ 9.4e21 rad for double on every platform (the
+/// value x86's long double double-length norm gave before issue 9), 2^102 for float. A vector
+/// along a coordinate axis has an exact length and no limit.
 template <typename T>
 real_t<T> rotation_vector_length_limit() {
   using W = real_t<work_t<T>>;
-  return static_cast<real_t<T>>(W(eps<T>()) / std::ldexp(W(1), 3 - 2 * std::numeric_limits<W>::digits));
+  return static_cast<real_t<T>>(W(eps<T>()) / long_length_relative_error<W>());
 }
 
 /// Rotation-vector input: finite components and a finite length (components near the

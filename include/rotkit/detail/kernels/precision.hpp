@@ -30,6 +30,7 @@
 #include <utility>
 
 #include "../numeric.hpp"
+#include "lane.hpp"
 #include "norm.hpp"
 #include "types.hpp"
 
@@ -55,14 +56,22 @@ struct RotationVector {
 };
 
 /// Canonical sign (CONVENTIONS §4): w >= 0; if w == 0, the first non-zero of x, y, z > 0.
+/// Lane-generic: the sign flips where the first non-zero component is negative (NaN
+/// components compare false and never flip).
+template <typename T>
+auto quat_canonical_flips(const Vec4<T>& q) {
+  using O = lane_ops<T>;
+  const T zero(0);
+  auto flip = q[3] < zero;
+  for (int i = 2; i >= 0; --i) flip = O::lor(q[i] < zero, O::land(q[i] == zero, flip));
+  return flip;
+}
 template <typename T>
 Vec4<T> quat_canonical(const Vec4<T>& q) {
-  for (int i = 0; i < 4; ++i) {
-    const auto v = value_of(q[i]);
-    if (v > 0) return q;
-    if (v < 0) return -q;
-  }
-  return q;
+  using O = lane_ops<T>;
+  const auto flip = quat_canonical_flips(q);
+  return Vec4<T>(O::select(flip, T(-q[0]), q[0]), O::select(flip, T(-q[1]), q[1]), O::select(flip, T(-q[2]), q[2]),
+                 O::select(flip, T(-q[3]), q[3]));
 }
 
 /// Rounds a rotation vector computed in the wider type W (length <= π in W) to T, keeping

@@ -7,13 +7,15 @@
 #include <cmath>
 
 #include "../numeric.hpp"
+#include "lane.hpp"
 #include "norm.hpp"
 #include "precision.hpp"
 #include "types.hpp"
 
 namespace rotkit::detail {
 
-/// Hamilton product of (w, x, y, z) quaternions.
+/// Hamilton product of (w, x, y, z) quaternions. Lane-generic, branch-free; plain double
+/// (each component a 4-term dot product, within ~2 ulp, the product's accuracy target).
 template <typename T>
 Vec4<T> quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
   return Vec4<T>(a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
@@ -23,14 +25,18 @@ Vec4<T> quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
 }
 
 /// Product of two unit quaternions, renormalized when rounding has moved its norm more than
-/// 8 eps from 1 (so long chains keep the unit invariant).
+/// 8 eps from 1 (so long chains keep the unit invariant). Lane-generic (the renormalization
+/// is blended in where a lane needs it).
 template <typename T>
 Vec4<T> unit_quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
-  using std::sqrt;
-  Vec4<T> p = quat_mul<T>(a, b);
-  const T n2 = p.squaredNorm();
-  if (std::fabs(value_of(n2) - 1) > 8 * eps<T>()) p /= sqrt(n2);
-  return p;
+  using O = lane_ops<T>;
+  const Vec4<T> p = quat_mul<T>(a, b);
+  const T n2 = sum_of_squares(p);
+  const auto drift = O::abs(T(n2 - T(1))) > T(8 * eps<T>());
+  if (!O::any(drift)) return p;
+  const T n = O::sqrt(n2);
+  return Vec4<T>(O::select(drift, T(p[0] / n), p[0]), O::select(drift, T(p[1] / n), p[1]),
+                 O::select(drift, T(p[2] / n), p[2]), O::select(drift, T(p[3] / n), p[3]));
 }
 
 /// The conjugate (w, −x, −y, −z).
@@ -40,11 +46,21 @@ Vec4<T> quat_conjugate(const Vec4<T>& q) {
 }
 
 /// Rotates a vector by a unit quaternion: v + 2w (u × v) + 2 u × (u × v), u = (x, y, z).
+/// Lane-generic, branch-free, plain arithmetic (18 multiplications; the cross products
+/// written out in Eigen's order, so scalar results are those of u.cross(v)).
 template <typename T>
 Vec3<T> quat_rotate(const Vec4<T>& q, const Vec3<T>& v) {
-  const Vec3<T> u = q.template tail<3>();
-  const Vec3<T> t = 2 * u.cross(v);
-  return v + q[0] * t + u.cross(t);
+  const T ux = q[1], uy = q[2], uz = q[3];
+  const T tx = T(2) * (uy * v[2] - uz * v[1]), ty = T(2) * (uz * v[0] - ux * v[2]), tz = T(2) * (ux * v[1] - uy * v[0]);
+  return Vec3<T>(v[0] + q[0] * tx + (uy * tz - uz * ty), v[1] + q[0] * ty + (uz * tx - ux * tz),
+                 v[2] + q[0] * tz + (ux * ty - uy * tx));
+}
+
+/// No input of the product or of rotate needs the scalar path.
+template <typename L>
+auto quat_mul_needs_scalar(const Vec4<L>& a) {
+  (void)a;
+  return no_lane<L>();
 }
 
 /// Rotation angle of a unit quaternion in [0, π]: 2 atan2(‖v‖, |w|).
@@ -85,61 +101,112 @@ Vec4<T> quat_log(const Vec4<T>& q) {
 }
 
 /// R(q) for a unit quaternion (Hamilton, active: R v = q v q*). CONVENTIONS §4.
+///
+///   R = I + s [[−(y²+z²), xy − wz, xz + wy], [xy + wz, −(x²+z²), yz − wx], [xz − wy, yz + wx, −(x²+y²)]],
+///   s = 2/‖q‖².
+///
 /// The factor is 2/‖q‖² rather than 2, so the result is the rotation of q/‖q‖: a unit
 /// quaternion is only unit to within unit_norm_tolerance (128 eps), and with the factor 2 the
 /// matrix's defect max|RᵀR − I| would be 4(‖q‖ − 1), beyond orthonormality_tolerance.
-/// Called through compute<T>, so every entry is within ~0.5 ulp of the exact R(q/‖q‖).
+///
+/// Accuracy (each entry within ~0.5 ulp of the exact R(q/‖q‖)): evaluated plainly, every
+/// entry rounds 3–4 times (two products, their sum, the product with s, the difference from
+/// 1), which took the rotation error to 2.8e-16 against the 2e-16 target. Here every product
+/// is exact (TwoProd), the sums and s = 2/‖q‖² are double-length (s by one division and its
+/// exact residual), and each entry is rounded once at the end. The errors left are ~2^-100
+/// relative, plus the final rounding. Lane-generic and branch-free; q is first scaled by a
+/// power of two (exact; R does not depend on the scale), so any finite non-zero q works.
 template <typename T>
 Mat3<T> quat_to_matrix(const Vec4<T>& q) {
-  const T w = q[0], x = q[1], y = q[2], z = q[3];
-  const T xx = x * x, yy = y * y, zz = z * z;
-  const T xy = x * y, xz = x * z, yz = y * z, wx = w * x, wy = w * y, wz = w * z;
-  const T s = T(2) / (w * w + xx + yy + zz);
+  using O = lane_ops<T>;
+  const T f = norm_scale(O::fmax(O::abs(q[0]), max_abs3(q[1], q[2], q[3])));
+  const T w = q[0] * f, x = q[1] * f, y = q[2] * f, z = q[3] * f;
+  const DD<T> ww = dd_prod(w, w), xx = dd_prod(x, x), yy = dd_prod(y, y), zz = dd_prod(z, z);
+  const DD<T> xy = dd_prod(x, y), xz = dd_prod(x, z), yz = dd_prod(y, z);
+  const DD<T> wx = dd_prod(w, x), wy = dd_prod(w, y), wz = dd_prod(w, z);
+  const DD<T> n2 = dd_add(dd_add(ww, xx), dd_add(yy, zz));
+  const T s_hi = T(2) / n2.hi;
+  const DD<T> sn = dd_prod(s_hi, n2.hi);
+  const DD<T> s{s_hi, (((T(2) - sn.hi) - sn.lo) - s_hi * n2.lo) / n2.hi};  // 2 − sn.hi is exact
+  const auto off = [&s](const DD<T>& a, const DD<T>& b) { return dd_value(dd_mul(dd_add(a, b), s)); };
+  const auto diag = [&s](const DD<T>& a, const DD<T>& b) {
+    const DD<T> u = dd_mul(dd_add(a, b), s);
+    DD<T> d = dd_sum(T(1), T(-u.hi));
+    d.lo -= u.lo;
+    return dd_value(d);
+  };
   Mat3<T> R;
-  R(0, 0) = 1 - s * (yy + zz);
-  R(0, 1) = s * (xy - wz);
-  R(0, 2) = s * (xz + wy);
-  R(1, 0) = s * (xy + wz);
-  R(1, 1) = 1 - s * (xx + zz);
-  R(1, 2) = s * (yz - wx);
-  R(2, 0) = s * (xz - wy);
-  R(2, 1) = s * (yz + wx);
-  R(2, 2) = 1 - s * (xx + yy);
+  R(0, 0) = diag(yy, zz);
+  R(0, 1) = off(xy, dd_neg(wz));
+  R(0, 2) = off(xz, wy);
+  R(1, 0) = off(xy, wz);
+  R(1, 1) = diag(xx, zz);
+  R(1, 2) = off(yz, dd_neg(wx));
+  R(2, 0) = off(xz, dd_neg(wy));
+  R(2, 1) = off(yz, wx);
+  R(2, 2) = diag(xx, yy);
   return R;
 }
 
-/// Unit quaternion of a rotation matrix (Shepperd's four-branch method): the branch is the
-/// largest of 4w², 4x², 4y², 4z², so the square root is taken of a number >= 1 and the
-/// three other components come from off-diagonal sums or differences divided by it. This is
-/// accurate for every angle, including exactly π. Result normalized, canonical sign.
+/// quat_to_matrix has no input that needs the scalar path (any finite non-zero q is scaled).
+template <typename L>
+auto quat_to_matrix_needs_scalar(const Vec4<L>& q) {
+  return quat_mul_needs_scalar(q);
+}
+
+/// Shepperd's quaternion of a rotation matrix, unnormalized: Q = 4 q_k q, with k the branch
+/// of the largest of 4w² = 1 + tr R, 4x² = 1 + R00 − R11 − R22, 4y², 4z² (ties: w first, then
+/// x, y, z, as the trace and diagonal comparisons below). Q_k = 4 q_k² >= 1, and the three
+/// other components are off-diagonal sums or differences (4 q_k q_j), so nothing cancels and
+/// no square root or division is needed: Q is exact to ~2^-2p as double-length values (the
+/// sums of four and of two matrix entries by TwoSum). The four branches are blended, so the
+/// function is branch-free on lanes. Q/‖Q‖ is the quaternion; the log map uses Q directly.
+template <typename T>
+void shepperd_quat(const Mat3<T>& R, DD<T> (&Q)[4]) {
+  using O = lane_ops<T>;
+  const T d0 = R(0, 0), d1 = R(1, 1), d2 = R(2, 2);
+  const T t = d0 + d1 + d2;
+  const auto m0 = O::land(O::land(t >= d0, t >= d1), t >= d2);
+  const auto m1 = O::land(O::lnot(m0), O::land(d0 >= d1, d0 >= d2));
+  const auto m2 = O::land(O::lnot(O::lor(m0, m1)), d1 >= d2);
+  const auto m3 = O::lnot(O::lor(O::lor(m0, m1), m2));
+  // 4 q_k² = 1 ± R00 ± R11 ± R22 (R_ii with + where i is the branch's axis, all + for w).
+  const T e0 = O::select(O::lor(m0, m1), d0, T(-d0)), e1 = O::select(O::lor(m0, m2), d1, T(-d1)),
+          e2 = O::select(O::lor(m0, m3), d2, T(-d2));
+  const DD<T> h = dd_add(dd_add(dd_sum(T(1), e0), e1), e2);
+  const DD<T> a0 = dd_sum(R(2, 1), T(-R(1, 2))), a1 = dd_sum(R(0, 2), T(-R(2, 0))), a2 = dd_sum(R(1, 0), T(-R(0, 1)));
+  const DD<T> b0 = dd_sum(R(0, 1), R(1, 0)), b1 = dd_sum(R(0, 2), R(2, 0)), b2 = dd_sum(R(1, 2), R(2, 1));
+  // 4 q_k q_j: (w, x) a0, (w, y) a1, (w, z) a2, (x, y) b0, (x, z) b1, (y, z) b2.
+  Q[0] = dd_select(m0, h, dd_select(m1, a0, dd_select(m2, a1, a2)));
+  Q[1] = dd_select(m1, h, dd_select(m0, a0, dd_select(m2, b0, b1)));
+  Q[2] = dd_select(m2, h, dd_select(m0, a1, dd_select(m1, b0, b2)));
+  Q[3] = dd_select(m3, h, dd_select(m0, a2, dd_select(m1, b1, b2)));
+}
+
+/// Unit quaternion of a rotation matrix: Shepperd's Q (above) divided by its norm. Accurate
+/// for every angle, including exactly π; canonical sign.
+///
+/// Accuracy: plain Shepperd rounds the sum under the square root, the root, the reciprocal,
+/// each off-diagonal sum and its product, and then the normalization (4.5e-16 rad against the
+/// 4e-16 target). Q is exact here (double-length), ‖Q‖ is a double-length norm (exact squares,
+/// one square root with its Newton correction), and each component Q_j/‖Q‖ is one quotient
+/// corrected by its exact residual, so the only rounding is the final one of each component
+/// (~0.5 ulp). Lane-generic, branch-free.
 template <typename T>
 CanonicalQuat<T> matrix_to_quat(const Mat3<T>& R) {
-  using std::sqrt;
-  const auto r = [&R](int i, int j) { return R(i, j); };
-  const T t = r(0, 0) + r(1, 1) + r(2, 2);
-  const auto tv = value_of(t);
-  const auto d0 = value_of(R(0, 0)), d1 = value_of(R(1, 1)), d2 = value_of(R(2, 2));
-  T w, x, y, z;
-  if (tv >= d0 && tv >= d1 && tv >= d2) {
-    const T h = sqrt(1 + t);  // 2|w|
-    const T s = T(0.5) / h;
-    w = T(0.5) * h, x = (r(2, 1) - r(1, 2)) * s, y = (r(0, 2) - r(2, 0)) * s, z = (r(1, 0) - r(0, 1)) * s;
-  } else if (d0 >= d1 && d0 >= d2) {
-    const T h = sqrt((1 + r(0, 0)) - (r(1, 1) + r(2, 2)));  // 2|x|
-    const T s = T(0.5) / h;
-    w = (r(2, 1) - r(1, 2)) * s, x = T(0.5) * h, y = (r(0, 1) + r(1, 0)) * s, z = (r(0, 2) + r(2, 0)) * s;
-  } else if (d1 >= d2) {
-    const T h = sqrt((1 + r(1, 1)) - (r(0, 0) + r(2, 2)));  // 2|y|
-    const T s = T(0.5) / h;
-    w = (r(0, 2) - r(2, 0)) * s, x = (r(0, 1) + r(1, 0)) * s, y = T(0.5) * h, z = (r(1, 2) + r(2, 1)) * s;
-  } else {
-    const T h = sqrt((1 + r(2, 2)) - (r(0, 0) + r(1, 1)));  // 2|z|
-    const T s = T(0.5) / h;
-    w = (r(1, 0) - r(0, 1)) * s, x = (r(0, 2) + r(2, 0)) * s, y = (r(1, 2) + r(2, 1)) * s, z = T(0.5) * h;
-  }
-  // The chosen component is >= 1/2, so the norm needs no rescaling.
-  const T n = sqrt(w * w + x * x + y * y + z * z);
-  return {quat_canonical<T>(Vec4<T>(w / n, x / n, y / n, z / n))};
+  DD<T> Q[4];
+  shepperd_quat(R, Q);
+  const DD<T> n = dd_sqrt(dd_sum_of_squares(Q));
+  const T inv = T(1) / n.hi;
+  return {quat_canonical<T>(Vec4<T>(dd_value(dd_div_inv(Q[0], n, inv)), dd_value(dd_div_inv(Q[1], n, inv)),
+                                    dd_value(dd_div_inv(Q[2], n, inv)), dd_value(dd_div_inv(Q[3], n, inv))))};
+}
+
+/// matrix_to_quat has no input that needs the scalar path.
+template <typename L>
+auto matrix_to_quat_needs_scalar(const Mat3<L>& R) {
+  (void)R;
+  return no_lane<L>();
 }
 
 }  // namespace rotkit::detail

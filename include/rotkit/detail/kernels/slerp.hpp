@@ -1,6 +1,8 @@
 // rotkit kernels: spherical linear interpolation q0 ⊗ (q0* ⊗ q1)^t (CONVENTIONS §4).
 #pragma once
 
+#include "lane.hpp"
+#include "norm.hpp"
 #include "precision.hpp"
 #include "quaternion.hpp"
 #include "rotation_vector.hpp"
@@ -10,9 +12,14 @@ namespace rotkit::detail {
 
 /// Does the shorter arc from q0 to q1 pass through −q1 (q0 · q1 < 0)? Decided in the caller's
 /// scalar, before widening, so that the arc does not depend on the working type.
+/// slerp_flips_lanes is the same test on lanes (a mask).
 template <typename T>
-bool slerp_flips(const Vec4<T>& q0, const Vec4<T>& q1) {
+auto slerp_flips(const Vec4<T>& q0, const Vec4<T>& q1) {
   return value_of(q0.dot(q1)) < 0;
+}
+template <typename L>
+auto slerp_flips_lanes(const Vec4<L>& q0, const Vec4<L>& q1) {
+  return (q0[0] * q1[0] + q0[1] * q1[1]) + (q0[2] * q1[2] + q0[3] * q1[3]) < L(0);
 }
 
 /// The slerp result and the tangent t · log(q0* ⊗ q1) it was formed from (the caller checks
@@ -28,17 +35,83 @@ SlerpResult<T> narrow(const SlerpResult<W>& s) {
   return {narrow<T>(s.tangent), narrow<T>(s.q)};
 }
 
-/// Slerp along the shorter arc (q1 replaced by −q1 when `flip`), computed through log/exp, so
-/// it is exact for tiny angles (no 0/0) and for nearly antipodal inputs. Called through
-/// compute<T>: done in T, the five roundings of log, scale, exp, product and normalization
-/// added up to 1e-15 rad.
-template <typename T>
-SlerpResult<T> slerp(const Vec4<T>& a, const Vec4<T>& b_in, const T& t, bool flip) {
-  const Vec4<T> b = flip ? Vec4<T>(-b_in) : b_in;
-  const Vec4<T> d = quat_mul<T>(quat_conjugate<T>(a), b);
-  const Vec3<T> r = quat_to_rotvec<T>(d).r * t;
-  const Vec4<T> p = quat_mul<T>(a, rotvec_to_quat<T>(r));
-  return {r, quat_normalized<T>(p)};
+/// Σ ± a_i b_i of four products with double-length b, double-length (Dot2: each product
+/// exact by TwoProd, the heads summed by TwoSum, the tails added; error ~2^-2p·Σ|a_i b_i|).
+template <typename L>
+DD<L> dot4_dd(const L (&a)[4], const DD<L> (&b)[4]) {
+  DD<L> s = dd_mul(b[0], a[0]);
+  for (int i = 1; i < 4; ++i) s = dd_add(s, dd_mul(b[i], a[i]));
+  return s;
+}
+
+/// The Hamilton product a ⊗ b of a plain and a double-length quaternion, double-length.
+template <typename L>
+void quat_mul_dd(const Vec4<L>& a, const DD<L> (&b)[4], DD<L> (&p)[4]) {
+  const DD<L> nb[4] = {dd_neg(b[0]), dd_neg(b[1]), dd_neg(b[2]), dd_neg(b[3])};
+  const L aw[4] = {a[0], a[1], a[2], a[3]};
+  const DD<L> pw[4] = {b[0], nb[1], nb[2], nb[3]}, px[4] = {b[1], b[0], b[3], nb[2]}, py[4] = {b[2], nb[3], b[0], b[1]},
+              pz[4] = {b[3], b[2], nb[1], b[0]};
+  p[0] = dot4_dd(aw, pw);
+  p[1] = dot4_dd(aw, px);
+  p[2] = dot4_dd(aw, py);
+  p[3] = dot4_dd(aw, pz);
+}
+
+/// Slerp along the shorter arc (q1 replaced by −q1 where `flip`): q0 ⊗ e with
+/// e = exp(t log d) = (cos tφ, sin tφ · v/|v|), d = q0* ⊗ q1 = (w, v), φ = atan2(|v|, w).
+///
+/// Accuracy (target 5e-16 rad; done plainly, the roundings of d, log, the scaling by t, exp,
+/// the product and the normalization added up to 1e-15): d is kept double-length (its
+/// products exact), φ and 2φ/|v| come from quat_log_parts (double-length, the near-π regime
+/// exact), tφ is double-length and sin, cos of its head are corrected by its tail, the
+/// factor sin(tφ)/|v| is a corrected quotient, and q0 ⊗ e is formed with exact products and
+/// normalized by a double-length norm, so the result is rounded once per component. What is
+/// left is the error of sin/cos (<= 1 ulp) and that final rounding. For |v| < 1e-4 w the
+/// factor is sinc(tφ)·t·k/2 with k = 2φ/|v| from its series (no 0/0 at q1 = ±q0).
+/// Lane-generic: `flip` is the lane's mask (bool for scalars).
+template <typename T, typename M>
+SlerpResult<T> slerp(const Vec4<T>& a, const Vec4<T>& b_in, const T& t, const M& flip) {
+  using O = lane_ops<T>;
+  const Vec4<T> b(O::select(flip, T(-b_in[0]), b_in[0]), O::select(flip, T(-b_in[1]), b_in[1]),
+                  O::select(flip, T(-b_in[2]), b_in[2]), O::select(flip, T(-b_in[3]), b_in[3]));
+  const DD<T> bd[4] = {{b[0], T(0)}, {b[1], T(0)}, {b[2], T(0)}, {b[3], T(0)}};
+  DD<T> d[4];
+  quat_mul_dd<T>(quat_conjugate<T>(a), bd, d);
+  const DD<T> v[3] = {d[1], d[2], d[3]};
+  const LogParts<T> lp = quat_log_parts(d[0], v);
+  SlerpResult<T> out;
+  for (int i = 0; i < 3; ++i) out.tangent[i] = (lp.k.hi * t) * v[i].hi;
+  // sin and cos of tφ, from its head and corrected by its tail.
+  const DD<T> tphi = dd_mul(lp.phi, t);
+  T sn, cs;
+  O::sincos(tphi.hi, sn, cs);
+  const DD<T> e0{cs, T(-sn * tphi.lo)};
+  // K = sin(tφ)/|v|.
+  const DD<T>& s = lp.s;
+  const auto tiny = s.hi < T(1e-4) * d[0].hi;
+  const auto zero = s.hi == T(0);
+  DD<T> K = dd_div(DD<T>{sn, cs * tphi.lo}, DD<T>{O::select(zero, T(1), s.hi), s.lo});
+  if (O::any(tiny)) {
+    const T x = tphi.hi, x2 = x * x;
+    const auto small = O::abs(x) < T(1e-4);
+    const T sinc = O::select(small, T(T(1) + x2 * (x2 / T(120) - T(1) / T(6))), T(sn / O::select(small, T(1), x)));
+    K = dd_select(tiny, dd_mul(dd_mul(lp.k, T(t / 2)), sinc), K);
+  }
+  const DD<T> e[4] = {e0, dd_mul(K, v[0]), dd_mul(K, v[1]), dd_mul(K, v[2])};
+  DD<T> p[4];
+  quat_mul_dd<T>(a, e, p);
+  const DD<T> n = dd_sqrt(dd_sum_of_squares(p));
+  const T inv = T(1) / n.hi;
+  out.q = Vec4<T>(dd_value(dd_div_inv(p[0], n, inv)), dd_value(dd_div_inv(p[1], n, inv)),
+                  dd_value(dd_div_inv(p[2], n, inv)), dd_value(dd_div_inv(p[3], n, inv)));
+  return out;
+}
+
+/// slerp has no input that needs the scalar path.
+template <typename L>
+auto slerp_needs_scalar(const Vec4<L>& q0) {
+  (void)q0;
+  return no_lane<L>();
 }
 
 }  // namespace rotkit::detail
