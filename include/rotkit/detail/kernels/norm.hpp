@@ -19,6 +19,19 @@
 
 namespace rotkit::detail {
 
+/// The built-in floating-point type of a lane's elements: real_t for scalars (jets included),
+/// the element type of a SIMD batch.
+template <typename L, typename Enable = void>
+struct lane_real {
+  using type = real_t<L>;
+};
+template <typename L>
+struct lane_real<L, std::enable_if_t<(lane_ops<L>::width > 1)>> {
+  using type = typename L::value_type;
+};
+template <typename L>
+using lane_real_t = typename lane_real<L>::type;
+
 /// 2^k as a constant expression (k within the type's range).
 template <typename R>
 constexpr R pow2(int k) {
@@ -36,7 +49,7 @@ constexpr R pow2(int k) {
 /// double), else the factor that moves the whole finite range below or above into it.
 template <typename L>
 L norm_scale(const L& m) {
-  using R = real_t<L>;
+  using R = lane_real_t<L>;
   using O = lane_ops<L>;
   constexpr int p = std::numeric_limits<R>::digits, emin = std::numeric_limits<R>::min_exponent,
                 emax = std::numeric_limits<R>::max_exponent;

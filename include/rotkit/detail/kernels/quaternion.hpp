@@ -32,7 +32,7 @@ Vec4<T> unit_quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
   using O = lane_ops<T>;
   const Vec4<T> p = quat_mul<T>(a, b);
   const T n2 = sum_of_squares(p);
-  const auto drift = O::abs(T(n2 - T(1))) > T(8 * eps<T>());
+  const auto drift = O::abs(T(n2 - T(1))) > T(8 * eps<lane_real_t<T>>());
   if (!O::any(drift)) return p;
   const T n = O::sqrt(n2);
   return Vec4<T>(O::select(drift, T(p[0] / n), p[0]), O::select(drift, T(p[1] / n), p[1]),

@@ -112,7 +112,7 @@ struct LogParts {
 template <typename L>
 LogParts<L> quat_log_parts(const DD<L>& w, const DD<L> (&v)[3]) {
   using O = lane_ops<L>;
-  using R = real_t<L>;
+  using R = lane_real_t<L>;
   const L fv = norm_scale(max_abs3(v[0].hi, v[1].hi, v[2].hi));
   const DD<L> vs[3] = {{v[0].hi * fv, v[0].lo * fv}, {v[1].hi * fv, v[1].lo * fv}, {v[2].hi * fv, v[2].lo * fv}};
   const DD<L> s2 = dd_sum_of_squares(vs);
@@ -153,7 +153,7 @@ LogParts<L> quat_log_parts(const DD<L>& w, const DD<L> (&v)[3]) {
 template <typename L>
 Vec3<L> rotvec_from_log(LogParts<L> lp, const DD<L>& w, const DD<L> (&v)[3]) {
   using O = lane_ops<L>;
-  using R = real_t<L>;
+  using R = lane_real_t<L>;
   const L pi(pi_hi<R>());
   const auto near_pi = w.hi < L(1e-6) * max_abs3(v[0].hi, v[1].hi, v[2].hi);
   const bool any_near = O::any(near_pi);
