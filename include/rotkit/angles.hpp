@@ -81,10 +81,11 @@ T rad_to_deg(const T& rad) {
 /// radians. Vectors up to 360° long are scaled component by component (π/180, rounded once).
 /// Longer ones are reduced by their *length* modulo 360° — never component by component,
 /// which would change the rotation — and returned with length in [0°, 180°] converted to
-/// radians (the same rotation): the length is computed as a double-length sum (detail::norm3_dd),
-/// so e.g. (1e20, 0, 0)° becomes Rx(280°) = Rx(−80°) exactly, and a general direction keeps
-/// ~2^-2p relative accuracy in its length before the reduction. Jets are scaled unreduced.
-/// @throws invalid_input when the vector is so long (beyond ~1e23° for double) that its length
+/// radians (the same rotation): the length is computed as a triple-length sum
+/// (detail::norm3_long), so e.g. (1e20, 0, 0)° becomes Rx(280°) = Rx(−80°) exactly, and a
+/// general direction keeps ~2^-150 relative accuracy in its length before the reduction. Jets
+/// are scaled unreduced.
+/// @throws invalid_input when the vector is so long (beyond ~1.7e24° for double) that its length
 ///   modulo 360° cannot be determined from three components, unless it lies along a coordinate
 ///   axis (then any length is exact); give such rotations as axis-angle, whose angle is reduced
 ///   exactly. NaN and Inf propagate (callers validate).

@@ -213,7 +213,7 @@ template <typename L>
 DD<L> dd_sqrt(const DD<L>& x) {
   const L h = lane_ops<L>::sqrt(x.hi);
   const DD<L> h2 = dd_prod(h, h);
-  return {h, (((x.hi - h2.hi) - h2.lo) + x.lo) / (2 * h)};
+  return {h, (((x.hi - h2.hi) - h2.lo) + x.lo) / (L(2) * h)};
 }
 
 /// Renormalized: hi = fl(hi + lo), for comparisons.
@@ -235,11 +235,11 @@ L dd_value(const DD<L>& x) {
 template <typename L, int N>
 DD<L> dd_sum_of_squares(const DD<L> (&v)[N]) {
   DD<L> s = dd_prod(v[0].hi, v[0].hi);
-  s.lo += 2 * v[0].hi * v[0].lo;
+  s.lo += L(2) * v[0].hi * v[0].lo;
   for (int i = 1; i < N; ++i) {
     const DD<L> p = dd_prod(v[i].hi, v[i].hi);
     s = dd_add(s, p);
-    s.lo += 2 * v[i].hi * v[i].lo;
+    s.lo += L(2) * v[i].hi * v[i].lo;
   }
   return s;
 }

@@ -17,11 +17,12 @@
 //   EulerResult<W> ................ rounded, outer angles kept in (−π, π] (reduce_to_pi);
 //   PolarResult<W> ................ its matrix and singular values rounded, status kept.
 //
-// work_t<T> is wide_t<T> (numeric.hpp): long double for double on x86, double for float, T
-// itself for jets and where long double is double; then compute<T> is a plain call. This is
-// the only place the library changes precision: the speed issue replaces work_t and these
-// narrowings, and nothing else. Kernels that are exact (sign changes, power-of-two scaling,
-// permutations) are called directly on T.
+// work_t<T> is double for float and T itself otherwise (double, long double, jets): the
+// double path uses no wider type, its kernels get their accuracy from error-free
+// transformations (lane.hpp, norm.hpp's double-length helpers), so for double compute<T> is a
+// plain call and the narrowings are the identity (round_rotvec included: the kernels keep
+// |r| <= π themselves). This is the only place the library changes precision. Kernels that
+// are exact (sign changes, power-of-two scaling, permutations) are called directly on T.
 #pragma once
 
 #include <cmath>
@@ -75,7 +76,7 @@ Vec4<T> quat_canonical(const Vec4<T>& q) {
 }
 
 /// Rounds a rotation vector computed in the wider type W (length <= π in W) to T, keeping
-/// its length <= π. Rounding the three components to nearest may lengthen the vector by up
+/// its length <= π (float computed in double; for T = W it is the identity). Rounding the three components to nearest may lengthen the vector by up
 /// to ~ulp(π)/2, so of the nearby roundings (each component up to 2 ulp shorter or 1 ulp
 /// longer than nearest) the one closest to rw is taken whose exact length (evaluated in W) is
 /// <= pi_hi<T>() (the T nearest below π) and whose length evaluated in T (norm3, and Eigen's

@@ -68,7 +68,7 @@ Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
     if (O::all(tiny)) return q_tiny;
   }
   const DD<T> theta = dd_sqrt(DD<T>{O::select(tiny, T(1), t2.hi), O::select(tiny, T(0), t2.lo)});
-  const DD<T> half{theta.hi / 2, theta.lo / 2};
+  const DD<T> half{theta.hi * T(0.5), theta.lo * T(0.5)};
   T sh, ch;
   O::sincos(half.hi, sh, ch);
   const DD<T> k = dd_div(DD<T>{sh, ch * half.lo}, theta);  // sin(θ/2)/θ
@@ -87,7 +87,7 @@ Vec4<T> axis_angle_to_quat(const Vec3<T>& axis, const T& angle) {
   T a = axis[0], b = axis[1], c = axis[2];
   normalize3(a, b, c);
   T s, co;
-  O::sincos(T(angle / 2), s, co);
+  O::sincos(T(angle * T(0.5)), s, co);
   return Vec4<T>(co, s * a, s * b, s * c);
 }
 
@@ -131,7 +131,7 @@ LogParts<L> quat_log_parts(const DD<L>& w, const DD<L> (&v)[3]) {
   phi_far.lo += L(pi_lo<R>() / 2) + d;
   out.phi = dd_select(far, phi_far, DD<L>{a, d});
   // k = 2φ/s, or its series.
-  const DD<L> two_phi{2 * out.phi.hi, 2 * out.phi.lo};
+  const DD<L> two_phi{L(2) * out.phi.hi, L(2) * out.phi.lo};
   out.k = dd_div(two_phi, DD<L>{O::select(tiny, L(1), s.hi), s.lo});
   if (O::any(tiny)) {
     const L u = s.hi / w.hi, u2 = u * u;
@@ -158,7 +158,7 @@ Vec3<L> rotvec_from_log(LogParts<L> lp, const DD<L>& w, const DD<L> (&v)[3]) {
   const auto near_pi = w.hi < L(1e-6) * max_abs3(v[0].hi, v[1].hi, v[2].hi);
   const bool any_near = O::any(near_pi);
   if (any_near) {
-    const DD<L> theta = dd_renorm(DD<L>{2 * lp.phi.hi, 2 * lp.phi.lo});
+    const DD<L> theta = dd_renorm(DD<L>{L(2) * lp.phi.hi, L(2) * lp.phi.lo});
     const auto over = O::land(near_pi, O::lor(theta.hi > pi, O::land(theta.hi == pi, theta.lo > L(0))));
     lp.k = dd_select(over, dd_div(DD<L>{pi, L(0)}, lp.s), lp.k);
   }
@@ -172,7 +172,7 @@ Vec3<L> rotvec_from_log(LogParts<L> lp, const DD<L>& w, const DD<L> (&v)[3]) {
     const auto m = O::land(near_pi, O::lor(exact_over, norm3(r[0], r[1], r[2]) > pi));
     if (!O::any(m)) break;
     // The shortening needed (exact length), or "any" when only the rounded norm is too long.
-    const L needed = O::select(exact_over, L(((l2.hi - pi2.hi) + (l2.lo - pi2.lo)) / (2 * pi)),
+    const L needed = O::select(exact_over, L(((l2.hi - pi2.hi) + (l2.lo - pi2.lo)) / (L(2) * pi)),
                                L(std::numeric_limits<R>::infinity()));
     Vec3<L> down, eff;
     for (int i = 0; i < 3; ++i) {

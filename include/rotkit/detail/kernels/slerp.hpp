@@ -95,7 +95,7 @@ SlerpResult<T> slerp(const Vec4<T>& a, const Vec4<T>& b_in, const T& t, const M&
     const T x = tphi.hi, x2 = x * x;
     const auto small = O::abs(x) < T(1e-4);
     const T sinc = O::select(small, T(T(1) + x2 * (x2 / T(120) - T(1) / T(6))), T(sn / O::select(small, T(1), x)));
-    K = dd_select(tiny, dd_mul(dd_mul(lp.k, T(t / 2)), sinc), K);
+    K = dd_select(tiny, dd_mul(dd_mul(lp.k, T(t * T(0.5))), sinc), K);
   }
   const DD<T> e[4] = {e0, dd_mul(K, v[0]), dd_mul(K, v[1]), dd_mul(K, v[2])};
   DD<T> p[4];
