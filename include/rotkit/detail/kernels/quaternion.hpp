@@ -111,11 +111,16 @@ Vec4<T> quat_log(const Vec4<T>& q) {
 ///
 /// Accuracy (each entry within ~0.5 ulp of the exact R(q/‖q‖)): evaluated plainly, every
 /// entry rounds 3–4 times (two products, their sum, the product with s, the difference from
-/// 1), which took the rotation error to 2.8e-16 against the 2e-16 target. Here every product
-/// is exact (TwoProd), the sums and s = 2/‖q‖² are double-length (s by one division and its
-/// exact residual), and each entry is rounded once at the end. The errors left are ~2^-100
-/// relative, plus the final rounding. Lane-generic and branch-free; q is first scaled by a
-/// power of two (exact; R does not depend on the scale), so any finite non-zero q works.
+/// 1), which took the rotation error to 2.8e-16 against the 2e-16 target (the one-formula
+/// variants of KDL/Ceres, and Kahan's FMA difference of products, still reach 2.1–2.3e-16
+/// on the report's 10^5 samples). Here the ten products are exact (TwoProd), their sums and
+/// differences double-length (TwoSum), and s is applied without a rounded product: with
+/// ‖q‖² = 1 + δ (δ double-length, |δ| < 2^-26 for every quaternion the API accepts),
+/// s·a = 2a(1 − δ + δ²) = 2a_hi + 2(a_lo − a_hi(δ − δ²)) (truncation δ³ < 2^-78), so each
+/// entry is rounded once: errors ~2^-100 relative plus that final rounding. Quaternions
+/// further from unit (batch inputs with Options::normalize) take s = 2/‖q‖² as a corrected
+/// quotient and double-length products (blended; the same accuracy). Lane-generic,
+/// branch-free; q is first scaled by a power of two (exact; R does not depend on the scale).
 template <typename T>
 Mat3<T> quat_to_matrix(const Vec4<T>& q) {
   using O = lane_ops<T>;
@@ -125,26 +130,32 @@ Mat3<T> quat_to_matrix(const Vec4<T>& q) {
   const DD<T> xy = dd_prod(x, y), xz = dd_prod(x, z), yz = dd_prod(y, z);
   const DD<T> wx = dd_prod(w, x), wy = dd_prod(w, y), wz = dd_prod(w, z);
   const DD<T> n2 = dd_add(dd_add(ww, xx), dd_add(yy, zz));
+  // The entries before the factor s: off-diagonal sums a ± b, diagonal sums a + b.
+  const DD<T> a[9] = {dd_add(yy, zz), dd_add(xy, dd_neg(wz)), dd_add(xz, wy),
+                      dd_add(xy, wz), dd_add(xx, zz),         dd_add(yz, dd_neg(wx)),
+                      dd_add(xz, dd_neg(wy)), dd_add(yz, wx), dd_add(xx, yy)};
+  const auto entry = [](int i, const DD<T>& sa) {  // sa = s·a_i
+    if (i % 4 != 0) return dd_value(sa);
+    DD<T> d = dd_sum(T(1), T(-sa.hi));  // diagonal: 1 − s·a
+    d.lo -= sa.lo;
+    return dd_value(d);
+  };
+  const T delta = (n2.hi - T(1)) + n2.lo;  // n2.hi − 1 is exact near 1 (Sterbenz)
+  const auto near_unit = O::abs(delta) < T(0x1p-26);
+  const bool any_near = O::any(near_unit);
+  Mat3<T> R;
+  if (any_near) {
+    const T e = delta - delta * delta;  // 1/(1 + δ) = 1 − e up to δ³
+    for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = entry(i, DD<T>{T(2) * a[i].hi, T(2) * (a[i].lo - a[i].hi * e)});
+    if (O::all(near_unit)) return R;
+  }
   const T s_hi = T(2) / n2.hi;
   const DD<T> sn = dd_prod(s_hi, n2.hi);
   const DD<T> s{s_hi, (((T(2) - sn.hi) - sn.lo) - s_hi * n2.lo) / n2.hi};  // 2 − sn.hi is exact
-  const auto off = [&s](const DD<T>& a, const DD<T>& b) { return dd_value(dd_mul(dd_add(a, b), s)); };
-  const auto diag = [&s](const DD<T>& a, const DD<T>& b) {
-    const DD<T> u = dd_mul(dd_add(a, b), s);
-    DD<T> d = dd_sum(T(1), T(-u.hi));
-    d.lo -= u.lo;
-    return dd_value(d);
-  };
-  Mat3<T> R;
-  R(0, 0) = diag(yy, zz);
-  R(0, 1) = off(xy, dd_neg(wz));
-  R(0, 2) = off(xz, wy);
-  R(1, 0) = off(xy, wz);
-  R(1, 1) = diag(xx, zz);
-  R(1, 2) = off(yz, dd_neg(wx));
-  R(2, 0) = off(xz, dd_neg(wy));
-  R(2, 1) = off(yz, wx);
-  R(2, 2) = diag(xx, yy);
+  for (int i = 0; i < 9; ++i) {
+    const T general = entry(i, dd_mul(a[i], s));
+    R(i / 3, i % 3) = any_near ? O::select(near_unit, R(i / 3, i % 3), general) : general;
+  }
   return R;
 }
 

@@ -65,7 +65,7 @@ void quat_mul_dd(const Vec4<L>& a, const DD<L> (&b)[4], DD<L> (&p)[4]) {
 /// products exact), φ and 2φ/|v| come from quat_log_parts (double-length, the near-π regime
 /// exact), tφ is double-length and sin, cos of its head are corrected by its tail, the
 /// factor sin(tφ)/|v| is a corrected quotient, and q0 ⊗ e is formed with exact products and
-/// normalized by a double-length norm, so the result is rounded once per component. What is
+/// normalized by a double-length correction, so the result is rounded once per component. What is
 /// left is the error of sin/cos (<= 1 ulp) and that final rounding. For |v| < 1e-4 w the
 /// factor is sinc(tφ)·t·k/2 with k = 2φ/|v| from its series (no 0/0 at q1 = ±q0).
 /// Lane-generic: `flip` is the lane's mask (bool for scalars).
@@ -100,10 +100,19 @@ SlerpResult<T> slerp(const Vec4<T>& a, const Vec4<T>& b_in, const T& t, const M&
   const DD<T> e[4] = {e0, dd_mul(K, v[0]), dd_mul(K, v[1]), dd_mul(K, v[2])};
   DD<T> p[4];
   quat_mul_dd<T>(a, e, p);
-  const DD<T> n = dd_sqrt(dd_sum_of_squares(p));
-  const T inv = T(1) / n.hi;
-  out.q = Vec4<T>(dd_value(dd_div_inv(p[0], n, inv)), dd_value(dd_div_inv(p[1], n, inv)),
-                  dd_value(dd_div_inv(p[2], n, inv)), dd_value(dd_div_inv(p[3], n, inv)));
+  // p/‖p‖ with ‖p‖² = 1 + δ (δ double-length; |δ| ~ the inputs' norm defects, < 2^-26 for
+  // unit quaternions): p (1 − δ/2 + 3δ²/8), truncation < δ³, so each component is rounded
+  // once with no quotient; farther from unit, a corrected quotient by the double-length norm.
+  const DD<T> n2 = dd_sum_of_squares(p);
+  const T delta = (n2.hi - T(1)) + n2.lo;
+  const auto near_unit = O::abs(delta) < T(0x1p-26);
+  const T c = delta * (T(0.5) - T(0.375) * delta);
+  for (int i = 0; i < 4; ++i) out.q[i] = p[i].hi + (p[i].lo - p[i].hi * c);
+  if (!O::all(near_unit)) {
+    const DD<T> n = dd_sqrt(n2);
+    const T inv = T(1) / n.hi;
+    for (int i = 0; i < 4; ++i) out.q[i] = O::select(near_unit, out.q[i], dd_value(dd_div_inv(p[i], n, inv)));
+  }
   return out;
 }
 
