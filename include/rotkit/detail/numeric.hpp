@@ -71,32 +71,21 @@ struct wider<double> {
 template <typename T>
 using wide_t = typename wider<T>::type;
 
-// pi = pi_hi + pi_lo. The tail is exact to well below the head's last bit for every type:
-// double and float from a 300-bit evaluation (not as a long double difference, which keeps
-// only 11 bits of the double tail on x86 and none where long double is double); long double
-// gets its own tail (64-bit significand on x86).
+// pi = pi_hi + pi_lo. The tail is exact to well below the head's last bit for every type
+// (long double gets its own tail: 64-bit significand on x86).
 template <typename R>
 constexpr R pi_hi() {
-  if constexpr (std::is_same_v<R, double>) {
-    return 0x1.921fb54442d18p+1;
-  } else if constexpr (std::is_same_v<R, float>) {
-    return 0x1.921fb6p+1f;
-  } else {
-    return static_cast<R>(3.14159265358979323846264338327950288L);
-  }
+  return static_cast<R>(3.14159265358979323846264338327950288L);
 }
 template <typename R>
 constexpr R pi_lo() {
-  if constexpr (std::is_same_v<R, double>) {
-    return 0x1.1a62633145c07p-53;
-  } else if constexpr (std::is_same_v<R, float>) {
-    return static_cast<float>(-0x1.777a5cf72cecep-24);
-  } else if constexpr (std::is_same_v<R, long double> && std::numeric_limits<long double>::digits == 64) {
+  if constexpr (std::is_same_v<R, long double> && std::numeric_limits<long double>::digits == 64) {
     return -5.01655761266833202345e-20L;
-  } else if constexpr (std::is_same_v<R, long double> && std::numeric_limits<long double>::digits == 53) {
-    return 0x1.1a62633145c07p-53L;
-  } else {
+  } else if constexpr (std::is_same_v<R, long double>) {
     return 0.0L;
+  } else {
+    return static_cast<R>(3.14159265358979323846264338327950288L -
+                          static_cast<long double>(pi_hi<R>()));
   }
 }
 

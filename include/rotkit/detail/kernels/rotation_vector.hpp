@@ -91,6 +91,20 @@ Vec4<T> axis_angle_to_quat(const Vec3<T>& axis, const T& angle) {
   return Vec4<T>(co, s * a, s * b, s * c);
 }
 
+/// π − pi_hi, exact to below its own last bit for double and float (pi_lo of numeric.hpp is
+/// formed as a long double difference: 11 bits of the double tail on x86, 0 where long
+/// double is double); long double keeps pi_lo.
+template <typename R>
+constexpr R pi_tail() {
+  if constexpr (std::is_same_v<R, double>) {
+    return 0x1.1a62633145c07p-53;
+  } else if constexpr (std::is_same_v<R, float>) {
+    return static_cast<float>(-0x1.777a5cf72cecep-24);
+  } else {
+    return pi_lo<R>();
+  }
+}
+
 /// The parts of the log of a quaternion (w, v): s = |v|, φ = atan2(s, w) (half the angle)
 /// and k = 2φ/s (so that r = k v), all double-length.
 template <typename L>
@@ -128,7 +142,7 @@ LogParts<L> quat_log_parts(const DD<L>& w, const DD<L> (&v)[3]) {
   const L n2 = w.hi * w.hi + s.hi * s.hi;
   const L d = (w.hi * s.lo - s.hi * w.lo) / n2;  // dφ from the tails: (w ds − s dw)/(w² + s²)
   DD<L> phi_far = dd_sum(L(pi_hi<R>() / 2), L(-a));
-  phi_far.lo += L(pi_lo<R>() / 2) + d;
+  phi_far.lo += L(pi_tail<R>() / 2) + d;
   out.phi = dd_select(far, phi_far, DD<L>{a, d});
   // k = 2φ/s, or its series.
   const DD<L> two_phi{L(2) * out.phi.hi, L(2) * out.phi.lo};

@@ -81,20 +81,30 @@ SlerpResult<T> slerp(const Vec4<T>& a, const Vec4<T>& b_in, const T& t, const M&
   const LogParts<T> lp = quat_log_parts(d[0], v);
   SlerpResult<T> out;
   for (int i = 0; i < 3; ++i) out.tangent[i] = (lp.k.hi * t) * v[i].hi;
-  // sin and cos of tφ, from its head and corrected by its tail.
+  // sin and cos of tφ, from its head and corrected by its tail: to first order where the
+  // tail is below 2^-30 (|tφ| < 2^22), else (extrapolation far beyond [0, 1]) by the
+  // angle-sum formulas with the tail's own sine and cosine.
   const DD<T> tphi = dd_mul(lp.phi, t);
   T sn, cs;
   O::sincos(tphi.hi, sn, cs);
-  const DD<T> e0{cs, T(-sn * tphi.lo)};
+  DD<T> sin_t{sn, cs * tphi.lo}, cos_t{cs, T(-sn * tphi.lo)};
+  const auto far = O::abs(tphi.hi) > T(0x1p22);
+  if (O::any(far)) {
+    T sl, cl;
+    O::sincos(tphi.lo, sl, cl);
+    sin_t = dd_select(far, DD<T>{T(sn * cl + cs * sl), T(0)}, sin_t);
+    cos_t = dd_select(far, DD<T>{T(cs * cl - sn * sl), T(0)}, cos_t);
+  }
+  const DD<T>& e0 = cos_t;
   // K = sin(tφ)/|v|.
   const DD<T>& s = lp.s;
   const auto tiny = s.hi < T(1e-4) * d[0].hi;
   const auto zero = s.hi == T(0);
-  DD<T> K = dd_div(DD<T>{sn, cs * tphi.lo}, DD<T>{O::select(zero, T(1), s.hi), s.lo});
+  DD<T> K = dd_div(sin_t, DD<T>{O::select(zero, T(1), s.hi), s.lo});
   if (O::any(tiny)) {
     const T x = tphi.hi, x2 = x * x;
     const auto small = O::abs(x) < T(1e-4);
-    const T sinc = O::select(small, T(T(1) + x2 * (x2 / T(120) - T(1) / T(6))), T(sn / O::select(small, T(1), x)));
+    const T sinc = O::select(small, T(T(1) + x2 * (x2 / T(120) - T(1) / T(6))), T(sin_t.hi / O::select(small, T(1), x)));
     K = dd_select(tiny, dd_mul(dd_mul(lp.k, T(t * T(0.5))), sinc), K);
   }
   const DD<T> e[4] = {e0, dd_mul(K, v[0]), dd_mul(K, v[1]), dd_mul(K, v[2])};
