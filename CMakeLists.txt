@@ -7,7 +7,8 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # ---------------------------------------------------------------------------------------------
-# The library: header-only, C++17, on Eigen 3.4.
+# The library: the scalar core is header-only, C++17, on Eigen 3.4; the batch engine
+# (rotkit/batch.hpp, src/batch/) is compiled and linked through the same target.
 add_library(rotkit INTERFACE)
 add_library(rotkit::rotkit ALIAS rotkit)
 target_include_directories(rotkit INTERFACE
@@ -44,6 +45,9 @@ if(ROTKIT_SANITIZE)
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(rotkit_dev_flags INTERFACE -fsanitize=address,undefined)
 endif()
+
+add_subdirectory(src/batch)
+target_link_libraries(rotkit INTERFACE rotkit_batch)
 
 if(ROTKIT_BUILD_TESTS)
   enable_testing()

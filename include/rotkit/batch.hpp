@@ -17,8 +17,11 @@
 // max|RᵀR − I| > orthonormality_tolerance or det < 0; a rotation vector whose length overflows
 // or is too long to reduce modulo 2π). A refused element never throws and never stops the
 // batch: its outputs are NaN, its status (if asked for) is its reason, and the Report counts
-// it. Outputs are canonical as in the scalar API (quaternions with w >= 0, CONVENTIONS §4;
-// rotation vectors of length <= π; Euler angles in the canonical ranges, CONVENTIONS §2).
+// it. Every other element's outputs are what the scalar API returns for it (to within the
+// last bit where SIMD sin/cos/atan2 round differently from the C library's): conversions give
+// canonical quaternions (w >= 0, CONVENTIONS §4), rotation vectors of length <= π and Euler
+// angles in the canonical ranges (CONVENTIONS §2); products and slerp are the scalar API's
+// (UnitQuaternion::operator*, UnitQuaternion::slerp: not sign-normalized).
 //
 // Aliasing: an output may be the same array as an input of the same layout (in place:
 // quat_to_rotvec/rotvec_to_quat no, they differ in width; multiply `out` may be `a` or `b`;
@@ -99,13 +102,13 @@ Report quat_to_rotvec(const double* q, QuatOrder order, double* r, std::size_t n
 Report rotvec_to_matrix(const double* r, double* R, std::size_t n, const Options& = {});
 /// log: matrix -> rotation vector of length <= π.
 Report matrix_to_rotvec(const double* R, double* r, std::size_t n, const Options& = {});
-/// out_i = a_i ⊗ b_i (Hamilton product of unit quaternions, canonical sign).
+/// out_i = a_i ⊗ b_i (Hamilton product of unit quaternions, as UnitQuaternion::operator*).
 Report multiply(const double* a, const double* b, QuatOrder order, double* out, std::size_t n,
                 const Options& = {});
 /// out_i = R(q_i) v_i.
 Report rotate(const double* q, QuatOrder order, const double* v, double* out, std::size_t n,
               const Options& = {});
-/// out_i = slerp(q0_i, q1_i, t) along the shorter arc, canonical sign; t finite (else
+/// out_i = UnitQuaternion::slerp(q0_i, q1_i, t) (the shorter arc); t finite (else
 /// invalid_input is thrown before any work).
 Report slerp(const double* q0, const double* q1, QuatOrder order, double t, double* out, std::size_t n,
              const Options& = {});
