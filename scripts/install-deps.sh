@@ -5,7 +5,8 @@
 set -euo pipefail
 packages=(
   build-essential cmake clang libclang-rt-14-dev   # compilers; clang for sanitizers and libFuzzer
-  libeigen3-dev                                    # the library's one dependency
+  libeigen3-dev                                    # the library's scalar core's one dependency
+  libxsimd-dev libsleef-dev                        # the batch engine: SIMD lanes, vector sin/cos/atan2
   libcli11-dev                                     # the rotkit CLI's argument parser
   libgtest-dev librapidcheck-dev                   # unit and property tests
   python3                                          # the CLI tests (standard library only)

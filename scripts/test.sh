@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite, exactly as CI runs it: installs missing Debian packages, then
 # builds and runs every test (unit + property tests, CLI, examples, install/consumer check),
-# then the same tests under ASan + UBSan, then every fuzz target for a bounded time.
+# then the accuracy report built with long double = double, then the same tests under ASan +
+# UBSan, then every fuzz target for a bounded time.
 #
 # ROTKIT_QUICK=1 skips the sanitizer and fuzzing stages (the release suite only).
 set -euo pipefail
@@ -9,6 +10,7 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --workflow --preset release
 if [ "${ROTKIT_QUICK:-0}" != 1 ]; then
+  bash scripts/test-accuracy-ld64.sh  # cmake --preset ld64: the accuracy report, -mlong-double-64
   bash scripts/test-sanitizers.sh   # cmake --workflow --preset asan
   bash scripts/run-fuzzers.sh       # fuzz/: 30 s per target, 2 at a time
 fi

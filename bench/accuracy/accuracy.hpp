@@ -53,8 +53,9 @@ struct CppLib {
   EvalFn eval;
 };
 
-/// rotkit itself (rotkit_lib.cpp).
+/// rotkit itself (rotkit_lib.cpp), and its batch engine (rotkit_batch_lib.cpp): both judged.
 CppLib rotkit_library();
+CppLib rotkit_batch_library();
 /// The C++ peers found at configure time (peers_cpp.cpp): Eigen always, KDL / Ceres / GLM
 /// when their headers were found.
 std::vector<CppLib> cpp_peers();

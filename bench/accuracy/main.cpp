@@ -753,7 +753,9 @@ int main(int argc, char** argv) {
   parallel([&](size_t i) { compute_refs(fs[i]); });
   if (py_thread.joinable()) py_thread.join();
 
-  std::vector<CppLib> libs{rotkit_library()};
+  // The first `judged` columns are rotkit's (scalar API, batch engine): held to the targets.
+  std::vector<CppLib> libs{rotkit_library(), rotkit_batch_library()};
+  const size_t judged = libs.size();
   for (const CppLib& l : cpp_peers()) libs.push_back(l);
 
   std::vector<std::string> columns;
@@ -773,7 +775,7 @@ int main(int argc, char** argv) {
     Family& f = fs[fi];
     cells[fi].assign(f.metrics.size(), std::vector<Cell>(columns.size()));
     for (size_t li = 0; li < columns.size(); ++li) {
-      const bool is_rotkit = li == 0;
+      const bool is_rotkit = li < judged;
       std::vector<std::vector<double>> errs(f.metrics.size());
       std::vector<double> e;
       const size_t count = is_rotkit ? f.in.size() : li < libs.size() ? n_peer : n_py;
@@ -798,7 +800,7 @@ int main(int argc, char** argv) {
         errors_of(f, s, o, is_rotkit, e);
         for (size_t m = 0; m < e.size(); ++m) {
           errs[m].push_back(e[m]);
-          if (is_rotkit && show_worst && e[m] > worst_err[fi][m]) {
+          if (li == 0 && show_worst && e[m] > worst_err[fi][m]) {
             worst_err[fi][m] = e[m];
             worst_at[fi][m] = s;
           }
@@ -811,13 +813,16 @@ int main(int argc, char** argv) {
   std::vector<std::string> misses;
   for (size_t fi = 0; fi < fs.size(); ++fi) {
     const Family& f = fs[fi];
-    for (size_t m = 0; m < f.metrics.size(); ++m) {
-      const Cell& c = cells[fi][m][0];
-      if (f.metrics[m].target >= 0 && (c.failures > 0 || c.worst > f.metrics[m].target)) {
-        all_met = false;
-        misses.push_back(f.name + " / " + f.metrics[m].label + ": " + num(c.worst) + " > " + num(f.metrics[m].target));
+    for (size_t m = 0; m < f.metrics.size(); ++m)
+      for (size_t li = 0; li < judged; ++li) {
+        const Cell& c = cells[fi][m][li];
+        if (c.count == 0) continue;  // the batch engine has no axis-angle or nearest
+        if (f.metrics[m].target >= 0 && (c.failures > 0 || c.worst > f.metrics[m].target)) {
+          all_met = false;
+          misses.push_back(columns[li] + ": " + f.name + " / " + f.metrics[m].label + ": " + num(c.worst) + " > " +
+                           num(f.metrics[m].target));
+        }
       }
-    }
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -841,7 +846,7 @@ int main(int argc, char** argv) {
         }
         std::string cell = num(c.worst) + " / " + num(c.p999);
         if (c.failures) cell += " (" + std::to_string(c.failures) + " failed)";
-        if (li == 0 && mt.target >= 0) cell += (c.failures == 0 && c.worst <= mt.target) ? " ✓" : " ✗";
+        if (li < judged && mt.target >= 0) cell += (c.failures == 0 && c.worst <= mt.target) ? " ✓" : " ✗";
         t += cell + " | ";
       }
       t += "\n";
