@@ -40,6 +40,11 @@ option(ROTKIT_SANITIZE "Build our targets with AddressSanitizer and UndefinedBeh
 # Warnings are errors in our own code (never exported to users).
 add_library(rotkit_dev_flags INTERFACE)
 target_compile_options(rotkit_dev_flags INTERFACE -Wall -Wextra -Wpedantic -Werror)
+# The kernels' error analyses are of the expressions as written: no contraction of a·b + c into
+# an FMA behind their back (g++ and clang contract by default wherever FMA exists), so the
+# batch engine's tiers and the scalar API round identically and the tests see what users of a
+# portable build get. (kernels/lane.hpp: exact products are explicit, via two_prod.)
+target_compile_options(rotkit_dev_flags INTERFACE -ffp-contract=off)
 if(ROTKIT_SANITIZE)
   target_compile_options(rotkit_dev_flags INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -12,6 +12,7 @@
 
 #include "engine.hpp"
 #include "ops.hpp"
+#include "transpose.hpp"
 
 namespace rotkit::batch::engine {
 
@@ -19,40 +20,6 @@ using detail::lane_ops;
 using detail::Mat3;
 using detail::Vec3;
 using detail::Vec4;
-
-/// Elements 0 .. m − 1 at p (m <= W), component c of each, as one lane per component
-/// (AoS -> SoA). Lanes beyond m hold `pad` (a valid input: the identity or zero), so that a
-/// range's tail runs the same lane code as the rest, and no lane code is instantiated on
-/// plain double in the per-instruction-set translation units (their symbols would clash with
-/// the baseline ones).
-template <typename L, int K>
-void load(const double* p, int m, const std::array<double, K>& pad, L (&v)[K]) {
-  constexpr int W = lane_ops<L>::width;
-  if constexpr (W == 1) {
-    (void)m, (void)pad;
-    for (int c = 0; c < K; ++c) v[c] = p[c];
-  } else {
-    alignas(64) double buf[K][W];
-    for (int e = 0; e < W; ++e)
-      for (int c = 0; c < K; ++c) buf[c][e] = e < m ? p[e * K + c] : pad[static_cast<std::size_t>(c)];
-    for (int c = 0; c < K; ++c) v[c] = L::load_aligned(buf[c]);
-  }
-}
-
-/// The inverse of load for the first m elements (SoA -> AoS).
-template <typename L, int K>
-void store(double* p, int m, const L (&v)[K]) {
-  constexpr int W = lane_ops<L>::width;
-  if constexpr (W == 1) {
-    (void)m;
-    for (int c = 0; c < K; ++c) p[c] = v[c];
-  } else {
-    alignas(64) double buf[K][W];
-    for (int c = 0; c < K; ++c) v[c].store_aligned(buf[c]);
-    for (int e = 0; e < m; ++e)
-      for (int c = 0; c < K; ++c) p[e * K + c] = buf[c][e];
-  }
-}
 
 /// A valid input of each kind, for the lanes beyond a range's end.
 template <int K>
@@ -173,10 +140,10 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
   constexpr Kind ka = in_kind(op, 0), kb = in_kind(op, 1);
   L a[KA], b[KB > 0 ? KB : 1], out[KO];
   static constexpr auto pad_a = pad_of<KA>(ka);
-  load<L, KA>(j.a + i * KA, m, pad_a, a);
+  load_lanes<L, KA>(j.a + i * KA, m, pad_a, a);
   if constexpr (KB > 0) {
     static constexpr auto pad_b = pad_of<KB>(kb);
-    load<L, KB>(j.b + i * KB, m, pad_b, b);
+    load_lanes<L, KB>(j.b + i * KB, m, pad_b, b);
   }
   mask ok, lock(false);
   const detail::EulerAxes ax =
@@ -265,7 +232,7 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
     for (int k = 0; k < 3; ++k) out[k] = r[k];
   }
 
-  store<L, KO>(j.out + i * KO, m, out);
+  store_lanes<L, KO>(j.out + i * KO, m, out);
   const bool all_ok = O::all(ok);
   for (int e = 0; e < m; ++e) {
     bool locked = false;

@@ -16,6 +16,10 @@
 //   fma(a, b, c)          a·b + c, fused where the hardware has it: a speed hint, never relied
 //                         on for exactness (SSE2 lanes and jets do not fuse)
 //
+// The error analyses in the kernels are of the expressions as written. rotkit's own targets are
+// built with -ffp-contract=off (g++ and clang otherwise fuse a·b + c into an FMA wherever the
+// instruction set has one), so every tier rounds as the scalar API of a portable build does.
+//
 // The batch specialization lives in src/batch/lane_simd.hpp (xsimd for the arithmetic, SLEEF's
 // 1-ulp functions for sin/cos/atan2); the library's header-only core needs only this file.
 #pragma once

@@ -1,0 +1,137 @@
+// rotkit batch engine: moving W elements of K doubles between the arrays (element after
+// element, "AoS") and lanes (one register per component, "SoA").
+//
+// The generic way goes through a stack buffer; for the common AVX-512 cases (quaternions,
+// K = 4, and 3-vectors, K = 3) register permutes do the same in 8 (K = 4) or 6 (K = 3)
+// instructions per 8 elements, which is what keeps the memory-bound operations (product,
+// rotate, quaternion <-> matrix) near the cost of copying their bytes. Only whole groups of W
+// elements take the permutes; a range's tail uses the buffer with padding.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <type_traits>
+
+#include "lane_simd.hpp"
+
+namespace rotkit::batch::engine {
+
+using detail::lane_ops;
+
+#if defined(__AVX512F__)
+/// Permute tables for 8 three-vectors (24 doubles in three registers r0 r1 r2).
+struct Perm3 {
+  // load: component c of element e is double 3e + c, in r0/r1 (index < 16) or r2.
+  long long load01[3][8], load2[3][8];
+  unsigned load_from2[3];
+  // store: double 8r + k is component (8r + k) % 3 of element (8r + k) / 3.
+  long long store01[3][8], store2[3][8];
+  unsigned store_from2[3];
+};
+constexpr Perm3 perm3() {
+  Perm3 t{};
+  for (int c = 0; c < 3; ++c)
+    for (int e = 0; e < 8; ++e) {
+      const int d = 3 * e + c;
+      t.load01[c][e] = d < 16 ? d : 0;
+      t.load2[c][e] = d >= 16 ? d - 16 : 0;
+      if (d >= 16) t.load_from2[c] |= 1u << e;
+    }
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 8; ++k) {
+      const int d = 8 * r + k, c = d % 3, e = d / 3;
+      t.store01[r][k] = c == 0 ? e : c == 1 ? 8 + e : 0;
+      t.store2[r][k] = e;
+      if (c == 2) t.store_from2[r] |= 1u << k;
+    }
+  return t;
+}
+alignas(64) inline constexpr Perm3 k_perm3 = perm3();
+#endif
+
+/// Elements 0 .. m − 1 at p (m <= W), component c of each, as one lane per component. Lanes
+/// beyond m hold `pad` (a valid input: the identity or zero).
+template <typename L, int K>
+void load_lanes(const double* p, int m, const std::array<double, K>& pad, L (&v)[K]) {
+  constexpr int W = lane_ops<L>::width;
+  if constexpr (W == 1) {
+    (void)m, (void)pad;
+    for (int c = 0; c < K; ++c) v[c] = p[c];
+  } else {
+#if defined(__AVX512F__)
+    if constexpr (std::is_same_v<L, xsimd::batch<double, xsimd::avx512f>> && (K == 3 || K == 4)) {
+      if (m == W) {
+        if constexpr (K == 4) {
+          // r_k = elements 2k, 2k + 1. First w/x and y/z of four elements per register, then
+          // the two halves of each component joined.
+          const __m512d r0 = _mm512_loadu_pd(p), r1 = _mm512_loadu_pd(p + 8), r2 = _mm512_loadu_pd(p + 16),
+                        r3 = _mm512_loadu_pd(p + 24);
+          const __m512i c01 = _mm512_set_epi64(13, 9, 5, 1, 12, 8, 4, 0), c23 = _mm512_set_epi64(15, 11, 7, 3, 14, 10, 6, 2);
+          const __m512d a01 = _mm512_permutex2var_pd(r0, c01, r1), a23 = _mm512_permutex2var_pd(r0, c23, r1);
+          const __m512d b01 = _mm512_permutex2var_pd(r2, c01, r3), b23 = _mm512_permutex2var_pd(r2, c23, r3);
+          const __m512i lo = _mm512_set_epi64(11, 10, 9, 8, 3, 2, 1, 0), hi = _mm512_set_epi64(15, 14, 13, 12, 7, 6, 5, 4);
+          v[0] = L(_mm512_permutex2var_pd(a01, lo, b01));
+          v[1] = L(_mm512_permutex2var_pd(a01, hi, b01));
+          v[2] = L(_mm512_permutex2var_pd(a23, lo, b23));
+          v[3] = L(_mm512_permutex2var_pd(a23, hi, b23));
+        } else {
+          // Component c of element e is double 3e + c of the 24: in register (3e + c) / 8.
+          const __m512d r0 = _mm512_loadu_pd(p), r1 = _mm512_loadu_pd(p + 8), r2 = _mm512_loadu_pd(p + 16);
+          for (int c = 0; c < 3; ++c) {
+            const __m512d x = _mm512_permutex2var_pd(r0, _mm512_loadu_si512(k_perm3.load01[c]), r1);
+            v[c] = L(_mm512_mask_permutexvar_pd(x, static_cast<__mmask8>(k_perm3.load_from2[c]),
+                                                _mm512_loadu_si512(k_perm3.load2[c]), r2));
+          }
+        }
+        return;
+      }
+    }
+#endif
+    alignas(64) double buf[K][W];
+    for (int e = 0; e < W; ++e)
+      for (int c = 0; c < K; ++c) buf[c][e] = e < m ? p[e * K + c] : pad[static_cast<std::size_t>(c)];
+    for (int c = 0; c < K; ++c) v[c] = L::load_aligned(buf[c]);
+  }
+}
+
+/// The inverse of load_lanes for the first m elements.
+template <typename L, int K>
+void store_lanes(double* p, int m, const L (&v)[K]) {
+  constexpr int W = lane_ops<L>::width;
+  if constexpr (W == 1) {
+    (void)m;
+    for (int c = 0; c < K; ++c) p[c] = v[c];
+  } else {
+#if defined(__AVX512F__)
+    if constexpr (std::is_same_v<L, xsimd::batch<double, xsimd::avx512f>> && (K == 3 || K == 4)) {
+      if (m == W) {
+        if constexpr (K == 4) {
+          const __m512i il = _mm512_set_epi64(11, 3, 10, 2, 9, 1, 8, 0), ih = _mm512_set_epi64(15, 7, 14, 6, 13, 5, 12, 4);
+          const __m512d t0 = _mm512_permutex2var_pd(v[0], il, v[1]), t1 = _mm512_permutex2var_pd(v[0], ih, v[1]);
+          const __m512d t2 = _mm512_permutex2var_pd(v[2], il, v[3]), t3 = _mm512_permutex2var_pd(v[2], ih, v[3]);
+          const __m512i a = _mm512_set_epi64(11, 10, 3, 2, 9, 8, 1, 0), b = _mm512_set_epi64(15, 14, 7, 6, 13, 12, 5, 4);
+          _mm512_storeu_pd(p, _mm512_permutex2var_pd(t0, a, t2));
+          _mm512_storeu_pd(p + 8, _mm512_permutex2var_pd(t0, b, t2));
+          _mm512_storeu_pd(p + 16, _mm512_permutex2var_pd(t1, a, t3));
+          _mm512_storeu_pd(p + 24, _mm512_permutex2var_pd(t1, b, t3));
+        } else {
+          // Double d of the 24 is component d % 3 of element d / 3.
+          const __m512d v0 = v[0], v1 = v[1], v2 = v[2];
+          for (int r = 0; r < 3; ++r) {
+            const __m512d x = _mm512_permutex2var_pd(v0, _mm512_loadu_si512(k_perm3.store01[r]), v1);
+            _mm512_storeu_pd(p + 8 * r, _mm512_mask_permutexvar_pd(x, static_cast<__mmask8>(k_perm3.store_from2[r]),
+                                                                  _mm512_loadu_si512(k_perm3.store2[r]), v2));
+          }
+        }
+        return;
+      }
+    }
+#endif
+    alignas(64) double buf[K][W];
+    for (int c = 0; c < K; ++c) v[c].store_aligned(buf[c]);
+    for (int e = 0; e < m; ++e)
+      for (int c = 0; c < K; ++c) p[e * K + c] = buf[c][e];
+  }
+}
+
+}  // namespace rotkit::batch::engine
