@@ -3,7 +3,8 @@
 //
 // The generic way goes through a stack buffer; for the common AVX-512 cases (quaternions,
 // K = 4, and 3-vectors, K = 3) register permutes do the same in 8 (K = 4) or 6 (K = 3)
-// instructions per 8 elements, which is what keeps the memory-bound operations (product,
+// instructions per 8 elements (AVX2: the 4 × 4 transpose of quaternions), which is what keeps
+// the memory-bound operations (product,
 // rotate, quaternion <-> matrix) near the cost of copying their bytes. Only whole groups of W
 // elements take the permutes; a range's tail uses the buffer with padding.
 #pragma once
@@ -87,6 +88,21 @@ void load_lanes(const double* p, int m, const std::array<double, K>& pad, L (&v)
       }
     }
 #endif
+#if defined(__AVX2__) && defined(__FMA__)
+    if constexpr (std::is_same_v<L, xsimd::batch<double, xsimd::fma3<xsimd::avx2>>> && K == 4) {
+      if (m == W) {  // the 4 × 4 transpose: pairs interleaved, then 128-bit halves exchanged
+        const __m256d r0 = _mm256_loadu_pd(p), r1 = _mm256_loadu_pd(p + 4), r2 = _mm256_loadu_pd(p + 8),
+                      r3 = _mm256_loadu_pd(p + 12);
+        const __m256d t0 = _mm256_unpacklo_pd(r0, r1), t1 = _mm256_unpackhi_pd(r0, r1);
+        const __m256d t2 = _mm256_unpacklo_pd(r2, r3), t3 = _mm256_unpackhi_pd(r2, r3);
+        v[0] = L(_mm256_permute2f128_pd(t0, t2, 0x20));
+        v[1] = L(_mm256_permute2f128_pd(t1, t3, 0x20));
+        v[2] = L(_mm256_permute2f128_pd(t0, t2, 0x31));
+        v[3] = L(_mm256_permute2f128_pd(t1, t3, 0x31));
+        return;
+      }
+    }
+#endif
     alignas(64) double buf[K][W];
     for (int e = 0; e < W; ++e)
       for (int c = 0; c < K; ++c) buf[c][e] = e < m ? p[e * K + c] : pad[static_cast<std::size_t>(c)];
@@ -123,6 +139,19 @@ void store_lanes(double* p, int m, const L (&v)[K]) {
                                                                   _mm512_loadu_si512(k_perm3.store2[r]), v2));
           }
         }
+        return;
+      }
+    }
+#endif
+#if defined(__AVX2__) && defined(__FMA__)
+    if constexpr (std::is_same_v<L, xsimd::batch<double, xsimd::fma3<xsimd::avx2>>> && K == 4) {
+      if (m == W) {  // the 4 × 4 transpose is its own inverse
+        const __m256d t0 = _mm256_unpacklo_pd(v[0], v[1]), t1 = _mm256_unpackhi_pd(v[0], v[1]);
+        const __m256d t2 = _mm256_unpacklo_pd(v[2], v[3]), t3 = _mm256_unpackhi_pd(v[2], v[3]);
+        _mm256_storeu_pd(p, _mm256_permute2f128_pd(t0, t2, 0x20));
+        _mm256_storeu_pd(p + 4, _mm256_permute2f128_pd(t1, t3, 0x20));
+        _mm256_storeu_pd(p + 8, _mm256_permute2f128_pd(t0, t2, 0x31));
+        _mm256_storeu_pd(p + 12, _mm256_permute2f128_pd(t1, t3, 0x31));
         return;
       }
     }
