@@ -4,8 +4,8 @@
 // The generic way goes through a stack buffer; for the common AVX-512 cases (quaternions,
 // K = 4, and 3-vectors, K = 3) register permutes do the same in 8 (K = 4) or 6 (K = 3)
 // instructions per 8 elements (AVX2: the 4 × 4 transpose of quaternions), which is what keeps
-// the memory-bound operations (product,
-// rotate, quaternion <-> matrix) near the cost of copying their bytes. Only whole groups of W
+// the memory-bound operations (product, rotate, quaternion <-> matrix) near the cost of
+// copying their bytes. Only whole groups of W
 // elements take the permutes; a range's tail uses the buffer with padding.
 #pragma once
 
