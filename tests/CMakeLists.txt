@@ -30,6 +30,11 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input_cli.py $<TARGET_FILE:rotkit_cli>)
 endif()
 
+# The batch engine's ISA tiers share no inline/template symbol with other objects (see the script).
+add_test(NAME batch_tier_symbols
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-tier-symbols.sh
+                 ${PROJECT_BINARY_DIR}/src/batch/CMakeFiles/rotkit_batch.dir)
+
 # find_package(rotkit) from a fresh install prefix, and add_subdirectory from the source tree.
 if(NOT ROTKIT_SANITIZE)
   add_test(NAME consumer
