@@ -23,11 +23,10 @@
 // angles in the canonical ranges (CONVENTIONS §2); products and slerp are the scalar API's
 // (UnitQuaternion::operator*, UnitQuaternion::slerp: not sign-normalized).
 //
-// Aliasing: an output may be the same array as an input of the same layout (in place:
-// quat_to_rotvec/rotvec_to_quat no, they differ in width; multiply `out` may be `a` or `b`;
-// rotate `out` may be `v`; slerp `out` may be `q0` or `q1`; matrix_to_quat cannot alias). Any
-// other overlap is undefined. Pointers must be non-null when n > 0 (else invalid_input is
-// thrown before any work).
+// Aliasing: an output may be the same array as an input of the same layout — multiply's `out`
+// may be `a` or `b`, rotate's `out` may be `v`, slerp's `out` may be `q0` or `q1` (in place).
+// Any other overlap of an output with an input is undefined. Pointers must be non-null when
+// n > 0 (else invalid_input is thrown before any work).
 //
 // Threads: Options::threads = 1 runs on the calling thread; 0 uses every hardware thread;
 // batches too small to gain from threads (< 16384 elements per thread) use fewer. Results do
@@ -114,28 +113,38 @@ Report slerp(const double* q0, const double* q1, QuatOrder order, double t, doub
              const Options& = {});
 
 // ---- the same operations on containers of rotkit types -----------------------------------
-// Outputs are resized to the input's size. Elements of rotkit types are valid by construction,
-// so the status of these overloads is always ok except for rotate (NaN/Inf points).
+// Outputs are resized to the input's size (binary operations: both inputs must have the same
+// size, else invalid_input). Quaternion and matrix elements are valid by construction; a
+// refused element (a non-finite angle, vector or point, a too long rotation vector) is
+// reported in the Report / Options::status and its output is the identity rotation (a
+// UnitQuaternion or RotationMatrix cannot hold NaN) or, for vectors, NaN.
 
-/// R(q_i) for a vector of unit quaternions.
 Report quat_to_matrix(const std::vector<UnitQuaternion<double>>& q, std::vector<RotationMatrix<double>>& R,
                       const Options& = {});
-/// q(R_i) for a vector of rotation matrices.
 Report matrix_to_quat(const std::vector<RotationMatrix<double>>& R, std::vector<UnitQuaternion<double>>& q,
                       const Options& = {});
-/// Euler angles (radians) of a vector of unit quaternions, one Eigen::Vector3d each.
-Report quat_to_euler(const std::vector<UnitQuaternion<double>>& q, const EulerSequence& seq,
-                     std::vector<Eigen::Vector3d>& angles, const Options& = {});
-/// Euler angles (radians) of a vector of rotation matrices.
-Report matrix_to_euler(const std::vector<RotationMatrix<double>>& R, const EulerSequence& seq,
-                       std::vector<Eigen::Vector3d>& angles, const Options& = {});
-/// Rotation matrices of Euler angles (radians); refused elements (NaN/Inf) are reported and
-/// left as the identity (a RotationMatrix cannot hold NaN).
 Report euler_to_matrix(const EulerSequence& seq, const std::vector<Eigen::Vector3d>& angles,
                        std::vector<RotationMatrix<double>>& R, const Options& = {});
-/// R(q_i) v_i.
+Report euler_to_quat(const EulerSequence& seq, const std::vector<Eigen::Vector3d>& angles,
+                     std::vector<UnitQuaternion<double>>& q, const Options& = {});
+Report matrix_to_euler(const std::vector<RotationMatrix<double>>& R, const EulerSequence& seq,
+                       std::vector<Eigen::Vector3d>& angles, const Options& = {});
+Report quat_to_euler(const std::vector<UnitQuaternion<double>>& q, const EulerSequence& seq,
+                     std::vector<Eigen::Vector3d>& angles, const Options& = {});
+Report rotvec_to_quat(const std::vector<Eigen::Vector3d>& r, std::vector<UnitQuaternion<double>>& q,
+                      const Options& = {});
+Report quat_to_rotvec(const std::vector<UnitQuaternion<double>>& q, std::vector<Eigen::Vector3d>& r,
+                      const Options& = {});
+Report rotvec_to_matrix(const std::vector<Eigen::Vector3d>& r, std::vector<RotationMatrix<double>>& R,
+                        const Options& = {});
+Report matrix_to_rotvec(const std::vector<RotationMatrix<double>>& R, std::vector<Eigen::Vector3d>& r,
+                        const Options& = {});
+Report multiply(const std::vector<UnitQuaternion<double>>& a, const std::vector<UnitQuaternion<double>>& b,
+                std::vector<UnitQuaternion<double>>& out, const Options& = {});
 Report rotate(const std::vector<UnitQuaternion<double>>& q, const std::vector<Eigen::Vector3d>& v,
               std::vector<Eigen::Vector3d>& out, const Options& = {});
+Report slerp(const std::vector<UnitQuaternion<double>>& q0, const std::vector<UnitQuaternion<double>>& q1, double t,
+             std::vector<UnitQuaternion<double>>& out, const Options& = {});
 
 /// The instruction set the engine runs on in this process ("avx512", "avx2", "sse2" or
 /// "scalar"); the environment variable ROTKIT_SIMD=avx512|avx2|sse2|scalar caps it (for tests

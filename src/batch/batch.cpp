@@ -8,6 +8,7 @@
 #include <exception>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "engine.hpp"
@@ -194,91 +195,127 @@ Report slerp(const double* q0, const double* q1, QuatOrder order, double t, doub
 }
 
 // ---- containers ----------------------------------------------------------------------------
+// Each overload flattens its inputs, runs the array function and wraps the outputs; a refused
+// element (possible only for inputs that are plain vectors) becomes the identity.
 
 namespace {
 
-std::vector<double> flat(const std::vector<UnitQuaternion<double>>& q) {
-  std::vector<double> f(4 * q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) Eigen::Map<Eigen::Vector4d>{&f[4 * i]} = q[i].coeffs_wxyz();
+using Quat = UnitQuaternion<double>;
+using Mat = RotationMatrix<double>;
+using Vec = Eigen::Vector3d;
+using RowMajor3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
+template <typename T>
+constexpr int flat_width() {
+  return std::is_same_v<T, Quat> ? 4 : std::is_same_v<T, Mat> ? 9 : 3;
+}
+
+template <typename T>
+std::vector<double> flat(const std::vector<T>& xs) {
+  std::vector<double> f(static_cast<std::size_t>(flat_width<T>()) * xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    double* p = &f[static_cast<std::size_t>(flat_width<T>()) * i];
+    if constexpr (std::is_same_v<T, Quat>) {
+      Eigen::Map<Eigen::Vector4d>{p} = xs[i].coeffs_wxyz();
+    } else if constexpr (std::is_same_v<T, Mat>) {
+      Eigen::Map<RowMajor3>{p} = xs[i].matrix();
+    } else {
+      Eigen::Map<Vec>{p} = xs[i];
+    }
+  }
   return f;
 }
-std::vector<double> flat(const std::vector<RotationMatrix<double>>& R) {
-  std::vector<double> f(9 * R.size());
-  for (std::size_t i = 0; i < R.size(); ++i)
-    Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>{&f[9 * i]} = R[i].matrix();
-  return f;
+
+template <typename T>
+void unflat(const std::vector<double>& f, std::vector<T>& xs) {
+  xs.resize(f.size() / static_cast<std::size_t>(flat_width<T>()));
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const double* p = &f[static_cast<std::size_t>(flat_width<T>()) * i];
+    if constexpr (std::is_same_v<T, Quat>) {
+      xs[i] = std::isnan(p[0]) ? Quat() : Quat::make_unchecked(Quaterniond::from_wxyz(p[0], p[1], p[2], p[3]));
+    } else if constexpr (std::is_same_v<T, Mat>) {
+      xs[i] = std::isnan(p[0]) ? Mat() : Mat::make_unchecked(Eigen::Map<const RowMajor3>{p});
+    } else {
+      xs[i] = Eigen::Map<const Vec>{p};
+    }
+  }
 }
-std::vector<double> flat(const std::vector<Eigen::Vector3d>& v) {
-  std::vector<double> f(3 * v.size());
-  for (std::size_t i = 0; i < v.size(); ++i) Eigen::Map<Eigen::Vector3d>{&f[3 * i]} = v[i];
-  return f;
+
+/// out = f(flat inputs) for a unary operation: f(in, out, n).
+template <typename Out, typename In, typename F>
+Report unary(const std::vector<In>& in, std::vector<Out>& out, F f) {
+  const std::vector<double> a = flat(in);
+  std::vector<double> r(static_cast<std::size_t>(flat_width<Out>()) * in.size());
+  const Report rep = f(a.data(), r.data(), in.size());
+  unflat(r, out);
+  return rep;
 }
-void unflat(const std::vector<double>& f, std::vector<Eigen::Vector3d>& v) {
-  v.resize(f.size() / 3);
-  for (std::size_t i = 0; i < v.size(); ++i) v[i] = Eigen::Map<const Eigen::Vector3d>(&f[3 * i]);
+
+/// The same for a binary operation f(a, b, out, n), one b per a.
+template <typename Out, typename A, typename B, typename F>
+Report binary(const char* who, const std::vector<A>& a, const std::vector<B>& b, std::vector<Out>& out, F f) {
+  if (a.size() != b.size())
+    refuse(who, "the inputs have " + std::to_string(a.size()) + " and " + std::to_string(b.size()) +
+                    " elements; they must have the same number");
+  const std::vector<double> fa = flat(a), fb = flat(b);
+  std::vector<double> r(static_cast<std::size_t>(flat_width<Out>()) * a.size());
+  const Report rep = f(fa.data(), fb.data(), r.data(), a.size());
+  unflat(r, out);
+  return rep;
 }
+
+constexpr QuatOrder wxyz = QuatOrder::wxyz;
 
 }  // namespace
 
-Report quat_to_matrix(const std::vector<UnitQuaternion<double>>& q, std::vector<RotationMatrix<double>>& R,
-                      const Options& o) {
-  const std::vector<double> in = flat(q);
-  std::vector<double> out(9 * q.size());
-  const Report rep = quat_to_matrix(in.data(), QuatOrder::wxyz, out.data(), q.size(), o);
-  R.resize(q.size());
-  for (std::size_t i = 0; i < q.size(); ++i)
-    R[i] = RotationMatrix<double>::make_unchecked(Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(&out[9 * i]));
-  return rep;
+Report quat_to_matrix(const std::vector<Quat>& q, std::vector<Mat>& R, const Options& o) {
+  return unary(q, R, [&](const double* a, double* r, std::size_t n) { return quat_to_matrix(a, wxyz, r, n, o); });
 }
-Report matrix_to_quat(const std::vector<RotationMatrix<double>>& R, std::vector<UnitQuaternion<double>>& q,
-                      const Options& o) {
-  const std::vector<double> in = flat(R);
-  std::vector<double> out(4 * R.size());
-  const Report rep = matrix_to_quat(in.data(), out.data(), QuatOrder::wxyz, R.size(), o);
-  q.resize(R.size());
-  for (std::size_t i = 0; i < R.size(); ++i)
-    q[i] = UnitQuaternion<double>::make_unchecked(
-        Quaterniond::from_wxyz(out[4 * i], out[4 * i + 1], out[4 * i + 2], out[4 * i + 3]));
-  return rep;
+Report matrix_to_quat(const std::vector<Mat>& R, std::vector<Quat>& q, const Options& o) {
+  return unary(R, q, [&](const double* a, double* r, std::size_t n) { return matrix_to_quat(a, r, wxyz, n, o); });
 }
-Report quat_to_euler(const std::vector<UnitQuaternion<double>>& q, const EulerSequence& seq,
-                     std::vector<Eigen::Vector3d>& angles, const Options& o) {
-  const std::vector<double> in = flat(q);
-  std::vector<double> out(3 * q.size());
-  const Report rep = quat_to_euler(in.data(), QuatOrder::wxyz, seq, out.data(), q.size(), o);
-  unflat(out, angles);
-  return rep;
+Report quat_to_euler(const std::vector<Quat>& q, const EulerSequence& seq, std::vector<Vec>& angles, const Options& o) {
+  return unary(q, angles,
+               [&](const double* a, double* r, std::size_t n) { return quat_to_euler(a, wxyz, seq, r, n, o); });
 }
-Report matrix_to_euler(const std::vector<RotationMatrix<double>>& R, const EulerSequence& seq,
-                       std::vector<Eigen::Vector3d>& angles, const Options& o) {
-  const std::vector<double> in = flat(R);
-  std::vector<double> out(3 * R.size());
-  const Report rep = matrix_to_euler(in.data(), seq, out.data(), R.size(), o);
-  unflat(out, angles);
-  return rep;
+Report matrix_to_euler(const std::vector<Mat>& R, const EulerSequence& seq, std::vector<Vec>& angles,
+                       const Options& o) {
+  return unary(R, angles, [&](const double* a, double* r, std::size_t n) { return matrix_to_euler(a, seq, r, n, o); });
 }
-Report euler_to_matrix(const EulerSequence& seq, const std::vector<Eigen::Vector3d>& angles,
-                       std::vector<RotationMatrix<double>>& R, const Options& o) {
-  const std::vector<double> in = flat(angles);
-  std::vector<double> out(9 * angles.size());
-  const Report rep = euler_to_matrix(seq, in.data(), out.data(), angles.size(), o);
-  R.resize(angles.size());
-  for (std::size_t i = 0; i < angles.size(); ++i) {
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> M(&out[9 * i]);
-    R[i] = std::isnan(M(0, 0)) ? RotationMatrix<double>() : RotationMatrix<double>::make_unchecked(M);
-  }
-  return rep;
+Report euler_to_matrix(const EulerSequence& seq, const std::vector<Vec>& angles, std::vector<Mat>& R, const Options& o) {
+  return unary(angles, R, [&](const double* a, double* r, std::size_t n) { return euler_to_matrix(seq, a, r, n, o); });
 }
-Report rotate(const std::vector<UnitQuaternion<double>>& q, const std::vector<Eigen::Vector3d>& v,
-              std::vector<Eigen::Vector3d>& out, const Options& o) {
-  if (q.size() != v.size())
-    refuse("rotate", std::to_string(q.size()) + " quaternions but " + std::to_string(v.size()) +
-                         " vectors; one vector per quaternion is required");
-  const std::vector<double> qa = flat(q), va = flat(v);
-  std::vector<double> r(3 * q.size());
-  const Report rep = rotate(qa.data(), QuatOrder::wxyz, va.data(), r.data(), q.size(), o);
-  unflat(r, out);
-  return rep;
+Report euler_to_quat(const EulerSequence& seq, const std::vector<Vec>& angles, std::vector<Quat>& q, const Options& o) {
+  return unary(angles, q,
+               [&](const double* a, double* r, std::size_t n) { return euler_to_quat(seq, a, r, wxyz, n, o); });
+}
+Report rotvec_to_quat(const std::vector<Vec>& r, std::vector<Quat>& q, const Options& o) {
+  return unary(r, q, [&](const double* a, double* out, std::size_t n) { return rotvec_to_quat(a, out, wxyz, n, o); });
+}
+Report quat_to_rotvec(const std::vector<Quat>& q, std::vector<Vec>& r, const Options& o) {
+  return unary(q, r, [&](const double* a, double* out, std::size_t n) { return quat_to_rotvec(a, wxyz, out, n, o); });
+}
+Report rotvec_to_matrix(const std::vector<Vec>& r, std::vector<Mat>& R, const Options& o) {
+  return unary(r, R, [&](const double* a, double* out, std::size_t n) { return rotvec_to_matrix(a, out, n, o); });
+}
+Report matrix_to_rotvec(const std::vector<Mat>& R, std::vector<Vec>& r, const Options& o) {
+  return unary(R, r, [&](const double* a, double* out, std::size_t n) { return matrix_to_rotvec(a, out, n, o); });
+}
+Report multiply(const std::vector<Quat>& a, const std::vector<Quat>& b, std::vector<Quat>& out, const Options& o) {
+  return binary("multiply", a, b, out, [&](const double* x, const double* y, double* r, std::size_t n) {
+    return multiply(x, y, wxyz, r, n, o);
+  });
+}
+Report rotate(const std::vector<Quat>& q, const std::vector<Vec>& v, std::vector<Vec>& out, const Options& o) {
+  return binary("rotate", q, v, out, [&](const double* x, const double* y, double* r, std::size_t n) {
+    return rotate(x, wxyz, y, r, n, o);
+  });
+}
+Report slerp(const std::vector<Quat>& q0, const std::vector<Quat>& q1, double t, std::vector<Quat>& out,
+             const Options& o) {
+  return binary("slerp", q0, q1, out, [&](const double* x, const double* y, double* r, std::size_t n) {
+    return slerp(x, y, wxyz, t, r, n, o);
+  });
 }
 
 }  // namespace rotkit::batch

@@ -68,12 +68,11 @@ void write_vec(double* p, const V3& v) {
 
 }  // namespace
 
-ConversionStatus run_element(const Job& j, std::size_t i, bool& lock) {
+ConversionStatus run_element(const Job& j, std::size_t i, double* out, bool& lock) {
   lock = false;
   const int wi = in_width(j.op, 0), wo = out_width(j.op);
   const double* a = j.a + i * static_cast<std::size_t>(wi);
   const double* b = j.b ? j.b + i * static_cast<std::size_t>(in_width(j.op, 1)) : nullptr;
-  double* out = j.out + i * static_cast<std::size_t>(wo);
   ConversionStatus s = ConversionStatus::ok;
   UnitQuaternion<double> q, q1;
   RotationMatrix<double> R;

@@ -50,9 +50,10 @@ struct Counts {
 };
 
 /// Element i of `job` through the public scalar API (element.cpp, compiled for the baseline
-/// instruction set): writes its outputs (NaN when refused) and returns its status; `lock`
-/// receives the gimbal-lock flag of an Euler output.
-ConversionStatus run_element(const Job& job, std::size_t i, bool& lock);
+/// instruction set): writes its outputs to `out` (NaN when refused; the caller copies them into
+/// place, after its own stores, so that in-place jobs never read an overwritten input) and
+/// returns its status; `lock` receives the gimbal-lock flag of an Euler output.
+ConversionStatus run_element(const Job& job, std::size_t i, double* out, bool& lock);
 
 /// Runs elements [begin, end) of `job` on one lane type (run.hpp, instantiated once per
 /// instruction set in tier_*.cpp; null where the build or the machine lacks that set).

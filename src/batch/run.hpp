@@ -136,6 +136,7 @@ template <typename L, Op op>
 void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
   using O = lane_ops<L>;
   using mask = typename O::mask;
+  constexpr int W = O::width;
   constexpr int KA = in_width(op, 0), KB = in_width(op, 1), KO = out_width(op);
   constexpr Kind ka = in_kind(op, 0), kb = in_kind(op, 1);
   L a[KA], b[KB > 0 ? KB : 1], out[KO];
@@ -232,23 +233,32 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
     for (int k = 0; k < 3; ++k) out[k] = r[k];
   }
 
-  store_lanes<L, KO>(j.out + i * KO, m, out);
+  // Elements the lane check did not clear: the element path, into a buffer first (it reads its
+  // input again, which an in-place job's store below overwrites).
   const bool all_ok = O::all(ok);
+  std::uint8_t st[W] = {};
+  bool locked[W] = {}, element[W] = {};
+  double elem_out[W][KO > 0 ? KO : 1];
   for (int e = 0; e < m; ++e) {
-    bool locked = false;
-    std::uint8_t st = 0;
     if (!all_ok && !lane_set<L>(ok, e)) {
-      st = static_cast<std::uint8_t>(run_element(j, i + e, locked));
+      st[e] = static_cast<std::uint8_t>(run_element(j, i + e, elem_out[e], locked[e]));
+      element[e] = true;
     } else if constexpr (out_kind(op) == Kind::angles) {
-      locked = lane_set<L>(lock, e);
+      locked[e] = lane_set<L>(lock, e);
     }
-    if (j.status) j.status[i + e] = st;
-    if (j.gimbal_lock) j.gimbal_lock[i + e] = locked;
-    if (st != 0) {
+  }
+  store_lanes<L, KO>(j.out + i * KO, m, out);
+  for (int e = 0; e < m; ++e) {
+    if (element[e]) {
+      for (int k = 0; k < KO; ++k) j.out[(i + e) * KO + k] = elem_out[e][k];
+    }
+    if (j.status) j.status[i + e] = st[e];
+    if (j.gimbal_lock) j.gimbal_lock[i + e] = locked[e];
+    if (st[e] != 0) {
       ++counts.invalid;
       if (i + e < counts.first_invalid) counts.first_invalid = i + e;
     }
-    counts.gimbal_lock += locked;
+    counts.gimbal_lock += locked[e];
   }
 }
 
