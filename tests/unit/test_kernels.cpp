@@ -7,6 +7,8 @@
 
 #include "rotkit/rotkit.hpp"
 
+#include "reference.hpp"
+
 namespace {
 
 using namespace rotkit;
@@ -105,6 +107,50 @@ TEST(Kernels, NormsShareOneScalingRule) {
   EXPECT_DOUBLE_EQ(d::norm4<double>(d::Vec4<double>(huge, huge, huge, huge)), 2 * huge);
   const d::Vec4<double> n = d::quat_normalized<double>(d::Vec4<double>(tiny, 0, 0, 0));
   EXPECT_EQ(n[0], 1.0);
+}
+
+TEST(Kernels, QuatToMatrixOfAnyScale) {
+  // R(q) = R(q/‖q‖) for any finite non-zero scale: the near-unit series and the general
+  // quotient give the same entries to ~1 ulp, and tiny or huge q are scaled first.
+  const d::Vec4<double> q(0.5, -0.5, 0.5, 0.5);
+  const d::Mat3<double> R = d::quat_to_matrix<double>(q);
+  for (const double k : {1 + 1e-9, 3.0, 1e-200, 1e200, 1e-310}) {
+    const d::Mat3<double> Rk = d::quat_to_matrix<double>(q * k);
+    EXPECT_LE((Rk - R).cwiseAbs().maxCoeff(), 2.3e-16) << k;
+  }
+}
+
+TEST(Kernels, LogAtPiKeepsTheExactLengthAtMostPi) {
+  // At w = 0 the angle is exactly π, above every double: the clamp keeps |r| <= pi_hi in
+  // exact arithmetic (double-length check) and as evaluated in double, shortening by the
+  // fewest ulps (rotation error <= ~4e-16 rad).
+  ref::Rng rng(8101);
+  for (int n = 0; n < 2000; ++n) {
+    const Eigen::Vector3d a = rng.unit_vector();
+    for (const bool matrix : {false, true}) {
+      const d::Vec4<double> q(0, a[0], a[1], a[2]);
+      const Eigen::Vector3d r = matrix ? d::matrix_to_rotvec<double>(d::quat_to_matrix<double>(q)).r
+                                       : d::quat_to_rotvec<double>(q).r;
+      const ref::ld len = r.cast<ref::ld>().norm();
+      EXPECT_LE(len, static_cast<ref::ld>(pi<double>()));
+      EXPECT_LE(r.norm(), pi<double>());
+      EXPECT_GE(len, static_cast<ref::ld>(pi<double>()) - 4.5e-16L);
+    }
+  }
+}
+
+TEST(Kernels, NeedsScalarPredicates) {
+  // Only rotation vectors longer than 1024 rad leave the lane path; the other kernels take
+  // every finite input on lanes.
+  EXPECT_FALSE(d::rotvec_needs_scalar(d::Vec3<double>(1000, 100, 0)));
+  EXPECT_TRUE(d::rotvec_needs_scalar(d::Vec3<double>(1000, 300, 0)));
+  EXPECT_TRUE(d::rotvec_needs_scalar(d::Vec3<double>(1e300, 1e300, 0)));
+  EXPECT_FALSE(d::rotvec_needs_scalar(d::Vec3<double>(1e-300, 0, 0)));
+  EXPECT_FALSE(d::quat_to_matrix_needs_scalar(d::Vec4<double>(1e-300, 0, 0, 0)));
+  EXPECT_FALSE(d::quat_to_rotvec_needs_scalar(d::Vec4<double>(1, 0, 0, 0)));
+  EXPECT_FALSE(d::matrix_to_quat_needs_scalar<double>(d::Mat3<double>::Identity()));
+  EXPECT_FALSE(d::matrix_to_rotvec_needs_scalar<double>(d::Mat3<double>::Identity()));
+  EXPECT_FALSE(d::slerp_needs_scalar(d::Vec4<double>(1, 0, 0, 0)));
 }
 
 // Every public conversion instantiates for every built-in scalar (a build with

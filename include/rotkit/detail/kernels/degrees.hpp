@@ -43,7 +43,7 @@ constexpr R deg_per_rad_lo() {
 /// boundary (e.g. 90° gives the correctly rounded π/2). Lane-generic; jets get k as the
 /// derivative factor (two_prod's tail is 0 for them, k_lo still enters).
 template <typename L>
-L scale_dd(const L& x, lane_real_t<L> k_hi, lane_real_t<L> k_lo) {
+ROTKIT_KERNEL_INLINE L scale_dd(const L& x, lane_real_t<L> k_hi, lane_real_t<L> k_lo) {
   L p, e;
   lane_ops<L>::two_prod(x, L(k_hi), p, e);
   return p + (e + x * L(k_lo));

@@ -17,6 +17,17 @@
 #include "lane.hpp"
 #include "types.hpp"
 
+// The double-length helpers and the kernels' internal steps are small functions on lanes:
+// inlined always, so a SIMD instantiation never passes lanes through memory to an
+// out-of-line call (g++ -O2 declines to inline several of them on size grounds).
+#if defined(__GNUC__) || defined(__clang__)
+#define ROTKIT_KERNEL_INLINE inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define ROTKIT_KERNEL_INLINE __forceinline
+#else
+#define ROTKIT_KERNEL_INLINE inline
+#endif
+
 namespace rotkit::detail {
 
 /// The built-in floating-point type of a lane's elements: real_t for scalars (jets included),
@@ -48,14 +59,14 @@ constexpr R pow2(int k) {
 /// three or four cannot overflow: f = 1 for m in [2^lo, 2^hi] (lo = −483, hi = 510 for
 /// double), else the factor that moves the whole finite range below or above into it.
 template <typename L>
-L norm_scale(const L& m) {
+ROTKIT_KERNEL_INLINE L norm_scale(const L& m) {
   using R = lane_real_t<L>;
   using O = lane_ops<L>;
   constexpr int p = std::numeric_limits<R>::digits, emin = std::numeric_limits<R>::min_exponent,
                 emax = std::numeric_limits<R>::max_exponent;
   constexpr int lo = (emin - 1 + p) / 2 + 2, hi = emax / 2 - 2;
-  return O::select(m < L(pow2<R>(lo)), L(pow2<R>(lo - (emin - p))),
-                   O::select(m > L(pow2<R>(hi)), L(pow2<R>(hi - emax)), L(R(1))));
+  constexpr R small = pow2<R>(lo), up = pow2<R>(lo - (emin - p)), big = pow2<R>(hi), down = pow2<R>(hi - emax);
+  return O::select(m < L(small), L(up), O::select(m > L(big), L(down), L(R(1))));
 }
 
 /// The all-false mask of lane type L (for the `_needs_scalar` predicates of kernels that
@@ -66,7 +77,7 @@ auto no_lane() {
 }
 
 template <typename L>
-L max_abs3(const L& a, const L& b, const L& c) {
+ROTKIT_KERNEL_INLINE L max_abs3(const L& a, const L& b, const L& c) {
   using O = lane_ops<L>;
   return O::fmax(O::abs(a), O::fmax(O::abs(b), O::abs(c)));
 }
@@ -74,17 +85,17 @@ L max_abs3(const L& a, const L& b, const L& c) {
 /// Sum of squares in a fixed order: a² + b² + c² for 3-vectors (left to right),
 /// (w² + x²) + (y² + z²) for 4-vectors.
 template <typename L>
-L sum_of_squares(const Vec3<L>& v) {
+ROTKIT_KERNEL_INLINE L sum_of_squares(const Vec3<L>& v) {
   return v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
 }
 template <typename L>
-L sum_of_squares(const Vec4<L>& v) {
+ROTKIT_KERNEL_INLINE L sum_of_squares(const Vec4<L>& v) {
   return (v[0] * v[0] + v[1] * v[1]) + (v[2] * v[2] + v[3] * v[3]);
 }
 
 /// Euclidean norm of (a, b, c) without overflow or underflow.
 template <typename T>
-T norm3(const T& a, const T& b, const T& c) {
+ROTKIT_KERNEL_INLINE T norm3(const T& a, const T& b, const T& c) {
   using O = lane_ops<T>;
   const T f = norm_scale(max_abs3(a, b, c));
   return O::sqrt(sum_of_squares(Vec3<T>(a * f, b * f, c * f))) / f;
@@ -92,7 +103,7 @@ T norm3(const T& a, const T& b, const T& c) {
 
 /// Euclidean norm of a 4-vector without overflow or underflow.
 template <typename T>
-T norm4(const Vec4<T>& q) {
+ROTKIT_KERNEL_INLINE T norm4(const Vec4<T>& q) {
   using O = lane_ops<T>;
   const T f = norm_scale(O::fmax(O::abs(q[0]), max_abs3(q[1], q[2], q[3])));
   return O::sqrt(sum_of_squares(Vec4<T>(q * f))) / f;
@@ -100,7 +111,7 @@ T norm4(const Vec4<T>& q) {
 
 /// q / ‖q‖ for a non-zero finite q, exact in range (tiny and huge quaternions included).
 template <typename T>
-Vec4<T> quat_normalized(const Vec4<T>& q) {
+ROTKIT_KERNEL_INLINE Vec4<T> quat_normalized(const Vec4<T>& q) {
   using O = lane_ops<T>;
   const Vec4<T> s = q * norm_scale(O::fmax(O::abs(q[0]), max_abs3(q[1], q[2], q[3])));
   return s / O::sqrt(sum_of_squares(s));
@@ -108,7 +119,7 @@ Vec4<T> quat_normalized(const Vec4<T>& q) {
 
 /// v / ‖v‖ for a non-zero finite 3-vector (tiny, subnormal and huge vectors included).
 template <typename T>
-void normalize3(T& a, T& b, T& c) {
+ROTKIT_KERNEL_INLINE void normalize3(T& a, T& b, T& c) {
   using O = lane_ops<T>;
   const T f = norm_scale(max_abs3(a, b, c));
   const Vec3<T> s(a * f, b * f, c * f);
@@ -131,7 +142,7 @@ struct DD {
 
 /// a·b exactly.
 template <typename L>
-DD<L> dd_prod(const L& a, const L& b) {
+ROTKIT_KERNEL_INLINE DD<L> dd_prod(const L& a, const L& b) {
   DD<L> r;
   lane_ops<L>::two_prod(a, b, r.hi, r.lo);
   return r;
@@ -139,7 +150,7 @@ DD<L> dd_prod(const L& a, const L& b) {
 
 /// a + b exactly.
 template <typename L>
-DD<L> dd_sum(const L& a, const L& b) {
+ROTKIT_KERNEL_INLINE DD<L> dd_sum(const L& a, const L& b) {
   DD<L> r;
   lane_two_sum(a, b, r.hi, r.lo);
   return r;
@@ -147,7 +158,7 @@ DD<L> dd_sum(const L& a, const L& b) {
 
 /// x + y, double-length (errors ~2^-2p relative).
 template <typename L>
-DD<L> dd_add(const DD<L>& x, const DD<L>& y) {
+ROTKIT_KERNEL_INLINE DD<L> dd_add(const DD<L>& x, const DD<L>& y) {
   DD<L> s = dd_sum(x.hi, y.hi);
   s.lo += x.lo + y.lo;
   return s;
@@ -155,7 +166,7 @@ DD<L> dd_add(const DD<L>& x, const DD<L>& y) {
 
 /// x + b for a plain b.
 template <typename L>
-DD<L> dd_add(const DD<L>& x, const L& b) {
+ROTKIT_KERNEL_INLINE DD<L> dd_add(const DD<L>& x, const L& b) {
   DD<L> s = dd_sum(x.hi, b);
   s.lo += x.lo;
   return s;
@@ -163,19 +174,19 @@ DD<L> dd_add(const DD<L>& x, const L& b) {
 
 /// −x.
 template <typename L>
-DD<L> dd_neg(const DD<L>& x) {
+ROTKIT_KERNEL_INLINE DD<L> dd_neg(const DD<L>& x) {
   return {L(-x.hi), L(-x.lo)};
 }
 
 /// m ? a : b, lane by lane.
 template <typename L, typename M>
-DD<L> dd_select(const M& m, const DD<L>& a, const DD<L>& b) {
+ROTKIT_KERNEL_INLINE DD<L> dd_select(const M& m, const DD<L>& a, const DD<L>& b) {
   return {lane_ops<L>::select(m, a.hi, b.hi), lane_ops<L>::select(m, a.lo, b.lo)};
 }
 
 /// x·b for a plain b (relative error ~2^-2p).
 template <typename L>
-DD<L> dd_mul(const DD<L>& x, const L& b) {
+ROTKIT_KERNEL_INLINE DD<L> dd_mul(const DD<L>& x, const L& b) {
   DD<L> p = dd_prod(x.hi, b);
   p.lo += x.lo * b;
   return p;
@@ -183,7 +194,7 @@ DD<L> dd_mul(const DD<L>& x, const L& b) {
 
 /// x·y (relative error ~2^-2p).
 template <typename L>
-DD<L> dd_mul(const DD<L>& x, const DD<L>& y) {
+ROTKIT_KERNEL_INLINE DD<L> dd_mul(const DD<L>& x, const DD<L>& y) {
   DD<L> p = dd_prod(x.hi, y.hi);
   p.lo += x.hi * y.lo + x.lo * y.hi;
   return p;
@@ -192,7 +203,7 @@ DD<L> dd_mul(const DD<L>& x, const DD<L>& y) {
 /// x / y (relative error ~2^-2p): the quotient of the heads, corrected by the exact residual
 /// x.hi − q·y.hi (Sterbenz: q·y.hi is within a factor 2 of x.hi).
 template <typename L>
-DD<L> dd_div(const DD<L>& x, const DD<L>& y) {
+ROTKIT_KERNEL_INLINE DD<L> dd_div(const DD<L>& x, const DD<L>& y) {
   const L q = x.hi / y.hi;
   const DD<L> p = dd_prod(q, y.hi);
   return {q, (((x.hi - p.hi) - p.lo) + x.lo - q * y.lo) / y.hi};
@@ -201,7 +212,7 @@ DD<L> dd_div(const DD<L>& x, const DD<L>& y) {
 /// x / y with inv = 1/y.hi precomputed (several quotients by one divisor): q = x.hi·inv need
 /// not be the rounded quotient, the exact residual x.hi − q·y.hi corrects it all the same.
 template <typename L>
-DD<L> dd_div_inv(const DD<L>& x, const DD<L>& y, const L& inv) {
+ROTKIT_KERNEL_INLINE DD<L> dd_div_inv(const DD<L>& x, const DD<L>& y, const L& inv) {
   const L q = x.hi * inv;
   const DD<L> p = dd_prod(q, y.hi);
   return {q, ((((x.hi - p.hi) - p.lo) + x.lo) - q * y.lo) * inv};
@@ -210,7 +221,7 @@ DD<L> dd_div_inv(const DD<L>& x, const DD<L>& y, const L& inv) {
 /// sqrt(x) (relative error ~2^-2p) for x > 0: h = sqrt(x.hi) and one Newton correction
 /// (x − h²)/(2h) with h² exact.
 template <typename L>
-DD<L> dd_sqrt(const DD<L>& x) {
+ROTKIT_KERNEL_INLINE DD<L> dd_sqrt(const DD<L>& x) {
   const L h = lane_ops<L>::sqrt(x.hi);
   const DD<L> h2 = dd_prod(h, h);
   return {h, (((x.hi - h2.hi) - h2.lo) + x.lo) / (L(2) * h)};
@@ -218,7 +229,7 @@ DD<L> dd_sqrt(const DD<L>& x) {
 
 /// Renormalized: hi = fl(hi + lo), for comparisons.
 template <typename L>
-DD<L> dd_renorm(const DD<L>& x) {
+ROTKIT_KERNEL_INLINE DD<L> dd_renorm(const DD<L>& x) {
   DD<L> r;
   lane_fast_two_sum(x.hi, x.lo, r.hi, r.lo);
   return r;
@@ -226,14 +237,14 @@ DD<L> dd_renorm(const DD<L>& x) {
 
 /// The rounded value hi + lo.
 template <typename L>
-L dd_value(const DD<L>& x) {
+ROTKIT_KERNEL_INLINE L dd_value(const DD<L>& x) {
   return x.hi + x.lo;
 }
 
 /// The sum of squares of n double-length values, double-length. Valid in the range where no
 /// scaling is needed (norm_scale = 1).
 template <typename L, int N>
-DD<L> dd_sum_of_squares(const DD<L> (&v)[N]) {
+ROTKIT_KERNEL_INLINE DD<L> dd_sum_of_squares(const DD<L> (&v)[N]) {
   DD<L> s = dd_prod(v[0].hi, v[0].hi);
   s.lo += L(2) * v[0].hi * v[0].lo;
   for (int i = 1; i < N; ++i) {

@@ -60,7 +60,7 @@ struct RotationVector {
 /// Lane-generic: the sign flips where the first non-zero component is negative (NaN
 /// components compare false and never flip).
 template <typename T>
-auto quat_canonical_flips(const Vec4<T>& q) {
+ROTKIT_KERNEL_INLINE auto quat_canonical_flips(const Vec4<T>& q) {
   using O = lane_ops<T>;
   const T zero(0);
   auto flip = q[3] < zero;
@@ -68,7 +68,7 @@ auto quat_canonical_flips(const Vec4<T>& q) {
   return flip;
 }
 template <typename T>
-Vec4<T> quat_canonical(const Vec4<T>& q) {
+ROTKIT_KERNEL_INLINE Vec4<T> quat_canonical(const Vec4<T>& q) {
   using O = lane_ops<T>;
   const auto flip = quat_canonical_flips(q);
   return Vec4<T>(O::select(flip, T(-q[0]), q[0]), O::select(flip, T(-q[1]), q[1]), O::select(flip, T(-q[2]), q[2]),

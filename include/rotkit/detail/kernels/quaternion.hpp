@@ -17,7 +17,7 @@ namespace rotkit::detail {
 /// Hamilton product of (w, x, y, z) quaternions. Lane-generic, branch-free; plain double
 /// (each component a 4-term dot product, within ~2 ulp, the product's accuracy target).
 template <typename T>
-Vec4<T> quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
+ROTKIT_KERNEL_INLINE Vec4<T> quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
   return Vec4<T>(a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
                  a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
                  a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
@@ -28,7 +28,7 @@ Vec4<T> quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
 /// 8 eps from 1 (so long chains keep the unit invariant). Lane-generic (the renormalization
 /// is blended in where a lane needs it).
 template <typename T>
-Vec4<T> unit_quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
+ROTKIT_KERNEL_INLINE Vec4<T> unit_quat_mul(const Vec4<T>& a, const Vec4<T>& b) {
   using O = lane_ops<T>;
   const Vec4<T> p = quat_mul<T>(a, b);
   const T n2 = sum_of_squares(p);
@@ -49,7 +49,7 @@ Vec4<T> quat_conjugate(const Vec4<T>& q) {
 /// Lane-generic, branch-free, plain arithmetic (18 multiplications; the cross products
 /// written out in Eigen's order, so scalar results are those of u.cross(v)).
 template <typename T>
-Vec3<T> quat_rotate(const Vec4<T>& q, const Vec3<T>& v) {
+ROTKIT_KERNEL_INLINE Vec3<T> quat_rotate(const Vec4<T>& q, const Vec3<T>& v) {
   const T ux = q[1], uy = q[2], uz = q[3];
   const T tx = T(2) * (uy * v[2] - uz * v[1]), ty = T(2) * (uz * v[0] - ux * v[2]), tz = T(2) * (ux * v[1] - uy * v[0]);
   return Vec3<T>(v[0] + q[0] * tx + (uy * tz - uz * ty), v[1] + q[0] * ty + (uz * tx - ux * tz),
@@ -119,10 +119,50 @@ Vec4<T> quat_log(const Vec4<T>& q) {
 /// s·a = 2a(1 − δ + δ²) = 2a_hi + 2(a_lo − a_hi(δ − δ²)) (truncation δ³ < 2^-78), so each
 /// entry is rounded once: errors ~2^-100 relative plus that final rounding. Quaternions
 /// further from unit (batch inputs with Options::normalize) take s = 2/‖q‖² as a corrected
-/// quotient and double-length products (blended; the same accuracy). Lane-generic,
-/// branch-free; q is first scaled by a power of two (exact; R does not depend on the scale).
+/// quotient and double-length products (quat_to_matrix_general, blended; the same accuracy).
+/// Lane-generic, branch-free.
 template <typename T>
-Mat3<T> quat_to_matrix(const Vec4<T>& q) {
+Mat3<T> quat_to_matrix_general(const Vec4<T>& q);
+
+template <typename T>
+ROTKIT_KERNEL_INLINE Mat3<T> quat_to_matrix(const Vec4<T>& q) {
+  using O = lane_ops<T>;
+  const T w = q[0], x = q[1], y = q[2], z = q[3];
+  const DD<T> ww = dd_prod(w, w), xx = dd_prod(x, x), yy = dd_prod(y, y), zz = dd_prod(z, z);
+  const DD<T> n2 = dd_add(dd_add(ww, xx), dd_add(yy, zz));
+  const T delta = (n2.hi - T(1)) + n2.lo;  // n2.hi − 1 is exact near 1 (Sterbenz)
+  const auto near_unit = O::abs(delta) < T(0x1p-26);
+  if (!O::any(near_unit)) return quat_to_matrix_general(q);
+  const DD<T> xy = dd_prod(x, y), xz = dd_prod(x, z), yz = dd_prod(y, z);
+  const DD<T> wx = dd_prod(w, x), wy = dd_prod(w, y), wz = dd_prod(w, z);
+  const T e = delta - delta * delta;  // 1/(1 + δ) = 1 − e up to δ³
+  const auto off = [e](const DD<T>& a) { return T(2) * a.hi + T(2) * (a.lo - a.hi * e); };  // s·a
+  const auto diag = [e](const DD<T>& a) {  // 1 − s·a
+    DD<T> d = dd_sum(T(1), T(T(-2) * a.hi));
+    d.lo -= T(2) * (a.lo - a.hi * e);
+    return dd_value(d);
+  };
+  Mat3<T> R;
+  R(0, 0) = diag(dd_add(yy, zz));
+  R(0, 1) = off(dd_add(xy, dd_neg(wz)));
+  R(0, 2) = off(dd_add(xz, wy));
+  R(1, 0) = off(dd_add(xy, wz));
+  R(1, 1) = diag(dd_add(xx, zz));
+  R(1, 2) = off(dd_add(yz, dd_neg(wx)));
+  R(2, 0) = off(dd_add(xz, dd_neg(wy)));
+  R(2, 1) = off(dd_add(yz, wx));
+  R(2, 2) = diag(dd_add(xx, yy));
+  if (O::all(near_unit)) return R;
+  const Mat3<T> G = quat_to_matrix_general(q);
+  for (int i = 0; i < 9; ++i) R(i) = O::select(near_unit, R(i), G(i));
+  return R;
+}
+
+/// quat_to_matrix farther from unit norm (|‖q‖² − 1| >= 2^-26): q scaled by a power of two
+/// (exact, so tiny and huge q work) and s = 2/‖q‖² as a corrected quotient, applied by
+/// double-length products; the same accuracy.
+template <typename T>
+Mat3<T> quat_to_matrix_general(const Vec4<T>& q) {
   using O = lane_ops<T>;
   const T f = norm_scale(O::fmax(O::abs(q[0]), max_abs3(q[1], q[2], q[3])));
   const T w = q[0] * f, x = q[1] * f, y = q[2] * f, z = q[3] * f;
@@ -130,32 +170,26 @@ Mat3<T> quat_to_matrix(const Vec4<T>& q) {
   const DD<T> xy = dd_prod(x, y), xz = dd_prod(x, z), yz = dd_prod(y, z);
   const DD<T> wx = dd_prod(w, x), wy = dd_prod(w, y), wz = dd_prod(w, z);
   const DD<T> n2 = dd_add(dd_add(ww, xx), dd_add(yy, zz));
-  // The entries before the factor s: off-diagonal sums a ± b, diagonal sums a + b.
-  const DD<T> a[9] = {dd_add(yy, zz), dd_add(xy, dd_neg(wz)), dd_add(xz, wy),
-                      dd_add(xy, wz), dd_add(xx, zz),         dd_add(yz, dd_neg(wx)),
-                      dd_add(xz, dd_neg(wy)), dd_add(yz, wx), dd_add(xx, yy)};
-  const auto entry = [](int i, const DD<T>& sa) {  // sa = s·a_i
-    if (i % 4 != 0) return dd_value(sa);
-    DD<T> d = dd_sum(T(1), T(-sa.hi));  // diagonal: 1 − s·a
-    d.lo -= sa.lo;
-    return dd_value(d);
-  };
-  const T delta = (n2.hi - T(1)) + n2.lo;  // n2.hi − 1 is exact near 1 (Sterbenz)
-  const auto near_unit = O::abs(delta) < T(0x1p-26);
-  const bool any_near = O::any(near_unit);
-  Mat3<T> R;
-  if (any_near) {
-    const T e = delta - delta * delta;  // 1/(1 + δ) = 1 − e up to δ³
-    for (int i = 0; i < 9; ++i) R(i / 3, i % 3) = entry(i, DD<T>{T(2) * a[i].hi, T(2) * (a[i].lo - a[i].hi * e)});
-    if (O::all(near_unit)) return R;
-  }
   const T s_hi = T(2) / n2.hi;
   const DD<T> sn = dd_prod(s_hi, n2.hi);
   const DD<T> s{s_hi, (((T(2) - sn.hi) - sn.lo) - s_hi * n2.lo) / n2.hi};  // 2 − sn.hi is exact
-  for (int i = 0; i < 9; ++i) {
-    const T general = entry(i, dd_mul(a[i], s));
-    R(i / 3, i % 3) = any_near ? O::select(near_unit, R(i / 3, i % 3), general) : general;
-  }
+  const auto off = [&s](const DD<T>& a) { return dd_value(dd_mul(a, s)); };
+  const auto diag = [&s](const DD<T>& a) {
+    const DD<T> u = dd_mul(a, s);
+    DD<T> d = dd_sum(T(1), T(-u.hi));
+    d.lo -= u.lo;
+    return dd_value(d);
+  };
+  Mat3<T> R;
+  R(0, 0) = diag(dd_add(yy, zz));
+  R(0, 1) = off(dd_add(xy, dd_neg(wz)));
+  R(0, 2) = off(dd_add(xz, wy));
+  R(1, 0) = off(dd_add(xy, wz));
+  R(1, 1) = diag(dd_add(xx, zz));
+  R(1, 2) = off(dd_add(yz, dd_neg(wx)));
+  R(2, 0) = off(dd_add(xz, dd_neg(wy)));
+  R(2, 1) = off(dd_add(yz, wx));
+  R(2, 2) = diag(dd_add(xx, yy));
   return R;
 }
 
@@ -173,7 +207,7 @@ auto quat_to_matrix_needs_scalar(const Vec4<L>& q) {
 /// sums of four and of two matrix entries by TwoSum). The four branches are blended, so the
 /// function is branch-free on lanes. Q/‖Q‖ is the quaternion; the log map uses Q directly.
 template <typename T>
-void shepperd_quat(const Mat3<T>& R, DD<T> (&Q)[4]) {
+ROTKIT_KERNEL_INLINE void shepperd_quat(const Mat3<T>& R, DD<T> (&Q)[4]) {
   using O = lane_ops<T>;
   const T d0 = R(0, 0), d1 = R(1, 1), d2 = R(2, 2);
   const T t = d0 + d1 + d2;
@@ -204,7 +238,7 @@ void shepperd_quat(const Mat3<T>& R, DD<T> (&Q)[4]) {
 /// corrected by its exact residual, so the only rounding is the final one of each component
 /// (~0.5 ulp). Lane-generic, branch-free.
 template <typename T>
-CanonicalQuat<T> matrix_to_quat(const Mat3<T>& R) {
+ROTKIT_KERNEL_INLINE CanonicalQuat<T> matrix_to_quat(const Mat3<T>& R) {
   DD<T> Q[4];
   shepperd_quat(R, Q);
   const DD<T> n = dd_sqrt(dd_sum_of_squares(Q));

@@ -52,7 +52,7 @@ Vec4<T> rotvec_to_quat_long(const Vec3<T>& r) {
 /// its head are corrected by its tail, so the quaternion's errors are those of sin/cos (<= 1
 /// ulp) and one rounding per component.
 template <typename T>
-Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
+ROTKIT_KERNEL_INLINE Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
   using O = lane_ops<T>;
   if constexpr (std::is_floating_point_v<T>) {
     if (rotvec_needs_scalar(r)) return rotvec_to_quat_long(r);
@@ -82,7 +82,7 @@ Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
 /// divide an accepted axis by its norm) and any finite angle θ (radians). No product θ·n is
 /// formed, so θ = 1e308 or 1e20 is reduced exactly by sin and cos. Lane-generic.
 template <typename T>
-Vec4<T> axis_angle_to_quat(const Vec3<T>& axis, const T& angle) {
+ROTKIT_KERNEL_INLINE Vec4<T> axis_angle_to_quat(const Vec3<T>& axis, const T& angle) {
   using O = lane_ops<T>;
   T a = axis[0], b = axis[1], c = axis[2];
   normalize3(a, b, c);
@@ -124,7 +124,7 @@ struct LogParts {
 /// quotient. For s < 1e-4 w, k = (2/w)(1 − u²/3 + u⁴/5), u = s/w (error < u⁶/7 < eps²), so
 /// no 0/0 and subnormal vectors stay exact (u² may underflow there: it is a correction).
 template <typename L>
-LogParts<L> quat_log_parts(const DD<L>& w, const DD<L> (&v)[3]) {
+ROTKIT_KERNEL_INLINE LogParts<L> quat_log_parts(const DD<L>& w, const DD<L> (&v)[3]) {
   using O = lane_ops<L>;
   using R = lane_real_t<L>;
   const L fv = norm_scale(max_abs3(v[0].hi, v[1].hi, v[2].hi));
@@ -165,7 +165,7 @@ LogParts<L> quat_log_parts(const DD<L>& w, const DD<L> (&v)[3]) {
 /// largest one), repeated until it fits. Off π this is rounding to nearest; at π it costs
 /// ~2e-16 rad (a blanket (1 − eps) scaling would cost 7e-16).
 template <typename L>
-Vec3<L> rotvec_from_log(LogParts<L> lp, const DD<L>& w, const DD<L> (&v)[3]) {
+ROTKIT_KERNEL_INLINE Vec3<L> rotvec_from_log(LogParts<L> lp, const DD<L>& w, const DD<L> (&v)[3]) {
   using O = lane_ops<L>;
   using R = lane_real_t<L>;
   const L pi(pi_hi<R>());
@@ -214,7 +214,7 @@ Vec3<L> rotvec_from_log(LogParts<L> lp, const DD<L>& w, const DD<L> (&v)[3]) {
 /// π (w = 0) the sign follows the canonical quaternion. Lane-generic, branch-free; any finite
 /// non-zero scale of q works (it is brought to the unit range by a power of two first).
 template <typename T>
-RotationVector<T> quat_to_rotvec(const Vec4<T>& q_in) {
+ROTKIT_KERNEL_INLINE RotationVector<T> quat_to_rotvec(const Vec4<T>& q_in) {
   using O = lane_ops<T>;
   const Vec4<T> c = quat_canonical(q_in);
   const T f = norm_scale(O::fmax(O::abs(c[0]), max_abs3(c[1], c[2], c[3])));
@@ -236,7 +236,7 @@ auto quat_to_rotvec_needs_scalar(const Vec4<L>& q) {
 /// rounded twice: 4.6e-16 relative against the 2.5e-16 target). Otherwise
 /// quat_to_matrix(rotvec_to_quat(r)), both accurate to ~0.5 ulp. Lane-generic.
 template <typename T>
-Mat3<T> rotvec_to_matrix(const Vec3<T>& r) {
+ROTKIT_KERNEL_INLINE Mat3<T> rotvec_to_matrix(const Vec3<T>& r) {
   using O = lane_ops<T>;
   if constexpr (std::is_floating_point_v<T>) {
     if (rotvec_needs_scalar(r)) return quat_to_matrix<T>(rotvec_to_quat_long(r));
@@ -276,7 +276,7 @@ Mat3<T> axis_angle_to_matrix(const Vec3<T>& axis, const T& angle) {
 /// quat_to_rotvec: 8.3e-16 rad against the 7e-16 target). Canonical sign from Q's heads
 /// (Q's zero components are exact zeros). Lane-generic, branch-free.
 template <typename T>
-RotationVector<T> matrix_to_rotvec(const Mat3<T>& R) {
+ROTKIT_KERNEL_INLINE RotationVector<T> matrix_to_rotvec(const Mat3<T>& R) {
   DD<T> Q[4];
   shepperd_quat(R, Q);
   const auto flip = quat_canonical_flips(Vec4<T>(Q[0].hi, Q[1].hi, Q[2].hi, Q[3].hi));

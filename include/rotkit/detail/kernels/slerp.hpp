@@ -38,7 +38,7 @@ SlerpResult<T> narrow(const SlerpResult<W>& s) {
 /// Σ ± a_i b_i of four products with double-length b, double-length (Dot2: each product
 /// exact by TwoProd, the heads summed by TwoSum, the tails added; error ~2^-2p·Σ|a_i b_i|).
 template <typename L>
-DD<L> dot4_dd(const L (&a)[4], const DD<L> (&b)[4]) {
+ROTKIT_KERNEL_INLINE DD<L> dot4_dd(const L (&a)[4], const DD<L> (&b)[4]) {
   DD<L> s = dd_mul(b[0], a[0]);
   for (int i = 1; i < 4; ++i) s = dd_add(s, dd_mul(b[i], a[i]));
   return s;
@@ -46,7 +46,7 @@ DD<L> dot4_dd(const L (&a)[4], const DD<L> (&b)[4]) {
 
 /// The Hamilton product a ⊗ b of a plain and a double-length quaternion, double-length.
 template <typename L>
-void quat_mul_dd(const Vec4<L>& a, const DD<L> (&b)[4], DD<L> (&p)[4]) {
+ROTKIT_KERNEL_INLINE void quat_mul_dd(const Vec4<L>& a, const DD<L> (&b)[4], DD<L> (&p)[4]) {
   const DD<L> nb[4] = {dd_neg(b[0]), dd_neg(b[1]), dd_neg(b[2]), dd_neg(b[3])};
   const L aw[4] = {a[0], a[1], a[2], a[3]};
   const DD<L> pw[4] = {b[0], nb[1], nb[2], nb[3]}, px[4] = {b[1], b[0], b[3], nb[2]}, py[4] = {b[2], nb[3], b[0], b[1]},
@@ -70,7 +70,7 @@ void quat_mul_dd(const Vec4<L>& a, const DD<L> (&b)[4], DD<L> (&p)[4]) {
 /// factor is sinc(tφ)·t·k/2 with k = 2φ/|v| from its series (no 0/0 at q1 = ±q0).
 /// Lane-generic: `flip` is the lane's mask (bool for scalars).
 template <typename T, typename M>
-SlerpResult<T> slerp(const Vec4<T>& a, const Vec4<T>& b_in, const T& t, const M& flip) {
+ROTKIT_KERNEL_INLINE SlerpResult<T> slerp(const Vec4<T>& a, const Vec4<T>& b_in, const T& t, const M& flip) {
   using O = lane_ops<T>;
   const Vec4<T> b(O::select(flip, T(-b_in[0]), b_in[0]), O::select(flip, T(-b_in[1]), b_in[1]),
                   O::select(flip, T(-b_in[2]), b_in[2]), O::select(flip, T(-b_in[3]), b_in[3]));
