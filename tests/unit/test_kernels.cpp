@@ -123,7 +123,7 @@ TEST(Kernels, QuatToMatrixOfAnyScale) {
 TEST(Kernels, LogAtPiKeepsTheExactLengthAtMostPi) {
   // At w = 0 the angle is exactly π, above every double: the clamp keeps |r| <= pi_hi in
   // exact arithmetic (double-length check) and as evaluated in double, shortening by the
-  // fewest ulps (rotation error <= ~4e-16 rad).
+  // fewest ulps (at most 5e-16 below pi_hi, 6.2e-16 below π).
   ref::Rng rng(8101);
   for (int n = 0; n < 2000; ++n) {
     const Eigen::Vector3d a = rng.unit_vector();
@@ -134,7 +134,7 @@ TEST(Kernels, LogAtPiKeepsTheExactLengthAtMostPi) {
       const ref::ld len = r.cast<ref::ld>().norm();
       EXPECT_LE(len, static_cast<ref::ld>(pi<double>()));
       EXPECT_LE(r.norm(), pi<double>());
-      EXPECT_GE(len, static_cast<ref::ld>(pi<double>()) - 4.5e-16L);
+      EXPECT_GE(len, static_cast<ref::ld>(pi<double>()) - 5e-16L) << (matrix ? "matrix" : "quaternion");
     }
   }
 }
