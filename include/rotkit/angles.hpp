@@ -120,10 +120,14 @@ Eigen::Matrix<T, 3, 1> rotation_vector_rad_to_deg(const Eigen::Matrix<T, 3, 1>& 
   using V = Eigen::Matrix<T, 3, 1>;
   V d(rad_to_deg(r_rad[0]), rad_to_deg(r_rad[1]), rad_to_deg(r_rad[2]));
   if constexpr (std::is_floating_point_v<T>) {
-    using W = detail::work_t<T>;  // the exact length is judged in the kernels' working type
+    using W = detail::work_t<T>;
     if (!(detail::norm3(r_rad[0], r_rad[1], r_rad[2]) <= detail::pi_hi<T>())) return d;
     const auto too_long = [](const V& v) {
-      return detail::norm3<W>(v[0], v[1], v[2]) > 180 || detail::norm3(v[0], v[1], v[2]) > 180 || v.norm() > 180;
+      // The exact length: exact squares summed double-length (norm.hpp), against 180² = 32400.
+      const detail::DD<W> parts[3] = {{W(v[0]), W(0)}, {W(v[1]), W(0)}, {W(v[2]), W(0)}};
+      const detail::DD<W> l2 = detail::dd_renorm(detail::dd_sum_of_squares(parts));
+      const bool exact = l2.hi > W(32400) || (l2.hi == W(32400) && l2.lo > W(0));
+      return exact || detail::norm3(v[0], v[1], v[2]) > 180 || v.norm() > 180;
     };
     for (int it = 0; it < 16 && too_long(d); ++it) d *= T(1 - detail::eps<T>());
   }

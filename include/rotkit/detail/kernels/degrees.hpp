@@ -42,11 +42,16 @@ constexpr R deg_per_rad_lo() {
 /// correctly rounded x·k except when x·k lies within ~2^-100 relative of a rounding
 /// boundary (e.g. 90° gives the correctly rounded π/2). Lane-generic; jets get k as the
 /// derivative factor (two_prod's tail is 0 for them, k_lo still enters).
+/// Beyond 2^900 x is scaled by 2^-600 first and the product scaled back (both exact): the
+/// TwoProd of lanes without FMA (Dekker's split) overflows to NaN beyond ~2^996.
 template <typename L>
 ROTKIT_KERNEL_INLINE L scale_dd(const L& x, lane_real_t<L> k_hi, lane_real_t<L> k_lo) {
+  using O = lane_ops<L>;
+  const auto huge = O::abs(x) > L(0x1p900);
+  const L xs = x * O::select(huge, L(0x1p-600), L(1));
   L p, e;
-  lane_ops<L>::two_prod(x, L(k_hi), p, e);
-  return p + (e + x * L(k_lo));
+  O::two_prod(xs, L(k_hi), p, e);
+  return (p + (e + xs * L(k_lo))) * O::select(huge, L(0x1p600), L(1));
 }
 
 }  // namespace rotkit::detail
