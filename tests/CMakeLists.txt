@@ -8,8 +8,15 @@ target_link_libraries(rotkit_tests PRIVATE rotkit::rotkit rotkit_dev_flags
                       GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
                       quadmath)  # binary128 references (test_bad_input_magnitudes.cpp)
 target_include_directories(rotkit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-add_test(NAME unit COMMAND rotkit_tests --gtest_brief=1)
+add_test(NAME unit COMMAND rotkit_tests --gtest_brief=1 --gtest_filter=-Batch*)
 set_tests_properties(unit PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261212 max_success=200")
+# The batch engine chooses its instruction set once per process, capped by ROTKIT_SIMD, so its
+# tests (unit/test_batch.cpp, named Batch*) run once per cap; a cap the machine lacks runs the
+# best tier below it (each run prints its simd_level()).
+foreach(level scalar sse2 avx2 avx512)
+  add_test(NAME batch_simd_${level} COMMAND rotkit_tests --gtest_brief=1 --gtest_filter=Batch*)
+  set_tests_properties(batch_simd_${level} PROPERTIES ENVIRONMENT "ROTKIT_SIMD=${level}")
+endforeach()
 
 # Heap allocations on the valid-input paths (a separate executable: it replaces operator new).
 # Not under the sanitizers, which own the allocator.
