@@ -1021,120 +1021,164 @@ TEST(BatchSlerp, NonFiniteTThrowsBeforeAnyWork) {
     }
 }
 
-std::array<double, 9> row_major(const RotationMatrixd& R) {
-  std::array<double, 9> m;
-  put(R, m.data());
-  return m;
+// ---- containers ---------------------------------------------------------------------------------
+
+/// The containers of the container tests, n elements each: valid quaternions and matrices (some
+/// at gimbal lock or at π), and plain vectors of which some are refused (NaN, Inf, too long).
+struct Containers {
+  std::vector<UnitQuaterniond> q, q2;
+  std::vector<RotationMatrixd> R;
+  std::vector<Vector3d> angles, rotvecs, points;
+};
+
+Containers make_containers(std::size_t n) {
+  ref::Rng rng(20261218);
+  Containers c;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector4d a = rng.quat().cast<double>(), b = rng.quat().cast<double>();
+    c.q.push_back(UnitQuaterniond::from_wxyz(a[0], a[1], a[2], a[3]));
+    c.q2.push_back(UnitQuaterniond::from_wxyz(b[0], b[1], b[2], b[3]));
+    c.R.push_back(RotationMatrixd(i % 5 == 1 ? quarter_turns(1, 1) : i % 5 == 2 ? quarter_turns(0, 2)  // locks of ZYX, zxz
+                                                                  : ref::random_rotation(rng).rounded));
+    c.angles.emplace_back(rng.angle(), i % 7 ? rng.angle() : ref::half_pi_d, rng.angle());
+    c.rotvecs.push_back(rng.unit_vector() * rng.uniform(0, 7));
+    c.points.emplace_back(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-5, 5));
+  }
+  c.q[3] = UnitQuaterniond::from_wxyz(0, 0, 0, 1);
+  c.q[4] = UnitQuaterniond::from_rotation_matrix(RotationMatrixd(quarter_turns(1, 1)) * RotationMatrixd::Rx(0.3));
+  c.q2[5] = c.q[5];
+  c.angles[n - 3] = Vector3d(nan, 0, 0);
+  c.angles[n - 2] = Vector3d(0, inf, 0);
+  c.rotvecs[n - 4] = Vector3d(1e300, 1e300, 0);
+  c.rotvecs[n - 2] = Vector3d(0, 0, -inf);
+  c.points[n - 5] = Vector3d(1, -inf, 0);
+  c.points[n - 1] = Vector3d(nan, 0, 0);
+  return c;
 }
 
-// The container overloads: the results of the array functions (wxyz) on the same elements, which
-// agree with the scalar API; outputs resized; euler_to_matrix leaves refused elements as the identity.
-TEST(BatchContainers, AgreeWithTheArrayFunctions) {
-  ref::Rng rng(20261218);
-  std::vector<UnitQuaterniond> q;
-  std::vector<RotationMatrixd> R;
-  std::vector<Vector3d> angles, points;
-  for (int i = 0; i < 61; ++i) {
-    const Vector4d c = rng.quat().cast<double>();
-    q.push_back(UnitQuaterniond::from_wxyz(c[0], c[1], c[2], c[3]));
-    R.push_back(RotationMatrixd(ref::random_rotation(rng).rounded));
-    angles.emplace_back(rng.angle(), i % 7 ? rng.angle() : ref::half_pi_d, rng.angle());
-    points.emplace_back(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-5, 5));
-  }
-  R.push_back(RotationMatrixd(Eigen::Vector3d(1, -1, -1).asDiagonal()));  // π about x: zxz at gimbal lock
-  R.push_back(RotationMatrixd(quarter_turns(1, 1)));                         // Ry(90°): ZYX at gimbal lock
-  q.push_back(UnitQuaterniond::from_rotation_matrix(R.back()));
-  q.push_back(UnitQuaterniond::from_wxyz(0, 0, 0, 1));
-  angles.emplace_back(nan, 0, 0);
-  angles.emplace_back(0, inf, 0);
-  points.emplace_back(1, -inf, 0);
-  points.emplace_back(nan, 0, 0);
-
-  std::vector<double> qa, Ra, aa, pa;
-  for (const auto& x : q) {
+/// Flat arrays of rotkit objects: quaternions wxyz, matrices row-major (batch.hpp's layouts).
+std::vector<double> flat(const std::vector<UnitQuaterniond>& xs) {
+  std::vector<double> f;
+  for (const auto& x : xs) {
     const Vector4d c = x.coeffs_wxyz();
-    qa.insert(qa.end(), c.data(), c.data() + 4);
+    f.insert(f.end(), c.data(), c.data() + 4);
   }
-  for (const auto& x : R)
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) Ra.push_back(x(r, c));
-  for (const auto& x : angles) aa.insert(aa.end(), x.data(), x.data() + 3);
-  for (const auto& x : points) pa.insert(pa.end(), x.data(), x.data() + 3);
-  const auto same = [](const double* flat, const double* got, std::size_t count, const std::string& what) {
-    for (std::size_t k = 0; k < count; ++k)
-      if (std::memcmp(&flat[k], &got[k], sizeof(double)) != 0) {
-        ADD_FAILURE() << what << ": value " << k << ": " << got[k] << " vs the array function's " << flat[k];
-        return;
+  return f;
+}
+std::vector<double> flat(const std::vector<RotationMatrixd>& xs) {
+  std::vector<double> f(9 * xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) put(xs[i], &f[9 * i]);
+  return f;
+}
+std::vector<double> flat(const std::vector<Vector3d>& xs) {
+  std::vector<double> f;
+  for (const auto& x : xs) f.insert(f.end(), x.data(), x.data() + 3);
+  return f;
+}
+
+/// The flat array of the container an operation reads for input `which` (0 or 1).
+std::vector<double> container_input(const Containers& c, Kind k, int which) {
+  switch (k) {
+    case Kind::quat: return flat(which == 0 ? c.q : c.q2);
+    case Kind::matrix: return flat(c.R);
+    case Kind::angles: return flat(c.angles);
+    case Kind::rotvec: return flat(c.rotvecs);
+    case Kind::point: return flat(c.points);
+    case Kind::none: break;
+  }
+  return {};
+}
+
+/// Runs a container overload into an output container that starts with the wrong size, and
+/// returns its outputs as a flat array.
+template <typename T, typename F>
+batch::Report into(std::vector<double>& out, F call) {
+  std::vector<T> xs(3);
+  const batch::Report r = call(xs);
+  out = flat(xs);
+  return r;
+}
+
+using Quats = std::vector<UnitQuaterniond>;
+using Mats = std::vector<RotationMatrixd>;
+using Vecs = std::vector<Vector3d>;
+using CP = const Containers&;
+using VecOut = std::vector<double>&;
+
+/// Each container overload, on the containers its array function's inputs come from.
+const struct {
+  const char* op;
+  batch::Report (*run)(CP c, P p, BO o, VecOut out);
+} kContainerOps[] = {
+    {"quat_to_matrix", [](CP c, P, BO o, VecOut out) { return into<RotationMatrixd>(out, [&](Mats& x) { return batch::quat_to_matrix(c.q, x, o); }); }},
+    {"matrix_to_quat", [](CP c, P, BO o, VecOut out) { return into<UnitQuaterniond>(out, [&](Quats& x) { return batch::matrix_to_quat(c.R, x, o); }); }},
+    {"euler_to_matrix", [](CP c, P p, BO o, VecOut out) { return into<RotationMatrixd>(out, [&](Mats& x) { return batch::euler_to_matrix(p.seq, c.angles, x, o); }); }},
+    {"euler_to_quat", [](CP c, P p, BO o, VecOut out) { return into<UnitQuaterniond>(out, [&](Quats& x) { return batch::euler_to_quat(p.seq, c.angles, x, o); }); }},
+    {"matrix_to_euler", [](CP c, P p, BO o, VecOut out) { return into<Vector3d>(out, [&](Vecs& x) { return batch::matrix_to_euler(c.R, p.seq, x, o); }); }},
+    {"quat_to_euler", [](CP c, P p, BO o, VecOut out) { return into<Vector3d>(out, [&](Vecs& x) { return batch::quat_to_euler(c.q, p.seq, x, o); }); }},
+    {"rotvec_to_quat", [](CP c, P, BO o, VecOut out) { return into<UnitQuaterniond>(out, [&](Quats& x) { return batch::rotvec_to_quat(c.rotvecs, x, o); }); }},
+    {"quat_to_rotvec", [](CP c, P, BO o, VecOut out) { return into<Vector3d>(out, [&](Vecs& x) { return batch::quat_to_rotvec(c.q, x, o); }); }},
+    {"rotvec_to_matrix", [](CP c, P, BO o, VecOut out) { return into<RotationMatrixd>(out, [&](Mats& x) { return batch::rotvec_to_matrix(c.rotvecs, x, o); }); }},
+    {"matrix_to_rotvec", [](CP c, P, BO o, VecOut out) { return into<Vector3d>(out, [&](Vecs& x) { return batch::matrix_to_rotvec(c.R, x, o); }); }},
+    {"multiply", [](CP c, P, BO o, VecOut out) { return into<UnitQuaterniond>(out, [&](Quats& x) { return batch::multiply(c.q, c.q2, x, o); }); }},
+    {"rotate", [](CP c, P, BO o, VecOut out) { return into<Vector3d>(out, [&](Vecs& x) { return batch::rotate(c.q, c.points, x, o); }); }},
+    {"slerp", [](CP c, P p, BO o, VecOut out) { return into<UnitQuaterniond>(out, [&](Quats& x) { return batch::slerp(c.q, c.q2, p.t, x, o); }); }},
+};
+
+// The container overloads give the array functions' results (wxyz, row-major) on the same
+// elements, bit for bit, with the same status array and Report; outputs are resized; a refused
+// element's rotation output is the identity and its vector output NaN (batch.hpp).
+TEST(BatchContainers, AgreeWithTheArrayFunctions) {
+  const std::size_t n = 61;
+  const Containers c = make_containers(n);
+  for (const auto& co : kContainerOps) {
+    const Op& op = op_named(co.op);
+    for (const Params& p : {Params{QuatOrder::wxyz, sequences::ZYX, GimbalLockPolicy::zero_third, false, 0.3},
+                            Params{QuatOrder::wxyz, sequences::zxz, GimbalLockPolicy::zero_first, false, 1e300}}) {
+      const std::string what = std::string(co.op) + " [" + describe(p) + "]";
+      const std::vector<double> a = container_input(c, op.a, 0), b = container_input(c, op.b, 1);
+      const auto wo = static_cast<std::size_t>(width(op.out));
+      std::vector<double> want(n * wo), got;
+      std::vector<std::uint8_t> st_want(n, 0xA5), st_got(n, 0xA5), lock_want(n, 0xA5), lock_got(n, 0xA5);
+      batch::Options o;
+      o.policy = p.policy;
+      o.status = st_want.data(), o.gimbal_lock = lock_want.data();
+      const batch::Report r_want = op.run(a.data(), b.empty() ? nullptr : b.data(), want.data(), n, p, o);
+      o.status = st_got.data(), o.gimbal_lock = lock_got.data();
+      const batch::Report r_got = co.run(c, p, o, got);
+      expect_same_report(r_got, r_want, what);
+      EXPECT_EQ(st_got, st_want) << what;
+      EXPECT_EQ(lock_got, lock_want) << what;
+      ASSERT_EQ(got.size(), want.size()) << what << ": the output is not resized to the input's size";
+      for (std::size_t i = 0; i < n; ++i) {
+        if (st_want[i] != 0 && op.out == Kind::quat) std::copy_n(Vector4d(1, 0, 0, 0).data(), 4, &want[4 * i]);
+        if (st_want[i] != 0 && op.out == Kind::matrix) put(RotationMatrixd(), &want[9 * i]);
+        if (std::memcmp(&want[wo * i], &got[wo * i], wo * sizeof(double)) != 0)
+          ADD_FAILURE() << what << " element " << i << ": " << show(&got[wo * i], static_cast<int>(wo))
+                        << ", the array function gives " << show(&want[wo * i], static_cast<int>(wo))
+                        << (st_want[i] ? " (refused)" : "");
       }
-  };
-  for (const EulerSequence& seq : {sequences::ZYX, sequences::zxz}) {
-    std::vector<std::uint8_t> st(R.size()), lk(R.size());
-    batch::Options o;
-    o.status = st.data();
-    o.gimbal_lock = lk.data();
-    o.policy = GimbalLockPolicy::zero_third;
-    std::vector<double> flat(9 * std::max(R.size(), q.size()));
-    std::vector<RotationMatrixd> Rout(3);
-    std::vector<UnitQuaterniond> qout(100);
-    std::vector<Vector3d> vout(1);
-
-    batch::quat_to_matrix(qa.data(), QuatOrder::wxyz, flat.data(), q.size());
-    expect_same_report(batch::quat_to_matrix(q, Rout), batch::Report{}, "quat_to_matrix");
-    ASSERT_EQ(Rout.size(), q.size());
-    for (std::size_t i = 0; i < q.size(); ++i) same(&flat[9 * i], row_major(Rout[i]).data(), 9, "quat_to_matrix");
-
-    batch::matrix_to_quat(Ra.data(), flat.data(), QuatOrder::wxyz, R.size());
-    expect_same_report(batch::matrix_to_quat(R, qout), batch::Report{}, "matrix_to_quat");
-    ASSERT_EQ(qout.size(), R.size());
-    for (std::size_t i = 0; i < R.size(); ++i) same(&flat[4 * i], qout[i].coeffs_wxyz().data(), 4, "matrix_to_quat");
-
-    const batch::Report rq = batch::quat_to_euler(qa.data(), QuatOrder::wxyz, seq, flat.data(), q.size(), o);
-    expect_same_report(batch::quat_to_euler(q, seq, vout, o), rq, "quat_to_euler");
-    ASSERT_EQ(vout.size(), q.size());
-    for (std::size_t i = 0; i < q.size(); ++i) same(&flat[3 * i], vout[i].data(), 3, "quat_to_euler");
-
-    const batch::Report rm = batch::matrix_to_euler(Ra.data(), seq, flat.data(), R.size(), o);
-    EXPECT_GT(rm.gimbal_lock, 0u);
-    expect_same_report(batch::matrix_to_euler(R, seq, vout, o), rm, "matrix_to_euler");
-    ASSERT_EQ(vout.size(), R.size());
-    for (std::size_t i = 0; i < R.size(); ++i) same(&flat[3 * i], vout[i].data(), 3, "matrix_to_euler");
-
-    const batch::Report re = batch::euler_to_matrix(seq, aa.data(), flat.data(), angles.size());
-    EXPECT_EQ(re.invalid, 2u);
-    expect_same_report(batch::euler_to_matrix(seq, angles, Rout, o), re, "euler_to_matrix");
-    ASSERT_EQ(Rout.size(), angles.size());
-    for (std::size_t i = 0; i < angles.size(); ++i) {
-      if (st[i] != 0) {
-        EXPECT_EQ(st[i], code(Status::non_finite));
-        EXPECT_EQ(Rout[i].matrix(), Matrix3d::Identity()) << "a refused element is left as the identity";
-      } else {
-        same(&flat[9 * i], row_major(Rout[i]).data(), 9, "euler_to_matrix");
-        same(euler_to_rotation_matrix(seq, angles[i]).matrix().data(), Rout[i].matrix().data(), scalar_tier() ? 9 : 0,
-             "euler_to_matrix vs the scalar API");
+      // Refused elements occur exactly where a plain vector input is bad (and, for slerp, t = 1e300).
+      const bool can_refuse = op.a == Kind::angles || op.a == Kind::rotvec || op.b == Kind::point ||
+                              (op.uses_t() && p.t > 1);
+      EXPECT_EQ(r_want.invalid > 0, can_refuse) << what;
+      if (op.uses_policy()) {
+        EXPECT_GT(r_want.gimbal_lock, 0u) << what;
       }
     }
   }
-  std::vector<Vector3d> rotated;
-  std::vector<std::uint8_t> st(q.size());
-  batch::Options o;
-  o.status = st.data();
-  std::vector<double> flat(3 * q.size());
-  const batch::Report rr = batch::rotate(qa.data(), QuatOrder::wxyz, pa.data(), flat.data(), q.size());
-  EXPECT_EQ(rr.invalid, 2u);
-  EXPECT_EQ(rr.first_invalid, q.size() - 2);
-  expect_same_report(batch::rotate(q, points, rotated, o), rr, "rotate");
-  ASSERT_EQ(rotated.size(), q.size());
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    if (st[i] != 0) {
-      EXPECT_TRUE(std::isnan(rotated[i][0]));
-    } else {
-      same(&flat[3 * i], rotated[i].data(), 3, "rotate");
-      same(q[i].rotate(points[i]).data(), rotated[i].data(), scalar_tier() ? 3 : 0, "rotate vs the scalar API");
-    }
-  }
-  points.pop_back();
-  const std::string what = ref::thrown_message<invalid_input>([&] { batch::rotate(q, points, rotated); });
-  EXPECT_EQ(what.rfind("rotkit::batch::rotate: ", 0), 0u) << what;
+  // Binary operations: inputs of different sizes are refused, naming the function.
+  Containers short_one = c;
+  short_one.q2.pop_back();
+  short_one.points.pop_back();
+  for (const char* name : {"multiply", "rotate", "slerp"})
+    for (const auto& co : kContainerOps)
+      if (std::strcmp(co.op, name) == 0) {
+        std::vector<double> out;
+        const std::string what =
+            ref::thrown_message<invalid_input>([&] { co.run(short_one, Params{}, batch::Options{}, out); });
+        EXPECT_EQ(what.rfind(std::string("rotkit::batch::") + name + ": ", 0), 0u) << what;
+      }
 }
 
 // A few results in closed form (CONVENTIONS §1, §2, §4, §5), through the array functions.
