@@ -60,8 +60,10 @@ unsigned thread_count(unsigned requested, std::size_t n) {
   return static_cast<unsigned>(std::min<std::size_t>(t, useful));
 }
 
+/// invalid_input naming the public function as "batch::<who>" (function() carries no "rotkit::"
+/// prefix: what() adds it, errors.hpp), so what() reads "rotkit::batch::<who>: ...".
 [[noreturn]] void refuse(const char* who, const std::string& what) {
-  throw invalid_input(std::string("rotkit::batch::") + who, what);
+  throw invalid_input(std::string("batch::") + who, what);
 }
 
 void require_arrays(const char* who, std::size_t n, std::initializer_list<const void*> ptrs) {
