@@ -53,8 +53,8 @@ typename lane_ops<L>::mask is_finite(const L& x) {
 
 /// A quaternion in the job's order, returned as (w, x, y, z): finite and, unless normalizing,
 /// of squared norm within unit_norm_tolerance of 1 (|‖q‖ − 1| <= half the tolerance);
-/// normalizing, of squared norm well inside the normal range (divided by the norm here, as
-/// UnitQuaternion::normalized does in that range).
+/// normalizing, of squared norm well inside the normal range (then normalized by the kernel of
+/// UnitQuaternion::normalized).
 template <typename L>
 typename lane_ops<L>::mask read_quat_lanes(const Job& j, const L (&raw)[4], Vec4<L>& q) {
   using O = lane_ops<L>;
@@ -64,8 +64,10 @@ typename lane_ops<L>::mask read_quat_lanes(const Job& j, const L (&raw)[4], Vec4
   const L n2 = (q[0] * q[0] + q[1] * q[1]) + (q[2] * q[2] + q[3] * q[3]);
   if (j.normalize) {
     ok = O::land(ok, O::land(n2 > L(1e-280), n2 < L(1e280)));
-    const L n = O::sqrt(O::select(ok, n2, L(1)));
-    q = Vec4<L>(q[0] / n, q[1] / n, q[2] / n, q[3] / n);
+    // UnitQuaternion::normalized's kernel (its in-range branch, here), so that the quaternion is
+    // the scalar API's bit for bit: a division by a norm summed in another order is not.
+    q = detail::quat_normalized<L>(Vec4<L>(O::select(ok, q[0], L(1)), O::select(ok, q[1], L(0)),
+                                           O::select(ok, q[2], L(0)), O::select(ok, q[3], L(0))));
   } else {
     ok = O::land(ok, O::abs(n2 - L(1)) <= L(unit_norm_tolerance<double>()));
   }
