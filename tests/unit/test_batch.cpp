@@ -33,6 +33,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -314,39 +315,53 @@ double ulps(double a, double b) {
   };
   return std::fabs(key(a) - key(b));
 }
-double ulp_of(double x) { return next_up(std::fabs(x)) - std::fabs(x); }
 
 /// The bound of the SIMD tiers (file comment).
 constexpr double kMaxUlp = 4, kMaxRad = 4e-16;
 
-/// How far one element's batch outputs are from the scalar API's.
+/// How far one element's batch outputs are from the scalar API's: bit for bit the same, or within
+/// the SIMD tiers' bound — per component 4 ulp or 4e-16 (radians for angles, rotation vectors
+/// and rotation entries; times |v| for rotated points), or, for the rotation outputs
+/// (quaternion, matrix, rotation vector), 4e-16 rad between the two rotations.
 struct Gap {
   double ulp = 0, rad = 0;
-  bool ok = true;
+  bool identical = true, within = true;
 };
 
-Gap gap(Kind k, const Params& p, const double* want, const double* got, bool exact) {
+/// exp of a rotation vector, in long double (for the angle between two of them).
+ref::Vec4 rotvec_quat(const double* r) {
+  const ref::Vec3 v(r[0], r[1], r[2]);
+  const ref::ld t = v.norm();
+  if (t == 0) return ref::Vec4(1, 0, 0, 0);
+  const ref::Vec3 u = v * (std::sin(t / 2) / t);
+  return ref::Vec4(std::cos(t / 2), u[0], u[1], u[2]);
+}
+
+Gap gap(Kind k, const Params& p, const double* want, const double* got) {
   Gap g;
   const int w = width(k);
-  double scale = 0;
-  for (int c = 0; c < w; ++c) scale = std::fmax(scale, std::fabs(want[c]));
-  bool components_ok = true;
+  double scale = 1;
+  if (k == Kind::point) {
+    scale = 0;
+    for (int c = 0; c < w; ++c) scale = std::fmax(scale, std::fabs(want[c]));
+  }
+  bool components = true;
   for (int c = 0; c < w; ++c) {
     const double u = ulps(want[c], got[c]);
     g.ulp = std::fmax(g.ulp, u);
-    if (exact) {
-      if (std::memcmp(&want[c], &got[c], sizeof(double)) != 0) g.ok = false;
-    } else if (!(u <= kMaxUlp || std::fabs(want[c] - got[c]) <= kMaxUlp * ulp_of(scale))) {
-      components_ok = false;  // beyond 4 ulp of the component and of the element's scale
-    }
+    if (std::memcmp(&want[c], &got[c], sizeof(double)) != 0) g.identical = false;
+    if (!(u <= kMaxUlp || std::fabs(want[c] - got[c]) <= kMaxRad * scale)) components = false;
   }
   if (k == Kind::quat) {
     g.rad = static_cast<double>(ref::quat_error(as_wxyz(want, p.order).cast<ref::ld>(), as_wxyz(got, p.order)));
   } else if (k == Kind::matrix) {
     g.rad = static_cast<double>(ref::rotation_error(as_matrix(want).cast<ref::ld>(), as_matrix(got)));
+  } else if (k == Kind::rotvec) {
+    g.rad = static_cast<double>(ref::quat_error(rotvec_quat(want), rotvec_quat(got).cast<double>()));
   }
   if (std::isnan(g.rad)) g.rad = 0;  // NaN outputs of both (compared above)
-  if (!exact) g.ok = components_ok || ((k == Kind::quat || k == Kind::matrix) && g.rad <= kMaxRad);
+  const bool rotation = k == Kind::quat || k == Kind::matrix || k == Kind::rotvec;
+  g.within = components || (rotation && g.rad <= kMaxRad);
   return g;
 }
 
@@ -354,6 +369,7 @@ Gap gap(Kind k, const Params& p, const double* want, const double* got, bool exa
 struct Summary {
   std::size_t calls = 0, elements = 0, refused = 0, locked = 0;
   double max_ulp = 0, max_rad = 0;
+  std::set<int> statuses;  // the status codes met
   void print(const char* test, const char* op) const {
     std::printf("[ batch    ] simd_level=%s %s %s: %zu calls, %zu elements (%zu refused, %zu at gimbal lock), "
                 "largest deviation from the scalar API %g ulp, %.3g rad\n",
@@ -398,14 +414,16 @@ struct Inputs {
     threshold.push_back(ea.threshold);
     ++n;
   }
-  Inputs slice(const Op& op, std::size_t from, std::size_t count) const {
+  /// Elements from, from + 1, ... (wrapping around), `count` of them; `tags`: with their
+  /// descriptions (for messages; large batches of repeated elements do without).
+  Inputs slice(const Op& op, std::size_t from, std::size_t count, bool tags = true) const {
     Inputs s;
     const auto wa = static_cast<std::size_t>(width(op.a)), wb = static_cast<std::size_t>(width(op.b));
     for (std::size_t i = from; i < from + count; ++i) {
       const std::size_t k = i % n;
       s.a.insert(s.a.end(), a.begin() + static_cast<long>(k * wa), a.begin() + static_cast<long>((k + 1) * wa));
       s.b.insert(s.b.end(), b.begin() + static_cast<long>(k * wb), b.begin() + static_cast<long>((k + 1) * wb));
-      s.tag.push_back(tag[k]);
+      if (tags) s.tag.push_back(tag[k]);
       s.status.push_back(status[k]);
       s.lock.push_back(lock[k]);
       s.threshold.push_back(threshold[k]);
@@ -845,6 +863,7 @@ void expect_agrees(const Op& op, const Params& p, const Inputs& in, const BatchR
     if (in.status[i] >= 0 && in.status[i] != s.input_status)
       problem += " [test construction: meant to have status " + std::to_string(in.status[i]) + ", the rule gives " +
                  std::to_string(s.input_status) + "]";
+    sum.statuses.insert(s.status);
     if (r.status[i] != s.status) problem += " status " + std::to_string(r.status[i]) + ", expected " + std::to_string(s.status);
     if (r.lock[i] != s.lock) problem += " gimbal_lock flag " + std::to_string(r.lock[i]) + ", expected " + std::to_string(s.lock);
     if (in.lock[i] >= 0 && op.uses_policy() && s.status == 0 && s.lock != (in.lock[i] == 1))
@@ -857,18 +876,18 @@ void expect_agrees(const Op& op, const Params& p, const Inputs& in, const BatchR
       want.first_invalid = std::min(want.first_invalid, i);
       ++sum.refused;
     } else {
-      const Gap g = gap(op.out, p, s.out, got, exact);
+      const Gap g = gap(op.out, p, s.out, got);
       sum.max_ulp = std::fmax(sum.max_ulp, g.ulp);
       sum.max_rad = std::fmax(sum.max_rad, g.rad);
-      if (!g.ok)
-        problem += exact ? " not bit-identical to the scalar API (scalar tier)"
-                         : " beyond " + ref::shortest(kMaxUlp) + " ulp / " + ref::shortest(kMaxRad) + " rad";
+      if (exact && !g.identical) problem += " not bit-identical to the scalar API (scalar tier)";
+      if (!g.within) problem += " beyond " + ref::shortest(kMaxUlp) + " ulp / " + ref::shortest(kMaxRad) + " rad";
       want.gimbal_lock += s.lock;
       sum.locked += s.lock;
       if (in.threshold[i]) ++(s.lock ? threshold_locked : threshold_free);
     }
     if (!problem.empty() && ++failures <= 8)
-      ADD_FAILURE() << op.name << " [" << describe(p) << "] element " << i << " of " << in.n << " (" << in.tag[i]
+      ADD_FAILURE() << op.name << " [" << describe(p) << "] element " << i << " of " << in.n << " ("
+                    << (i < in.tag.size() ? in.tag[i] : "")
                     << "):" << problem << "\n  input  " << show(a, wa) << (b ? " " + show(b, wb) : "")
                     << "\n  scalar " << show(s.out, wo) << " status " << s.status << " lock " << s.lock
                     << "\n  batch  " << show(got, wo) << " status " << int(r.status[i]) << " lock " << int(r.lock[i]);
@@ -905,6 +924,16 @@ TEST_P(BatchOp, AgreesWithTheScalarApiPerElement) {
     bare.status = r.status, bare.lock = r.lock;
     expect_identical(r, bare, std::string(op().name) + " without status/gimbal_lock arrays");
   }
+  // Every documented reason an input of this operation can be refused for (batch.hpp) occurred.
+  std::set<int> reasons{0};
+  for (Kind k : {op().a, op().b}) {
+    if (k != Kind::none) reasons.insert(code(Status::non_finite));
+    if (k == Kind::quat) reasons.insert({code(Status::zero_quaternion), code(Status::non_unit_quaternion)});
+    if (k == Kind::matrix) reasons.insert({code(Status::not_a_rotation), code(Status::reflection)});
+    if (k == Kind::rotvec) reasons.insert(code(Status::overflow));
+  }
+  if (op().uses_t()) reasons.insert(code(Status::overflow));
+  EXPECT_EQ(sum.statuses, reasons) << op().name;
   sum.print("agreement", op().name);
 }
 
@@ -928,8 +957,8 @@ TEST_P(BatchOp, TailsAndLanePositions) {
 }
 
 // n > 2 × 16384 (the engine's minimum per thread), so threads = 2 and threads = 0 (every hardware
-// thread) split the work: bit for bit the results of threads = 1, which agree with the scalar API;
-// the first refused element is found in whichever thread's part it lies.
+// thread) split the work: bit for bit the results of threads = 1; the first refused element is
+// found in whichever thread's part it lies.
 TEST_P(BatchOp, ThreadsGiveIdenticalResults) {
   Summary sum;
   Params p;
@@ -938,17 +967,24 @@ TEST_P(BatchOp, ThreadsGiveIdenticalResults) {
   p.policy = GimbalLockPolicy::zero_third;
   const std::size_t n = 2 * 16384 + 1003;
   const Inputs small = make_inputs(op(), p, seed_of(op(), 555));
-  const Inputs big = small.slice(op(), 0, n);
+  const Inputs big = small.slice(op(), 0, n, false);
   const BatchRun one = run_batch(op(), p, big, 1);
-  expect_agrees(op(), p, big, one, sum);
   for (unsigned t : {2u, 0u, 3u}) expect_identical(one, run_batch(op(), p, big, t), "threads = " + std::to_string(t));
+  // The big batch repeats the small one's elements: each gets the same status and lock flag
+  // (which agree with the scalar API there).
+  const BatchRun ref_run = run_batch(op(), p, small, 1);
+  expect_agrees(op(), p, small, ref_run, sum);
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    differ += one.status[i] != ref_run.status[i % small.n] || one.lock[i] != ref_run.lock[i % small.n];
+  EXPECT_EQ(differ, 0u) << "elements whose status or lock flag depends on their place in the batch";
 
   // Valid elements only, then two NaN ones in the second thread's half.
   Gen g(seed_of(op(), 556), p);
   Inputs late;
   const std::vector<Elem> ra = g.random(op().a, 97), rb = g.random(op().b == Kind::none ? Kind::point : op().b, 97);
   for (std::size_t i = 0; i < 97; ++i) late.add(op(), ra[i], op().b == Kind::none ? nullptr : &rb[i]);
-  late = late.slice(op(), 0, n);
+  late = late.slice(op(), 0, n, false);
   for (std::size_t i : {n / 2 + 101, n - 2}) late.a[i * static_cast<std::size_t>(width(op().a))] = nan;
   for (unsigned t : {1u, 2u, 0u}) {
     const BatchRun r = run_batch(op(), p, late, t);
@@ -1249,37 +1285,49 @@ TEST(BatchContract, StatusCodesAreTheDocumentedNumbers) {
 
 // batch.hpp: "conversions give canonical quaternions (w >= 0, CONVENTIONS §4), rotation vectors of
 // length <= π and Euler angles in the canonical ranges (CONVENTIONS §2)".
-TEST(BatchContract, ConversionOutputsAreCanonical) {
-  for (const char* name : {"matrix_to_quat", "euler_to_quat", "rotvec_to_quat", "quat_to_rotvec", "matrix_to_rotvec",
-                           "matrix_to_euler", "quat_to_euler"}) {
-    const Op& op = op_named(name);
-    int failures = 0;
-    for (const EulerSequence& seq : {sequences::ZYX, sequences::zxz}) {
-      Params p;
-      p.seq = seq;
-      p.order = QuatOrder::xyzw;
-      const Inputs in = make_inputs(op, p, seed_of(op, 333));
-      const BatchRun r = run_batch(op, p, in);
-      for (std::size_t i = 0; i < in.n; ++i) {
-        if (r.status[i] != 0) continue;
-        const double* o = &r.out[i * static_cast<std::size_t>(width(op.out))];
-        bool ok = true;
-        if (op.out == Kind::quat) {
-          const Vector4d q = as_wxyz(o, p.order);
-          ok = q[0] > 0 || (q[0] == 0 && (q[1] > 0 || (q[1] == 0 && (q[2] > 0 || (q[2] == 0 && q[3] >= 0)))));
-        } else if (op.out == Kind::rotvec) {
-          ok = vec_in(o).norm() <= pi;
-        } else {
-          const double lo = seq.is_proper_euler() ? 0 : -pi / 2, hi = seq.is_proper_euler() ? pi : pi / 2;
-          ok = o[0] > -pi && o[0] <= pi && o[2] > -pi && o[2] <= pi && o[1] >= lo && o[1] <= hi;
-        }
-        if (!ok && ++failures <= 3)
-          ADD_FAILURE() << name << " [" << describe(p) << "] element " << i << " (" << in.tag[i] << "): output "
-                        << show(o, width(op.out)) << " is not canonical";
+void expect_canonical_outputs(const char* name) {
+  const Op& op = op_named(name);
+  int failures = 0;
+  for (const EulerSequence& seq : {sequences::ZYX, sequences::zxz}) {
+    Params p;
+    p.seq = seq;
+    p.order = QuatOrder::xyzw;
+    const Inputs in = make_inputs(op, p, seed_of(op, 333));
+    const BatchRun r = run_batch(op, p, in);
+    for (std::size_t i = 0; i < in.n; ++i) {
+      if (r.status[i] != 0) continue;
+      const double* o = &r.out[i * static_cast<std::size_t>(width(op.out))];
+      bool ok = true;
+      if (op.out == Kind::quat) {
+        const Vector4d q = as_wxyz(o, p.order);
+        ok = q[0] > 0 || (q[0] == 0 && (q[1] > 0 || (q[1] == 0 && (q[2] > 0 || (q[2] == 0 && q[3] >= 0)))));
+      } else if (op.out == Kind::rotvec) {
+        ok = vec_in(o).norm() <= pi;
+      } else {
+        const double lo = seq.is_proper_euler() ? 0 : -pi / 2, hi = seq.is_proper_euler() ? pi : pi / 2;
+        ok = o[0] > -pi && o[0] <= pi && o[2] > -pi && o[2] <= pi && o[1] >= lo && o[1] <= hi;
       }
+      if (!ok && ++failures <= 3)
+        ADD_FAILURE() << name << " [" << describe(p) << "] element " << i << " (" << in.tag[i] << "): output "
+                      << show(o, width(op.out)) << " is not canonical";
     }
-    if (failures > 3) ADD_FAILURE() << name << ": " << failures - 3 << " more non-canonical outputs";
   }
+  if (failures > 3) ADD_FAILURE() << name << ": " << failures - 3 << " more non-canonical outputs";
+}
+
+TEST(BatchContract, ConversionOutputsAreCanonical) {
+  for (const char* name : {"matrix_to_quat", "quat_to_rotvec", "matrix_to_rotvec", "matrix_to_euler", "quat_to_euler"})
+    expect_canonical_outputs(name);
+}
+
+// KNOWN FAILURE (reported with this test, not yet resolved): batch.hpp documents euler_to_quat
+// ("q of Euler angles ..., canonical sign") and rotvec_to_quat ("-> canonical unit quaternion") as
+// canonical, but both return what the scalar API returns (euler_to_quaternion,
+// UnitQuaternion::from_rotation_vector), which has w < 0 for rotations whose half-angle
+// product lands there (e.g. |r| > π). Either the functions or batch.hpp must change; this
+// test passes once they agree.
+TEST(BatchContract, KnownFailureEulerAndRotvecQuaternionsAreCanonical) {
+  for (const char* name : {"euler_to_quat", "rotvec_to_quat"}) expect_canonical_outputs(name);
 }
 
 // The tier runs at most at the ROTKIT_SIMD cap (and is one of the four names); printed and recorded.
