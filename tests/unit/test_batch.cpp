@@ -941,10 +941,7 @@ TEST_P(BatchOp, AgreesWithTheScalarApiPerElement) {
 // starting at different elements of the inputs; n = 0 with null arrays does nothing.
 TEST_P(BatchOp, TailsAndLanePositions) {
   Summary sum;
-  Params p;
-  p.order = QuatOrder::xyzw;
-  p.seq = sequences::xzx;
-  p.normalize = op().uses_normalize();
+  const Params p{QuatOrder::xyzw, sequences::xzx, GimbalLockPolicy::zero_first, op().uses_normalize()};
   const Inputs all = make_inputs(op(), p, seed_of(op(), 999));
   for (std::size_t n = 0; n <= 33; n += n < 17 ? 1 : 8)
     for (std::size_t from : {0, 1, 3, 7, 50}) {
@@ -961,10 +958,7 @@ TEST_P(BatchOp, TailsAndLanePositions) {
 // found in whichever thread's part it lies.
 TEST_P(BatchOp, ThreadsGiveIdenticalResults) {
   Summary sum;
-  Params p;
-  p.order = QuatOrder::xyzw;
-  p.seq = sequences::YXY;
-  p.policy = GimbalLockPolicy::zero_third;
+  const Params p{QuatOrder::xyzw, sequences::YXY, GimbalLockPolicy::zero_third};
   const std::size_t n = 2 * 16384 + 1003;
   const Inputs small = make_inputs(op(), p, seed_of(op(), 555));
   const Inputs big = small.slice(op(), 0, n, false);
