@@ -10,7 +10,8 @@
 //   element's status. So an element is refused exactly when the scalar API refuses it, for the
 //   same reason, and unusual inputs (huge, tiny, subnormal, near a tolerance) get exactly the
 //   scalar API's answer.
-// The range's tail (fewer than W elements) runs the lane path with L = double.
+// The range's tail (fewer than W elements) runs the same lane code, its missing lanes padded
+// with a valid input (transpose.hpp, load_lanes).
 #pragma once
 
 #include <cmath>
