@@ -18,6 +18,9 @@
 // these tests (the ones named Batch*) once per cap: batch_simd_scalar, _sse2, _avx2, _avx512.
 // Each run prints its simd_level() and the largest deviation it measured per operation.
 //
+// Tests named KnownFailure* are reported mismatches between batch.hpp and what the engine (and
+// the scalar API behind it) does; each says what has to change for it to pass.
+//
 // Conventions: CONVENTIONS.md §2 (Euler sequences, ranges, gimbal lock and its policies),
 // §4 (Hamilton quaternions, canonical sign, named storage order), §5 (rotation vectors,
 // |r| <= π), §5a (array layouts), §6 (bad input: per-element validity, nothing returned
@@ -1322,6 +1325,40 @@ TEST(BatchContract, ConversionOutputsAreCanonical) {
 // test passes once they agree.
 TEST(BatchContract, KnownFailureEulerAndRotvecQuaternionsAreCanonical) {
   for (const char* name : {"euler_to_quat", "rotvec_to_quat"}) expect_canonical_outputs(name);
+}
+
+// KNOWN FAILURE (reported with this test, not yet resolved): rotate of a finite point whose
+// rotated value is finite and representable (here: quarter and half turns of points with
+// components of 1e308, exact results ±1e308) comes out as ±Inf or NaN with status 0 — the
+// kernel's 2 u × v overflows. The scalar API (UnitQuaternion::rotate) does the same, so the batch
+// agrees with it; but an element must be either right or refused (batch.hpp: refused elements
+// are the NaN ones; CONVENTIONS §6). This test passes once such points are rotated without
+// overflow or refused (status 13, overflow).
+TEST(BatchContract, KnownFailureRotateOfHugePointsIsFiniteOrRefused) {
+  const double h = std::sqrt(0.5), big = 1e308;
+  struct Case {
+    Vector4d q;
+    Vector3d v, want;  // want: R(q) v exactly (up to the rounding of √½)
+  };
+  const Case cases[] = {
+      {{h, h, 0, 0}, {0, big, big}, {0, -big, big}},  // 90° about x
+      {{0, 0, h, h}, {big, 0, 0}, {-big, 0, 0}},      // π about (0, 1, 1)/√2
+      {{h, 0, h, 0}, {big, 0, big}, {big, 0, -big}},  // 90° about y
+  };
+  for (const Case& c : cases) {
+    double out[3];
+    std::uint8_t st = 0xA5;
+    batch::Options o;
+    o.status = &st;
+    batch::rotate(c.q.data(), QuatOrder::wxyz, c.v.data(), out, 1, o);
+    if (st != 0) {
+      EXPECT_EQ(st, code(Status::overflow)) << show(c.v.data(), 3);
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(out[k], c.want[k], 4 * eps * big) << "R(q) v of q = " << show(c.q.data(), 4) << ", v = "
+                                                    << show(c.v.data(), 3) << ": " << show(out, 3) << " with status 0";
+  }
 }
 
 // The tier runs at most at the ROTKIT_SIMD cap (and is one of the four names); printed and recorded.
