@@ -307,18 +307,20 @@ Outcome scalar_outcome(const Op& op, const Params& p, const double* a, const dou
 
 // ---- comparison -------------------------------------------------------------------------------
 
-/// Distance in ulp (0 for equal values, ±0 included; Inf for a NaN or Inf against a number).
+/// Distance in ulp (0 for equal values, ±0 included; Inf for a NaN or Inf against a number),
+/// counted on the integers that order the doubles (exact: no rounding through double on the way).
 double ulps(double a, double b) {
   if (a == b || (std::isnan(a) && std::isnan(b))) return 0;
   if (!std::isfinite(a) || !std::isfinite(b)) return inf;
   const auto key = [](double x) {
     std::int64_t i;
     std::memcpy(&i, &x, sizeof i);
-    return i < 0 ? -static_cast<double>(i & INT64_MAX) : static_cast<double>(i);
+    return i < 0 ? -(i & INT64_MAX) : i;
   };
-  return std::fabs(key(a) - key(b));
+  const std::int64_t ka = key(a), kb = key(b);
+  if ((ka < 0) == (kb < 0)) return static_cast<double>(ka > kb ? ka - kb : kb - ka);
+  return std::fabs(static_cast<double>(ka)) + std::fabs(static_cast<double>(kb));  // across zero
 }
-
 /// The bound of the SIMD tiers (file comment).
 constexpr double kMaxUlp = 4, kMaxRad = 4e-16;
 
@@ -360,7 +362,7 @@ Gap gap(Kind k, const Params& p, const double* want, const double* got) {
   } else if (k == Kind::matrix) {
     g.rad = static_cast<double>(ref::rotation_error(as_matrix(want).cast<ref::ld>(), as_matrix(got)));
   } else if (k == Kind::rotvec) {
-    g.rad = static_cast<double>(ref::quat_error(rotvec_quat(want), rotvec_quat(got).cast<double>()));
+    g.rad = static_cast<double>(ref::quat_error(rotvec_quat(want), rotvec_quat(got)));
   }
   if (std::isnan(g.rad)) g.rad = 0;  // NaN outputs of both (compared above)
   const bool rotation = k == Kind::quat || k == Kind::matrix || k == Kind::rotvec;
@@ -1359,6 +1361,35 @@ TEST(BatchContract, KnownFailureRotateOfHugePointsIsFiniteOrRefused) {
       EXPECT_NEAR(out[k], c.want[k], 4 * eps * big) << "R(q) v of q = " << show(c.q.data(), 4) << ", v = "
                                                     << show(c.v.data(), 3) << ": " << show(out, 3) << " with status 0";
   }
+}
+
+// The comparison itself (what the SIMD tiers are held to): 4 ulp per component or 4e-16 rad pass,
+// more fails; q and −q are the same rotation; every tier asks bit-identity of the scalar tier.
+TEST(BatchHarness, TheToleranceRuleCanFail) {
+  const Params p;
+  const double q[4] = {0.6, 0.8, 0, 0};
+  const auto moved = [](const double* v, int w, int c, int k) {
+    std::array<double, 9> m{};
+    std::copy_n(v, w, m.begin());
+    m[static_cast<std::size_t>(c)] = ulp_steps(m[static_cast<std::size_t>(c)], k);
+    return m;
+  };
+  EXPECT_TRUE(gap(Kind::quat, p, q, q).identical);
+  EXPECT_FALSE(gap(Kind::quat, p, q, moved(q, 4, 1, 1).data()).identical);
+  EXPECT_TRUE(gap(Kind::quat, p, q, moved(q, 4, 1, 4).data()).within);
+  EXPECT_FALSE(gap(Kind::quat, p, q, moved(q, 4, 1, 40).data()).within);
+  const double minus_q[4] = {-0.6, -0.8, -0.0, -0.0};
+  EXPECT_TRUE(gap(Kind::quat, p, q, minus_q).within);
+  const double angles[3] = {1e-300, 2.5, -3};
+  EXPECT_TRUE(gap(Kind::angles, p, angles, moved(angles, 3, 0, 4).data()).within);
+  EXPECT_FALSE(gap(Kind::angles, p, angles, moved(angles, 3, 1, 5).data()).within);
+  const double big[3] = {1e200, 3, -2e200};
+  EXPECT_TRUE(gap(Kind::point, p, big, moved(big, 3, 1, 1000).data()).within);  // 4e-16 |v|
+  EXPECT_FALSE(gap(Kind::point, p, big, moved(big, 3, 0, 5).data()).within);
+  EXPECT_EQ(ulps(1, next_up(1)), 1);
+  EXPECT_EQ(ulps(0.8, ulp_steps(0.8, 37)), 37);
+  EXPECT_EQ(ulps(-5e-324, 5e-324), 2);
+  EXPECT_EQ(ulps(-0.0, 0.0), 0);
 }
 
 // The tier runs at most at the ROTKIT_SIMD cap (and is one of the four names); printed and recorded.
