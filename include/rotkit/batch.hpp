@@ -18,10 +18,11 @@
 // or is too long to reduce modulo 2π). A refused element never throws and never stops the
 // batch: its outputs are NaN, its status (if asked for) is its reason, and the Report counts
 // it. Every other element's outputs are what the scalar API returns for it (to within the
-// last bit where SIMD sin/cos/atan2 round differently from the C library's): conversions give
-// canonical quaternions (w >= 0, CONVENTIONS §4), rotation vectors of length <= π and Euler
-// angles in the canonical ranges (CONVENTIONS §2); products and slerp are the scalar API's
-// (UnitQuaternion::operator*, UnitQuaternion::slerp: not sign-normalized).
+// last bit where SIMD sin/cos/atan2 round differently from the C library's): quaternions of
+// matrices are canonical (w >= 0, CONVENTIONS §4), rotation vectors have length <= π and Euler
+// angles are in the canonical ranges (CONVENTIONS §2); quaternions of Euler angles and rotation
+// vectors, products and slerp are the scalar API's (euler_to_quaternion,
+// UnitQuaternion::from_rotation_vector, operator*, slerp: not sign-normalized, w may be < 0).
 //
 // Aliasing: an output may be the same array as an input of the same layout — multiply's `out`
 // may be `a` or `b`, rotate's `out` may be `v`, slerp's `out` may be `q0` or `q1` (in place).
@@ -84,7 +85,8 @@ Report matrix_to_quat(const double* R, double* q, QuatOrder order, std::size_t n
 /// R of Euler angles (radians) in sequence `seq`.
 Report euler_to_matrix(const EulerSequence& seq, const double* angles, double* R, std::size_t n,
                        const Options& = {});
-/// q of Euler angles (radians) in sequence `seq`, canonical sign.
+/// q of Euler angles (radians) in sequence `seq`: the product of the three axis quaternions
+/// (as euler_to_quaternion; not sign-normalized).
 Report euler_to_quat(const EulerSequence& seq, const double* angles, double* q, QuatOrder order, std::size_t n,
                      const Options& = {});
 /// Euler angles (radians, canonical ranges) of R; at gimbal lock the policy's solution.
@@ -93,7 +95,8 @@ Report matrix_to_euler(const double* R, const EulerSequence& seq, double* angles
 /// Euler angles (radians, canonical ranges) of q; at gimbal lock the policy's solution.
 Report quat_to_euler(const double* q, QuatOrder order, const EulerSequence& seq, double* angles, std::size_t n,
                      const Options& = {});
-/// exp: rotation vector (radians) -> canonical unit quaternion.
+/// exp: rotation vector (radians) -> unit quaternion (cos(θ/2), sin(θ/2) n), as
+/// UnitQuaternion::from_rotation_vector.
 Report rotvec_to_quat(const double* r, double* q, QuatOrder order, std::size_t n, const Options& = {});
 /// log: quaternion -> rotation vector of length <= π.
 Report quat_to_rotvec(const double* q, QuatOrder order, double* r, std::size_t n, const Options& = {});

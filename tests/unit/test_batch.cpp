@@ -1319,16 +1319,6 @@ TEST(BatchContract, ConversionOutputsAreCanonical) {
     expect_canonical_outputs(name);
 }
 
-// KNOWN FAILURE (reported with this test, not yet resolved): batch.hpp documents euler_to_quat
-// ("q of Euler angles ..., canonical sign") and rotvec_to_quat ("-> canonical unit quaternion") as
-// canonical, but both return what the scalar API returns (euler_to_quaternion,
-// UnitQuaternion::from_rotation_vector), which has w < 0 for rotations whose half-angle
-// product lands there (e.g. |r| > π). Either the functions or batch.hpp must change; this
-// test passes once they agree.
-TEST(BatchContract, KnownFailureEulerAndRotvecQuaternionsAreCanonical) {
-  for (const char* name : {"euler_to_quat", "rotvec_to_quat"}) expect_canonical_outputs(name);
-}
-
 // KNOWN FAILURE (reported with this test, not yet resolved): rotate of a finite point whose
 // rotated value is finite and representable (here: quarter and half turns of points with
 // components of 1e308, exact results ±1e308) comes out as ±Inf or NaN with status 0 — the
