@@ -234,7 +234,7 @@ EulerSolution<T> to_solution(const EulerResult<T>& r) {
 /// compute<T>; the lock tolerance is T's, whatever the working type.
 template <typename T, typename Kernel, typename In>
 EulerSolution<T> extract(const EulerSequence& seq, GimbalLockPolicy policy, Kernel kernel, const In& in) {
-  const EulerAxes ax = euler_axes(seq);
+  const IntrinsicAxes ax = intrinsic_axes(euler_axes(seq));
   const bool zero_first = policy == GimbalLockPolicy::zero_first;
   const real_t<T> tol = gimbal_lock_tolerance<T>();
   return to_solution<T>(compute<T>([&](const auto& x) { return kernel(x, ax, zero_first, tol); }, in));
