@@ -103,16 +103,18 @@ L quarter_turns_minus(int k, const L& t) {
 /// (double; ~2^-66 for an x87 long double) of the exact value, in [−π, π]; atan2(±0, x < 0)
 /// is +π and atan2(±0, ±0) is +0 (both only where the caller blends the angle away or
 /// wants the canonical +π). Rounding hi + lo once gives the angle within 0.5 ulp + 0.01 ulp,
-/// on every lane type alike (no library atan2: SLEEF's and glibc's are up to 0.84 and 0.52
-/// ulp, too much for the middle Euler angle near π, whose target is 0.56 ulp).
+/// on every lane type alike. No library atan2 is used: SLEEF's (SIMD lanes) and glibc's are
+/// up to 0.82 and 0.52 ulp, too much for the middle Euler angle near π, whose target is 2.5e-16
+/// rad = 0.56 ulp.
 ///
 /// Method: the octant reduction θ = ±(K ± θ'), θ' = atan(n/m) ∈ [0, π/4] with n <= m the
-/// magnitudes of y and x; then θ' = atan(c) + atan(u) with the anchor c ∈ {0, 1/4, 1/2, 3/4, 1}
-/// nearest to n/m, atan(c) a stored double-double, and u = (n − c m)/(m + c n), |u| <= 1/8.
-/// n − c m is exact (Sterbenz: n/m is within 1/8 of c), m + c n and u are carried double-
-/// double (TwoProd, FastTwoSum, one division with its residual), and atan(u) = u + u³ P(u²)
-/// by its Taylor series (8 terms: truncation u¹⁹/19 < 2^-61). The error terms that are not
-/// kept (u_lo·u², the rounding of u³ P and of the lo sums) are below 2^-61 each.
+/// magnitudes of y and x; then θ' = atan(c) + atan(u) with the anchor c ∈ {0, 1/4, 1/2, 1}
+/// nearest to n/m (powers of two, so c·m and c·n are exact), atan(c) a stored double-double,
+/// and u = (n − c m)/(m + c n), |u| <= 0.164. n − c m is exact (Sterbenz: n/m lies in
+/// [c/2, 2c] for the chosen c), m + c n is carried double-double (FastTwoSum), u too (one
+/// division and its residual by TwoProd), and atan(u) = u + u³ P(u²) by its Taylor series
+/// (10 terms: truncation u^23/23 < 2^-61; 12 for a wider R). The error terms not kept (u_lo·u²,
+/// the rounding of u³ P and of the lo sums) are below 2^-61 each.
 template <typename L>
 Compensated<L> atan2_compensated(const Compensated<L>& y, const Compensated<L>& x) {
   using O = lane_ops<L>;
@@ -126,42 +128,46 @@ Compensated<L> atan2_compensated(const Compensated<L>& y, const Compensated<L>& 
   const L m_lo = O::select(swap, ay_lo, ax_lo);
   m_hi = O::select(m_hi == L(0), L(1), m_hi);  // atan2(0, 0): n = 0, any m > 0 gives 0
 
-  // The anchor: c = k/4 for n/m in ((2k − 1)/8, (2k + 1)/8].
-  static constexpr double atan_k4[4][2] = {{0x1.f5b75f92c80ddp-3, 0x1.8ab6e3cf7afbdp-57},
-                                           {0x1.dac670561bb4fp-2, 0x1.a2b7f222f65e2p-56},
-                                           {0x1.4978fa3269ee1p-1, 0x1.2419a87f2a458p-56},
-                                           {0x1.921fb54442d18p-1, 0x1.1a62633145c07p-55}};
+  // The anchor c for n/m in (1/8, 3/8] (c = 1/4), (3/8, 23/32] (1/2), (23/32, 1] (1); else 0.
+  static constexpr double anchor[3] = {0.25, 0.5, 1.0}, above_ratio[3] = {0.125, 0.375, 0.71875};
+  static constexpr double atan_anchor[3][2] = {{0x1.f5b75f92c80ddp-3, 0x1.8ab6e3cf7afbdp-57},
+                                               {0x1.dac670561bb4fp-2, 0x1.a2b7f222f65e2p-56},
+                                               {0x1.921fb54442d18p-1, 0x1.1a62633145c07p-55}};
   L c(0), a_hi(0), a_lo(0);
-  for (int k = 1; k <= 4; ++k) {
-    const auto above = L(R(2 * k - 1) / 8) * m_hi < n_hi;
-    const Compensated<L> a = constant_pair<L>(atan_k4[k - 1][0], atan_k4[k - 1][1]);
-    c = O::select(above, L(R(k) / 4), c);
+  for (int k = 0; k < 3; ++k) {
+    const auto above = L(R(above_ratio[k])) * m_hi < n_hi;
+    const Compensated<L> a = constant_pair<L>(atan_anchor[k][0], atan_anchor[k][1]);
+    c = O::select(above, L(R(anchor[k])), c);
     a_hi = O::select(above, a.hi, a_hi);
     a_lo = O::select(above, a.lo, a_lo);
   }
 
   // u = (n − c m) / (m + c n) = tan(θ' − atan c), double-double.
-  L p, e;
-  O::two_prod(c, m_hi, p, e);
-  const L num_hi = n_hi - p;  // exact (Sterbenz)
-  const L num_lo = (n_lo - e) - c * m_lo;
-  L q, f, den_hi, den_lo;
-  O::two_prod(c, n_hi, q, f);
-  lane_fast_two_sum<L>(m_hi, q, den_hi, den_lo);  // m >= c n
-  den_lo = den_lo + ((f + m_lo) + c * n_lo);
+  const L num_hi = n_hi - c * m_hi;  // exact: c·m exact, then Sterbenz
+  const L num_lo = n_lo - c * m_lo;
+  L den_hi, den_lo;
+  lane_fast_two_sum<L>(m_hi, c * n_hi, den_hi, den_lo);  // m >= c n
+  den_lo = den_lo + (m_lo + c * n_lo);
   const L inv = L(1) / den_hi;
   const L u_hi = num_hi * inv;
-  L p2, e2;
-  O::two_prod(u_hi, den_hi, p2, e2);
-  const L u_lo = (((num_hi - p2) - e2) + (num_lo - u_hi * den_lo)) * inv;  // num_hi − p2 exact
+  L p, e;
+  O::two_prod(u_hi, den_hi, p, e);
+  const L u_lo = (((num_hi - p) - e) + (num_lo - u_hi * den_lo)) * inv;  // num_hi − p exact
 
-  // atan(u) − u = u³ P(u²), P the Taylor series −1/3 + s/5 − s²/7 + ... (more terms for
+  // atan(u) − u = u³ P(u²), P the Taylor series −1/3 + s/5 − s²/7 + ... (more terms for a
   // wider R: the truncation must stay below R's precision).
-  constexpr int terms = std::numeric_limits<R>::digits > 53 ? 10 : 8;
+  // Evaluated by Estrin's scheme (pairs, then pairs of pairs in s², ...): a short dependency
+  // chain for the scalar path, the same operation count for SIMD lanes.
+  constexpr int terms = std::numeric_limits<R>::digits > 53 ? 12 : 10;
   const L s = u_hi * u_hi;
-  L poly(R((terms - 1) % 2 ? 1 : -1) / R(2 * terms + 1));
-  for (int t = terms - 2; t >= 0; --t) poly = O::fma(poly, s, L(R(t % 2 ? 1 : -1) / R(2 * t + 3)));
-  const L tail = u_hi * s * poly;
+  L coef[terms];
+  for (int t = 0; t < terms; ++t) coef[t] = L(R(t % 2 ? 1 : -1) / R(2 * t + 3));
+  L power = s;
+  for (int len = terms; len > 1; len = (len + 1) / 2) {
+    for (int t = 0; 2 * t < len; ++t) coef[t] = 2 * t + 1 < len ? O::fma(coef[2 * t + 1], power, coef[2 * t]) : coef[2 * t];
+    power = power * power;
+  }
+  const L tail = u_hi * s * coef[0];
 
   // θ' = atan c + atan u, then the octant: θ = sign(y) (K ± θ').
   L t_hi, t_lo;
