@@ -7,6 +7,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -29,6 +31,25 @@ using lane_real_t = typename lane_real<L>::type;
 
 template <typename L>
 using lane_mask_t = typename lane_ops<L>::mask;
+
+/// m ? a : b, lane by lane: lane_ops<L>::select, except for a double, where the compilers turn
+/// the plain conditional into a jump (about 15 of them in atan2_compensated, which mispredict
+/// on data-dependent regimes and cost more than the arithmetic); there it is a bit blend.
+template <typename L>
+L blend(const lane_mask_t<L>& m, const L& a, const L& b) {
+  if constexpr (std::is_same_v<L, double>) {
+    std::uint64_t ia, ib;
+    std::memcpy(&ia, &a, sizeof ia);
+    std::memcpy(&ib, &b, sizeof ib);
+    const std::uint64_t all = std::uint64_t(0) - static_cast<std::uint64_t>(m);
+    const std::uint64_t r = (ia & all) | (ib & ~all);
+    double out;
+    std::memcpy(&out, &r, sizeof out);
+    return out;
+  } else {
+    return lane_ops<L>::select(m, a, b);
+  }
+}
 
 /// A value carried as an unevaluated sum hi + lo, lo holding (most of) the rounding error
 /// of hi. For jets lo carries the rounding error of the value part only; derivatives are
@@ -53,19 +74,18 @@ Compensated<L> constant_pair(double h, double l) {
 /// rotkit::wrap_to_pi takes any finite angle).
 template <typename L>
 L reduce_to_pi(L a) {
-  using O = lane_ops<L>;
   using R = lane_real_t<L>;
   const L hi(pi_hi<R>()), two_hi(2 * pi_hi<R>()), two_lo(2 * pi_lo<R>());
-  a = O::select(hi < a, (a - two_hi) - two_lo, O::select(a < -hi, (a + two_hi) + two_lo, a));
+  a = blend<L>(hi < a, (a - two_hi) - two_lo, blend<L>(a < -hi, (a + two_hi) + two_lo, a));
   // atan2(-0, -1) = -pi (rounded); the canonical range is (-pi, pi], so report +pi.
-  return O::select(a == -hi, -a, a) + L(0);  // and +0 rather than −0
+  return blend<L>(a == -hi, -a, a) + L(0);  // and +0 rather than −0
 }
 
 /// An angle in [−π, π] (an atan2) made canonical: −π (rounded) reported as +π, −0 as +0.
 template <typename L>
 L canonical_pi(const L& a) {
   using R = lane_real_t<L>;
-  return lane_ops<L>::select(a == L(-pi_hi<R>()), -a, a) + L(0);
+  return blend<L>(a == L(-pi_hi<R>()), -a, a) + L(0);
 }
 
 /// Any finite angle modulo 2π in (−π, π]: unchanged in range (+0 for −0), otherwise
@@ -76,15 +96,16 @@ L wrap_angle(const L& a) {
   using R = lane_real_t<L>;
   const auto in_range = O::land(L(-pi_hi<R>()) < a, a <= L(pi_hi<R>()));
   if (O::all(in_range)) return a + L(0);
-  return O::select(in_range, a + L(0), reduce_to_pi<L>(O::atan2(O::sin(a), O::cos(a))));
+  return blend<L>(in_range, a + L(0), reduce_to_pi<L>(O::atan2(O::sin(a), O::cos(a))));
 }
 
-/// a + π reduced to (−π, π], compensated.
+/// a + π in (−π, π] for a in (−π, π], compensated: a − π for a > 0, a + π otherwise, both
+/// already in range (only −π, from a tiny positive a, is reported as +π).
 template <typename L>
 L add_pi(const L& a) {
   using R = lane_real_t<L>;
   const L hi(pi_hi<R>()), lo(pi_lo<R>());
-  return reduce_to_pi<L>(lane_ops<L>::select(L(0) < a, (a - hi) - lo, (a + hi) + lo));
+  return canonical_pi<L>(blend<L>(L(0) < a, (a - hi) - lo, (a + hi) + lo));
 }
 
 /// (k*pi/2) - t for k in {1, 2} and 0 <= t <= k*pi/2, with one rounding: the complement of an
@@ -120,13 +141,13 @@ Compensated<L> atan2_compensated(const Compensated<L>& y, const Compensated<L>& 
   using O = lane_ops<L>;
   using R = lane_real_t<L>;
   const auto neg_y = y.hi < L(0), neg_x = x.hi < L(0);
-  const L ay_hi = O::select(neg_y, -y.hi, y.hi), ay_lo = O::select(neg_y, -y.lo, y.lo);
-  const L ax_hi = O::select(neg_x, -x.hi, x.hi), ax_lo = O::select(neg_x, -x.lo, x.lo);
+  const L ay_hi = blend<L>(neg_y, -y.hi, y.hi), ay_lo = blend<L>(neg_y, -y.lo, y.lo);
+  const L ax_hi = blend<L>(neg_x, -x.hi, x.hi), ax_lo = blend<L>(neg_x, -x.lo, x.lo);
   const auto swap = ax_hi < ay_hi;
-  const L n_hi = O::select(swap, ax_hi, ay_hi), n_lo = O::select(swap, ax_lo, ay_lo);
-  L m_hi = O::select(swap, ay_hi, ax_hi);
-  const L m_lo = O::select(swap, ay_lo, ax_lo);
-  m_hi = O::select(m_hi == L(0), L(1), m_hi);  // atan2(0, 0): n = 0, any m > 0 gives 0
+  const L n_hi = blend<L>(swap, ax_hi, ay_hi), n_lo = blend<L>(swap, ax_lo, ay_lo);
+  L m_hi = blend<L>(swap, ay_hi, ax_hi);
+  const L m_lo = blend<L>(swap, ay_lo, ax_lo);
+  m_hi = blend<L>(m_hi == L(0), L(1), m_hi);  // atan2(0, 0): n = 0, any m > 0 gives 0
 
   // The anchor c for n/m in (1/8, 3/8] (c = 1/4), (3/8, 23/32] (1/2), (23/32, 1] (1); else 0.
   static constexpr double anchor[3] = {0.25, 0.5, 1.0}, above_ratio[3] = {0.125, 0.375, 0.71875};
@@ -134,13 +155,16 @@ Compensated<L> atan2_compensated(const Compensated<L>& y, const Compensated<L>& 
                                                {0x1.dac670561bb4fp-2, 0x1.a2b7f222f65e2p-56},
                                                {0x1.921fb54442d18p-1, 0x1.1a62633145c07p-55}};
   L c(0), a_hi(0), a_lo(0);
-  for (int k = 0; k < 3; ++k) {
+  const auto take_anchor_if_above = [&](int k) {
     const auto above = L(R(above_ratio[k])) * m_hi < n_hi;
     const Compensated<L> a = constant_pair<L>(atan_anchor[k][0], atan_anchor[k][1]);
-    c = O::select(above, L(R(anchor[k])), c);
-    a_hi = O::select(above, a.hi, a_hi);
-    a_lo = O::select(above, a.lo, a_lo);
-  }
+    c = blend<L>(above, L(R(anchor[k])), c);
+    a_hi = blend<L>(above, a.hi, a_hi);
+    a_lo = blend<L>(above, a.lo, a_lo);
+  };
+  take_anchor_if_above(0);
+  take_anchor_if_above(1);
+  take_anchor_if_above(2);
 
   // u = (n − c m) / (m + c n) = tan(θ' − atan c), double-double.
   const L num_hi = n_hi - c * m_hi;  // exact: c·m exact, then Sterbenz
@@ -158,32 +182,29 @@ Compensated<L> atan2_compensated(const Compensated<L>& y, const Compensated<L>& 
   // wider R: the truncation must stay below R's precision).
   // Evaluated by Estrin's scheme (pairs, then pairs of pairs in s², ...): a short dependency
   // chain for the scalar path, the same operation count for SIMD lanes.
-  constexpr int terms = std::numeric_limits<R>::digits > 53 ? 12 : 10;
-  const L s = u_hi * u_hi;
-  L coef[terms];
-  for (int t = 0; t < terms; ++t) coef[t] = L(R(t % 2 ? 1 : -1) / R(2 * t + 3));
-  L power = s;
-  for (int len = terms; len > 1; len = (len + 1) / 2) {
-    for (int t = 0; 2 * t < len; ++t) coef[t] = 2 * t + 1 < len ? O::fma(coef[2 * t + 1], power, coef[2 * t]) : coef[2 * t];
-    power = power * power;
-  }
-  const L tail = u_hi * s * coef[0];
+  constexpr bool wide = std::numeric_limits<R>::digits > 53;
+  const auto coef = [](int t) { return L(R(t % 2 ? 1 : -1) / R(2 * t + 3)); };
+  const auto pair = [&](int t, const L& x) { return O::fma(coef(t + 1), x, coef(t)); };
+  const L s = u_hi * u_hi, s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
+  const L p0 = O::fma(pair(2, s), s2, pair(0, s)), p4 = O::fma(pair(6, s), s2, pair(4, s));
+  const L p8 = wide ? O::fma(pair(10, s), s2, pair(8, s)) : pair(8, s);
+  const L tail = u_hi * s * O::fma(p8, s8, O::fma(p4, s4, p0));
 
   // θ' = atan c + atan u, then the octant: θ = sign(y) (K ± θ').
   L t_hi, t_lo;
   lane_fast_two_sum<L>(a_hi, u_hi, t_hi, t_lo);  // |atan c| >= |u| unless c = 0
   t_lo = t_lo + (a_lo + (u_lo + tail));
   const auto flip = O::lor(O::land(swap, O::lnot(neg_x)), O::land(O::lnot(swap), neg_x));
-  t_hi = O::select(flip, -t_hi, t_hi);
-  t_lo = O::select(flip, -t_lo, t_lo);
+  t_hi = blend<L>(flip, -t_hi, t_hi);
+  t_lo = blend<L>(flip, -t_lo, t_lo);
   const Compensated<L> half_pi = constant_pair<L>(0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54);
   const Compensated<L> pi = constant_pair<L>(0x1.921fb54442d18p+1, 0x1.1a62633145c07p-53);
-  const L k_hi = O::select(swap, half_pi.hi, O::select(neg_x, pi.hi, L(0)));
-  const L k_lo = O::select(swap, half_pi.lo, O::select(neg_x, pi.lo, L(0)));
+  const L k_hi = blend<L>(swap, half_pi.hi, blend<L>(neg_x, pi.hi, L(0)));
+  const L k_lo = blend<L>(swap, half_pi.lo, blend<L>(neg_x, pi.lo, L(0)));
   L r_hi, r_lo;
   lane_fast_two_sum<L>(k_hi, t_hi, r_hi, r_lo);  // K >= π/2 > |θ'| unless K = 0
   r_lo = r_lo + (k_lo + t_lo);
-  return {O::select(neg_y, -r_hi, r_hi), O::select(neg_y, -r_lo, r_lo)};
+  return {blend<L>(neg_y, -r_hi, r_hi), blend<L>(neg_y, -r_lo, r_lo)};
 }
 
 /// atan2 of plain values (no low parts), compensated as above.
