@@ -32,9 +32,10 @@ using lane_real_t = typename lane_real<L>::type;
 template <typename L>
 using lane_mask_t = typename lane_ops<L>::mask;
 
-/// m ? a : b, lane by lane: lane_ops<L>::select, except for a double, where the compilers turn
-/// the plain conditional into a jump (about 15 of them in atan2_compensated, which mispredict
-/// on data-dependent regimes and cost more than the arithmetic); there it is a bit blend.
+/// m ? a : b, lane by lane, for a condition that depends on the data (an octant, a sign):
+/// lane_ops<L>::select, except for a double, where compilers turn the plain conditional into
+/// a jump that mispredicts on such conditions and costs more than the arithmetic; there it is
+/// a bit blend. Rare conditions (the lock, −π) use lane_ops<L>::select directly.
 template <typename L>
 L blend(const lane_mask_t<L>& m, const L& a, const L& b) {
   if constexpr (std::is_same_v<L, double>) {
@@ -74,18 +75,19 @@ Compensated<L> constant_pair(double h, double l) {
 /// rotkit::wrap_to_pi takes any finite angle).
 template <typename L>
 L reduce_to_pi(L a) {
+  using O = lane_ops<L>;
   using R = lane_real_t<L>;
   const L hi(pi_hi<R>()), two_hi(2 * pi_hi<R>()), two_lo(2 * pi_lo<R>());
-  a = blend<L>(hi < a, (a - two_hi) - two_lo, blend<L>(a < -hi, (a + two_hi) + two_lo, a));
+  a = O::select(hi < a, (a - two_hi) - two_lo, O::select(a < -hi, (a + two_hi) + two_lo, a));
   // atan2(-0, -1) = -pi (rounded); the canonical range is (-pi, pi], so report +pi.
-  return blend<L>(a == -hi, -a, a) + L(0);  // and +0 rather than −0
+  return O::select(a == -hi, -a, a) + L(0);  // and +0 rather than −0
 }
 
 /// An angle in [−π, π] (an atan2) made canonical: −π (rounded) reported as +π, −0 as +0.
 template <typename L>
 L canonical_pi(const L& a) {
   using R = lane_real_t<L>;
-  return blend<L>(a == L(-pi_hi<R>()), -a, a) + L(0);
+  return lane_ops<L>::select(a == L(-pi_hi<R>()), -a, a) + L(0);
 }
 
 /// Any finite angle modulo 2π in (−π, π]: unchanged in range (+0 for −0), otherwise
@@ -96,7 +98,7 @@ L wrap_angle(const L& a) {
   using R = lane_real_t<L>;
   const auto in_range = O::land(L(-pi_hi<R>()) < a, a <= L(pi_hi<R>()));
   if (O::all(in_range)) return a + L(0);
-  return blend<L>(in_range, a + L(0), reduce_to_pi<L>(O::atan2(O::sin(a), O::cos(a))));
+  return O::select(in_range, a + L(0), reduce_to_pi<L>(O::atan2(O::sin(a), O::cos(a))));
 }
 
 /// a + π in (−π, π] for a in (−π, π], compensated: a − π for a > 0, a + π otherwise, both
@@ -141,30 +143,37 @@ Compensated<L> atan2_compensated(const Compensated<L>& y, const Compensated<L>& 
   using O = lane_ops<L>;
   using R = lane_real_t<L>;
   const auto neg_y = y.hi < L(0), neg_x = x.hi < L(0);
-  const L ay_hi = blend<L>(neg_y, -y.hi, y.hi), ay_lo = blend<L>(neg_y, -y.lo, y.lo);
-  const L ax_hi = blend<L>(neg_x, -x.hi, x.hi), ax_lo = blend<L>(neg_x, -x.lo, x.lo);
+  const L sign_y = blend<L>(neg_y, L(-1), L(1)), sign_x = blend<L>(neg_x, L(-1), L(1));
+  const L ay_hi = sign_y * y.hi, ay_lo = sign_y * y.lo, ax_hi = sign_x * x.hi, ax_lo = sign_x * x.lo;
   const auto swap = ax_hi < ay_hi;
   const L n_hi = blend<L>(swap, ax_hi, ay_hi), n_lo = blend<L>(swap, ax_lo, ay_lo);
-  L m_hi = blend<L>(swap, ay_hi, ax_hi);
+  const L m_max = blend<L>(swap, ay_hi, ax_hi);
+  const L m_hi = O::select(m_max == L(0), L(1), m_max);  // atan2(0, 0): n = 0, any m > 0 gives 0
   const L m_lo = blend<L>(swap, ay_lo, ax_lo);
-  m_hi = blend<L>(m_hi == L(0), L(1), m_hi);  // atan2(0, 0): n = 0, any m > 0 gives 0
 
   // The anchor c for n/m in (1/8, 3/8] (c = 1/4), (3/8, 23/32] (1/2), (23/32, 1] (1); else 0.
-  static constexpr double anchor[3] = {0.25, 0.5, 1.0}, above_ratio[3] = {0.125, 0.375, 0.71875};
-  static constexpr double atan_anchor[3][2] = {{0x1.f5b75f92c80ddp-3, 0x1.8ab6e3cf7afbdp-57},
+  static constexpr double anchor[4] = {0, 0.25, 0.5, 1.0}, above_ratio[3] = {0.125, 0.375, 0.71875};
+  static constexpr double atan_anchor[4][2] = {{0, 0},
+                                               {0x1.f5b75f92c80ddp-3, 0x1.8ab6e3cf7afbdp-57},
                                                {0x1.dac670561bb4fp-2, 0x1.a2b7f222f65e2p-56},
                                                {0x1.921fb54442d18p-1, 0x1.1a62633145c07p-55}};
-  L c(0), a_hi(0), a_lo(0);
-  const auto take_anchor_if_above = [&](int k) {
-    const auto above = L(R(above_ratio[k])) * m_hi < n_hi;
-    const Compensated<L> a = constant_pair<L>(atan_anchor[k][0], atan_anchor[k][1]);
-    c = blend<L>(above, L(R(anchor[k])), c);
-    a_hi = blend<L>(above, a.hi, a_hi);
-    a_lo = blend<L>(above, a.lo, a_lo);
-  };
-  take_anchor_if_above(0);
-  take_anchor_if_above(1);
-  take_anchor_if_above(2);
+  L c, a_hi, a_lo;
+  if constexpr (std::is_same_v<L, double>) {  // one element: an index, no blends
+    const int k = int(above_ratio[0] * m_hi < n_hi) + int(above_ratio[1] * m_hi < n_hi) +
+                  int(above_ratio[2] * m_hi < n_hi);
+    c = anchor[k];
+    a_hi = atan_anchor[k][0];
+    a_lo = atan_anchor[k][1];
+  } else {
+    c = L(0), a_hi = L(0), a_lo = L(0);
+    for (int k = 1; k <= 3; ++k) {
+      const auto above = L(R(above_ratio[k - 1])) * m_hi < n_hi;
+      const Compensated<L> a = constant_pair<L>(atan_anchor[k][0], atan_anchor[k][1]);
+      c = blend<L>(above, L(R(anchor[k])), c);
+      a_hi = blend<L>(above, a.hi, a_hi);
+      a_lo = blend<L>(above, a.lo, a_lo);
+    }
+  }
 
   // u = (n − c m) / (m + c n) = tan(θ' − atan c), double-double.
   const L num_hi = n_hi - c * m_hi;  // exact: c·m exact, then Sterbenz
@@ -195,8 +204,9 @@ Compensated<L> atan2_compensated(const Compensated<L>& y, const Compensated<L>& 
   lane_fast_two_sum<L>(a_hi, u_hi, t_hi, t_lo);  // |atan c| >= |u| unless c = 0
   t_lo = t_lo + (a_lo + (u_lo + tail));
   const auto flip = O::lor(O::land(swap, O::lnot(neg_x)), O::land(O::lnot(swap), neg_x));
-  t_hi = blend<L>(flip, -t_hi, t_hi);
-  t_lo = blend<L>(flip, -t_lo, t_lo);
+  const L sign_t = blend<L>(flip, L(-1), L(1));
+  t_hi = sign_t * t_hi;
+  t_lo = sign_t * t_lo;
   const Compensated<L> half_pi = constant_pair<L>(0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54);
   const Compensated<L> pi = constant_pair<L>(0x1.921fb54442d18p+1, 0x1.1a62633145c07p-53);
   const L k_hi = blend<L>(swap, half_pi.hi, blend<L>(neg_x, pi.hi, L(0)));
@@ -204,7 +214,7 @@ Compensated<L> atan2_compensated(const Compensated<L>& y, const Compensated<L>& 
   L r_hi, r_lo;
   lane_fast_two_sum<L>(k_hi, t_hi, r_hi, r_lo);  // K >= π/2 > |θ'| unless K = 0
   r_lo = r_lo + (k_lo + t_lo);
-  return {blend<L>(neg_y, -r_hi, r_hi), blend<L>(neg_y, -r_lo, r_lo)};
+  return {sign_y * r_hi, sign_y * r_lo};
 }
 
 /// atan2 of plain values (no low parts), compensated as above.

@@ -143,10 +143,11 @@ EulerResult<L> euler_lock_solution(const IntrinsicAxes& ax, bool zero_first, con
 /// `locked` where the mask is set, `free` elsewhere.
 template <typename L>
 EulerResult<L> blend_solutions(const lane_mask_t<L>& lock, const EulerResult<L>& locked, const EulerResult<L>& free) {
+  using O = lane_ops<L>;
   EulerResult<L> out;
   for (int n = 0; n < 3; ++n) {
-    out.angles[n] = blend<L>(lock, locked.angles[n], free.angles[n]);
-    out.alternate[n] = blend<L>(lock, locked.alternate[n], free.alternate[n]);
+    out.angles[n] = O::select(lock, locked.angles[n], free.angles[n]);
+    out.alternate[n] = O::select(lock, locked.alternate[n], free.alternate[n]);
   }
   out.gimbal_lock = lock;
   return out;
@@ -290,7 +291,7 @@ Compensated<L> sqrt_c(const Compensated<L>& a) {
   r.hi = O::sqrt(a.hi);
   L p, e;
   O::two_prod(r.hi, r.hi, p, e);
-  const L twice = blend<L>(r.hi == L(0), L(1), r.hi + r.hi);
+  const L twice = O::select(r.hi == L(0), L(1), r.hi + r.hi);
   r.lo = (((a.hi - p) - e) + a.lo) / twice;  // a.hi − p exact (p within an ulp of a.hi)
   return r;
 }
@@ -331,7 +332,7 @@ EulerResult<L> euler_from_matrix(const Mat3<L>& M, const IntrinsicAxes& ax, bool
   const L beta = rounded(beta_c) + L(0);
   const auto lock = lock_measure.hi <= L(lock_tol);
   // At the lock α = 0 and γ comes from the residual with it (sincos(0) = (0, 1) exactly).
-  const L alpha = blend<L>(lock, L(0), canonical_pi(rounded(alpha_c)));
+  const L alpha = O::select(lock, L(0), canonical_pi(rounded(alpha_c)));
   L sa, ca;
   O::sincos(alpha, sa, ca);
   // γ from row j of R_i(α)ᵀ R (docs/derivations.md).
@@ -403,7 +404,7 @@ EulerResult<L> euler_from_quat(const Vec4<L>& q, const IntrinsicAxes& ax, bool z
     const Compensated<L> ab = twice_c(mul_c(a, b)), cd = twice_c(mul_c(c, d));
     const Compensated<L> p2_re = sum_c(aa, neg_c(bb)), q2_re = sum_c(cc, neg_c(dd));
     const auto pick = [&](const L& locked_near_zero, const L& locked_near_pi, const L& free) {
-      return blend<L>(lock, blend<L>(near_zero, locked_near_zero, locked_near_pi), free);
+      return O::select(lock, O::select(near_zero, locked_near_zero, locked_near_pi), free);
     };
     re1 = {pick(p2_re.hi, q2_re.hi, re1.hi), pick(p2_re.lo, q2_re.lo, re1.lo)};
     im1 = {pick(ab.hi, cd.hi, im1.hi), pick(ab.lo, cd.lo, im1.lo)};
@@ -414,7 +415,7 @@ EulerResult<L> euler_from_quat(const Vec4<L>& q, const IntrinsicAxes& ax, bool z
   EulerResult<L> out = euler_solution<L>(ax, alpha, beta, third(gamma_p));
   if (O::any(lock)) {
     const L free_angle = alpha;
-    const L gamma_if_alpha0 = third(blend<L>(near_zero, free_angle, canonical_pi(-free_angle)));
+    const L gamma_if_alpha0 = third(O::select(near_zero, free_angle, canonical_pi(-free_angle)));
     out = blend_solutions<L>(lock, euler_lock_solution<L>(ax, zero_first, beta, gamma_if_alpha0, free_angle), out);
   }
   return out;
@@ -433,10 +434,10 @@ L euler_lock_distance(bool proper, const L& middle) {
   using R = lane_real_t<L>;
   const L ab = O::abs(wrap_angle<L>(middle));
   const auto below = ab <= L(pi_hi<R>() / 2);
-  if (proper) return blend<L>(below, ab, quarter_turns_minus<L>(2, ab));
+  if (proper) return O::select(below, ab, quarter_turns_minus<L>(2, ab));
   // Beyond π/2: ab − π/2 = (ab − hi/2) − lo/2, the first difference exact (Sterbenz), so the
   // distance keeps its relative accuracy on this side of the lock too.
-  return blend<L>(below, quarter_turns_minus<L>(1, ab), (ab - L(pi_hi<R>() / 2)) - L(pi_lo<R>() / 2));
+  return O::select(below, quarter_turns_minus<L>(1, ab), (ab - L(pi_hi<R>() / 2)) - L(pi_lo<R>() / 2));
 }
 
 }  // namespace rotkit::detail
