@@ -63,6 +63,30 @@ TEST(Kernels, EulerLockEndingAppliesThePolicyOnce) {
   EXPECT_EQ(first.alternate, third.angles);
 }
 
+// atan2_compensated carries its result as hi + lo; rounded once it is within half an ulp plus
+// ~2^-60 rad of atan2 (checked against x87 long double where it is wider than double), in
+// every octant and at the anchors' switches, and gives the canonical +π for (±0, x < 0).
+TEST(Kernels, CompensatedAtan2IsWithinHalfAnUlp) {
+  const double ys[] = {0.0, 1e-300, 1e-17, 0.124, 0.125, 0.1251, 0.375, 0.71875, 0.7, 0.999999, 1.0, 3.7, 1e10};
+  for (double y0 : ys)
+    for (double x0 : {1.0, 0.5, 0.3, 1e-5}) {
+      for (int sy : {1, -1})
+        for (int sx : {1, -1})
+          for (int swap = 0; swap < 2; ++swap) {
+            const double y = sy * (swap ? x0 : y0), x = sx * (swap ? y0 : x0);
+            const double got = d::rounded(d::atan2_compensated<double>(y, x));
+            if (y == 0 && x < 0) {
+              EXPECT_EQ(got, pi<double>());
+              continue;
+            }
+            if (std::numeric_limits<long double>::digits <= 53) continue;
+            const long double exact = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+            const long double half_ulp = std::fabs(std::nextafter(got, 10.0) - got) / 2;
+            EXPECT_LE(std::fabs(static_cast<long double>(got) - exact), half_ulp + 0x1p-60L) << y << " " << x;
+          }
+    }
+}
+
 TEST(Kernels, AxisRotationsAgreeBetweenMatrixAndQuaternion) {
   for (int axis = 0; axis < 3; ++axis) {
     const double t = 0.3 + axis;

@@ -310,8 +310,11 @@ Compensated<L> hypot_c(const L& x, const L& y) {
 /// residual rotation R_i(α)ᵀ R (one sincos of the rounded α, so γ absorbs α's rounding and
 /// the rotation is reproduced). Near the lock the entries that give β's distance from it are
 /// small and exact to their own rounding, so β is within ~0.5 ulp there; at the lock α = 0
-/// (or γ = 0) and the other outer angle comes from the residual. Plain double arithmetic for
-/// the arguments is enough: the rounding of the entries themselves (the input) dominates.
+/// (or γ = 0) and the other outer angle comes from the residual. The sin (cos) of β is a
+/// compensated √ of two squares: rounded, it would move β by up to 0.4 ulp where |sin 2β| ≈ 1,
+/// which rounds E→R→E middle angles to the wrong neighbour (measured: 2.2e-16 rad misses);
+/// the α and γ arguments are plain products, their ~1 ulp direction error staying within the
+/// outer-angle and rotation targets (the rounding of the input entries dominates there).
 template <typename L>
 EulerResult<L> euler_from_matrix(const Mat3<L>& M, const IntrinsicAxes& ax, bool zero_first, lane_real_t<L> lock_tol) {
   using O = lane_ops<L>;
