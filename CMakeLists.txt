@@ -7,7 +7,8 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # ---------------------------------------------------------------------------------------------
-# The library: header-only, C++17, on Eigen 3.4.
+# The library: the scalar core is header-only, C++17, on Eigen 3.4; the batch engine
+# (rotkit/batch.hpp, src/batch/) is compiled and linked through the same target.
 add_library(rotkit INTERFACE)
 add_library(rotkit::rotkit ALIAS rotkit)
 target_include_directories(rotkit INTERFACE
@@ -39,11 +40,19 @@ option(ROTKIT_SANITIZE "Build our targets with AddressSanitizer and UndefinedBeh
 # Warnings are errors in our own code (never exported to users).
 add_library(rotkit_dev_flags INTERFACE)
 target_compile_options(rotkit_dev_flags INTERFACE -Wall -Wextra -Wpedantic -Werror)
+# The kernels' error analyses are of the expressions as written: no contraction of a·b + c into
+# an FMA behind their back (g++ and clang contract by default wherever FMA exists), so the
+# batch engine's tiers and the scalar API round identically and the tests see what users of a
+# portable build get. (kernels/lane.hpp: exact products are explicit, via two_prod.)
+target_compile_options(rotkit_dev_flags INTERFACE -ffp-contract=off)
 if(ROTKIT_SANITIZE)
   target_compile_options(rotkit_dev_flags INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(rotkit_dev_flags INTERFACE -fsanitize=address,undefined)
 endif()
+
+add_subdirectory(src/batch)
+target_link_libraries(rotkit INTERFACE rotkit_batch)
 
 if(ROTKIT_BUILD_TESTS)
   enable_testing()
