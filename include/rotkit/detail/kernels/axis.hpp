@@ -8,19 +8,21 @@
 
 #include <cmath>
 
+#include "lane.hpp"
 #include "types.hpp"
 
 namespace rotkit::detail {
 
-/// The matrix of the rotation by θ about coordinate axis `axis`.
-template <typename T>
-Mat3<T> axis_matrix(int axis, const T& theta) {
-  using std::cos;
-  using std::sin;
-  const T c = cos(theta), s = sin(theta);
+/// The matrix of the rotation by θ about coordinate axis `axis` (any lane type, lane.hpp).
+template <typename L>
+Mat3<L> axis_matrix(int axis, const L& theta) {
+  L s, c;
+  lane_ops<L>::sincos(theta, s, c);
   const int j = (axis + 1) % 3, k = (axis + 2) % 3;
-  Mat3<T> M = Mat3<T>::Zero();
-  M(axis, axis) = T(1);
+  Mat3<L> M;
+  for (int r = 0; r < 3; ++r)
+    for (int q = 0; q < 3; ++q) M(r, q) = L(0);
+  M(axis, axis) = L(1);
   M(j, j) = c;
   M(k, k) = c;
   M(j, k) = -s;
@@ -29,13 +31,13 @@ Mat3<T> axis_matrix(int axis, const T& theta) {
 }
 
 /// The unit quaternion (w, x, y, z) of the rotation by θ about coordinate axis `axis`.
-template <typename T>
-Vec4<T> axis_quat(int axis, const T& theta) {
-  using std::cos;
-  using std::sin;
-  Vec4<T> c(cos(theta / 2), T(0), T(0), T(0));
-  c[1 + axis] = sin(theta / 2);
-  return c;
+template <typename L>
+Vec4<L> axis_quat(int axis, const L& theta) {
+  L s, c;
+  lane_ops<L>::sincos(theta * L(0.5), s, c);
+  Vec4<L> q(c, L(0), L(0), L(0));
+  q[1 + axis] = s;
+  return q;
 }
 
 /// The unit vector e_axis.

@@ -11,7 +11,8 @@
 //   types.hpp ........... Vec3, Vec4, Mat3
 //   precision.hpp ....... compute<T> / compute_plain<T>: THE precision mechanism (below)
 //   norm.hpp ............ overflow-safe norms and normalization (one scaling rule)
-//   angle.hpp ........... reduction of an angle to (−π, π], quarter-turn complements
+//   angle.hpp ........... reduction of an angle to (−π, π], quarter-turn complements, an
+//                         atan2 to ~2^-60 rad (atan2_compensated, for the Euler extractions)
 //   axis.hpp ............ rotation about a coordinate axis (matrix and quaternion)
 //   quaternion.hpp ...... Hamilton product, canonical sign, rotate, angle, exp/log, q <-> R
 //   rotation_vector.hpp . exp/log of SO(3): rotation vector and axis-angle <-> q and R
