@@ -22,14 +22,34 @@ constexpr detail::real_t<T> pi() {
 }
 
 namespace detail {
-/// x · k rounded once: the product is formed in the kernels' working type (compute<T>:
-/// long double for double on x86), so e.g. 90° gives the correctly rounded π/2.
+/// A conversion factor: as a double-length pair (hi + lo, for double) and in long double.
+struct ScaleFactor {
+  double hi, lo;
+  long double wide;
+};
+constexpr ScaleFactor rad_per_deg{0x1.1df46a2529d39p-6, 0x1.5c1d8becdd291p-62,
+                                  3.14159265358979323846264338327950288L / 180.0L};
+constexpr ScaleFactor deg_per_rad{0x1.ca5dc1a63c1f8p+5, -0x1.1e7ab456405f9p-49,
+                                  180.0L / 3.14159265358979323846264338327950288L};
+
+/// x · k rounded once, e.g. 90° gives the correctly rounded π/2. For a double the product with
+/// the double-length factor is exact to ~2^-100 (TwoProd) before its one rounding; float is
+/// computed in double (compute<T>), long double and jets multiply by the long double factor.
 template <typename T>
-T scale_by(const T& x, long double k) {
-  return compute<T>([k](const auto& v) { return v * static_cast<std::decay_t<decltype(v)>>(k); }, x);
+T scale_by(const T& x, const ScaleFactor& k) {
+  return compute<T>(
+      [k](const auto& v) {
+        using V = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<V, double>) {
+          double p, e;
+          lane_ops<double>::two_prod(v, k.hi, p, e);
+          return p + (e + v * k.lo);
+        } else {
+          return v * static_cast<V>(k.wide);
+        }
+      },
+      x);
 }
-constexpr long double rad_per_deg = 3.14159265358979323846264338327950288L / 180.0L;
-constexpr long double deg_per_rad = 180.0L / 3.14159265358979323846264338327950288L;
 
 /// `deg` reduced modulo 360 into (−360, 360), exactly (fmod is exact; jets keep their
 /// derivative). Angles already in that range are returned unchanged.
