@@ -35,6 +35,10 @@ struct sleef_fns<xsimd::avx512f> {
   static reg cos(reg x) { return Sleef_cosd8_u10avx512f(x); }
   static Sleef___m512d_2 sincos(reg x) { return Sleef_sincosd8_u10avx512f(x); }
   static reg atan2(reg y, reg x) { return Sleef_atan2d8_u10avx512f(y, x); }
+  // xsimd 8.1 has no fused fma/fms for avx512f (it falls back to x·y ± z, which would make
+  // two_prod's error term 0): the intrinsics directly.
+  static reg fma(reg a, reg b, reg c) { return _mm512_fmadd_pd(a, b, c); }
+  static reg fms(reg a, reg b, reg c) { return _mm512_fmsub_pd(a, b, c); }
   static constexpr bool fused = true;
 };
 #endif
@@ -46,6 +50,8 @@ struct sleef_fns<xsimd::fma3<xsimd::avx2>> {
   static reg cos(reg x) { return Sleef_cosd4_u10avx2(x); }
   static Sleef___m256d_2 sincos(reg x) { return Sleef_sincosd4_u10avx2(x); }
   static reg atan2(reg y, reg x) { return Sleef_atan2d4_u10avx2(y, x); }
+  static reg fma(reg a, reg b, reg c) { return _mm256_fmadd_pd(a, b, c); }
+  static reg fms(reg a, reg b, reg c) { return _mm256_fmsub_pd(a, b, c); }
   static constexpr bool fused = true;
 };
 #endif
@@ -89,7 +95,7 @@ struct lane_ops<xsimd::batch<double, A>> {
   static void two_prod(const L& a, const L& b, L& p, L& e) {
     p = a * b;
     if constexpr (fns::fused) {
-      e = xsimd::fms(a, b, p);  // a·b − p, one fused instruction
+      e = L(fns::fms(a, b, p));  // a·b − p, one fused instruction
     } else {
       const L split(134217729.0);  // 2^27 + 1: Veltkamp's split into 26-bit halves
       const L ca = split * a, cb = split * b;
@@ -99,7 +105,7 @@ struct lane_ops<xsimd::batch<double, A>> {
   }
   static L fma(const L& a, const L& b, const L& c) {
     if constexpr (fns::fused) {
-      return xsimd::fma(a, b, c);
+      return L(fns::fma(a, b, c));
     } else {
       return a * b + c;
     }
