@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "../numeric.hpp"
+#include "angle.hpp"  // lane_real_t
 #include "lane.hpp"
 #include "types.hpp"
 
@@ -29,19 +30,6 @@
 #endif
 
 namespace rotkit::detail {
-
-/// The built-in floating-point type of a lane's elements: real_t for scalars (jets included),
-/// the element type of a SIMD batch.
-template <typename L, typename Enable = void>
-struct lane_real {
-  using type = real_t<L>;
-};
-template <typename L>
-struct lane_real<L, std::enable_if_t<(lane_ops<L>::width > 1)>> {
-  using type = typename L::value_type;
-};
-template <typename L>
-using lane_real_t = typename lane_real<L>::type;
 
 /// 2^k as a constant expression (k within the type's range).
 template <typename R>
