@@ -688,7 +688,7 @@ class Gen {
     const double limit = detail::rotation_vector_length_limit<double>();
     for (double l : {0.999 * limit, 1.001 * limit})
       h.push_back(vec(Vector3d(1, 1, 1).normalized() * l, "|r| = " + ref::shortest(l) + " (the limit × 0.999/1.001)", -1));
-    h.push_back(vec(axis() * 1e16, "|r| = 1e16", overflow));
+    h.push_back(vec(axis() * 1e23, "|r| = 1e23", overflow));
     h.push_back(vec(axis() * 1e300, "|r| = 1e300", overflow));
     h.push_back(vec({1e300, 0, 0}, "(1e300, 0, 0): along an axis, the length is exact"));
     h.push_back(vec({0, -DBL_MAX, 0}, "(0, −DBL_MAX, 0)"));

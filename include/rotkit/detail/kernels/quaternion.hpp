@@ -46,14 +46,24 @@ Vec4<T> quat_conjugate(const Vec4<T>& q) {
 }
 
 /// Rotates a vector by a unit quaternion: v + 2w (u × v) + 2 u × (u × v), u = (x, y, z).
-/// Lane-generic, branch-free, plain arithmetic (18 multiplications; the cross products
-/// written out in Eigen's order, so scalar results are those of u.cross(v)).
+/// Lane-generic, plain arithmetic (18 multiplications; the cross products written out in
+/// Eigen's order, so scalar results are those of u.cross(v)). The intermediates reach ~5|v|,
+/// so points with a component beyond 2^1019 are rotated scaled by 2^-4 and scaled back (both
+/// exact): the result is finite whenever the rotated point is (1e308 components gave Inf).
 template <typename T>
 ROTKIT_KERNEL_INLINE Vec3<T> quat_rotate(const Vec4<T>& q, const Vec3<T>& v) {
-  const T ux = q[1], uy = q[2], uz = q[3];
-  const T tx = T(2) * (uy * v[2] - uz * v[1]), ty = T(2) * (uz * v[0] - ux * v[2]), tz = T(2) * (ux * v[1] - uy * v[0]);
-  return Vec3<T>(v[0] + q[0] * tx + (uy * tz - uz * ty), v[1] + q[0] * ty + (uz * tx - ux * tz),
-                 v[2] + q[0] * tz + (ux * ty - uy * tx));
+  using O = lane_ops<T>;
+  const auto rotate = [&q](const T& vx, const T& vy, const T& vz) {
+    const T ux = q[1], uy = q[2], uz = q[3];
+    const T tx = T(2) * (uy * vz - uz * vy), ty = T(2) * (uz * vx - ux * vz), tz = T(2) * (ux * vy - uy * vx);
+    return Vec3<T>(vx + q[0] * tx + (uy * tz - uz * ty), vy + q[0] * ty + (uz * tx - ux * tz),
+                   vz + q[0] * tz + (ux * ty - uy * tx));
+  };
+  const auto huge = max_abs3(v[0], v[1], v[2]) > T(0x1p1019);
+  if (!O::any(huge)) return rotate(v[0], v[1], v[2]);
+  const T down = O::select(huge, T(0x1p-4), T(1)), up = O::select(huge, T(0x1p4), T(1));
+  const Vec3<T> r = rotate(v[0] * down, v[1] * down, v[2] * down);
+  return Vec3<T>(r[0] * up, r[1] * up, r[2] * up);
 }
 
 /// No input of the product or of rotate needs the scalar path.

@@ -11,15 +11,13 @@
 namespace rotkit::detail {
 
 /// Does the shorter arc from q0 to q1 pass through −q1 (q0 · q1 < 0)? Decided in the caller's
-/// scalar, before widening, so that the arc does not depend on the working type.
-/// slerp_flips_lanes is the same test on lanes (a mask).
+/// scalar, before widening, so that the arc does not depend on the working type; the dot
+/// product in one written-out order, (w0w1 + x0x1) + (y0y1 + z0z1), so that the scalar API and
+/// the batch engine's lanes take the same arc where q0 · q1 is within rounding of 0 (distance
+/// π, where both arcs are shortest). Lane-generic (a mask; bool for scalars).
 template <typename T>
-auto slerp_flips(const Vec4<T>& q0, const Vec4<T>& q1) {
-  return value_of(q0.dot(q1)) < 0;
-}
-template <typename L>
-auto slerp_flips_lanes(const Vec4<L>& q0, const Vec4<L>& q1) {
-  return (q0[0] * q1[0] + q0[1] * q1[1]) + (q0[2] * q1[2] + q0[3] * q1[3]) < L(0);
+ROTKIT_KERNEL_INLINE auto slerp_flips(const Vec4<T>& q0, const Vec4<T>& q1) {
+  return (q0[0] * q1[0] + q0[1] * q1[1]) + (q0[2] * q1[2] + q0[3] * q1[3]) < T(0);
 }
 
 /// The slerp result and the tangent t · log(q0* ⊗ q1) it was formed from (the caller checks
