@@ -25,24 +25,8 @@ endif()
 target_compile_definitions(rotkit_accuracy PRIVATE
   ROTKIT_ACCURACY_PY="${CMAKE_CURRENT_SOURCE_DIR}/peers_py.py")
 
-# Peers: each one only if found.
-find_package(orocos_kdl QUIET)
-if(orocos_kdl_FOUND)
-  target_include_directories(rotkit_accuracy SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(rotkit_accuracy PRIVATE ${orocos_kdl_LIBRARIES})
-  target_compile_definitions(rotkit_accuracy PRIVATE ROTKIT_ACC_HAVE_KDL)
-endif()
-find_package(Ceres QUIET)
-if(Ceres_FOUND)
-  target_link_libraries(rotkit_accuracy PRIVATE Ceres::ceres)
-  target_compile_definitions(rotkit_accuracy PRIVATE ROTKIT_ACC_HAVE_CERES)
-endif()
-find_path(ROTKIT_GLM_INCLUDE_DIR glm/gtc/quaternion.hpp)
-if(ROTKIT_GLM_INCLUDE_DIR)
-  target_include_directories(rotkit_accuracy SYSTEM PRIVATE ${ROTKIT_GLM_INCLUDE_DIR})
-  target_compile_definitions(rotkit_accuracy PRIVATE ROTKIT_ACC_HAVE_GLM)
-endif()
-message(STATUS "rotkit_accuracy peers: Eigen KDL=${orocos_kdl_FOUND} Ceres=${Ceres_FOUND} GLM=${ROTKIT_GLM_INCLUDE_DIR}")
+# Peers: each one only if found (bench/CMakeLists.txt).
+rotkit_link_peers(rotkit_accuracy ROTKIT_ACC)
 
 # The test suite runs the same checks on fewer samples (2000 per family): exit 1 = a miss.
 add_test(NAME accuracy_quick COMMAND rotkit_accuracy --quick)
