@@ -25,3 +25,4 @@ function(rotkit_link_peers target prefix)
 endfunction()
 
 add_subdirectory(accuracy)
+add_subdirectory(speed)
