@@ -17,3 +17,10 @@ target_compile_definitions(rotkit_speed PRIVATE ROTKIT_SPEED_CXX_FLAGS="${ROTKIT
 # Peers: each one only if found, mapped as in the accuracy report (bench/CMakeLists.txt).
 rotkit_link_peers(rotkit_speed ROTKIT_SPEED)
 
+# The pipeline once at N = 1000 (bench/speed/smoke.cmake): it checks every variant's output
+# and that the scripts still read it, not the speed.
+set(ROTKIT_SPEED_PYTHON /usr/bin/python3 CACHE FILEPATH "Python for scipy_bench.py and make_table.py")
+add_test(NAME bench_speed_smoke
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:rotkit_speed> -DPYTHON=${ROTKIT_SPEED_PYTHON}
+                 -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)

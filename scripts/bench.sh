@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The speed benchmark of issue 9 (bench/README.md, "speed/"): builds rotkit_speed (Release),
+# runs it pinned with taskset (CPU 0; the 2-thread batch variant on CPUs 0 and 1), runs the
+# scipy column, and writes the markdown table.
+#
+#   bash scripts/bench.sh [--native] [--n N] [--repetitions R] [--statistic min|median] [--out FILE]
+#
+#   --native         build with -O2 -march=native in build/bench-native (default: the portable
+#                    -O2, no -march, in build/bench)
+#   --n N            elements per array (default 1000000, or ROTKIT_BENCH_N)
+#   --repetitions R  runs of each benchmark (default 5)
+#   --statistic S    what the table reports over the repetitions: min (default) or median
+#   --out FILE       the table (default bench-table.md); the raw JSON stays in <build>/bench/speed/results
+#
+# Exits 1 when a benchmark failed (its output was not the reference rotation); the table is
+# written anyway and lists the failures.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+native=0 n=${ROTKIT_BENCH_N:-1000000} reps=5 stat=min out=bench-table.md
+while (($#)); do
+  case "$1" in
+    --native) native=1 ;;
+    --n) n=$2; shift ;;
+    --n=*) n=${1#--n=} ;;
+    --repetitions) reps=$2; shift ;;
+    --repetitions=*) reps=${1#--repetitions=} ;;
+    --statistic) stat=$2; shift ;;
+    --statistic=*) stat=${1#--statistic=} ;;
+    --out) out=$2; shift ;;
+    --out=*) out=${1#--out=} ;;
+    -h | --help) sed -n '2,17p' "$0"; exit 0 ;;
+    *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+if ((native)); then
+  build=build/bench-native flags="-O2 -march=native -DNDEBUG"
+else
+  build=build/bench flags="-O2 -DNDEBUG"
+fi
+# Only the benchmark is built (the machine may be shared: low priority, at most 2 jobs).
+nice -n 10 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$flags" \
+  -DROTKIT_BUILD_TESTS=OFF -DROTKIT_BUILD_TOOLS=OFF -DROTKIT_BUILD_EXAMPLES=OFF >/dev/null
+nice -n 10 cmake --build "$build" --target rotkit_speed -j2
+exe=$build/bench/speed/rotkit_speed
+results=$build/bench/speed/results
+mkdir -p "$results"
+rm -f "$results"/*.json
+
+status=0
+common=(--n="$n" --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true
+        --benchmark_out_format=json)
+# Single-threaded variants on one core; the threaded batch variant needs the second one.
+taskset -c 0 "$exe" "${common[@]}" --benchmark_filter=-_threads --benchmark_out="$results/single.json" || status=1
+taskset -c 0,1 "$exe" "${common[@]}" --benchmark_filter=_threads --benchmark_out="$results/threads.json" || status=1
+OPENBLAS_NUM_THREADS=1 taskset -c 0 /usr/bin/python3 bench/speed/scipy_bench.py --n "$n" --repetitions "$reps" \
+  --out "$results/scipy.json" || status=1
+/usr/bin/python3 bench/speed/make_table.py --statistic "$stat" --out "$out" \
+  --note "pinned: taskset -c 0 (single-threaded variants, scipy), taskset -c 0,1 (rotkit batch 2 thr); load average at start: $(cut -d' ' -f1-3 /proc/loadavg)" \
+  "$results"/*.json
+echo "bench.sh: table written to $out"
+exit $status
