@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev                                    # the library's one dependency
   libcli11-dev                                     # the rotkit CLI's argument parser
   libgtest-dev librapidcheck-dev                   # unit and property tests
+  libbenchmark-dev                                 # the speed benchmark (bench/speed, Google Benchmark)
   python3                                          # the CLI tests (standard library only)
 )
 # --peers: the other libraries the accuracy report compares against (optional: the report
