@@ -162,7 +162,7 @@ class Workload {
   /// The arrays, with the output set to NaN (nothing a previous variant wrote survives);
   /// with `scratch`, also the copy baseline's destination buffer.
   Arrays prepare(bool scratch);
-  /// Empty when every output element is the reference rotation (within 1e-9), else a
+  /// Empty when every output element is the reference rotation (within 1e-6), else a
   /// message naming the first element that is not. For the copy baseline: the copy is exact.
   std::string check(const Case& c) const;
 

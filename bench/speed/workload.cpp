@@ -16,10 +16,10 @@ namespace rotkit_speed {
 namespace {
 
 constexpr std::uint64_t seed = 20261217;
-/// Largest accepted distance between a variant's output and the reference: far above the
-/// peers' rounding differences (≤ ~1e-15, docs/accuracy.md, a little more near gimbal lock
-/// for the asin-based peers), far below any mapping error (order 1).
-constexpr double tolerance = 1e-9;
+/// Largest accepted distance between a variant's output and the reference: above the peers'
+/// own errors (≤ ~1e-15 for most, docs/accuracy.md; up to ~1e-7 for KDL's GetRot near
+/// θ = π), far below any mapping error (a wrong order, sign or convention: order 1e-1 to 1).
+constexpr double tolerance = 1e-6;
 
 /// Rounds a count of doubles up to a multiple of 8, so each array starts on 64 bytes.
 std::size_t aligned(std::size_t doubles) { return (doubles + 7) / 8 * 8; }
@@ -106,14 +106,15 @@ double distance(Kind k, const double* a, const double* b) {
   return 0;
 }
 
-std::string format(const double* v, std::size_t w) {
-  std::string s = "[";
+std::string format(const double* v, std::size_t w, const char* spec = "%.17g") {
+  std::string s = w > 1 ? "[" : "";
   char buf[32];
   for (std::size_t k = 0; k < w; ++k) {
-    std::snprintf(buf, sizeof buf, "%s%.17g", k ? ", " : "", v[k]);
+    if (k) s += ", ";
+    std::snprintf(buf, sizeof buf, spec, v[k]);
     s += buf;
   }
-  return s + "]";
+  return w > 1 ? s + "]" : s;
 }
 
 }  // namespace
@@ -158,7 +159,7 @@ std::string Workload::check(const Case& c) const {
     const double d = distance(k, out + w * i, reference_.data() + w * i);
     if (!(d <= tolerance))
       return "element " + std::to_string(i) + " is " + format(out + w * i, w) + ", rotkit's scalar API gives " +
-             format(reference_.data() + w * i, w) + " (distance " + std::to_string(d) + ")";
+             format(reference_.data() + w * i, w) + " (distance " + format(&d, 1, "%.3g") + ")";
   }
   return "";
 }
