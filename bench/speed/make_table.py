@@ -2,12 +2,15 @@
 """Builds the speed benchmark's markdown table (issue 9) from Google Benchmark JSON files
 (rotkit_speed --benchmark_format=json ...) and scipy_bench.py's JSON. Standard library only.
 
-    make_table.py [--out bench-table.md] [--statistic min|median] [--note TEXT]... FILE.json...
+    make_table.py [--out bench-table.md] [--statistic min|median] [--clock real|cpu] [--note TEXT]... FILE.json...
 
-Cells are ns per element: the benchmark's real time per iteration (all N elements) divided by
-N, taken from the aggregate named by --statistic over the repetitions (default: min, the run
-least disturbed by other processes; with a single repetition, that run). The ratio columns and
-the issue's targets are defined in bench/README.md.
+Cells are ns per element: the benchmark's real (wall-clock) time per iteration (all N
+elements) divided by N, taken from the aggregate named by --statistic over the repetitions
+(default: min, the run least disturbed by other processes; with a single repetition, that
+run). --clock cpu uses the CPU time of the calling thread instead: on a machine shared with
+other jobs it is closer to the uncontended time of the single-threaded variants, and the
+2-thread column (whose work is on other threads) is left out. The ratio columns and the
+issue's targets are defined in bench/README.md.
 """
 import argparse
 import datetime
@@ -73,6 +76,9 @@ def target(ratio, op):
     return None
 
 
+CLOCKS = {"real": "wall-clock (real) time per pass / N",
+          "cpu": "CPU time of the calling thread per pass / N (the 2-thread variant is left out: "
+                 "its work runs on other threads)"}
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
 
@@ -82,11 +88,13 @@ def parse_args():
     p.add_argument("--out", default="bench-table.md", help="markdown file to write (default bench-table.md)")
     p.add_argument("--statistic", choices=["min", "median"], default="min",
                    help="aggregate over the repetitions (default min)")
+    p.add_argument("--clock", choices=["real", "cpu"], default="real",
+                   help="wall-clock time (default) or CPU time of the calling thread")
     p.add_argument("--note", action="append", default=[], help="an extra header line (repeatable)")
     return p.parse_args()
 
 
-def load(files, statistic):
+def load(files, statistic, clock):
     """Merged context, {(op, variant): ns/element}, {(op, variant): error}, set of repetitions."""
     context, cells, errors, reps = {}, {}, {}, set()
     single = {}  # runs without aggregates (one repetition): their iteration rows
@@ -105,9 +113,10 @@ def load(files, statistic):
                 errors[key] = b.get("error_message", "error")
                 continue
             n = float(b.get("n") or context.get("rotkit_n") or 0)
-            if n <= 0:
+            field = clock + "_time"
+            if n <= 0 or field not in b or (clock == "cpu" and key[1] == "rotkit_batch_threads"):
                 continue
-            ns = b["real_time"] * UNIT_NS[b.get("time_unit", "ns")] / n
+            ns = b[field] * UNIT_NS[b.get("time_unit", "ns")] / n
             if b.get("run_type") == "aggregate":
                 if b.get("aggregate_name") == statistic:
                     cells[key] = ns
@@ -135,6 +144,8 @@ def ratio_cell(value, tgt):
     if tgt is None:
         return text
     ok = value >= tgt[1] if tgt[0] == "≥" else value <= tgt[1]
+    if float(text) == tgt[1]:  # two decimals would hide which side of the bound it is on
+        text = f"{value:.3f}"
     return f"{text} {'✓' if ok else '✗'}"
 
 
@@ -155,8 +166,9 @@ def table(context, cells, errors, reps, args):
         f"* machine: {machine()}",
         f"* compiler: {context.get('rotkit_compiler', '?')}; flags: `{context.get('rotkit_cxx_flags', '?')}`",
         f"* N = {context.get('rotkit_n', '?')} elements per array; "
-        f"{'/'.join(str(r) for r in sorted(reps)) or '?'} repetitions, {args.statistic} reported; "
+        f"repetitions: {'/'.join(str(r) for r in sorted(reps)) or '?'} ({args.statistic} reported); "
         f"date {context.get('date', datetime.date.today().isoformat())}",
+        f"* time: {CLOCKS[args.clock]}",
         f"* rotkit::batch::simd_level() = `{context.get('rotkit_simd_level', '?')}`",
         f"* peers: {context.get('rotkit_peers', '?')}",
     ] + [f"* {note}" for note in args.note] + [
@@ -186,7 +198,7 @@ def table(context, cells, errors, reps, args):
 
 def main():
     args = parse_args()
-    context, cells, errors, reps = load(args.files, args.statistic)
+    context, cells, errors, reps = load(args.files, args.statistic, args.clock)
     if not cells:
         sys.exit("make_table.py: no benchmark results in " + ", ".join(args.files))
     text = table(context, cells, errors, reps, args)

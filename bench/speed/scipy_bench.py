@@ -6,7 +6,7 @@ which has numpy and scipy 1.10).
 Each operation is timed as a user calls it, construction from the raw array included
 (`Rotation.from_quat(q).as_matrix()`: from_quat normalizes, as rotkit's checked types
 validate). The time of an operation is the minimum over --repetitions calls, each on the whole
-array (the median is reported too). Quaternions are given scalar last, scipy's order (rotkit_speed uses scalar first; each
+array (the median is reported too; CPU time as well as wall-clock time). Quaternions are given scalar last, scipy's order (rotkit_speed uses scalar first; each
 library gets its own layout for free).
 
 slerp: scipy 1.10's Slerp interpolates between consecutive key rotations of one sequence, not
@@ -93,12 +93,13 @@ def main():
     else:
         report["context"]["rotkit_peers"] = f"scipy {scipy.__version__} (numpy {np.__version__})"
         for name, f in operations(np, Rotation, a.n):
-            times = sorted(timed(f) for _ in range(a.repetitions))
-            for stat, t in (("min", times[0]), ("median", times[len(times) // 2])):
+            runs = [timed(f) for _ in range(a.repetitions)]
+            real, cpu = sorted(r for r, _ in runs), sorted(c for _, c in runs)
+            for stat, i in (("min", 0), ("median", len(runs) // 2)):
                 report["benchmarks"].append({
                     "name": f"{name}/scipy_{stat}", "run_name": f"{name}/scipy", "run_type": "aggregate",
                     "aggregate_name": stat, "repetitions": a.repetitions, "iterations": 1,
-                    "real_time": t, "time_unit": "ns", "n": float(a.n)})
+                    "real_time": real[i], "cpu_time": cpu[i], "time_unit": "ns", "n": float(a.n)})
     text = json.dumps(report, indent=2)
     if a.out:
         with open(a.out, "w") as f:
@@ -108,9 +109,10 @@ def main():
 
 
 def timed(f):
-    t0 = time.perf_counter_ns()
+    """(wall-clock, CPU) nanoseconds of one call (numpy runs these operations on one thread)."""
+    t0, c0 = time.perf_counter_ns(), time.process_time_ns()
     f()
-    return time.perf_counter_ns() - t0
+    return time.perf_counter_ns() - t0, time.process_time_ns() - c0
 
 
 if __name__ == "__main__":
