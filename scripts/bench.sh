@@ -67,9 +67,13 @@ taskset -c 0,1 "$exe" "${common[@]}" --benchmark_filter=_threads --benchmark_out
 GLIBC_TUNABLES=glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=17179869184 OPENBLAS_NUM_THREADS=1 \
   taskset -c 0 /usr/bin/python3 bench/speed/scipy_bench.py --n "$n" --repetitions "$reps" \
   --out "$results/scipy.json" || status=1
+files=()
+for f in single threads scipy; do
+  [ -f "$results/$f.json" ] && files+=("$results/$f.json")
+done
 /usr/bin/python3 bench/speed/make_table.py --statistic "$stat" --clock "$clock" --out "$out" \
   --note "pinned: taskset -c 0 (single-threaded variants, scipy), taskset -c 0,1 (rotkit batch 2 thr)" \
   --note "load average (1, 5, 15 min) at start: $load_start; at end: $(cut -d' ' -f1-3 /proc/loadavg)" \
-  "$results"/*.json
+  "${files[@]}"
 echo "bench.sh: table written to $out"
 exit $status

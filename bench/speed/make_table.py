@@ -102,8 +102,9 @@ def load(files, statistic, clock):
         with open(path) as f:
             data = json.load(f)
         for k, v in data.get("context", {}).items():
-            if k == "rotkit_peers" and k in context and v not in context[k]:
-                v = context[k] + ", " + v
+            if k == "rotkit_peers":  # each file names its own peers: keep them all, once
+                peers = context.get(k, "").split(", ") if k in context else []
+                v = ", ".join(peers + [p for p in v.split(", ") if p not in peers])
             context[k] = v
         for b in data.get("benchmarks", []):
             key = tuple(b.get("run_name", b["name"]).removesuffix("/real_time").split("/")[:2])
