@@ -19,9 +19,10 @@ constexpr const rotkit::EulerSequence& ZYX = rotkit::sequences::ZYX;
 // ---------------------------------------------------------------------------------- copy
 /// The memory floor: std::memcpy of exactly as many bytes as the operation reads and writes,
 /// n × (inputs + output) doubles, from the start of the workload's block (in0, in1, out, in
-/// that order) into a second buffer of the same size. Any implementation of the operation
-/// must at least stream its inputs in and its output out; a memory-bound kernel is judged by
-/// how close it comes to this.
+/// that order, each starting on 64 bytes: for n a multiple of 8, as 10⁶, with no gap, so the
+/// bytes copied are exactly the input arrays and the output array) into a second buffer of
+/// the same size. Any implementation of the operation must at least stream its inputs in and
+/// its output out; a memory-bound kernel is judged by how close it comes to this.
 template <Op op>
 void copy(const Arrays& a) {
   std::memcpy(a.scratch, a.block, a.n * doubles_per_element(op) * sizeof(double));
