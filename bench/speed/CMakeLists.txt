@@ -9,6 +9,12 @@ endif()
 
 add_executable(rotkit_speed main.cpp workload.cpp rotkit_cases.cpp peer_cases.cpp)
 target_link_libraries(rotkit_speed PRIVATE rotkit::rotkit rotkit_dev_flags benchmark::benchmark)
+# g++ 12 with -march=native on AVX-512 reports a false "may be used uninitialized" inside
+# Eigen's AVX-512 reduction (_mm512_extractf64x4_pd, reached from Eigen's stableNorm);
+# silenced for the peers' translation unit only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(peer_cases.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 # The flags the table's header reports: the build type's and the user's (e.g. -march=native).
 string(TOUPPER "${CMAKE_BUILD_TYPE}" ROTKIT_SPEED_BUILD_TYPE)
 string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${ROTKIT_SPEED_BUILD_TYPE}}" ROTKIT_SPEED_CXX_FLAGS)
