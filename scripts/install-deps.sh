@@ -9,6 +9,7 @@ packages=(
   libxsimd-dev libsleef-dev                        # the batch engine: SIMD lanes, vector sin/cos/atan2
   libcli11-dev                                     # the rotkit CLI's argument parser
   libgtest-dev librapidcheck-dev                   # unit and property tests
+  libbenchmark-dev                                 # the speed benchmark (bench/speed, Google Benchmark)
   python3                                          # the CLI tests (standard library only)
 )
 # --peers: the other libraries the accuracy report compares against (optional: the report
