@@ -5,7 +5,8 @@
 # illegal instruction. Usage: check-tier-symbols.sh <dir with the rotkit_batch objects>.
 set -euo pipefail
 dir=${1:?object directory}
-weak() { nm --defined-only "$1" | awk '$2 ~ /^[WVu]$/ {print $3}' | sort -u; }
+# Weak code (W); weak data (V, u: inline variables, DW.ref.*) holds no instructions.
+weak() { nm --defined-only "$1" | awk '$2 == "W" {print $3}' | sort -u; }
 status=0
 for tier in "$dir"/tier_avx2.cpp.o "$dir"/tier_avx512.cpp.o; do
   [ -f "$tier" ] || continue

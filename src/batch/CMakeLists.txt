@@ -16,9 +16,6 @@ target_include_directories(rotkit_batch SYSTEM PRIVATE ${ROTKIT_XSIMD_INCLUDE} $
 target_compile_features(rotkit_batch PUBLIC cxx_std_17)
 target_link_libraries(rotkit_batch PUBLIC Eigen3::Eigen PRIVATE Threads::Threads ${ROTKIT_SLEEF_LIBRARY}
                       $<BUILD_INTERFACE:rotkit_dev_flags>)
-# 1 once every kernel is written on a lane type (include/rotkit/detail/kernels/lane.hpp).
-set(ROTKIT_LANE_KERNELS 0)
-target_compile_definitions(rotkit_batch PRIVATE ROTKIT_LANE_KERNELS=${ROTKIT_LANE_KERNELS})
 # (rotkit_dev_flags also gives -ffp-contract=off: every tier evaluates the kernels as written.)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(tier_sse2.cpp PROPERTIES COMPILE_OPTIONS "-msse2")

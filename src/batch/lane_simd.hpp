@@ -79,7 +79,12 @@ struct lane_ops<xsimd::batch<double, A>> {
   static mask lor(const mask& a, const mask& b) { return a || b; }
   static mask lnot(const mask& a) { return !a; }
 
+  // g++ 12 warns (falsely) of an uninitialized value inside _mm512_sqrt_pd's own header.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
   static L sqrt(const L& x) { return xsimd::sqrt(x); }
+#pragma GCC diagnostic pop
   static L abs(const L& x) { return xsimd::abs(x); }
   static L sin(const L& x) { return L(fns::sin(x)); }
   static L cos(const L& x) { return L(fns::cos(x)); }

@@ -6,10 +6,6 @@
 
 namespace rotkit::batch::engine {
 
-#if ROTKIT_LANE_KERNELS
 RangeFn range_fn_avx512() { return &run_range<xsimd::batch<double, xsimd::avx512f>>; }
-#else
-RangeFn range_fn_avx512() { return nullptr; }  // the kernels are not lane-generic yet
-#endif
 
 }  // namespace rotkit::batch::engine

@@ -6,10 +6,6 @@
 
 namespace rotkit::batch::engine {
 
-#if ROTKIT_LANE_KERNELS
 RangeFn range_fn_sse2() { return &run_range<xsimd::batch<double, xsimd::sse2>>; }
-#else
-RangeFn range_fn_sse2() { return nullptr; }  // the kernels are not lane-generic yet
-#endif
 
 }  // namespace rotkit::batch::engine
