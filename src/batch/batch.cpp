@@ -139,25 +139,25 @@ Report matrix_to_quat(const double* R, double* q, QuatOrder order, std::size_t n
 }
 Report euler_to_matrix(const EulerSequence& seq, const double* angles, double* R, std::size_t n, const Options& o) {
   Job j = job(Op::euler_to_matrix, angles, nullptr, R, n);
-  j.seq = &seq;
+  engine::set_sequence(j, seq);
   return run("euler_to_matrix", j, o, {angles, R});
 }
 Report euler_to_quat(const EulerSequence& seq, const double* angles, double* q, QuatOrder order, std::size_t n,
                      const Options& o) {
   Job j = job(Op::euler_to_quat, angles, nullptr, q, n);
-  j.seq = &seq;
+  engine::set_sequence(j, seq);
   j.order = order;
   return run("euler_to_quat", j, o, {angles, q});
 }
 Report matrix_to_euler(const double* R, const EulerSequence& seq, double* angles, std::size_t n, const Options& o) {
   Job j = job(Op::matrix_to_euler, R, nullptr, angles, n);
-  j.seq = &seq;
+  engine::set_sequence(j, seq);
   return run("matrix_to_euler", j, o, {R, angles});
 }
 Report quat_to_euler(const double* q, QuatOrder order, const EulerSequence& seq, double* angles, std::size_t n,
                      const Options& o) {
   Job j = job(Op::quat_to_euler, q, nullptr, angles, n);
-  j.seq = &seq;
+  engine::set_sequence(j, seq);
   j.order = order;
   return run("quat_to_euler", j, o, {q, angles});
 }

@@ -33,12 +33,19 @@ struct Job {
   std::size_t n = 0;
   QuatOrder order = QuatOrder::wxyz;
   const EulerSequence* seq = nullptr;
+  detail::IntrinsicAxes axes{};  // seq in the kernels' form, set with it (set_sequence)
   double t = 0;  // slerp
   bool normalize = false;
   GimbalLockPolicy policy = GimbalLockPolicy::zero_first;
   std::uint8_t* status = nullptr;
   std::uint8_t* gimbal_lock = nullptr;
 };
+
+/// Sets the job's sequence and the kernels' form of it (computed once per call, not per lane group).
+inline void set_sequence(Job& j, const EulerSequence& seq) {
+  j.seq = &seq;
+  j.axes = detail::intrinsic_axes(detail::EulerAxes{{seq.axis(0), seq.axis(1), seq.axis(2)}, seq.is_intrinsic()});
+}
 
 /// Per-range totals, added up over threads.
 struct Counts {

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "engine.hpp"
@@ -30,16 +31,15 @@ constexpr std::array<double, K> pad_of(Kind k) {
   return p;
 }
 
-/// Lane e of a mask as a bool.
+/// A mask as one bool per lane (one store, then plain reads).
 template <typename L>
-bool lane_set(const typename lane_ops<L>::mask& m, int e) {
+void mask_bools(const typename lane_ops<L>::mask& m, bool (&b)[lane_ops<L>::width]) {
   if constexpr (lane_ops<L>::width == 1) {
-    (void)e;
-    return m;
+    b[0] = m;
   } else {
-    alignas(64) bool b[lane_ops<L>::width];
-    m.store_aligned(b);
-    return b[e];
+    alignas(64) bool tmp[lane_ops<L>::width];
+    m.store_aligned(tmp);
+    for (int e = 0; e < lane_ops<L>::width; ++e) b[e] = tmp[e];
   }
 }
 
@@ -149,9 +149,7 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
     load_lanes<L, KB>(j.b + i * KB, m, pad_b, b);
   }
   mask ok, lock(false);
-  const detail::EulerAxes ax =
-      j.seq ? detail::EulerAxes{{j.seq->axis(0), j.seq->axis(1), j.seq->axis(2)}, j.seq->is_intrinsic()}
-            : detail::EulerAxes{{0, 1, 2}, true};
+  const detail::IntrinsicAxes& ax = j.axes;
   const bool zero_first = j.policy == GimbalLockPolicy::zero_first;
   const double lock_tol = gimbal_lock_tolerance<double>();
 
@@ -235,25 +233,30 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
     for (int k = 0; k < 3; ++k) out[k] = r[k];
   }
 
+  bool locked[W] = {};
+  if constexpr (out_kind(op) == Kind::angles) mask_bools<L>(lock, locked);
+  if (O::all(ok)) {  // the common case: every element cleared
+    store_lanes<L, KO>(j.out + i * KO, m, out);
+    if (j.status)
+      for (int e = 0; e < m; ++e) j.status[i + e] = 0;
+    if constexpr (out_kind(op) == Kind::angles)
+      for (int e = 0; e < m; ++e) counts.gimbal_lock += locked[e];
+    if (j.gimbal_lock)  // 0 for the operations without Euler outputs
+      for (int e = 0; e < m; ++e) j.gimbal_lock[i + e] = locked[e];
+    return;
+  }
   // Elements the lane check did not clear: the element path, into a buffer first (it reads its
   // input again, which an in-place job's store below overwrites).
-  const bool all_ok = O::all(ok);
+  bool cleared[W];
+  mask_bools<L>(ok, cleared);
   std::uint8_t st[W] = {};
-  bool locked[W] = {}, element[W] = {};
-  double elem_out[W][KO > 0 ? KO : 1];
-  for (int e = 0; e < m; ++e) {
-    if (!all_ok && !lane_set<L>(ok, e)) {
-      st[e] = static_cast<std::uint8_t>(run_element(j, i + e, elem_out[e], locked[e]));
-      element[e] = true;
-    } else if constexpr (out_kind(op) == Kind::angles) {
-      locked[e] = lane_set<L>(lock, e);
-    }
-  }
+  double elem_out[W][KO];
+  for (int e = 0; e < m; ++e)
+    if (!cleared[e]) st[e] = static_cast<std::uint8_t>(run_element(j, i + e, elem_out[e], locked[e]));
   store_lanes<L, KO>(j.out + i * KO, m, out);
   for (int e = 0; e < m; ++e) {
-    if (element[e]) {
+    if (!cleared[e])
       for (int k = 0; k < KO; ++k) j.out[(i + e) * KO + k] = elem_out[e][k];
-    }
     if (j.status) j.status[i + e] = st[e];
     if (j.gimbal_lock) j.gimbal_lock[i + e] = locked[e];
     if (st[e] != 0) {

@@ -46,17 +46,24 @@ Defect<T> narrow(const Defect<W>& d) {
 
 template <typename T>
 Defect<T> rotation_defect(const Mat3<T>& M) {
-  int e = 0;
-  const Mat3<T> Ms = scaled_to_unit_max<T>(M, e);
-  const Mat3<T> G = Ms.transpose() * Ms;
-  Mat3<T> D;
-  for (int i = 0; i < 9; ++i) D(i) = times_pow2(G(i), 2 * e);
   Defect<T> d;
+  // Entries within 2^±400 (every matrix near a rotation): the products neither overflow nor
+  // lose anything that could change a rounding, so the unscaled MᵀM and det M are bit for bit
+  // the scaled ones, without the 28 calls of ldexp/frexp the scaling costs.
+  real_t<T> m = 0;
+  for (int i = 0; i < 9; ++i) m = std::fmax(m, std::fabs(value_of(M(i))));
+  int e = 0;
+  const bool in_range = m >= 0x1p-400 && m <= 0x1p400;
+  const Mat3<T> Ms = in_range ? M : scaled_to_unit_max<T>(M, e);
+  const Mat3<T> G = Ms.transpose() * Ms;
+  Mat3<T> D = G;
+  if (!in_range)
+    for (int i = 0; i < 9; ++i) D(i) = times_pow2(G(i), 2 * e);
   d.orthonormality = (D - Mat3<T>::Identity()).cwiseAbs().maxCoeff();
   const T det_s = Ms.determinant();
   const auto sv = value_of(det_s);
   d.determinant_sign = sv > 0 ? 1 : sv < 0 ? -1 : 0;
-  d.determinant = times_pow2(det_s, 3 * e);
+  d.determinant = in_range ? det_s : times_pow2(det_s, 3 * e);
   return d;
 }
 
