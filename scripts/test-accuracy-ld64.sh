@@ -5,4 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake --preset ld64
 cmake --build --preset ld64
-build/ld64/bench/accuracy/rotkit_accuracy --no-python ${ROTKIT_LD64_ARGS:-}
+# 20 000 samples per family (the default is 100 000): every family and threshold case, in the
+# time the CI budget allows; ROTKIT_LD64_ARGS="--samples 100000" for the full run.
+build/ld64/bench/accuracy/rotkit_accuracy --no-python ${ROTKIT_LD64_ARGS:---samples 20000}

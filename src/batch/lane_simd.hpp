@@ -102,10 +102,15 @@ struct lane_ops<xsimd::batch<double, A>> {
     if constexpr (fns::fused) {
       e = L(fns::fms(a, b, p));  // a·b − p, one fused instruction
     } else {
+      // Dekker's product, factors beyond 2^995 split scaled by 2^-53 (as lane_ops<double>).
       const L split(134217729.0);  // 2^27 + 1: Veltkamp's split into 26-bit halves
-      const L ca = split * a, cb = split * b;
-      const L ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
-      e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+      const auto big_a = xsimd::abs(a) > L(0x1p995), big_b = xsimd::abs(b) > L(0x1p995);
+      const L as = xsimd::select(big_a, a * L(0x1p-53), a), bs = xsimd::select(big_b, b * L(0x1p-53), b);
+      const L ps = as * bs;
+      const L ca = split * as, cb = split * bs;
+      const L ah = ca - (ca - as), al = as - ah, bh = cb - (cb - bs), bl = bs - bh;
+      const L es = ((ah * bh - ps) + ah * bl + al * bh) + al * bl;
+      e = es * xsimd::select(big_a, L(0x1p53), L(1)) * xsimd::select(big_b, L(0x1p53), L(1));
     }
   }
   static L fma(const L& a, const L& b, const L& c) {

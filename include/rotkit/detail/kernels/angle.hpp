@@ -83,11 +83,15 @@ L reduce_to_pi(L a) {
   return O::select(a == -hi, -a, a) + L(0);  // and +0 rather than −0
 }
 
-/// An angle in [−π, π] (an atan2) made canonical: −π (rounded) reported as +π, −0 as +0.
+/// An angle in [−π, π] (an atan2) made canonical: −π (rounded) reported as +π, −0 as +0. A
+/// compensated atan2 within an ulp of ±π may round to the double beyond ±pi_hi (found by
+/// fuzz_to_euler: 3.1415926535897936): every such value is the rotation by π, so it is pi_hi.
 template <typename L>
 L canonical_pi(const L& a) {
+  using O = lane_ops<L>;
   using R = lane_real_t<L>;
-  return lane_ops<L>::select(a == L(-pi_hi<R>()), -a, a) + L(0);
+  const L hi(pi_hi<R>());
+  return O::select(O::lor(a <= -hi, hi < a), hi, a) + L(0);
 }
 
 /// Any finite angle modulo 2π in (−π, π]: unchanged in range (+0 for −0), otherwise

@@ -79,16 +79,27 @@ struct lane_ops {
 #if defined(__FMA__) || defined(__aarch64__) || defined(__ARM_FEATURE_FMA)
       e = std::fma(a, b, -p);  // one instruction
 #else
-      // Dekker's product (Veltkamp split into 26-bit halves): exact as long as a·b does not
-      // overflow, and inline, where std::fma without the instruction is a library call.
-      constexpr L split = L((1ull << ((std::numeric_limits<L>::digits + 1) / 2)) + 1);
-      const L ca = split * a, cb = split * b;
-      const L ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
-      e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+      e = dekker_error(a, b, p);
 #endif
     } else {
       e = L(0);  // jets: the derivative parts carry no rounding error to recover
     }
+  }
+  /// Dekker's product error (Veltkamp split into halves), inline where std::fma without the
+  /// instruction is a library call. A factor beyond 2^995 would overflow the split (NaN for
+  /// 1e308): it is split scaled by 2^-53 and the error scaled back, exact since a·b is then
+  /// at least 2^-132 in magnitude, so the scaled error is normal.
+  static L dekker_error(const L& a, const L& b, const L& p) {
+    constexpr L split = L((1ull << ((std::numeric_limits<L>::digits + 1) / 2)) + 1);
+    const L big(0x1p995), down(0x1p-53), up(0x1p53);
+    const bool big_a = abs(a) > big, big_b = abs(b) > big;
+    const L as = big_a ? a * down : a, bs = big_b ? b * down : b;
+    const L ps = as * bs;
+    const L ca = split * as, cb = split * bs;
+    const L ah = ca - (ca - as), al = as - ah, bh = cb - (cb - bs), bl = bs - bh;
+    const L es = ((ah * bh - ps) + ah * bl + al * bh) + al * bl;
+    (void)p;
+    return es * (big_a ? up : L(1)) * (big_b ? up : L(1));
   }
   static L fma(const L& a, const L& b, const L& c) {
     if constexpr (std::is_floating_point_v<L>) {
