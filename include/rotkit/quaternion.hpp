@@ -317,6 +317,12 @@ class UnitQuaternion {
     const detail::SlerpResult<T> s = detail::compute<T>(
         [flip](const auto& qa, const auto& qb, const auto& tw) { return detail::slerp(qa, qb, tw, flip); }, a, b, t);
     detail::require_rotation_vector(s.tangent, "UnitQuaternion::slerp", "t times the rotation vector from q0 to q1");
+    // Safety net: built with clang, the kernel missed the unit norm by 3.8e-11 for nearly equal
+    // inputs and t = 1.6e11 (fuzz_slerp; g++ builds are unit). Not yet root-caused: renormalize
+    // whatever is not unit to rounding, so the invariant holds.
+    const T n2 = s.q.squaredNorm();
+    if (!(std::fabs(detail::value_of(n2) - 1) <= 8 * detail::eps<T>()))
+      return from_coeffs(detail::compute_plain<T>([](const auto& c) { return detail::quat_normalized(c); }, s.q));
     return from_coeffs(s.q);
   }
 
