@@ -222,6 +222,9 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
       // t times the angle must stay in the kernels' range (the element path checks the rest).
       const L len2 = s.tangent[0] * s.tangent[0] + s.tangent[1] * s.tangent[1] + s.tangent[2] * s.tangent[2];
       ok = O::land(ok, len2 <= L(1024.0 * 1024.0));
+      // ... and a result not unit to rounding takes the scalar API's safety net (quaternion.hpp).
+      const L n2 = (s.q[0] * s.q[0] + s.q[1] * s.q[1]) + (s.q[2] * s.q[2] + s.q[3] * s.q[3]);
+      ok = O::land(ok, O::abs(n2 - L(1)) <= L(4 * std::numeric_limits<double>::epsilon()));
       write_quat_lanes<L>(j, s.q, out);
     }
   } else if constexpr (op == Op::rotate) {
