@@ -33,10 +33,10 @@
 // RotationVector goes through round_rotvec (length kept <= π); EulerResult keeps the outer
 // angles in (−π, π] after rounding; PolarResult and SlerpResult round their members. Inputs
 // that must be prepared for the working type say so by their kind too (UnitQuatIn: cast and
-// renormalized in the wider type). work_t<T> is wide_t<T> (numeric.hpp): long double for
-// double on x86, double for float, T itself for jets and where long double is double (then
-// compute<T> is a plain call). Replacing work_t, widen and narrow changes the precision of
-// every conversion, and nothing else needs to change.
+// renormalized in the wider type). work_t<T> is double for float and T itself otherwise
+// (double, long double, jets): the double path uses no wider type, its accuracy comes from
+// error-free transformations in the kernels (lane.hpp), and for double compute<T> is a plain
+// call. The same kernels run on SIMD lanes in the batch engine (src/batch/).
 #pragma once
 
 #include "angle.hpp"
