@@ -1,12 +1,12 @@
 // rotkit batch engine: moving W elements of K doubles between the arrays (element after
 // element, "AoS") and lanes (one register per component, "SoA").
 //
-// The generic way goes through a stack buffer; for the common AVX-512 cases (quaternions,
-// K = 4, and 3-vectors, K = 3) register permutes do the same in 8 (K = 4) or 6 (K = 3)
-// instructions per 8 elements (AVX2: the 4 × 4 transpose of quaternions), which is what keeps
-// the memory-bound operations (product, rotate, quaternion <-> matrix) near the cost of
-// copying their bytes. Only whole groups of W
-// elements take the permutes; a range's tail uses the buffer with padding.
+// The generic way goes through a stack buffer; for the AVX-512 cases (quaternions, K = 4,
+// 3-vectors, K = 3, and matrices, K = 9) register permutes do the same in 8 (K = 4), 6 (K = 3)
+// or 24 + 8 masked moves (K = 9) instructions per 8 elements (AVX2: the 4 × 4 transpose of
+// quaternions), which is what keeps the memory-bound operations (product, rotate, quaternion
+// <-> matrix) near the cost of copying their bytes. Only whole groups of W elements take the
+// permutes; a range's tail uses the buffer with padding.
 #pragma once
 
 #include <array>
@@ -48,6 +48,31 @@ constexpr Perm3 perm3() {
   return t;
 }
 alignas(64) inline constexpr Perm3 k_perm3 = perm3();
+
+/// The 8 × 8 transpose of doubles, in place (its own inverse): pairs of rows interleaved,
+/// then pairs of pairs, then the 256-bit halves, 24 permutes in all.
+inline void transpose8x8(__m512d (&x)[8]) {
+  // (Permutes rather than unpacklo/hi, whose _mm512_undefined_pd g++ 12 warns about.)
+  __m512d a[8], b[8];
+  const __m512i even = _mm512_set_epi64(14, 6, 12, 4, 10, 2, 8, 0), odd = _mm512_set_epi64(15, 7, 13, 5, 11, 3, 9, 1);
+  for (int k = 0; k < 8; k += 2) {
+    a[k] = _mm512_permutex2var_pd(x[k], even, x[k + 1]);     // even columns of rows k, k + 1
+    a[k + 1] = _mm512_permutex2var_pd(x[k], odd, x[k + 1]);  // odd columns
+  }
+  const __m512i lo4 = _mm512_set_epi64(13, 12, 5, 4, 9, 8, 1, 0), hi4 = _mm512_set_epi64(15, 14, 7, 6, 11, 10, 3, 2);
+  for (int k = 0; k < 8; k += 4)
+    for (int j = 0; j < 2; ++j) {
+      b[k + j] = _mm512_permutex2var_pd(a[k + j], lo4, a[k + 2 + j]);
+      b[k + 2 + j] = _mm512_permutex2var_pd(a[k + j], hi4, a[k + 2 + j]);
+    }
+  // b[0] = columns 0 and 4 of rows 0-3, b[1] = 1 and 5, b[2] = 2 and 6, b[3] = 3 and 7; b[4..7]
+  // the same of rows 4-7.
+  const __m512i lo = _mm512_set_epi64(11, 10, 9, 8, 3, 2, 1, 0), hi = _mm512_set_epi64(15, 14, 13, 12, 7, 6, 5, 4);
+  for (int c = 0; c < 4; ++c) {
+    x[c] = _mm512_permutex2var_pd(b[c], lo, b[c + 4]);
+    x[c + 4] = _mm512_permutex2var_pd(b[c], hi, b[c + 4]);
+  }
+}
 #endif
 
 /// Elements 0 .. m − 1 at p (m <= W), component c of each, as one lane per component. Lanes
@@ -84,6 +109,20 @@ void load_lanes(const double* p, int m, const std::array<double, K>& pad, L (&v)
                                                 _mm512_loadu_si512(k_perm3.load2[c]), r2));
           }
         }
+        return;
+      }
+    }
+    if constexpr (std::is_same_v<L, xsimd::batch<double, xsimd::avx512f>> && K == 9) {
+      if (m == W) {
+        // Components 0-7 of element e are the 8 doubles at 9e: an 8 × 8 transpose. Component 8
+        // is lane e of a masked load at 8e + 8 (lane e reads 8e + 8 + e = 9e + 8).
+        __m512d x[8];
+        for (int e = 0; e < 8; ++e) x[e] = _mm512_loadu_pd(p + 9 * e);
+        transpose8x8(x);
+        for (int c = 0; c < 8; ++c) v[c] = L(x[c]);
+        __m512d last = _mm512_setzero_pd();
+        for (int e = 0; e < 8; ++e) last = _mm512_mask_loadu_pd(last, static_cast<__mmask8>(1u << e), p + 8 * e + 8);
+        v[8] = L(last);
         return;
       }
     }
@@ -138,6 +177,19 @@ void store_lanes(double* p, int m, const L (&v)[K]) {
             _mm512_storeu_pd(p + 8 * r, _mm512_mask_permutexvar_pd(x, static_cast<__mmask8>(k_perm3.store_from2[r]),
                                                                   _mm512_loadu_si512(k_perm3.store2[r]), v2));
           }
+        }
+        return;
+      }
+    }
+    if constexpr (std::is_same_v<L, xsimd::batch<double, xsimd::avx512f>> && K == 9) {
+      if (m == W) {  // load_lanes's K = 9 case backwards, element after element
+        __m512d x[8];
+        for (int c = 0; c < 8; ++c) x[c] = v[c];
+        transpose8x8(x);
+        const __m512d last = v[8];
+        for (int e = 0; e < 8; ++e) {
+          _mm512_storeu_pd(p + 9 * e, x[e]);
+          _mm512_mask_storeu_pd(p + 8 * e + 8, static_cast<__mmask8>(1u << e), last);
         }
         return;
       }
