@@ -347,6 +347,20 @@ class UnitQuaternion {
   }
 
   static UnitQuaternion checked(const Quaternion<T>& q, const char* who) {
+    // The common case inline and cheap: ‖q‖² summed plainly, whose rounding (< 4 eps) the
+    // window leaves room for, is well inside [(1 − tol)², (1 + tol)²]. NaN, Inf, overflow and
+    // every quaternion near the boundary fail it and are decided by the exact norm below.
+    using R = detail::real_t<T>;
+    const R w = detail::value_of(q.w()), x = detail::value_of(q.x()), y = detail::value_of(q.y()),
+            z = detail::value_of(q.z());
+    const R n2 = (w * w + x * x) + (y * y + z * z);
+    constexpr R window = 2 * unit_norm_tolerance<T>() - 6 * detail::eps<T>();
+    if (n2 >= 1 - window && n2 <= 1 + window) return UnitQuaternion(q);
+    return checked_exactly(q, who);
+  }
+
+  /// checked's exact decision, with the messages (out of line: only unusual input gets here).
+  [[gnu::noinline]] static UnitQuaternion checked_exactly(const Quaternion<T>& q, const char* who) {
     if (!q.is_finite())
       throw invalid_quaternion(who, "the quaternion " + q.to_string() +
                                " has a NaN or Inf component; it is not a rotation");
