@@ -7,10 +7,16 @@
 # ROTKIT_QUICK=1 skips the sanitizer and fuzzing stages (the release suite only).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
-cmake --workflow --preset release
+# Each stage prints its wall time, so that CI's 30-minute budget can be watched stage by stage.
+stage() {
+  local start=$SECONDS
+  "$@"
+  echo "== test.sh: '$*' took $((SECONDS - start)) s (total $SECONDS s)"
+}
+stage bash scripts/install-deps.sh
+stage cmake --workflow --preset release
 if [ "${ROTKIT_QUICK:-0}" != 1 ]; then
-  bash scripts/test-accuracy-ld64.sh  # cmake --preset ld64: the accuracy report, -mlong-double-64
-  bash scripts/test-sanitizers.sh   # cmake --workflow --preset asan
-  bash scripts/run-fuzzers.sh       # fuzz/: 30 s per target, 2 at a time
+  stage bash scripts/test-accuracy-ld64.sh  # cmake --preset ld64: the accuracy report, -mlong-double-64
+  stage bash scripts/test-sanitizers.sh     # cmake --workflow --preset asan
+  stage bash scripts/run-fuzzers.sh         # fuzz/: 30 s per target, 2 at a time
 fi
