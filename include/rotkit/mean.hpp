@@ -1,0 +1,199 @@
+// rotkit — weighted means of rotations: the chordal L2 mean (Markley et al. 2007) and the
+// geodesic (Karcher) mean.
+//
+// Conventions: docs/CONVENTIONS.md §4 (unit quaternions q_AB; q and −q the same rotation;
+// results in canonical form, w >= 0) and §5 (rotation vectors, Exp/Log with |Log| <= π). Angles
+// in radians. Weights are dimensionless, non-negative and finite, not all zero; only their
+// ratios matter (an empty weight list means equal weights).
+//
+// Chordal L2 mean: the rotation q minimizing Σ w_i ‖R(q) − R(q_i)‖_F². Since
+// ‖R(q) − R(q_i)‖_F² = 8 (1 − (q·q_i)²), it maximizes qᵀ M q with M = Σ w_i q_i q_iᵀ (4×4,
+// symmetric, positive semidefinite): the mean is the unit eigenvector of M's largest eigenvalue
+// (F. L. Markley, Y. Cheng, J. L. Crassidis, Y. Oshman, "Averaging quaternions", J. Guidance,
+// Control, and Dynamics 30(4), 2007, eq. 13). M is unchanged by q_i -> −q_i, so the mean does
+// not depend on the signs of the inputs; it is the same as scipy's Rotation.mean.
+//
+// Geodesic (Karcher, Riemannian L2) mean: the rotation q minimizing Σ w_i θ_i², θ_i = the angle
+// between q and q_i. Found by Riemannian gradient descent with unit step (Manton 2004; Hartley,
+// Trumpf, Dai, Li, "Rotation averaging", IJCV 103, 2013, Algorithm 1), started at the chordal
+// mean:
+//     δ = Σ w_i Log(q* ⊗ q_i) / Σ w_i,   q <- q ⊗ Exp(δ),
+// stopping when |δ| <= tolerance (radians; the first-order optimality condition Σ w_i Log(q* ⊗
+// q_i) = 0 then holds to tolerance · Σ w_i). The mean is unique, and the iteration converges to
+// it, when all q_i lie in an open geodesic ball of radius π/2 (Hartley et al. 2013, §5): the
+// result reports the largest angle from the mean to an input, so the caller can see whether
+// that sufficient condition holds (max_angle < π/2 implies it).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "detail/checks.hpp"
+#include "errors.hpp"
+#include "quaternion.hpp"
+
+namespace rotkit {
+
+/// The outcome of chordal_mean.
+template <typename T>
+struct ChordalMean {
+  /// The mean rotation, canonical (w >= 0). When not unique: one unit vector of the top
+  /// eigenspace (every one of them minimizes the cost equally).
+  UnitQuaternion<T> q_mean;
+  /// λ1 >= λ2: the two largest eigenvalues of M = Σ w_i q_i q_iᵀ / Σ w_i (normalized weights,
+  /// so λ1 in [1/4, 1]; λ1 = 1 exactly when all inputs are the same rotation).
+  T top_eigenvalue, second_eigenvalue;
+  /// (λ1 − λ2) / λ1 in [0, 1].
+  T relative_gap;
+  /// relative_gap > the uniqueness tolerance: the top eigenvalue is simple, so the mean is
+  /// unique (and the returned eigenvector accurate to ~eps/relative_gap rad).
+  bool unique;
+};
+
+namespace detail {
+/// Normalized weights ŵ_i = w_i / max w (in [0, 1], no overflow of the sum), or all 1 for an
+/// empty list. @throws invalid_input (size mismatch, negative, all zero), non_finite_input.
+template <typename T>
+std::vector<T> mean_weights(std::size_t n, const std::vector<T>& weights, const char* who) {
+  if (n == 0) throw invalid_input(who, "got no rotations; the mean of an empty set is not defined");
+  if (weights.empty()) return std::vector<T>(n, T(1));
+  if (weights.size() != n)
+    throw invalid_input(who, "got " + std::to_string(n) + " rotations and " + std::to_string(weights.size()) +
+                                 " weights; give one weight per rotation (or none for equal weights)");
+  T wmax = T(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_finite(weights[i]))
+      throw non_finite_input(who, "weights[" + std::to_string(i) + "] is NaN or Inf (" + fmt(weights[i]) +
+                                      "); weights must be finite");
+    if (value_of(weights[i]) < 0)
+      throw invalid_input(who, "weights[" + std::to_string(i) + "] = " + fmt(weights[i]) +
+                                   " is negative; weights must be >= 0");
+    if (value_of(weights[i]) > value_of(wmax)) wmax = weights[i];
+  }
+  if (value_of(wmax) == 0)
+    throw invalid_input(who, "all " + std::to_string(n) + " weights are zero; at least one must be positive");
+  std::vector<T> w(n);
+  for (std::size_t i = 0; i < n; ++i) w[i] = weights[i] / wmax;
+  return w;
+}
+}  // namespace detail
+
+/// Default relative eigenvalue gap at or below which chordal_mean reports the mean as not
+/// unique: sqrt(eps) (1.5e-8 for double). The eigenvector of a top eigenvalue separated by a
+/// relative gap g is computed to ~eps/g rad, so below sqrt(eps) at least half its digits are
+/// noise: the top eigenvalue is repeated within what the scalar can resolve.
+template <typename T>
+detail::real_t<T> mean_uniqueness_tolerance() {
+  using std::sqrt;
+  return sqrt(detail::eps<T>());
+}
+
+/// Weighted chordal L2 mean of rotations (file comment): the top eigenvector of
+/// M = Σ w_i q_i q_iᵀ, independent of the signs of the q_i, returned canonical (w >= 0).
+/// Not unique exactly when M's largest eigenvalue is repeated — e.g. two rotations π apart
+/// with equal weights, or inputs spread symmetrically over SO(3) — reported by
+/// `unique = relative_gap > uniqueness_tolerance` (relative_gap = (λ1 − λ2)/λ1).
+/// Cost: one 4×4 symmetric eigendecomposition (Eigen's SelfAdjointEigenSolver) after O(n).
+/// @param weights w_i >= 0, finite, not all zero; empty = equal weights.
+/// @throws invalid_input for no rotations, a size mismatch, a negative weight or all weights
+///   zero; non_finite_input for a NaN/Inf weight.
+template <typename T>
+ChordalMean<T> chordal_mean(const std::vector<UnitQuaternion<T>>& q, const std::vector<T>& weights = {},
+                            detail::real_t<T> uniqueness_tolerance = mean_uniqueness_tolerance<T>()) {
+  const std::vector<T> w = detail::mean_weights(q.size(), weights, "chordal_mean");
+  using Matrix4 = Eigen::Matrix<T, 4, 4>;
+  using Vector4 = Eigen::Matrix<T, 4, 1>;
+  Matrix4 M = Matrix4::Zero();
+  T wsum = T(0);
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const Vector4 c = q[i].coeffs_wxyz();
+    M += (c * c.transpose()) * w[i];
+    wsum += w[i];
+  }
+  M /= wsum;
+  const Eigen::SelfAdjointEigenSolver<Matrix4> es(M);  // eigenvalues ascending
+  const Vector4 v = es.eigenvectors().col(3);
+  ChordalMean<T> out{UnitQuaternion<T>::normalized(Quaternion<T>::from_wxyz(v[0], v[1], v[2], v[3])).canonical(),
+                     es.eigenvalues()[3], es.eigenvalues()[2], T(0), false};
+  out.relative_gap = (out.top_eigenvalue - out.second_eigenvalue) / out.top_eigenvalue;
+  out.unique = detail::value_of(out.relative_gap) > uniqueness_tolerance;
+  return out;
+}
+
+/// Options of karcher_mean.
+template <typename T>
+struct KarcherMeanOptions {
+  /// The iteration stops when the step |δ| is at most this many radians. Default 64 eps
+  /// (1.4e-14 rad for double): above the rounding floor of δ (a few eps times the spread).
+  detail::real_t<T> tolerance = 64 * detail::eps<T>();
+  /// Iteration cap (each iteration costs n Log/Exp and products).
+  int max_iterations = 100;
+};
+
+/// The outcome of karcher_mean.
+template <typename T>
+struct KarcherMean {
+  /// The geodesic mean (canonical, w >= 0): the last iterate, also when not converged.
+  UnitQuaternion<T> q_mean;
+  /// True when the step fell to options.tolerance within options.max_iterations.
+  bool converged;
+  /// Iterations done (>= 1: the chordal start is always refined at least once).
+  int iterations;
+  /// |δ| of the last iteration, radians.
+  T last_step;
+  /// The largest angle from q_mean to an input with positive weight, radians in [0, π]. Below
+  /// π/2 the inputs lie in an open ball of radius π/2 about the mean, which guarantees that the
+  /// geodesic mean is unique (file comment).
+  T max_angle;
+};
+
+/// Weighted geodesic (Karcher) mean of rotations (file comment): minimizes Σ w_i θ_i², by
+/// gradient descent from the chordal mean, with the stopping rule |δ| <= options.tolerance and
+/// at most options.max_iterations iterations. Non-convergence is reported in the result
+/// (converged = false, with the last step), not thrown: the last iterate is still a rotation
+/// that lowers the cost. Inputs exactly π from an iterate have an ambiguous Log (two opposite
+/// rotation vectors); the canonical one is used (CONVENTIONS §5) — such data are outside the
+/// uniqueness ball anyway.
+/// @throws as chordal_mean (weights and sizes), and invalid_input for options.max_iterations < 1
+///   or a non-positive tolerance.
+template <typename T>
+KarcherMean<T> karcher_mean(const std::vector<UnitQuaternion<T>>& q, const std::vector<T>& weights = {},
+                            const KarcherMeanOptions<T>& options = {}) {
+  const char* who = "karcher_mean";
+  const std::vector<T> w = detail::mean_weights(q.size(), weights, who);
+  if (!(options.max_iterations >= 1))
+    throw invalid_input(who, "options.max_iterations = " + std::to_string(options.max_iterations) +
+                                 " must be at least 1");
+  if (!(options.tolerance > 0))
+    throw invalid_input(who, "options.tolerance = " + detail::fmt(options.tolerance) + " must be positive");
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  T wsum = T(0);
+  for (const T& wi : w) wsum += wi;
+  KarcherMean<T> out{chordal_mean(q, w).q_mean, false, 0, T(0), T(0)};
+  for (int it = 1; it <= options.max_iterations; ++it) {
+    const UnitQuaternion<T> inv = out.q_mean.inverse();
+    Vector3 delta = Vector3::Zero();
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (detail::value_of(w[i]) > 0) delta += (inv * q[i]).to_rotation_vector() * w[i];
+    delta /= wsum;
+    out.q_mean = (out.q_mean * UnitQuaternion<T>::from_rotation_vector(delta)).canonical();
+    out.iterations = it;
+    out.last_step = delta.norm();
+    if (detail::value_of(out.last_step) <= options.tolerance) {
+      out.converged = true;
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (detail::value_of(w[i]) > 0) {
+      const T a = out.q_mean.angle_to(q[i]);
+      if (detail::value_of(a) > detail::value_of(out.max_angle)) out.max_angle = a;
+    }
+  return out;
+}
+
+}  // namespace rotkit
