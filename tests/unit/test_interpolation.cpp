@@ -124,7 +124,7 @@ TEST(Slerp, ClosedFormAboutOneAxisAtConstantRate) {
       "slerp", "ts[2]");
   expect_throw<rotkit::invalid_input>(
       [&] { (void)rotkit::slerp(UnitQuaterniond(), UnitQuaterniond::from_axis_angle(n, 1.0), std::vector<double>{1e25}); },
-      "slerp", "too long");
+      "slerp", "cannot be determined");
 }
 
 TEST(PrincipalPower, ClosedFormAboutOneAxis) {
@@ -246,10 +246,10 @@ TEST(Squad, RefusesBadInput) {
   const UnitQuaterniond a = UnitQuaterniond::Rx(0.1), b = UnitQuaterniond::Ry(0.2);
   expect_throw<rotkit::invalid_input>([&] { (void)rotkit::squad(a, b, a, b, 1.5); }, "squad", "outside [0, 1]");
   expect_throw<rotkit::non_finite_input>([&] { (void)rotkit::squad(a, b, a, b, nan); }, "squad", "NaN");
-  expect_throw<rotkit::invalid_input>([&] { (void)rotkit::squad_path({a}, {0.0}); }, "squad_path", "at least two");
-  expect_throw<rotkit::invalid_input>([&] { (void)rotkit::squad_path({a, b}, {0.5, 1.01}); }, "squad_path",
+  expect_throw<rotkit::invalid_input>([&] { (void)rotkit::squad_path(std::vector<UnitQuaterniond>{a}, {0.0}); }, "squad_path", "at least two");
+  expect_throw<rotkit::invalid_input>([&] { (void)rotkit::squad_path(std::vector<UnitQuaterniond>{a, b}, {0.5, 1.01}); }, "squad_path",
                                       "us[1] = 1.01 is outside [0, 1]");
-  expect_throw<rotkit::non_finite_input>([&] { (void)rotkit::squad_path({a, b}, {nan}); }, "squad_path", "us[0]");
+  expect_throw<rotkit::non_finite_input>([&] { (void)rotkit::squad_path(std::vector<UnitQuaterniond>{a, b}, {nan}); }, "squad_path", "us[0]");
   // squad with its own control points at the ends reproduces the keys.
   EXPECT_LE(rotkit::squad(a, b, a, b, 0.0).angle_to(a), 2 * eps);
   EXPECT_LE(rotkit::squad(a, b, a, b, 1.0).angle_to(b), 2 * eps);
