@@ -43,10 +43,14 @@ Eigen::Matrix<T, 3, 1> log_between(const UnitQuaternion<T>& q0, const UnitQuater
 /// SO(3) at constant angular rate, t = 0 giving q0 and t = 1 giving q1 (as rotations); t
 /// outside [0, 1] extrapolates along the same great circle. The same function as
 /// UnitQuaternion::slerp (one kernel), offered here beside the other interpolants.
-/// @throws non_finite_input for non-finite t, or when t times the angle between q0 and q1
-///   overflows (|t| > ~5e307) — as UnitQuaternion::slerp, whose name the exception carries.
+/// @throws non_finite_input for non-finite t; invalid_input when t times the angle between q0
+///   and q1 is too long to reduce modulo 2π (beyond rotation_vector_length_limit, ~9e21 rad).
 template <typename T>
 UnitQuaternion<T> slerp(const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1, const T& t) {
+  const char* who = "slerp";
+  detail::require_finite(t, who, "t");
+  detail::require_rotation_vector(Eigen::Matrix<T, 3, 1>(detail::log_between(q0, q1) * t), who,
+                                  "t times the rotation vector from q0 to q1");
   return UnitQuaternion<T>::slerp(q0, q1, t);
 }
 
@@ -124,11 +128,14 @@ std::vector<UnitQuaternion<T>> nlerp(const UnitQuaternion<T>& q0, const UnitQuat
 /// rotations by about tπ about opposite axes, 2tπ apart (π apart for the square root). t may be any finite real
 /// (t = −1 is the inverse, integers are repeated products).
 /// @throws non_finite_input for non-finite t, or when t θ overflows; invalid_input when t θ is
-///   too long to reduce modulo 2π (|t| > ~3e21) — as UnitQuaternion::pow, whose name the
-///   exception carries (this is the same function under the name the literature uses).
+///   too long to reduce modulo 2π (|t| > ~3e21), as UnitQuaternion::pow (the same function).
 template <typename T>
 UnitQuaternion<T> principal_power(const UnitQuaternion<T>& q, const T& t) {
-  return q.pow(t);
+  const char* who = "principal_power";
+  detail::require_finite(t, who, "the exponent");
+  const Eigen::Matrix<T, 3, 1> r = q.to_rotation_vector() * t;
+  detail::require_rotation_vector(r, who, "the exponent t times the rotation vector");
+  return UnitQuaternion<T>::from_rotation_vector(r);  // what UnitQuaternion::pow computes
 }
 
 /// Shoemake's squad control point ("inner quadrangle point") of key q_i between its

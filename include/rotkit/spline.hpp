@@ -25,7 +25,7 @@
 //   block tridiagonal in the ω_i (3×3 blocks, block diagonally dominant: ‖J_r‖ <= 1 and
 //   ‖J_r⁻¹‖ <= π/2 for |r| <= π, so block elimination without pivoting is stable). N makes it
 //   nonlinear; it is solved by the fixed-point iteration "solve with N from the previous ω",
-//   started from ω_i = r_i/h_i, as scipy does.
+//   started from ω_i = r_{i−1}/h_{i−1}, as scipy does.
 //
 // Stopping rule (differs from scipy's): the iteration stops when every component of the change
 // of every ω_i is at most `tolerance` · Ω, Ω = the largest |component| of all the ω (a
@@ -36,6 +36,14 @@
 // up to that much (tests/unit/test_spline.cpp measures both this and the agreement with a scipy
 // run to full convergence). Non-convergence is reported (an exception), never returned.
 // Outside [t_0, t_{n−1}] the first and last segments' cubics are extrapolated (as scipy's).
+// A key-to-key rotation of exactly π has two shortest arcs; the canonical rotation vector is
+// taken (CONVENTIONS §5), and scipy may take the other one: such a spline is not unique.
+// Accuracy: the coefficients of J_r, J_r⁻¹ and N come from series below 1 rad (see
+// detail/rotation_spline.hpp), so rates and accelerations are accurate to a few eps relative;
+// against scipy 1.10 run to convergence the worst disagreement measured is 2.4e-15 rad in the
+// rotation, 1.7e-15 (rates) and 1.0e-14 (accelerations) relative to the case's scale; with
+// RotationSplineOptions::scipy_stopping_rule, against scipy as shipped, 4.5e-15 rad, 1.6e-15
+// and 1.4e-15 (tests/unit/test_spline.cpp prints these).
 #pragma once
 
 #include <Eigen/Core>
@@ -62,6 +70,11 @@ struct RotationSplineOptions {
   detail::real_t<T> tolerance = 64 * detail::eps<T>();
   /// Iteration cap; reaching it without meeting the tolerance throws.
   int max_iterations = 100;
+  /// (Advanced) Reproduce scipy 1.10 exactly instead: its rule, |Δω| < 1e-9 (1 + |ω|) for every
+  /// component, at most 10 iterations, and no error when the cap is reached (tolerance and
+  /// max_iterations are then ignored). For bit-level comparisons with scipy only: the key
+  /// rates are then converged to ~1e-9, not to rounding.
+  bool scipy_stopping_rule = false;
 };
 
 /// A C2 rotation spline q_AB(t) through key rotations at key times (scipy's RotationSpline,
@@ -123,9 +136,11 @@ class RotationSpline {
                                      std::to_string(k + 1) + "] overflows to Inf; shift or rescale the times");
       r[k] = (keys_[k].inverse() * keys_[k + 1]).to_rotation_vector();
     }
-    std::vector<Vector3> w(n);  // ω at every key
-    for (std::size_t k = 0; k < m; ++k) w[k] = r[k] / h_[k];
-    w[n - 1] = r[m - 1] / h_[m - 1];
+    // ω at every key: the end conditions, and as the iteration's start (scipy's) the interior
+    // ω_i = r_{i−1}/h_{i−1}, the mean rate of the segment that ends at key i.
+    std::vector<Vector3> w(n);
+    w[0] = r[0] / h_[0];
+    for (std::size_t i = 1; i < n; ++i) w[i] = r[i - 1] / h_[i - 1];
     std::vector<detail::SplineCoefficients<T>> cr(m);
     for (std::size_t k = 0; k < m; ++k) cr[k] = detail::spline_coefficients<T>(r[k].squaredNorm());
     if (n > 2) solve_rates(r, cr, w, options, who);
@@ -145,75 +160,77 @@ class RotationSpline {
   }
 
   /// q_AB(t) for any finite t (outside [t_0, t_{n−1}] the end cubics are extrapolated).
-  /// @throws non_finite_input for non-finite t.
+  /// @throws non_finite_input for non-finite t; invalid_input for a t so far outside the key
+  ///   times that the extrapolated cubic overflows or its rotation vector is too long to
+  ///   reduce modulo 2π (the same for every function below).
   UnitQuaternion<T> rotation(const T& t) const {
-    detail::require_finite(t, "RotationSpline::rotation", "t");
-    const Local l = local(t);
-    return keys_[l.k] * UnitQuaternion<T>::from_rotation_vector(l.theta);
+    const char* who = "RotationSpline::rotation";
+    detail::require_finite(t, who, "t");
+    const Local l = local(t, who);
+    return rotation_at(l, who);
   }
-  /// w_B(t) in rad/s: Ṙ_AB = R_AB S(w_B). @throws non_finite_input for non-finite t.
+  /// w_B(t) in rad/s: Ṙ_AB = R_AB S(w_B). @throws as rotation.
   Vector3 angular_velocity(const T& t) const {
-    detail::require_finite(t, "RotationSpline::angular_velocity", "t");
-    const Local l = local(t);
-    return detail::right_jacobian_times(l.theta, l.theta_dot, l.c);
+    const char* who = "RotationSpline::angular_velocity";
+    detail::require_finite(t, who, "t");
+    return rate_at(local(t, who), who);
   }
-  /// α_B(t) = d/dt w_B(t) in rad/s². @throws non_finite_input for non-finite t.
+  /// α_B(t) = d/dt w_B(t) in rad/s². @throws as rotation.
   Vector3 angular_acceleration(const T& t) const {
-    detail::require_finite(t, "RotationSpline::angular_acceleration", "t");
-    const Local l = local(t);
-    return detail::right_jacobian_times(l.theta, l.theta_ddot, l.c) +
-           detail::angular_acceleration_quadratic_term(l.theta, l.theta_dot, l.c);
+    const char* who = "RotationSpline::angular_acceleration";
+    detail::require_finite(t, who, "t");
+    return acceleration_at(local(t, who), who);
   }
 
   /// Rotations, angular velocities and accelerations at many times in one call (each equal to
   /// the single-time function). @throws non_finite_input naming the first non-finite ts[i]
-  ///   (checked before any work).
+  ///   (checked before any work); invalid_input as rotation.
   Samples evaluate(const std::vector<T>& ts) const {
-    require_times(ts, "RotationSpline::evaluate");
+    const char* who = "RotationSpline::evaluate";
+    require_times(ts, who);
     Samples s;
     s.q_AB.reserve(ts.size());
     s.w_B.reserve(ts.size());
     s.alpha_B.reserve(ts.size());
     for (const T& t : ts) {
-      const Local l = local(t);
-      s.q_AB.push_back(keys_[l.k] * UnitQuaternion<T>::from_rotation_vector(l.theta));
-      s.w_B.push_back(detail::right_jacobian_times(l.theta, l.theta_dot, l.c));
-      s.alpha_B.push_back(detail::right_jacobian_times(l.theta, l.theta_ddot, l.c) +
-                          detail::angular_acceleration_quadratic_term(l.theta, l.theta_dot, l.c));
+      const Local l = local(t, who);
+      s.q_AB.push_back(rotation_at(l, who));
+      s.w_B.push_back(rate_at(l, who));
+      s.alpha_B.push_back(acceleration_at(l, who));
     }
     return s;
   }
   /// q_AB at many times. @throws as evaluate.
   std::vector<UnitQuaternion<T>> rotations(const std::vector<T>& ts) const {
-    require_times(ts, "RotationSpline::rotations");
+    const char* who = "RotationSpline::rotations";
+    require_times(ts, who);
     std::vector<UnitQuaternion<T>> out;
     out.reserve(ts.size());
     for (const T& t : ts) {
-      const Local l = local(t);
-      out.push_back(keys_[l.k] * UnitQuaternion<T>::from_rotation_vector(l.theta));
+      const Local l = local(t, who);
+      out.push_back(rotation_at(l, who));
     }
     return out;
   }
   /// w_B (rad/s) at many times. @throws as evaluate.
   std::vector<Vector3> angular_velocities(const std::vector<T>& ts) const {
-    require_times(ts, "RotationSpline::angular_velocities");
+    const char* who = "RotationSpline::angular_velocities";
+    require_times(ts, who);
     std::vector<Vector3> out;
     out.reserve(ts.size());
     for (const T& t : ts) {
-      const Local l = local(t);
-      out.push_back(detail::right_jacobian_times(l.theta, l.theta_dot, l.c));
+      out.push_back(rate_at(local(t, who), who));
     }
     return out;
   }
   /// α_B (rad/s²) at many times. @throws as evaluate.
   std::vector<Vector3> angular_accelerations(const std::vector<T>& ts) const {
-    require_times(ts, "RotationSpline::angular_accelerations");
+    const char* who = "RotationSpline::angular_accelerations";
+    require_times(ts, who);
     std::vector<Vector3> out;
     out.reserve(ts.size());
     for (const T& t : ts) {
-      const Local l = local(t);
-      out.push_back(detail::right_jacobian_times(l.theta, l.theta_ddot, l.c) +
-                    detail::angular_acceleration_quadratic_term(l.theta, l.theta_dot, l.c));
+      out.push_back(acceleration_at(local(t, who), who));
     }
     return out;
   }
@@ -234,6 +251,7 @@ class RotationSpline {
   };
   struct Local {
     std::size_t k;
+    T t;
     Vector3 theta, theta_dot, theta_ddot;
     detail::SplineCoefficients<T> c;
   };
@@ -247,7 +265,7 @@ class RotationSpline {
 
   /// Segment k with t_k <= t < t_{k+1} (the last segment from t_{n−2} on, the first before
   /// t_1: scipy's choice, also at the keys), and θ, θ̇, θ̈ there.
-  Local local(const T& t) const {
+  Local local(const T& t, const char* who) const {
     const std::size_t m = h_.size();
     std::size_t k = static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t,
                                                               [](const T& a, const T& b) {
@@ -264,8 +282,34 @@ class RotationSpline {
     l.theta = ((g.a * s + g.b) * s + g.c) * s;
     l.theta_dot = ((g.a * (T(3) * s) + g.b * T(2)) * s + g.c) / h;
     l.theta_ddot = (g.a * (T(6) * s) + g.b * T(2)) / (h * h);
-    l.c = detail::spline_coefficients<T>(l.theta.squaredNorm());
+    l.t = t;
+    const T u = l.theta.squaredNorm();
+    if (!detail::is_finite(u) || !detail::all_finite(l.theta_dot) || !detail::all_finite(l.theta_ddot))
+      throw_overflow(t, who);
+    l.c = detail::spline_coefficients<T>(u);
     return l;
+  }
+
+  ROTKIT_COLD void throw_overflow(const T& t, const char* who) const {
+    throw invalid_input(who, "t = " + detail::fmt(t) + " is so far outside the key times [" + detail::fmt(times_.front()) +
+                                 ", " + detail::fmt(times_.back()) + "] that the extrapolated cubic overflows; "
+                                 "evaluate the spline within (or near) its key times");
+  }
+  Vector3 rate_at(const Local& l, const char* who) const {
+    const Vector3 w = detail::right_jacobian_times(l.theta, l.theta_dot, l.c);
+    if (!detail::all_finite(w)) throw_overflow(l.t, who);
+    return w;
+  }
+  Vector3 acceleration_at(const Local& l, const char* who) const {
+    const Vector3 a = detail::right_jacobian_times(l.theta, l.theta_ddot, l.c) +
+                      detail::angular_acceleration_quadratic_term(l.theta, l.theta_dot, l.c);
+    if (!detail::all_finite(a)) throw_overflow(l.t, who);
+    return a;
+  }
+
+  UnitQuaternion<T> rotation_at(const Local& l, const char* who) const {
+    detail::require_rotation_vector(l.theta, who, "the extrapolated rotation vector at t");
+    return keys_[l.k] * UnitQuaternion<T>::from_rotation_vector(l.theta);
   }
 
   /// The interior key rates ω_1 … ω_{n−2} (w[0] and w[n−1] are the end conditions).
@@ -294,7 +338,8 @@ class RotationSpline {
       C[j] = Dp[j].solve(U[j]);
     }
     std::vector<Vector3> y(q), x(q);
-    for (int it = 1; it <= options.max_iterations; ++it) {
+    const int cap = options.scipy_stopping_rule ? 10 : options.max_iterations;
+    for (int it = 1; it <= cap; ++it) {
       for (std::size_t j = 0; j < q; ++j) {
         const std::size_t i = j + 1;
         const Vector3 rdot = detail::right_jacobian_inverse_times(r[i - 1], w[i], cr[i - 1]);
@@ -305,12 +350,15 @@ class RotationSpline {
       x[q - 1] = y[q - 1];
       for (std::size_t j = q - 1; j-- > 0;) x[j] = y[j] - C[j] * x[j + 1];
       detail::real_t<T> change = 0, scale = 0;
+      bool scipy_done = true;
       for (std::size_t j = 0; j < q; ++j)
         for (int c = 0; c < 3; ++c) {
           using std::fabs;
           const auto v = detail::value_of(x[j][c]);
-          change = std::max(change, static_cast<detail::real_t<T>>(fabs(v - detail::value_of(w[j + 1][c]))));
+          const auto dv = static_cast<detail::real_t<T>>(fabs(v - detail::value_of(w[j + 1][c])));
+          change = std::max(change, dv);
           scale = std::max(scale, static_cast<detail::real_t<T>>(fabs(v)));
+          scipy_done = scipy_done && dv < detail::real_t<T>(1e-9) * (1 + fabs(v));
         }
       for (int c = 0; c < 3; ++c) {
         using std::fabs;
@@ -328,7 +376,7 @@ class RotationSpline {
                                                           "too extreme in scale: rescale the times");
       last_change_ = scale > 0 ? change / scale : change;
       iterations_ = it;
-      if (change <= options.tolerance * scale) return;
+      if (options.scipy_stopping_rule ? scipy_done || it == cap : change <= options.tolerance * scale) return;
     }
     throw invalid_input(who, "the solve for the key angular velocities did not converge in " +
                                  std::to_string(options.max_iterations) + " iterations: the last relative change " +

@@ -318,6 +318,40 @@ const std::vector<Row> kRows = {
     {"rotation_matrix.hpp", "RotationMatrix::cast", "unchecked_nan", is<not_a_rotation>,
      [] { (void)RotationMatrixf::make_unchecked(nan_matrix().cast<float>()).cast<double>(); }},
 
+    // ---- interpolation.hpp, mean.hpp, spline.hpp (issue 11)
+    {"interpolation.hpp", "slerp", "nan", is<non_finite_input>,
+     [] { (void)slerp(UnitQuaterniond(), UnitQuaterniond::Rx(1.0), nan); }},
+    {"interpolation.hpp", "slerp", "too_long_many", is<invalid_input>,
+     [] { (void)slerp(UnitQuaterniond(), UnitQuaterniond::Rx(1.0), std::vector<double>{0.5, 1e23}); }},
+    {"interpolation.hpp", "nlerp", "nan", is<non_finite_input>,
+     [] { (void)nlerp(UnitQuaterniond(), UnitQuaterniond::Rx(1.0), nan); }},
+    {"interpolation.hpp", "principal_power", "too_long", is<invalid_input>,
+     [] { (void)principal_power(UnitQuaterniond::Ry(1.0), 1e23); }},
+    {"interpolation.hpp", "squad", "outside", is<invalid_input>,
+     [] { (void)squad(UnitQuaterniond(), UnitQuaterniond::Rx(1.0), UnitQuaterniond(), UnitQuaterniond::Rx(1.0), 2.0); }},
+    {"interpolation.hpp", "squad_path", "one_key", is<invalid_input>,
+     [] { (void)squad_path(std::vector<UnitQuaterniond>{UnitQuaterniond()}, {0.0}); }},
+    {"mean.hpp", "chordal_mean", "negative_weight", is<invalid_input>,
+     [] { (void)chordal_mean(std::vector<UnitQuaterniond>{UnitQuaterniond()}, {-1.0}); }},
+    {"mean.hpp", "karcher_mean", "nan_weight", is<non_finite_input>,
+     [] { (void)karcher_mean(std::vector<UnitQuaterniond>{UnitQuaterniond()}, {nan}); }},
+    {"spline.hpp", "RotationSpline", "unsorted", is<invalid_input>,
+     [] { RotationSplined s({1.0, 0.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}); }},
+    {"spline.hpp", "RotationSpline::rotation", "nan", is<non_finite_input>,
+     [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).rotation(nan); }},
+    {"spline.hpp", "RotationSpline::angular_velocity", "overflow", is<invalid_input>,
+     [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).angular_velocity(1e300); }},
+    {"spline.hpp", "RotationSpline::angular_acceleration", "nan", is<non_finite_input>,
+     [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).angular_acceleration(nan); }},
+    {"spline.hpp", "RotationSpline::evaluate", "nan", is<non_finite_input>,
+     [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).evaluate({nan}); }},
+    {"spline.hpp", "RotationSpline::rotations", "too_long", is<invalid_input>,
+     [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).rotations({1e23}); }},
+    {"spline.hpp", "RotationSpline::angular_velocities", "nan", is<non_finite_input>,
+     [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).angular_velocities({nan}); }},
+    {"spline.hpp", "RotationSpline::angular_accelerations", "overflow", is<invalid_input>,
+     [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).angular_accelerations({1e300}); }},
+
     // ---- typed.hpp
     {"typed.hpp", "Rot::from_matrix", "reflection", is<not_a_rotation>,
      [] { (void)Rot<World, Body>::from_matrix(-Matrix3d::Identity()); }},
@@ -360,6 +394,12 @@ const std::map<std::string, std::set<std::string>> kThrowingFunctions = {
      {"RotationMatrix", "RotationMatrix::from_columns", "RotationMatrix::from_direction_cosines",
       "RotationMatrix::nearest", "RotationMatrix::Rx", "RotationMatrix::Ry", "RotationMatrix::Rz",
       "RotationMatrix::from_axis_angle", "RotationMatrix::from_rotation_vector", "RotationMatrix::cast"}},
+    {"interpolation.hpp", {"slerp", "nlerp", "principal_power", "squad", "squad_path"}},
+    {"mean.hpp", {"chordal_mean", "karcher_mean"}},
+    {"spline.hpp",
+     {"RotationSpline", "RotationSpline::rotation", "RotationSpline::angular_velocity",
+      "RotationSpline::angular_acceleration", "RotationSpline::evaluate", "RotationSpline::rotations",
+      "RotationSpline::angular_velocities", "RotationSpline::angular_accelerations"}},
     {"typed.hpp", {"Rot::from_matrix"}},
 };
 
@@ -417,7 +457,7 @@ TEST(ErrorNamesTable, TableCoversEveryThrowingFunction) {
           << header << ": " << f << " has a row but is not in kThrowingFunctions";
   size_t listed = 0;
   for (const auto& entry : kThrowingFunctions) listed += entry.second.size();
-  EXPECT_EQ(listed, 83u);  // the number of throwing public functions (update with the list)
+  EXPECT_EQ(listed, 98u);  // the number of throwing public functions (update with the list)
 }
 
 }  // namespace

@@ -125,6 +125,11 @@ TEST(Slerp, ClosedFormAboutOneAxisAtConstantRate) {
   expect_throw<rotkit::invalid_input>(
       [&] { (void)rotkit::slerp(UnitQuaterniond(), UnitQuaterniond::from_axis_angle(n, 1.0), std::vector<double>{1e25}); },
       "slerp", "cannot be determined");
+  expect_throw<rotkit::invalid_input>(
+      [&] { (void)rotkit::slerp(UnitQuaterniond(), UnitQuaterniond::from_axis_angle(n, 1.0), 1e25); }, "slerp",
+      "cannot be determined");
+  expect_throw<rotkit::non_finite_input>([&] { (void)rotkit::slerp(UnitQuaterniond(), UnitQuaterniond::Rx(1.0), nan); },
+                                         "slerp", "t is NaN");
 }
 
 TEST(PrincipalPower, ClosedFormAboutOneAxis) {
@@ -165,8 +170,13 @@ TEST(PrincipalPower, AtExactlyPiTheCanonicalAxisDecides) {
   const UnitQuaterniond q = UnitQuaterniond::from_wxyz_normalized(0, 0, -1, 1);
   EXPECT_LE(rotkit::principal_power(q, 0.5).angle_to(UnitQuaterniond::from_axis_angle(Vector3d(0, 1, -1) / std::sqrt(2.0), pi / 2)),
             4 * eps);
-  expect_throw<rotkit::non_finite_input>([&] { (void)rotkit::principal_power(plus, nan); }, "UnitQuaternion::pow",
+  expect_throw<rotkit::non_finite_input>([&] { (void)rotkit::principal_power(plus, nan); }, "principal_power",
                                          "exponent");
+  expect_throw<rotkit::invalid_input>([&] { (void)rotkit::principal_power(UnitQuaterniond::Rx(1.0), 1e22); },
+                                      "principal_power", "cannot be determined");
+  // The same rotation as the member pow, bit for bit.
+  for (const auto& q : random_rotations(10, 17))
+    EXPECT_EQ(rotkit::principal_power(q, 0.37).coeffs_wxyz(), q.pow(0.37).coeffs_wxyz());
 }
 
 // ---------------------------------------------------------------------------------------

@@ -114,6 +114,40 @@ TEST(RotationSpline, AgreesWithScipyDefaultWithinItsStoppingRule) {
             << all.acc << "\n";
 }
 
+TEST(RotationSpline, ScipyStoppingRuleReproducesScipyAsShipped) {
+  // With scipy's own stopping rule the iterates are scipy's, up to rounding.
+  rotkit::RotationSplineOptions<double> like_scipy;
+  like_scipy.scipy_stopping_rule = true;
+  Worst all;
+  for (const auto& c : scipy_ref::spline_cases()) {
+    const RotationSplined s(c.times, keys_from_xyzw(c.keys_xyzw), like_scipy);
+    const RotationSplined::Samples got = s.evaluate(c.ts);
+    const std::vector<UnitQuaterniond> q = keys_from_xyzw(c.q_default);
+    const Worst scale = compare(c, c.q_default, c.w_default, c.a_default);  // (converged rotkit, for contrast)
+    Worst w;
+    double wmax = 1, amax = 1;
+    for (std::size_t i = 0; i < c.ts.size(); ++i) {
+      wmax = std::max(wmax, vec_at(c.w_default, i).norm());
+      amax = std::max(amax, vec_at(c.a_default, i).norm());
+    }
+    for (std::size_t i = 0; i < c.ts.size(); ++i) {
+      w.rot = std::max(w.rot, got.q_AB[i].angle_to(q[i]));
+      w.rate = std::max(w.rate, (got.w_B[i] - vec_at(c.w_default, i)).norm() / wmax);
+      w.acc = std::max(w.acc, (got.alpha_B[i] - vec_at(c.a_default, i)).norm() / amax);
+    }
+    std::cout << "[ scipy rule      ] " << c.name << ": rotation " << w.rot << " rad, rate " << w.rate
+              << ", acceleration " << w.acc << " (converged rotkit: " << scale.rot << " rad)\n";
+    EXPECT_LE(w.rot, 1e-14) << c.name;
+    EXPECT_LE(w.rate, 1e-13) << c.name;
+    EXPECT_LE(w.acc, 1e-13) << c.name;
+    all.rot = std::max(all.rot, w.rot);
+    all.rate = std::max(all.rate, w.rate);
+    all.acc = std::max(all.acc, w.acc);
+  }
+  std::cout << "[ scipy rule      ] worst: rotation " << all.rot << " rad, rate " << all.rate << ", acceleration "
+            << all.acc << "\n";
+}
+
 // ---------------------------------------------------------------------------------------
 // Properties.
 
@@ -342,6 +376,13 @@ TEST(RotationSpline, RefusesBadInput) {
                                  "NaN");
   expect_throw<non_finite_input>([&] { (void)s.evaluate({0.5, nan}); }, "RotationSpline::evaluate", "ts[1]");
   expect_throw<non_finite_input>([&] { (void)s.rotations({nan}); }, "RotationSpline::rotations", "ts[0]");
+  // Far extrapolation: the cubic overflows (no Inf returned), or its rotation vector is too long.
+  expect_throw<invalid_input>([&] { (void)s.angular_acceleration(1e200); }, "RotationSpline::angular_acceleration",
+                              "overflows");
+  expect_throw<invalid_input>([&] { (void)s.angular_velocities({1.0, -1e300}); }, "RotationSpline::angular_velocities",
+                              "overflows");
+  expect_throw<invalid_input>([&] { (void)s.rotation(1e9); }, "RotationSpline::rotation", "cannot be determined");
+  expect_throw<invalid_input>([&] { (void)s.angular_velocity(1e60); }, "RotationSpline::angular_velocity", "overflows");
   // Non-convergence is reported, not returned.
   rotkit::RotationSplineOptions<double> one;
   one.max_iterations = 1;
