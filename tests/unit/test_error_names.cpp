@@ -55,6 +55,10 @@ struct Row {
 
 std::ostream& operator<<(std::ostream& os, const Row& r) { return os << r.function << " (" << r.tag << ")"; }
 
+/// A rotation about an axis that is not a coordinate axis (whose rotation vectors have no exact
+/// length, so that a long one is refused).
+UnitQuaterniond oblique() { return UnitQuaterniond::from_rotation_vector(Vector3d(0.6, 0.8, 0)); }
+
 FrameGraphd two_trees() {
   FrameGraphd g("world");
   g.add_fixed_frame("base", "world", RotationMatrixd::Rz(0.5));
@@ -322,11 +326,11 @@ const std::vector<Row> kRows = {
     {"interpolation.hpp", "slerp", "nan", is<non_finite_input>,
      [] { (void)slerp(UnitQuaterniond(), UnitQuaterniond::Rx(1.0), nan); }},
     {"interpolation.hpp", "slerp", "too_long_many", is<invalid_input>,
-     [] { (void)slerp(UnitQuaterniond(), UnitQuaterniond::Rx(1.0), std::vector<double>{0.5, 1e23}); }},
+     [] { (void)slerp(UnitQuaterniond(), oblique(), std::vector<double>{0.5, 1e23}); }},
     {"interpolation.hpp", "nlerp", "nan", is<non_finite_input>,
      [] { (void)nlerp(UnitQuaterniond(), UnitQuaterniond::Rx(1.0), nan); }},
     {"interpolation.hpp", "principal_power", "too_long", is<invalid_input>,
-     [] { (void)principal_power(UnitQuaterniond::Ry(1.0), 1e23); }},
+     [] { (void)principal_power(oblique(), 1e23); }},
     {"interpolation.hpp", "squad", "outside", is<invalid_input>,
      [] { (void)squad(UnitQuaterniond(), UnitQuaterniond::Rx(1.0), UnitQuaterniond(), UnitQuaterniond::Rx(1.0), 2.0); }},
     {"interpolation.hpp", "squad_path", "one_key", is<invalid_input>,
@@ -346,7 +350,7 @@ const std::vector<Row> kRows = {
     {"spline.hpp", "RotationSpline::evaluate", "nan", is<non_finite_input>,
      [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).evaluate({nan}); }},
     {"spline.hpp", "RotationSpline::rotations", "too_long", is<invalid_input>,
-     [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).rotations({1e23}); }},
+     [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), oblique()}).rotations({1e23}); }},
     {"spline.hpp", "RotationSpline::angular_velocities", "nan", is<non_finite_input>,
      [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).angular_velocities({nan}); }},
     {"spline.hpp", "RotationSpline::angular_accelerations", "overflow", is<invalid_input>,

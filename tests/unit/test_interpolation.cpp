@@ -172,7 +172,7 @@ TEST(PrincipalPower, AtExactlyPiTheCanonicalAxisDecides) {
             4 * eps);
   expect_throw<rotkit::non_finite_input>([&] { (void)rotkit::principal_power(plus, nan); }, "principal_power",
                                          "exponent");
-  expect_throw<rotkit::invalid_input>([&] { (void)rotkit::principal_power(UnitQuaterniond::Rx(1.0), 1e22); },
+  expect_throw<rotkit::invalid_input>([&] { (void)rotkit::principal_power(UnitQuaterniond::from_rotation_vector(Vector3d(0.6, 0.8, 0)), 1e22); },
                                       "principal_power", "cannot be determined");
   // The same rotation as the member pow, bit for bit.
   for (const auto& q : random_rotations(10, 17))
