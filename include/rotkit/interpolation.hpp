@@ -43,8 +43,9 @@ Eigen::Matrix<T, 3, 1> log_between(const UnitQuaternion<T>& q0, const UnitQuater
 /// SO(3) at constant angular rate, t = 0 giving q0 and t = 1 giving q1 (as rotations); t
 /// outside [0, 1] extrapolates along the same great circle. The same function as
 /// UnitQuaternion::slerp (one kernel), offered here beside the other interpolants.
-/// @throws non_finite_input for non-finite t; invalid_input when t times the angle between q0
-///   and q1 is too long to reduce modulo 2π (beyond rotation_vector_length_limit, ~9e21 rad).
+/// @throws non_finite_input for non-finite t; invalid_input (non_finite_input if it overflows)
+///   when t times the angle between q0 and q1 is too long to reduce modulo 2π (beyond
+///   rotation_vector_length_limit, ~9e21 rad).
 template <typename T>
 UnitQuaternion<T> slerp(const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1, const T& t) {
   const char* who = "slerp";
@@ -57,8 +58,9 @@ UnitQuaternion<T> slerp(const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1
 /// Geodesic interpolation at many parameters in one call: out[i] = slerp(q0, q1, ts[i]),
 /// bit for bit the value of the single-parameter slerp (the same kernel). Every parameter is
 /// checked before any work is done, so a bad one leaves no half-computed result.
-/// @throws non_finite_input naming the first non-finite ts[i], or invalid_input when
-///   ts[i] times the angle between q0 and q1 is too long to reduce modulo 2π (|ts[i]| > ~3e21/π).
+/// @throws non_finite_input naming the first non-finite ts[i]; invalid_input (non_finite_input
+///   if it overflows) when ts[i] times the angle between q0 and q1 is too long to reduce modulo
+///   2π (beyond rotation_vector_length_limit, ~9e21 rad).
 template <typename T>
 std::vector<UnitQuaternion<T>> slerp(const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1,
                                      const std::vector<T>& ts) {
@@ -83,11 +85,11 @@ std::vector<UnitQuaternion<T>> slerp(const UnitQuaternion<T>& q0, const UnitQuat
 /// not at constant rate; for q0 = identity and q1 a rotation by θ about n it is the rotation
 /// about n by 2 atan2(t sin(θ/2), (1 − t) + t cos(θ/2)) — exactly θ t at t = 0, ½, 1, and
 /// off by at most ~θ³/250 rad in between (measured: 4e-6 rad at θ = 0.1, 0.016 at π/2, 0.14
-/// at π). Cheaper than slerp
-/// (no trigonometry); accurate to a few eps. The denominator is never zero: for unit q0, q1
-/// with s q0 · q1 >= 0, ‖(1 − t) q0 + t s q1‖² = (1 − t)² + t² + 2t(1 − t) s q0·q1 > 0 for t in
-/// [0, 1], and for |t| > 1 the sum is formed divided by |t| (no overflow for any finite t; the
-/// limit for t -> ±∞ is ±(s q1 − q0)/‖·‖).
+/// at π). Cheaper than slerp (no trigonometry); accurate to a few eps. The denominator is
+/// never zero: for unit q0, q1 with c = s q0 · q1 in [0, 1], ‖(1 − t) q0 + t s q1‖² =
+/// (1 − t)² + t² + 2t(1 − t) c >= ½ for t in [0, 1] and >= 1 outside; for |t| > 1 the sum is
+/// formed divided by |t| (no overflow for any finite t; the limit for t -> ±∞ is the rotation
+/// of (s q1 − q0)/‖·‖).
 /// @throws non_finite_input for non-finite t.
 template <typename T>
 UnitQuaternion<T> nlerp(const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1, const T& t) {
@@ -125,10 +127,11 @@ std::vector<UnitQuaternion<T>> nlerp(const UnitQuaternion<T>& q0, const UnitQuat
 /// the first non-zero of x, y, z positive), so Rx(π)^(1/2) = Rx(π/2) whatever the sign of
 /// the input quaternion. Hence q^t is continuous in q except across θ = π, where the axis
 /// flips: for rotations by just under π about n and about −n (neighbours on SO(3)) q^t are
-/// rotations by about tπ about opposite axes, 2tπ apart (π apart for the square root). t may be any finite real
-/// (t = −1 is the inverse, integers are repeated products).
-/// @throws non_finite_input for non-finite t, or when t θ overflows; invalid_input when t θ is
-///   too long to reduce modulo 2π (|t| > ~3e21), as UnitQuaternion::pow (the same function).
+/// rotations by about tπ about opposite axes, 2tπ apart (π apart for the square root). t may
+/// be any finite real (t = −1 is the inverse, integers are repeated products). The same
+/// function as UnitQuaternion::pow, bit for bit, under the name the literature uses.
+/// @throws non_finite_input for non-finite t, or when t θ overflows; invalid_input when |t| θ
+///   is too long to reduce modulo 2π (beyond rotation_vector_length_limit, ~9e21 rad).
 template <typename T>
 UnitQuaternion<T> principal_power(const UnitQuaternion<T>& q, const T& t) {
   const char* who = "principal_power";
