@@ -291,9 +291,10 @@ class RotationSpline {
   }
 
   ROTKIT_COLD void throw_overflow(const T& t, const char* who) const {
-    throw invalid_input(who, "t = " + detail::fmt(t) + " is so far outside the key times [" + detail::fmt(times_.front()) +
-                                 ", " + detail::fmt(times_.back()) + "] that the extrapolated cubic overflows; "
-                                 "evaluate the spline within (or near) its key times");
+    throw invalid_input(who, "t = " + detail::fmt(t) + " is so far outside the key times [" +
+                                 detail::fmt(times_.front()) + ", " + detail::fmt(times_.back()) +
+                                 "] that the extrapolated cubic overflows; evaluate the spline within (or near) "
+                                 "its key times");
   }
   Vector3 rate_at(const Local& l, const char* who) const {
     const Vector3 w = detail::right_jacobian_times(l.theta, l.theta_dot, l.c);
