@@ -39,6 +39,7 @@ enum exit_code : int {
   exit_internal = 1,  ///< an unexpected internal error (a bug: please report it)
   exit_usage = 2,     ///< bad command line: unknown format or flag, wrong value count, not a number
   exit_invalid = 3,   ///< the values parse but are not acceptable (not a rotation, NaN/Inf, ...)
+  exit_io = 4,        ///< reading the input or writing the output failed part-way (batch: disk full, ...)
 };
 
 /// An error that ends the run with `code()`; what() is the message without the
@@ -67,27 +68,43 @@ struct Context {
 /// as 0. Non-finite values are printed as nan / inf (only ever used in messages).
 inline std::string shortest(double x) { return rotkit::detail::number_text(x); }
 
-/// Parses one command-line number strictly: the whole token must be a decimal floating-point
-/// literal (optional sign, digits with optional '.', optional exponent), as read by
-/// std::from_chars. `what` names the value in messages (e.g. "value 3").
+/// The outcome of reading one decimal number (read_number).
+enum class NumberStatus { ok, not_a_number, too_large };
+
+/// Reads one decimal number exactly, the one number reader of every subcommand (command-line
+/// values and CSV fields): the whole of `s` must be a decimal floating-point literal (optional
+/// sign, digits with optional '.', optional exponent) as std::from_chars reads it, correctly
+/// rounded. "nan", "inf" and "infinity" (any case, signed) read as NaN / Inf: the caller
+/// refuses them with its own message. Values below the smallest double round to it or to 0.
+/// @return not_a_number for an empty token or anything else ("1.5x", "0x1p3", "1,5", " 1");
+///   too_large for a finite literal beyond the largest double (such as 1e999).
+inline NumberStatus read_number(std::string_view s, double& v) {
+  if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
+  if (s.empty()) return NumberStatus::not_a_number;
+  const auto res = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
+  if (res.ec == std::errc::invalid_argument || res.ptr != s.data() + s.size()) return NumberStatus::not_a_number;
+  if (res.ec == std::errc::result_out_of_range) {
+    // from_chars reports under- and overflow alike; strtod gives the rounded value.
+    v = std::strtod(std::string(s).c_str(), nullptr);
+    if (std::isinf(v)) return NumberStatus::too_large;
+  }
+  return NumberStatus::ok;
+}
+
+/// Parses one command-line number strictly (read_number). `what` names the value in messages
+/// (e.g. "value 3").
 /// @throws cli_error exit_usage for an empty token or anything that is not a number
 ///   ("1.5x", "0x1p3", "1,5", " 1"); exit_invalid for NaN, Inf or a value beyond the range
 ///   of a double (such as 1e999). Values below the smallest double round to it or to 0.
 inline double parse_number(const std::string& text, const std::string& what) {
   if (text.empty()) throw usage_error(what + " is empty; a number is required");
-  std::string_view s = text;
-  if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
   double v = 0;
-  const auto res = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
-  if (res.ec == std::errc::invalid_argument || res.ptr != s.data() + s.size())
+  const NumberStatus s = read_number(text, v);
+  if (s == NumberStatus::not_a_number)
     throw usage_error(what + " '" + text + "' is not a number (expected a decimal such as 0.5, -2 or 1e-3)");
-  if (res.ec == std::errc::result_out_of_range) {
-    // from_chars reports under- and overflow alike; strtod gives the rounded value.
-    v = std::strtod(std::string(s).c_str(), nullptr);
-    if (std::isinf(v))
-      throw invalid_input_error(what + " '" + text + "' is too large: it exceeds the largest double (" +
-                                shortest(1.7976931348623157e308) + ")");
-  }
+  if (s == NumberStatus::too_large)
+    throw invalid_input_error(what + " '" + text + "' is too large: it exceeds the largest double (" +
+                              shortest(1.7976931348623157e308) + ")");
   if (!std::isfinite(v))
     throw invalid_input_error(what + " '" + text + "' is not finite; NaN and Inf are not valid values");
   return v;
@@ -210,5 +227,18 @@ inline std::string library_message(const rotkit::detail::message_parts& e) {
 void register_convert(CLI::App& app, const Context& ctx);
 /// `rotkit rates`: Euler rates <-> angular velocity (rates.cpp).
 void register_rates(CLI::App& app, const Context& ctx);
+/// `rotkit batch`: CSV/TSV files of rotations, streamed (batch.cpp).
+void register_batch(CLI::App& app, const Context& ctx);
+
+// ---- format names on the command line (convert.cpp; shared by every subcommand) ----------
+
+/// The --from / --to format `name` (`flag` names the option in messages).
+/// @throws cli_error exit_usage for an unknown name or a malformed Euler sequence.
+Representation parse_format(const std::string& name, const std::string& flag);
+/// The --to list "a,b,..." ('all' = Representation::all()); repeated names once.
+/// @throws cli_error exit_usage.
+std::vector<Representation> parse_outputs(const std::string& to);
+/// The --gimbal-policy text ("zero-first" or "zero-third", checked by CLI11) as the library's policy.
+GimbalLockPolicy gimbal_policy(const std::string& text);
 
 }  // namespace rotkit::cli

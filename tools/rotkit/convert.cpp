@@ -19,18 +19,6 @@
 #include "common.hpp"
 
 namespace rotkit::cli {
-namespace {
-
-struct ConvertOptions {
-  std::string from;
-  std::string to;
-  bool deg = false;
-  bool json = false;
-  bool project = false;
-  bool normalize = false;
-  std::string gimbal_policy = "zero-first";
-  std::vector<std::string> values;
-};
 
 /// The one place where the --gimbal-policy text becomes the library's policy.
 GimbalLockPolicy gimbal_policy(const std::string& text) {
@@ -64,6 +52,19 @@ std::vector<Representation> parse_outputs(const std::string& to) {
   }
   return out;
 }
+
+namespace {
+
+struct ConvertOptions {
+  std::string from;
+  std::string to;
+  bool deg = false;
+  bool json = false;
+  bool project = false;
+  bool normalize = false;
+  std::string gimbal_policy = "zero-first";
+  std::vector<std::string> values;
+};
 
 // ---- human-readable table --------------------------------------------------------------
 

@@ -25,9 +25,11 @@ const char* const top_footer = R"(Examples:
   rotkit convert --from matrix --to all --json 0 -1 0 1 0 0 0 0 1
   rotkit rates --seq ZYX --angles 10 20 30 --omega-body 0.1 0.2 0.3 --deg
   rotkit rates --seq zxz --angles 0.1 0.5 0.2 --rates 1 0 0 --json
+  rotkit batch --from quat-xyzw --to euler-ZYX --deg --columns qx,qy,qz,qw --keep t imu.csv -o angles.csv
 
 'rotkit convert --help' lists the formats, units, ranges and checks;
-'rotkit rates --help' the Euler-rate directions, frames and the gimbal-lock refusal.
+'rotkit rates --help' the Euler-rate directions, frames and the gimbal-lock refusal;
+'rotkit batch --help' the CSV columns, output names and bad-row modes.
 Exit codes: 0 ok, 2 usage error, 3 invalid input. Conventions: docs/CONVENTIONS.md.)";
 
 // Values that CLI11 would take for options, rewritten before "--" (tokens after it are values
@@ -71,6 +73,7 @@ int run(const std::vector<std::string>& in, std::ostream& out, std::ostream& err
     app.footer(top_footer);
     register_convert(app, ctx);
     register_rates(app, ctx);
+    register_batch(app, ctx);
     try {
       std::vector<std::string> args = protect_values(in);
       std::reverse(args.begin(), args.end());  // CLI11 consumes a reversed vector

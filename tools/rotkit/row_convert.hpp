@@ -1,0 +1,70 @@
+// rotkit command-line tool — converting arrays of rows of one representation into several,
+// for the subcommands that read tables (`rotkit batch`, `rotkit plot`).
+//
+// One row is what `rotkit convert` takes (the same formats, units, options, checks and
+// messages), and its outputs are what `rotkit convert` prints for it. The work is routed:
+//   - through the batch engine (rotkit/batch.hpp: SIMD kernels, the scalar API's validation)
+//     for the pairs it has: quaternion -> matrix / rotvec / euler-SEQ, matrix -> quaternion /
+//     rotvec / euler-SEQ, euler-SEQ and rotvec -> matrix, and through their quaternion ->
+//     quaternion / rotvec / euler-SEQ;
+//   - element by element through the conversion engine (rotkit/conversion.hpp:
+//     try_read_rotation / try_write_rotation) for everything else: rpy and axis-angle in or
+//     out, quaternion -> quaternion, matrix -> matrix, every matrix input with `project`, and
+//     any representation the table gains later.
+// Degrees are converted with the library's functions the conversion engine uses
+// (deg_to_rad, rotation_vector_deg_to_rad, ... in rotkit/angles.hpp). A row that is refused
+// gets a status (a ConversionStatus value) and NaN outputs; message() gives the conversion
+// engine's message for it, the same text `rotkit convert` prints.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <rotkit/conversion.hpp>
+#include <rotkit/representation.hpp>
+
+namespace rotkit::cli {
+
+/// The outputs of a block of rows, one array per output format.
+struct RowOutputs {
+  std::vector<std::vector<double>> values;       ///< per output: n × value_count()
+  std::vector<std::vector<std::uint8_t>> lock;   ///< per output: n gimbal-lock flags (Euler and rpy; else empty)
+};
+
+/// Why a row was refused, in words (message()).
+struct RowMessage {
+  std::string text;     ///< the conversion engine's message (conversion_message)
+  int value_index = -1; ///< the input value it is about (0-based), or -1 for the whole row
+};
+
+class RowConverter {
+ public:
+  /// @throws cli_error exit_usage if the options do not apply to `in` (check_request).
+  RowConverter(const Representation& in, std::vector<Representation> outs, const ConversionOptions& options);
+
+  /// Converts n rows: `in` holds n × in.value_count() values, in the file's units. `status`
+  /// (n entries) is read and written: a row with a non-zero status on entry is not converted
+  /// (outputs NaN, status kept); every other row gets 0 or the ConversionStatus of its refusal
+  /// (outputs NaN). Not thread-hostile: one converter may run on several blocks at once.
+  void convert(const double* in, std::size_t n, std::uint8_t* status, RowOutputs& out) const;
+
+  /// The message for a row that convert() refused (values as given to convert).
+  RowMessage message(const double* values) const;
+
+  const Representation& input() const { return in_; }
+  const std::vector<Representation>& outputs() const { return outs_; }
+  const ConversionOptions& options() const { return options_; }
+
+ private:
+  enum class Route { element, batch };
+  Representation in_;
+  std::vector<Representation> outs_;
+  ConversionOptions options_;
+  std::vector<Route> routes_;
+  bool any_element_ = false;
+  bool batch_input_ = false;  // the input is one the batch engine reads (quaternion, matrix, euler, rotvec)
+};
+
+}  // namespace rotkit::cli
