@@ -35,6 +35,9 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   # issue 7: the bad input that used to get through the CLI, over sequences, formats and magnitudes
   add_test(NAME cli_bad_input
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input_cli.py $<TARGET_FILE:rotkit_cli>)
+  # issue 10: rotkit batch (CSV/TSV streaming conversion)
+  add_test(NAME cli_batch
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch_cli.py $<TARGET_FILE:rotkit_cli>)
 endif()
 
 # The batch engine's ISA tiers share no inline/template symbol with other objects (see the script).

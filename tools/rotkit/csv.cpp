@@ -195,13 +195,12 @@ bool LineBlockReader::read_first_line(std::string& line) {
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
   carry_ = nl == std::string::npos ? std::string() : block.substr(nl + 1);
-  lines_ = 1;
   return true;
 }
 
 bool LineBlockReader::next(std::string& block) {
-  block.clear();
-  block.swap(carry_);
+  // The caller's buffer is reused (no allocation once it has grown to a block).
+  block.assign(carry_);
   if (block.capacity() < block_bytes_ + 4096) block.reserve(block_bytes_ + 4096);
   if (block.size() < block_bytes_ && !eof_) fill(block, block_bytes_ - block.size());
   std::size_t last = block.rfind('\n');
@@ -210,8 +209,8 @@ bool LineBlockReader::next(std::string& block) {
     const std::size_t from = block.size();
     fill(block, block_bytes_);
     if (block.size() > max_line_bytes)
-      throw invalid_input_error("line " + std::to_string(lines_ + 1) + " is longer than " +
-                                std::to_string(max_line_bytes >> 20) + " MiB; is this a CSV file (with line ends)?");
+      throw invalid_input_error("a line of the input is longer than " + std::to_string(max_line_bytes >> 20) +
+                                " MiB; is this a CSV file (with line ends)?");
     const std::size_t f = block.find('\n', from);
     if (f != std::string::npos) last = block.rfind('\n');
   }
@@ -222,7 +221,6 @@ bool LineBlockReader::next(std::string& block) {
   }
   carry_.assign(block, last + 1, std::string::npos);
   block.resize(last + 1);
-  lines_ += static_cast<std::uint64_t>(std::count(block.begin(), block.end(), '\n'));
   return true;
 }
 

@@ -98,11 +98,10 @@ class LineBlockReader {
   /// The next block of whole lines, each ending in '\n' (a last line without one is given
   /// one). @return false at the end of the input (block empty).
   /// @throws cli_error exit_io for a read error, exit_invalid for a line longer than 256 MiB.
+  /// Blocks are handed out as read; the caller counts their lines.
   bool next(std::string& block);
   /// Bytes consumed from the stream so far.
   std::uint64_t bytes_read() const { return bytes_; }
-  /// Lines in the blocks returned so far (the first line included).
-  std::uint64_t lines_read() const { return lines_; }
 
  private:
   std::size_t fill(std::string& buf, std::size_t want);
@@ -110,7 +109,7 @@ class LineBlockReader {
   std::size_t block_bytes_;
   std::string carry_;  // bytes read after the last complete line
   bool eof_ = false;
-  std::uint64_t bytes_ = 0, lines_ = 0;
+  std::uint64_t bytes_ = 0;
 };
 
 /// The rows of one block, parsed: the selected values as doubles and the passed-through
