@@ -26,6 +26,7 @@ import argparse
 import datetime
 import os
 import platform
+import resource
 import shutil
 import subprocess
 import sys
@@ -59,9 +60,13 @@ def make_input(path, rows, seed=10):
 
 
 def timed(cmd, **kw):
+    """Wall-clock seconds and CPU seconds (user + system) of the command."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     subprocess.run(cmd, check=True, **kw)
-    return time.perf_counter() - t0
+    wall = time.perf_counter() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
 
 
 def cpu_name():
@@ -107,9 +112,12 @@ def main():
          ["/usr/bin/python3", "-c", SCIPY_SCRIPT, inp, os.path.join(work, "out_scipy.csv")]),
     ]
     best = {name: float("inf") for name, _, _ in variants}
+    best_cpu = dict(best)
     for _ in range(a.repetitions):  # interleaved, so that both see the same machine load
         for name, cpus, cmd in variants:
-            best[name] = min(best[name], timed(pin(cpus, cmd)))
+            wall, cpu = timed(pin(cpus, cmd))
+            best[name] = min(best[name], wall)
+            best_cpu[name] = min(best_cpu[name], cpu)
     load_end = os.getloadavg()
 
     scipy_s = best[variants[2][0]]
@@ -117,16 +125,18 @@ def main():
     print(f"* date: {datetime.datetime.now(datetime.timezone.utc).isoformat(timespec='seconds')}")
     print(f"* input: {a.rows} rows `t,qx,qy,qz,qw` ({size_mb:.1f} MB, shortest round-trip numbers), "
           f"output `t,ZYX_1_rad,ZYX_2_rad,ZYX_3_rad[,gimbal_lock]`")
-    print(f"* {a.repetitions} repetitions, interleaved, minimum wall-clock time; pinned with taskset "
+    print(f"* {a.repetitions} repetitions, interleaved, minimum wall-clock time (and minimum CPU time); pinned with taskset "
           f"({'yes' if have_taskset else 'not available'})")
     print(f"* load average (1, 5, 15 min) at start: {' '.join(f'{x:.2f}' for x in load_start)}; "
           f"at end: {' '.join(f'{x:.2f}' for x in load_end)}")
     print()
-    print("| variant | CPUs | time (s) | ns per row | MB/s in | scipy time / this |")
-    print("|---|---|---|---|---|---|")
+    scipy_cpu = best_cpu[variants[2][0]]
+    print("| variant | CPUs | wall time (s) | ns per row | MB/s in | scipy time / this | CPU time (s), user + sys | scipy CPU time / this |")
+    print("|---|---|---|---|---|---|---|---|")
     for name, cpus, _ in variants:
-        s = best[name]
-        print(f"| {name} | {cpus} | {s:.3f} | {s / a.rows * 1e9:.0f} | {size_mb / s:.0f} | {scipy_s / s:.1f} |")
+        s, c = best[name], best_cpu[name]
+        print(f"| {name} | {cpus} | {s:.3f} | {s / a.rows * 1e9:.0f} | {size_mb / s:.0f} | {scipy_s / s:.1f} "
+              f"| {c:.3f} | {scipy_cpu / c:.1f} |")
     r2 = best[variants[1][0]]
     print()
     print(f"Target (issue 10): rotkit <= 1/20 of the scipy time, i.e. <= {scipy_s / 20:.3f} s here: "

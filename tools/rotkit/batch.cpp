@@ -334,26 +334,8 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   const OnError mode = o.on_error == "nan" ? OnError::nan : o.on_error == "skip" ? OnError::skip : OnError::fail;
   if (o.block_bytes < 1) throw usage_error("--block-bytes must be at least 1");
 
-  std::FILE* file = stdin;
-  struct Closer {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::unique_ptr<std::FILE, Closer> owned;
-  std::uint64_t total_bytes = 0;
-  if (o.input != "-") {
-    struct stat st {};
-    if (::stat(o.input.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-      throw usage_error("'" + o.input + "' is a directory; give a CSV file (or - for standard input)");
-    file = std::fopen(o.input.c_str(), "rb");
-    if (!file) throw usage_error("cannot open '" + o.input + "': " + std::strerror(errno));
-    owned.reset(file);
-    if (S_ISREG(st.st_mode)) total_bytes = static_cast<std::uint64_t>(st.st_size);
-  } else {
-    struct stat st {};
-    if (::fstat(STDIN_FILENO, &st) == 0 && S_ISREG(st.st_mode)) total_bytes = static_cast<std::uint64_t>(st.st_size);
-  }
-  csv::LineBlockReader reader(file, o.block_bytes);
-
+  const csv::InputFile input(o.input);
+  csv::LineBlockReader reader(input.get(), o.block_bytes);
   csv::Header header;
   std::string first_line;
   if (!o.no_header) {
@@ -361,22 +343,7 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
       throw invalid_input_error("the input is empty: expected a header line with the column names (or pass --no-header)");
     header = csv::Header::parse(first_line, delimiter);
   }
-  const std::size_t k = static_cast<std::size_t>(in.value_count());
-  std::vector<std::size_t> value_cols;
-  if (o.columns.empty()) {
-    for (std::size_t j = 0; j < k; ++j) value_cols.push_back(j);
-    if (header.present && header.names.size() < k)
-      throw usage_error("--from " + in.name() + " needs " + std::to_string(k) + " columns (" + in.layout() +
-                        "), but the header has " + std::to_string(header.names.size()) +
-                        (header.names.size() == 1 && delimiter != '\t' && first_line.find('\t') != std::string::npos
-                             ? "; for tab-separated input pass --delimiter tab"
-                             : "; pick them with --columns"));
-  } else {
-    value_cols = csv::resolve_columns(split_commas(o.columns), header, "--columns");
-    if (value_cols.size() != k)
-      throw usage_error("--columns names " + std::to_string(value_cols.size()) + " columns, but --from " + in.name() +
-                        " needs " + std::to_string(k) + " (" + in.layout() + ")");
-  }
+  const std::vector<std::size_t> value_cols = value_columns(in, o.columns, header, delimiter);
   std::vector<std::size_t> kept_cols;
   if (!o.keep.empty()) kept_cols = csv::resolve_columns(split_commas(o.keep), header, "--keep");
 
@@ -403,7 +370,7 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   }
 
   const bool show = o.quiet ? false : o.progress ? true : stderr_is_terminal(ctx);
-  Progress progress(show, ctx.err, total_bytes);
+  Progress progress(show, ctx.err, input.size());
 
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const unsigned threads = o.threads == 0 ? hw : o.threads;

@@ -1,6 +1,9 @@
 // rotkit command-line tool — CSV / TSV reading and writing (csv.hpp).
 #include "csv.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
@@ -149,6 +152,27 @@ std::vector<std::size_t> resolve_columns(const std::vector<std::string>& tokens,
     out.push_back(index - 1);
   }
   return out;
+}
+
+// ---- InputFile ---------------------------------------------------------------------------
+
+InputFile::InputFile(const std::string& path) {
+  struct stat st {};
+  if (path == "-") {
+    file_ = stdin;
+    if (::fstat(STDIN_FILENO, &st) == 0 && S_ISREG(st.st_mode)) size_ = static_cast<std::uint64_t>(st.st_size);
+    return;
+  }
+  if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw usage_error("'" + path + "' is a directory; give a CSV file (or - for standard input)");
+  file_ = std::fopen(path.c_str(), "rb");
+  if (!file_) throw usage_error("cannot open '" + path + "': " + std::strerror(errno));
+  owned_ = true;
+  if (S_ISREG(st.st_mode)) size_ = static_cast<std::uint64_t>(st.st_size);
+}
+
+InputFile::~InputFile() {
+  if (owned_) std::fclose(file_);
 }
 
 // ---- LineBlockReader ---------------------------------------------------------------------

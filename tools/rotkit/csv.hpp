@@ -85,6 +85,24 @@ std::vector<std::size_t> resolve_columns(const std::vector<std::string>& tokens,
 /// "column 3 (qy)" with a header, "column 3" without.
 std::string column_label(std::size_t index, const Header& header);
 
+/// An input file opened for reading: a path, or "-" for standard input.
+class InputFile {
+ public:
+  /// @throws cli_error exit_usage if `path` is a directory or cannot be opened.
+  explicit InputFile(const std::string& path);
+  ~InputFile();
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
+  std::FILE* get() const { return file_; }
+  /// The size in bytes when the input is a regular file (also as standard input), else 0.
+  std::uint64_t size() const { return size_; }
+
+ private:
+  std::FILE* file_ = nullptr;
+  bool owned_ = false;
+  std::uint64_t size_ = 0;
+};
+
 /// Reads a stream as blocks of whole lines.
 class LineBlockReader {
  public:

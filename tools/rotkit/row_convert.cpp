@@ -224,6 +224,27 @@ void RowConverter::convert(const double* in, std::size_t n, std::uint8_t* status
   }
 }
 
+std::vector<std::size_t> value_columns(const Representation& in, const std::string& columns, const csv::Header& header,
+                                       char delimiter) {
+  const std::size_t k = static_cast<std::size_t>(in.value_count());
+  if (!columns.empty()) {
+    std::vector<std::size_t> cols = csv::resolve_columns(split_commas(columns), header, "--columns");
+    if (cols.size() != k)
+      throw usage_error("--columns names " + std::to_string(cols.size()) + " columns, but --from " + in.name() +
+                        " needs " + std::to_string(k) + " (" + in.layout() + ")");
+    return cols;
+  }
+  if (header.present && header.names.size() < k) {
+    const bool tabs = header.names.size() == 1 && delimiter != '\t' && header.raw[0].find('\t') != std::string::npos;
+    throw usage_error("--from " + in.name() + " needs " + std::to_string(k) + " columns (" + in.layout() +
+                      "), but the header has " + std::to_string(header.names.size()) +
+                      (tabs ? "; for tab-separated input pass --delimiter tab" : "; pick them with --columns"));
+  }
+  std::vector<std::size_t> cols;
+  for (std::size_t j = 0; j < k; ++j) cols.push_back(j);
+  return cols;
+}
+
 RowMessage RowConverter::message(const double* values) const {
   const std::size_t k = static_cast<std::size_t>(in_.value_count());
   ConvertedRotation<double> rot;

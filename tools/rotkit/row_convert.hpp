@@ -25,6 +25,8 @@
 #include <rotkit/conversion.hpp>
 #include <rotkit/representation.hpp>
 
+#include "csv.hpp"
+
 namespace rotkit::cli {
 
 /// The outputs of a block of rows, one array per output format.
@@ -66,5 +68,12 @@ class RowConverter {
   bool any_element_ = false;
   bool batch_input_ = false;  // the input is one the batch engine reads (quaternion, matrix, euler, rotvec)
 };
+
+/// The input value columns of `in` (0-based): `columns` as --columns gives them (names or
+/// 1-based numbers, comma-separated, in the format's value order), or, when empty, the first
+/// value_count() columns. @throws cli_error exit_usage for a wrong count, an unknown name, a
+/// header with too few columns (with a hint for tab-separated text read as CSV).
+std::vector<std::size_t> value_columns(const Representation& in, const std::string& columns, const csv::Header& header,
+                                       char delimiter);
 
 }  // namespace rotkit::cli
