@@ -44,7 +44,8 @@ if(CLI11_FOUND AND EXISTS ${ROTKIT_CLI_DIR}/cli.hpp)
   target_compile_features(rotkit_cli_lib PUBLIC cxx_std_17)
   target_include_directories(rotkit_cli_lib PUBLIC ${ROTKIT_ROOT}/include ${ROTKIT_CLI_DIR})
   target_link_libraries(rotkit_cli_lib PUBLIC Eigen3::Eigen CLI11::CLI11)
-  target_compile_definitions(rotkit_cli_lib PRIVATE ROTKIT_VERSION="fuzz")
+  # Without `batch` (it needs the compiled batch engine and reads files; tests/cli/test_batch_cli.py).
+  target_compile_definitions(rotkit_cli_lib PRIVATE ROTKIT_VERSION="fuzz" ROTKIT_CLI_WITHOUT_BATCH)
   target_compile_options(rotkit_cli_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                          -fno-omit-frame-pointer -Wall -Wextra -Wpedantic -Werror)
 

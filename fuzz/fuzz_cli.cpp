@@ -170,10 +170,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     if (!cur.empty()) args.push_back(cur);
     if (args.size() > 64) return 0;
-    // `batch` reads files or standard input and writes files: not for random command lines
-    // (its CSV parsing and messages are tested by tests/cli/test_batch_cli.py).
-    for (const std::string& a : args)
-      if (a == "batch") return 0;
     check_run(args, run_cli(args));
     return 0;
   }

@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev                                    # the library's scalar core's one dependency
   libxsimd-dev libsleef-dev                        # the batch engine: SIMD lanes, vector sin/cos/atan2
   libcli11-dev                                     # the rotkit CLI's argument parser
+  libfast-float-dev                                # the rotkit CLI's exact number parsing (CSV, values)
   libgtest-dev librapidcheck-dev                   # unit and property tests
   libbenchmark-dev                                 # the speed benchmark (bench/speed, Google Benchmark)
   python3                                          # the CLI tests (standard library only)

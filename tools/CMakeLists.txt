@@ -2,6 +2,7 @@
 # rotkit::cli::run in rotkit/cli.hpp; each subcommand in its own .cpp, declared in
 # rotkit/common.hpp) plus a main that hands it argv. The CLI fuzzer links the same library.
 find_package(CLI11 CONFIG REQUIRED)
+find_package(FastFloat CONFIG REQUIRED)  # read_number (common.hpp): exact decimal parsing
 
 add_library(rotkit_cli_lib STATIC
   rotkit/run.cpp
@@ -12,7 +13,7 @@ add_library(rotkit_cli_lib STATIC
   rotkit/row_convert.cpp)
 find_package(Threads REQUIRED)
 target_include_directories(rotkit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rotkit)
-target_link_libraries(rotkit_cli_lib PUBLIC rotkit::rotkit CLI11::CLI11 PRIVATE rotkit_dev_flags Threads::Threads)
+target_link_libraries(rotkit_cli_lib PUBLIC rotkit::rotkit CLI11::CLI11 FastFloat::fast_float PRIVATE rotkit_dev_flags Threads::Threads)
 target_compile_definitions(rotkit_cli_lib PRIVATE ROTKIT_VERSION="${PROJECT_VERSION}")
 
 add_executable(rotkit_cli rotkit/main.cpp)

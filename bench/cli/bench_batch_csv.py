@@ -10,15 +10,16 @@ ZYX Euler angles in radians, keeping the timestamp column:
            e = Rotation.from_quat(d[:, 1:5]).as_euler("ZYX")
            numpy.savetxt(OUT, numpy.column_stack([d[:, 0], e]), fmt="%.17g", delimiter=",", ...)
 
-Both run side by side in one run, each `--repetitions` times (minimum wall-clock time
-reported), pinned with taskset: rotkit with 1 thread on CPU 0 and with 2 threads on CPUs 0,1;
+Both run side by side in one run, interleaved: `--repetitions` rounds, each running every
+rotkit variant `--rotkit-repetitions` times and the scipy script once (minimum wall-clock time
+and minimum CPU time reported for each), pinned with taskset: rotkit with 1 thread on CPU 0 and with 2 threads on CPUs 0,1;
 scipy on CPU 0 (numpy's parsing and formatting are single-threaded). Input and outputs live in
 a temporary directory (page cache warm after the first repetition for both). With --rss-rows M
 it also runs rotkit once on an M-row file (the N-row data repeated) under /usr/bin/time -v
 and reports its peak resident set size, to show that memory does not grow with the input.
 
 Usage: /usr/bin/python3 bench/cli/bench_batch_csv.py path/to/rotkit [--rows 1000000]
-           [--repetitions 3] [--rss-rows 10000000] [--workdir DIR]
+           [--repetitions 3] [--rotkit-repetitions 3] [--rss-rows 10000000] [--workdir DIR]
 Prints a markdown table on standard output.
 """
 
@@ -83,7 +84,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("rotkit")
     ap.add_argument("--rows", type=int, default=1000000)
-    ap.add_argument("--repetitions", type=int, default=3)
+    ap.add_argument("--repetitions", type=int, default=3, help="runs of the scipy script (minimum reported)")
+    ap.add_argument("--rotkit-repetitions", type=int, default=3,
+                    help="runs of each rotkit variant per scipy run (cheap; the minimum is less load-sensitive)")
     ap.add_argument("--rss-rows", type=int, default=0, help="also measure peak RSS on a file of this many rows")
     ap.add_argument("--workdir", default=None)
     a = ap.parse_args()
@@ -114,10 +117,11 @@ def main():
     best = {name: float("inf") for name, _, _ in variants}
     best_cpu = dict(best)
     for _ in range(a.repetitions):  # interleaved, so that both see the same machine load
-        for name, cpus, cmd in variants:
-            wall, cpu = timed(pin(cpus, cmd))
-            best[name] = min(best[name], wall)
-            best_cpu[name] = min(best_cpu[name], cpu)
+        for v, (name, cpus, cmd) in enumerate(variants):
+            for _ in range(a.rotkit_repetitions if v < 2 else 1):
+                wall, cpu = timed(pin(cpus, cmd))
+                best[name] = min(best[name], wall)
+                best_cpu[name] = min(best_cpu[name], cpu)
     load_end = os.getloadavg()
 
     scipy_s = best[variants[2][0]]
@@ -125,7 +129,8 @@ def main():
     print(f"* date: {datetime.datetime.now(datetime.timezone.utc).isoformat(timespec='seconds')}")
     print(f"* input: {a.rows} rows `t,qx,qy,qz,qw` ({size_mb:.1f} MB, shortest round-trip numbers), "
           f"output `t,ZYX_1_rad,ZYX_2_rad,ZYX_3_rad[,gimbal_lock]`")
-    print(f"* {a.repetitions} repetitions, interleaved, minimum wall-clock time (and minimum CPU time); pinned with taskset "
+    print(f"* {a.repetitions} rounds, each: every rotkit variant {a.rotkit_repetitions} times, the scipy script once; "
+          f"minimum wall-clock time (and minimum CPU time) of each; pinned with taskset "
           f"({'yes' if have_taskset else 'not available'})")
     print(f"* load average (1, 5, 15 min) at start: {' '.join(f'{x:.2f}' for x in load_start)}; "
           f"at end: {' '.join(f'{x:.2f}' for x in load_end)}")

@@ -5,9 +5,9 @@
 //                [--gimbal-policy zero-first|zero-third] [--normalize] [--project]
 //                [--quiet|--progress] [-o OUT] [IN]
 //
-// The pieces: csv.hpp reads blocks of whole lines and parses their fields (exactly, with
-// std::from_chars); row_convert.hpp converts a block's rows (the batch engine where it has the
-// conversion, the conversion engine of `rotkit convert` otherwise: same checks, same
+// The pieces: csv.hpp reads blocks of whole lines and parses their fields (exactly:
+// read_number in common.hpp); row_convert.hpp converts a block's rows (the batch engine where
+// it has the conversion, the conversion engine of `rotkit convert` otherwise: same checks, same
 // messages); this file runs the pipeline and writes. Blocks of ~1 MiB are parsed, converted
 // and formatted on worker threads (--threads, default every hardware thread) while the main
 // thread reads the next blocks and writes the finished ones in order, so memory stays bounded
@@ -457,7 +457,7 @@ const char* const batch_footer = R"(
 Input: CSV (or TSV with --delimiter tab) from IN, or standard input for '-' or no IN. The first
   line names the columns unless --no-header. Empty lines are skipped; every other line is a row
   and gives exactly one output row, in order (--on-error skip drops refused ones). Fields may
-  be quoted ("a,b"); numbers are read exactly (std::from_chars), with spaces around them allowed.
+  be quoted ("a,b"); numbers are read exactly (correctly rounded), with spaces around them allowed.
   --columns picks the input values by header name or 1-based number, in the format's value
   order (default: the first columns); --keep passes columns through byte for byte, before
   the outputs, in the order given.

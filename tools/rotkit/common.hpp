@@ -24,6 +24,7 @@
 #include <system_error>
 #include <vector>
 
+#include <fast_float/fast_float.h>
 #include <rotkit/conversion.hpp>
 
 namespace CLI {
@@ -73,20 +74,21 @@ enum class NumberStatus { ok, not_a_number, too_large };
 
 /// Reads one decimal number exactly, the one number reader of every subcommand (command-line
 /// values and CSV fields): the whole of `s` must be a decimal floating-point literal (optional
-/// sign, digits with optional '.', optional exponent) as std::from_chars reads it, correctly
-/// rounded. "nan", "inf" and "infinity" (any case, signed) read as NaN / Inf: the caller
+/// sign, digits with optional '.', optional exponent), read correctly rounded by fast_float
+/// (the from_chars algorithm, without the locale and with less overhead than the standard
+/// library's). "nan", "inf" and "infinity" (any case, signed) read as NaN / Inf: the caller
 /// refuses them with its own message. Values below the smallest double round to it or to 0.
 /// @return not_a_number for an empty token or anything else ("1.5x", "0x1p3", "1,5", " 1");
 ///   too_large for a finite literal beyond the largest double (such as 1e999).
 inline NumberStatus read_number(std::string_view s, double& v) {
   if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
   if (s.empty()) return NumberStatus::not_a_number;
-  const auto res = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
-  if (res.ec == std::errc::invalid_argument || res.ptr != s.data() + s.size()) return NumberStatus::not_a_number;
-  if (res.ec == std::errc::result_out_of_range) {
-    // from_chars reports under- and overflow alike; strtod gives the rounded value.
-    v = std::strtod(std::string(s).c_str(), nullptr);
-    if (std::isinf(v)) return NumberStatus::too_large;
+  const auto res = fast_float::from_chars(s.data(), s.data() + s.size(), v, fast_float::chars_format::general);
+  if (res.ec != std::errc() || res.ptr != s.data() + s.size()) return NumberStatus::not_a_number;
+  if (std::isinf(v)) {
+    // An overflowing literal reads as Inf: only "inf" / "infinity" are meant as one.
+    const char c = s[0] == '-' ? s[1] : s[0];
+    if (c != 'i' && c != 'I') return NumberStatus::too_large;
   }
   return NumberStatus::ok;
 }

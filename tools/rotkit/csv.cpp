@@ -326,7 +326,7 @@ void append_number(std::string& out, double x) {
     return;
   }
   if (x == 0) x = 0;  // -0 as 0, as everywhere in rotkit's output
-  char buf[32];
+  char buf[32];  // at most 24 characters: "-2.2250738585072014e-308"
   const auto r = std::to_chars(buf, buf + sizeof buf, x);
   out.append(buf, static_cast<std::size_t>(r.ptr - buf));
 }

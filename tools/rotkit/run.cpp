@@ -73,7 +73,9 @@ int run(const std::vector<std::string>& in, std::ostream& out, std::ostream& err
     app.footer(top_footer);
     register_convert(app, ctx);
     register_rates(app, ctx);
+#ifndef ROTKIT_CLI_WITHOUT_BATCH  // the fuzz build (fuzz/CMakeLists.txt) has no batch engine
     register_batch(app, ctx);
+#endif
     try {
       std::vector<std::string> args = protect_values(in);
       std::reverse(args.begin(), args.end());  // CLI11 consumes a reversed vector
