@@ -373,7 +373,7 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   Progress progress(show, ctx.err, input.size());
 
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads = o.threads == 0 ? hw : o.threads;
+  const unsigned threads = std::min(o.threads == 0 ? hw : o.threads, 64u);  // blocks in memory: threads + 2
   std::uint64_t line_base = header.present ? 1 : 0;  // lines before the current block
   std::uint64_t rows_in = 0, rows_out = 0, bad = 0, bytes_done = first_line.size() + (header.present ? 1 : 0);
   std::vector<std::uint64_t> bad_lines;  // the first few
@@ -453,8 +453,7 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   (void)rows_out;
 }
 
-const char* const batch_footer = R"(
-Input: CSV (or TSV with --delimiter tab) from IN, or standard input for '-' or no IN. The first
+const char* const batch_footer = R"(Input: CSV (or TSV with --delimiter tab) from IN, or standard input for '-' or no IN. The first
   line names the columns unless --no-header. Empty lines are skipped; every other line is a row
   and gives exactly one output row, in order (--on-error skip drops refused ones). Fields may
   be quoted ("a,b"); numbers are read exactly (correctly rounded), with spaces around them allowed.
@@ -463,9 +462,8 @@ Input: CSV (or TSV with --delimiter tab) from IN, or standard input for '-' or n
   the outputs, in the order given.
 
 Formats (--from takes one; --to a comma-separated list, or all) exactly as in 'rotkit convert'
-  (its --help has the details): )"
-                                 "%FORMATS%"
-                                 R"(.
+  (its --help has the details):
+%FORMATS%.
   Angles are radians, or degrees with --deg for every angle in and out.
 
 Output: the kept columns, then each --to format's columns, named by the format's value
@@ -506,9 +504,13 @@ Examples:
   rotkit batch --from quat-xyzw --to euler-zyx --gimbal-policy zero-third log.csv -o - | head)";
 
 std::string footer() {
+  // The format names from the library's table (a format added there is listed here too).
+  std::string names = "   ";
+  for (const RepresentationFamily& f : representation_families()) names += std::string(f.name) + ", ";
+  names.erase(names.size() - 2);
+  names += "\n    (euler-SEQ for each of the 24 sequences, e.g. euler-ZYX, euler-zxz)";
   std::string s = batch_footer;
   const std::string marker = "%FORMATS%";
-  std::string names = representation_names();
   s.replace(s.find(marker), marker.size(), names);
   return s;
 }
