@@ -55,4 +55,12 @@ if(CLI11_FOUND AND EXISTS ${ROTKIT_CLI_DIR}/cli.hpp)
   target_compile_options(fuzz_cli PRIVATE ${ROTKIT_FUZZ_FLAGS})
   target_link_options(fuzz_cli PRIVATE -fsanitize=fuzzer,address,undefined)
   list(APPEND ROTKIT_FUZZ_TARGETS fuzz_cli)
+
+  # The CSV layer of `rotkit batch` (tools/rotkit/csv.cpp; no batch engine needed).
+  add_executable(fuzz_csv fuzz_csv.cpp ${ROTKIT_CLI_DIR}/csv.cpp)
+  target_include_directories(fuzz_csv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fuzz_csv PRIVATE rotkit_cli_lib)
+  target_compile_options(fuzz_csv PRIVATE ${ROTKIT_FUZZ_FLAGS})
+  target_link_options(fuzz_csv PRIVATE -fsanitize=fuzzer,address,undefined)
+  list(APPEND ROTKIT_FUZZ_TARGETS fuzz_csv)
 endif()

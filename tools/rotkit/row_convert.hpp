@@ -14,7 +14,26 @@
 // Degrees are converted with the library's functions the conversion engine uses
 // (deg_to_rad, rotation_vector_deg_to_rad, ... in rotkit/angles.hpp). A row that is refused
 // gets a status (a ConversionStatus value) and NaN outputs; message() gives the conversion
-// engine's message for it, the same text `rotkit convert` prints.
+// engine's message for it, the same text `rotkit convert` prints. Values computed by the batch
+// engine agree with `rotkit convert`'s to a few ulp (its SIMD kernels round differently from
+// the scalar API's widened ones; both meet the accuracy targets, docs/accuracy.md).
+//
+// A subcommand that reads a table of rotations (as `rotkit batch` does, batch.cpp):
+//
+//   csv::InputFile input(path);                          // "-" = standard input
+//   csv::LineBlockReader reader(input.get(), 1 << 20);
+//   std::string first;
+//   csv::Header header;
+//   if (has_header && reader.read_first_line(first)) header = csv::Header::parse(first, delimiter);
+//   csv::RowExtractor rows({delimiter, header.present}, value_columns(in, columns_flag, header, delimiter),
+//                          csv::resolve_columns(split_commas(time_flag), header, "--time"));
+//   RowConverter conv(in, outs, options);
+//   std::string block;  csv::RowTable t;  RowOutputs out;
+//   while (reader.next(block)) {
+//     rows.extract(block, t);                      // t.values, t.kept (raw fields), t.status, t.line
+//     std::vector<std::uint8_t> status(t.status);
+//     conv.convert(t.values.data(), t.rows, status.data(), out);  // out.values[j], out.lock[j]
+//   }
 #pragma once
 
 #include <cstddef>
