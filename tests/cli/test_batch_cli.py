@@ -440,7 +440,7 @@ def stderr_through_pty(args, stdin_text):
 
 conv = ["batch", "--from", "quat-xyzw", "--to", "euler-ZYX", "--columns", "2,3,4,5"]
 rc, out, tty = stderr_through_pty(conv + [f_big], "")
-check(rc == 0 and re.search(r"rotkit batch: 3000 rows, [0-9.e+]+ rows/s \[#+\] 100%", tty) is not None,
+check(rc == 0 and re.search(r"rotkit batch: 3000 rows, [0-9]+\.[0-9][kM]? rows/s \[#{20}\] 100%", tty) is not None,
       f"terminal: progress bar with rows, rows/s and percent for a file: {tty!r}")
 rc, out2, tty = stderr_through_pty(conv, big)
 check(rc == 0 and "3000 rows" in tty and "%" not in tty, f"terminal, piped input: rows and rows/s, no percent: {tty!r}")

@@ -183,8 +183,10 @@ class Progress {
     const double s = std::chrono::duration<double>(now - start_).count();
     char buf[200];
     const double rate = s > 0 ? static_cast<double>(rows_) / s : 0;
-    int n = std::snprintf(buf, sizeof buf, "rotkit batch: %llu rows, %.3g rows/s",
-                          static_cast<unsigned long long>(rows_), rate);
+    const char* unit = rate >= 1e6 ? "M" : rate >= 1e3 ? "k" : "";
+    const double scaled = rate >= 1e6 ? rate / 1e6 : rate >= 1e3 ? rate / 1e3 : rate;
+    int n = std::snprintf(buf, sizeof buf, "rotkit batch: %llu row%s, %.1f%s rows/s",
+                          static_cast<unsigned long long>(rows_), rows_ == 1 ? "" : "s", scaled, unit);
     std::string line(buf, static_cast<std::size_t>(std::max(n, 0)));
     if (total_ > 0) {
       const double f = std::min(1.0, static_cast<double>(bytes_) / static_cast<double>(total_));
