@@ -377,7 +377,7 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const unsigned threads = std::min(o.threads == 0 ? hw : o.threads, 64u);  // blocks in memory: threads + 2
   std::uint64_t line_base = header.present ? 1 : 0;  // lines before the current block
-  std::uint64_t rows_in = 0, rows_out = 0, bad = 0, bytes_done = first_line.size() + (header.present ? 1 : 0);
+  std::uint64_t rows_in = 0, bad = 0, bytes_done = first_line.size() + (header.present ? 1 : 0);
   std::vector<std::uint64_t> bad_lines;  // the first few
   std::string first_bad_message;
   std::uint64_t first_bad_line = 0;
@@ -408,7 +408,6 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
     }
     sink.write(b->text);
     rows_in += t.rows;
-    rows_out += mode == OnError::skip ? t.rows - b->bad_rows.size() : t.rows;
     line_base += t.lines;
     bytes_done += b->data.size();
     progress.update(rows_in, bytes_done);
@@ -452,7 +451,6 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
               << first_bad_message << "\n";
     }
   }
-  (void)rows_out;
 }
 
 const char* const batch_footer = R"(Input: CSV (or TSV with --delimiter tab) from IN, or standard input for '-' or no IN. The first
