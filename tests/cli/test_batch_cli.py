@@ -19,6 +19,7 @@ import pty
 import random
 import re
 import select
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -445,10 +446,10 @@ try:
 except OSError:
     have_pty = False
     print("note: no pseudo-terminals here (/dev/ptmx): the terminal half of the progress-bar checks is skipped")
-rc, out, tty = stderr_through_pty(conv + [f_big], "") if have_pty else (0, "", "rotkit batch: 3000 rows, 1.0k rows/s [" + "#" * 20 + "] 100%")
-check(rc == 0 and re.search(r"rotkit batch: 3000 rows, [0-9]+\.[0-9][kM]? rows/s \[#{20}\] 100%", tty) is not None,
-      f"terminal: progress bar with rows, rows/s and percent for a file: {tty!r}")
 if have_pty:
+    rc, out, tty = stderr_through_pty(conv + [f_big], "")
+    check(rc == 0 and re.search(r"rotkit batch: 3000 rows, [0-9]+\.[0-9][kM]? rows/s \[#{20}\] 100%", tty) is not None,
+          f"terminal: progress bar with rows, rows/s and percent for a file: {tty!r}")
     rc, out2, tty = stderr_through_pty(conv, big)
     check(rc == 0 and "3000 rows" in tty and "%" not in tty, f"terminal, piped input: rows and rows/s, no percent: {tty!r}")
     check(out == out2 and "rows/s" not in out, "the bar never goes to stdout")
@@ -463,5 +464,7 @@ check(rc == 0 and "3000 rows" in err and "100%" in err and err.endswith("\n"), f
 
 for leftover in glob.glob(os.path.join(TMP, "*rotkit-tmp*")):
     check(False, f"temporary file left behind: {leftover}")
+if not failures:
+    shutil.rmtree(TMP)  # kept for a look when something failed
 print(f"{checks - len(failures)} passed, {len(failures)} failed")
 sys.exit(1 if failures else 0)
