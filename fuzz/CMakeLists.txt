@@ -44,7 +44,8 @@ if(CLI11_FOUND AND EXISTS ${ROTKIT_CLI_DIR}/cli.hpp)
   target_compile_features(rotkit_cli_lib PUBLIC cxx_std_17)
   target_include_directories(rotkit_cli_lib PUBLIC ${ROTKIT_ROOT}/include ${ROTKIT_CLI_DIR})
   target_link_libraries(rotkit_cli_lib PUBLIC Eigen3::Eigen CLI11::CLI11)
-  target_compile_definitions(rotkit_cli_lib PRIVATE ROTKIT_VERSION="fuzz")
+  # Without `batch` (it needs the compiled batch engine and reads files; tests/cli/test_batch_cli.py).
+  target_compile_definitions(rotkit_cli_lib PRIVATE ROTKIT_VERSION="fuzz" ROTKIT_CLI_WITHOUT_BATCH)
   target_compile_options(rotkit_cli_lib PRIVATE -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
                          -fno-omit-frame-pointer -Wall -Wextra -Wpedantic -Werror)
 
@@ -54,4 +55,12 @@ if(CLI11_FOUND AND EXISTS ${ROTKIT_CLI_DIR}/cli.hpp)
   target_compile_options(fuzz_cli PRIVATE ${ROTKIT_FUZZ_FLAGS})
   target_link_options(fuzz_cli PRIVATE -fsanitize=fuzzer,address,undefined)
   list(APPEND ROTKIT_FUZZ_TARGETS fuzz_cli)
+
+  # The CSV layer of `rotkit batch` (tools/rotkit/csv.cpp; no batch engine needed).
+  add_executable(fuzz_csv fuzz_csv.cpp ${ROTKIT_CLI_DIR}/csv.cpp)
+  target_include_directories(fuzz_csv PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(fuzz_csv PRIVATE rotkit_cli_lib)
+  target_compile_options(fuzz_csv PRIVATE ${ROTKIT_FUZZ_FLAGS})
+  target_link_options(fuzz_csv PRIVATE -fsanitize=fuzzer,address,undefined)
+  list(APPEND ROTKIT_FUZZ_TARGETS fuzz_csv)
 endif()
