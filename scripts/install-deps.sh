@@ -9,13 +9,14 @@ packages=(
   libxsimd-dev libsleef-dev                        # the batch engine: SIMD lanes, vector sin/cos/atan2
   libcli11-dev                                     # the rotkit CLI's argument parser
   libgtest-dev librapidcheck-dev                   # unit and property tests
+  libceres-dev                                     # autodiff tests (ceres::Jet) and the Ceres manifold
   libbenchmark-dev                                 # the speed benchmark (bench/speed, Google Benchmark)
   python3                                          # the CLI tests (standard library only)
 )
 # --peers: the other libraries the accuracy report compares against (optional: the report
 # builds and runs with any subset of them, and CI runs it on rotkit alone).
 if [ "${1:-}" = "--peers" ]; then
-  packages+=(liborocos-kdl-dev libceres-dev libglm-dev python3-numpy python3-scipy python3-transforms3d)
+  packages+=(liborocos-kdl-dev libglm-dev python3-numpy python3-scipy python3-transforms3d)
 fi
 missing=()
 for p in "${packages[@]}"; do

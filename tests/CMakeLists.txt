@@ -59,3 +59,12 @@ add_test(NAME readme_api_tour
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/readme_api_tour.cpp -DCXX=${CMAKE_CXX_COMPILER}
                  "-DINCLUDES=${PROJECT_SOURCE_DIR}/include;${ROTKIT_EIGEN_INCLUDES}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme/run.cmake)
+
+# Autodiff: the core and rotkit/so3.hpp on ceres::Jet, and the Ceres manifold (tests/jet/*.cpp).
+# A separate executable: the Ceres headers are heavy, and rotkit_tests stays free of them.
+find_package(Ceres REQUIRED)  # libceres-dev (scripts/install-deps.sh)
+file(GLOB ROTKIT_JET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/jet/*.cpp)
+add_executable(rotkit_jet_tests ${ROTKIT_JET_SOURCES})
+target_link_libraries(rotkit_jet_tests PRIVATE rotkit::rotkit rotkit_dev_flags Ceres::ceres GTest::gtest GTest::gtest_main)
+target_include_directories(rotkit_jet_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME jet COMMAND rotkit_jet_tests --gtest_brief=1)

@@ -14,5 +14,6 @@
 #include "representation.hpp"
 #include "rotation2d.hpp"
 #include "rotation_matrix.hpp"
+#include "so3.hpp"
 #include "tolerances.hpp"
 #include "typed.hpp"

@@ -20,6 +20,7 @@
 //   euler_rates.hpp ..... E(Θ), Ė, E⁻¹ with status
 //   polar.hpp ........... nearest rotation (orthogonal polar factor) with status
 //   slerp.hpp ........... spherical linear interpolation
+//   so3.hpp ............. the Jacobians of SO(3): J_r, J_l and their inverses
 //
 // Precision mechanism (one, at the kernel boundary). A kernel is written once on its working
 // scalar and does no widening or rounding itself. Public functions call it through
@@ -50,4 +51,5 @@
 #include "quaternion.hpp"
 #include "rotation_vector.hpp"
 #include "slerp.hpp"
+#include "so3.hpp"
 #include "types.hpp"

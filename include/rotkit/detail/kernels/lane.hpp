@@ -114,6 +114,50 @@ struct lane_ops {
   }
 };
 
+/// Autodiff jets (ceres::Jet and any scalar with a value member `a` and a derivative member
+/// `v`, as numeric.hpp's value_of recognizes): the generic operations, with two changes that
+/// keep the kernels' error-free transformations meaningful on a jet.
+///
+/// - two_prod: the product error is that of the *values* (the built-in TwoProd of a.a and
+///   b.a, bit for bit the double kernel's) with a zero derivative, so hi + lo carries the
+///   exact value of a·b and the derivative of a·b rides on hi alone. (Error terms of the
+///   derivative parts mean nothing: a derivative is not a rounded quantity to recover.)
+///   Where the jet's value type is not a built-in float (nested jets), the error is 0, as
+///   before.
+/// - sqrt at exactly 0: value 0 and derivative 0 instead of 0·∞ = NaN. Every kernel takes
+///   square roots of sums of squares (norms); at the zero vector the norm has no derivative
+///   (a cone) and 0 is its minimum-norm subgradient. The kernels' own regimes (series for
+///   tiny angles) never use such a derivative, but a NaN in one lane of a blend would still
+///   poison a jet through 0·NaN in the selected formula's neighbours.
+/// TwoSum needs no change: on a jet it is exact for the values and its derivative error
+/// term is rounding noise (~eps times the derivative), not a bias.
+template <typename L, typename = void>
+struct is_jet_like : std::false_type {};
+template <typename L>
+struct is_jet_like<L, std::void_t<decltype(std::declval<const L&>().a), decltype(std::declval<const L&>().v)>>
+    : std::bool_constant<!std::is_floating_point_v<L>> {};
+
+template <typename L>
+struct lane_ops<L, std::enable_if_t<is_jet_like<L>::value>> : lane_ops<L, int> {
+  using Value = std::decay_t<decltype(std::declval<const L&>().a)>;
+  static L sqrt(const L& x) {
+    using std::sqrt;
+    if (value_of(x) == 0) return x * L(0);  // (0, 0): see the struct comment
+    return sqrt(x);
+  }
+  static void two_prod(const L& a, const L& b, L& p, L& e) {
+    p = a * b;
+    if constexpr (std::is_floating_point_v<Value>) {
+      Value pv, ev;
+      lane_ops<Value>::two_prod(a.a, b.a, pv, ev);
+      e = L(ev);
+      (void)pv;  // equals p.a: the same rounded product
+    } else {
+      e = L(0);
+    }
+  }
+};
+
 /// s + e = a + b exactly (Knuth's TwoSum, no precondition on the magnitudes), for any lane.
 template <typename L>
 void lane_two_sum(const L& a, const L& b, L& s, L& e) {

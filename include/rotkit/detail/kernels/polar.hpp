@@ -74,8 +74,8 @@ T matrix_angle_between(const Mat3<T>& A, const Mat3<T>& B) {
   using std::atan2;
   const Mat3<T> M = A.transpose() * B;
   const T sx = M(2, 1) - M(1, 2), sy = M(0, 2) - M(2, 0), sz = M(1, 0) - M(0, 1);
-  const T s = norm3(sx, sy, sz) / 2;
-  const T c = (M(0, 0) + M(1, 1) + M(2, 2) - 1) / 2;
+  const T s = norm3(sx, sy, sz) / T(2);
+  const T c = (M(0, 0) + M(1, 1) + M(2, 2) - T(1)) / T(2);
   return atan2(s, c);
 }
 

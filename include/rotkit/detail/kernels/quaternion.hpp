@@ -78,7 +78,7 @@ template <typename T>
 T quat_angle(const Vec4<T>& q) {
   using std::abs;
   using std::atan2;
-  return 2 * atan2(norm3(q[1], q[2], q[3]), abs(q[0]));
+  return T(2) * atan2(norm3(q[1], q[2], q[3]), abs(q[0]));
 }
 
 /// exp(q) = e^w (cos‖v‖ + sin‖v‖ v/‖v‖) of a general quaternion; sin(a)/a by its series
