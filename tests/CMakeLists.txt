@@ -65,6 +65,7 @@ add_test(NAME readme_api_tour
 find_package(Ceres REQUIRED)  # libceres-dev (scripts/install-deps.sh)
 file(GLOB ROTKIT_JET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/jet/*.cpp)
 add_executable(rotkit_jet_tests ${ROTKIT_JET_SOURCES})
-target_link_libraries(rotkit_jet_tests PRIVATE rotkit::rotkit rotkit_dev_flags Ceres::ceres GTest::gtest GTest::gtest_main)
+target_link_libraries(rotkit_jet_tests PRIVATE rotkit::rotkit rotkit_dev_flags Ceres::ceres GTest::gmock GTest::gtest
+                      GTest::gtest_main)  # gmock: ceres/manifold_test_utils.h
 target_include_directories(rotkit_jet_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME jet COMMAND rotkit_jet_tests --gtest_brief=1)

@@ -90,7 +90,7 @@ Vec3<T> checked_vee(const Mat3<T>& M, real_t<T> tol, const char* who, const char
                         " exceeds the tolerance " + shortest(tol) +
                         ". The derivative is not tangent to SO(3) at the given rotation (check that "
                         "Ṙ belongs to this R, and its units), or pass a larger tolerance");
-  return Vec3<T>((M(2, 1) - M(1, 2)) / 2, (M(0, 2) - M(2, 0)) / 2, (M(1, 0) - M(0, 1)) / 2);
+  return Vec3<T>((M(2, 1) - M(1, 2)) / T(2), (M(0, 2) - M(2, 0)) / T(2), (M(1, 0) - M(0, 1)) / T(2));
 }
 
 }  // namespace detail

@@ -73,6 +73,28 @@ TEST(So3Jet, WorstAutodiffDisagreement) {
   EXPECT_GT(worst_jet[0] + worst_jet[1], 0);
 }
 
+// Log at exactly π (w = 0) and where the angle rounds beyond π_hi (w = 1e-17): the kernel
+// clamps |τ| to π_hi there, and the clamp keeps the derivative of the unclamped formula
+// (rotvec_from_log), so the jets give J_r⁻¹(τ) as at every other angle (before the fix: 0.64
+// off in the radial direction).
+TEST(So3Jet, LogAtExactlyPi) {
+  for (const double w : {0.0, 1e-17, 1e-16}) {
+    const auto q = rotkit::UnitQuaterniond::from_wxyz_normalized(w, 0.6, 0.8, 0);
+    const auto check = [&](const auto& X) {
+      M3d A;
+      const V3d t = so3::log(X, &A);
+      EXPECT_LE(t.norm(), 3.14159265358979323846);
+      const M3d D = jet_jacobian([&](const auto& d) {
+        using S = typename std::decay_t<decltype(d)>::Scalar;
+        return so3::log(so3::plus_right(X.template cast<S>(), d));
+      });
+      EXPECT_LE((A - D).cwiseAbs().maxCoeff(), 2e-15) << "w = " << w << "\n" << A << "\njets:\n" << D;
+    };
+    check(q);
+    check(q.to_rotation_matrix());
+  }
+}
+
 // The Jacobian functions on jets: d/dτ_k of each entry against central differences of the
 // double function (step 1e-5: error ~1e-10), finite at τ = 0 and on both sides of the series
 // threshold θ = 1.

@@ -25,12 +25,12 @@ Vec3<T> dexpinv(const Vec3<T>& theta, const Vec3<T>& w, bool body) {
 /// the stages pulled back through dexp⁻¹ (Munthe-Kaas 1999).
 template <typename T, typename W>
 Vec3<T> rkmk4_increment(W&& w_of_t, const T& t, const T& h, bool body) {
-  const T h2 = h / 2;
+  const T h2 = h / T(2);
   const Vec3<T> k1 = w_of_t(t);
   const Vec3<T> k2 = dexpinv<T>(h2 * k1, w_of_t(t + h2), body);
   const Vec3<T> k3 = dexpinv<T>(h2 * k2, w_of_t(t + h2), body);
   const Vec3<T> k4 = dexpinv<T>(h * k3, w_of_t(t + h), body);
-  return (h / 6) * (k1 + 2 * k2 + 2 * k3 + k4);
+  return (h / T(6)) * (k1 + T(2) * k2 + T(2) * k3 + k4);
 }
 
 /// One Newton–Schulz step towards the orthogonal polar factor, X ← X (3I − XᵀX)/2: for X

@@ -158,6 +158,20 @@ struct lane_ops<L, std::enable_if_t<is_jet_like<L>::value>> : lane_ops<L, int> {
   }
 };
 
+/// The value of x without its derivative: x itself for built-in scalars and SIMD lanes, the
+/// jet (x.a, 0) for jets. For a kernel that replaces a value by a nearby exact one (a clamp
+/// to π) and must keep the derivative of the formula it replaced:
+/// lane_value(clamped) + (x − lane_value(x)) has the clamped value (x − lane_value(x) is an
+/// exact 0 in value) and x's derivative.
+template <typename L>
+L lane_value(const L& x) {
+  if constexpr (is_jet_like<L>::value) {
+    return L(x.a);
+  } else {
+    return x;
+  }
+}
+
 /// s + e = a + b exactly (Knuth's TwoSum, no precondition on the magnitudes), for any lane.
 template <typename L>
 void lane_two_sum(const L& a, const L& b, L& s, L& e) {

@@ -174,7 +174,11 @@ ROTKIT_KERNEL_INLINE Vec3<L> rotvec_from_log(LogParts<L> lp, const DD<L>& w, con
   if (any_near) {
     const DD<L> theta = dd_renorm(DD<L>{L(2) * lp.phi.hi, L(2) * lp.phi.lo});
     const auto over = O::land(near_pi, O::lor(theta.hi > pi, O::land(theta.hi == pi, theta.lo > L(0))));
-    lp.k = dd_select(over, dd_div(DD<L>{pi, L(0)}, lp.s), lp.k);
+    // The clamped k keeps the derivative of the unclamped one (jets; a no-op for values):
+    // the clamp moves the value by ~1e-16 rad, the derivative belongs to the formula.
+    DD<L> k_pi = dd_div(DD<L>{pi, L(0)}, lp.s);
+    k_pi.hi = lane_value(k_pi.hi) + (lp.k.hi - lane_value(lp.k.hi));
+    lp.k = dd_select(over, k_pi, lp.k);
   }
   Vec3<L> r(dd_value(dd_mul(lp.k, v[0])), dd_value(dd_mul(lp.k, v[1])), dd_value(dd_mul(lp.k, v[2])));
   if (!any_near) return r;
