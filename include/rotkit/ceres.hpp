@@ -11,7 +11,8 @@
 //   RightQuaternionManifold:  Plus(q, δ) = q ⊗ Exp(δ)   (δ in the body/local frame B)
 //                             Minus(p, q) = Log(q* ⊗ p) (so3::plus_right / minus_right)
 //   LeftQuaternionManifold:   Plus(q, δ) = Exp(δ) ⊗ q   (δ in the fixed/global frame A;
-//                             Minus(p, q) = Log(p ⊗ q*)  what ceres::QuaternionManifold does)
+//                             Minus(p, q) = Log(p ⊗ q*)  ceres::QuaternionManifold's side, but
+//                             Ceres's tangent is half the rotation vector: its δ is our δ/2)
 //
 // The Jacobians Ceres asks for are at δ = 0 / p = q, with respect to the four stored
 // coefficients, row-major: PlusJacobian (4×3) = ∂(q ⊕ δ)/∂δ = ½ q ⊗ (0, e_i) (right) or
@@ -116,8 +117,8 @@ class QuaternionManifoldImpl : public ceres::Manifold {
 class RightQuaternionManifold : public detail::QuaternionManifoldImpl<true> {};
 
 /// Unit quaternions (w, x, y, z) with the left (fixed-frame) increment: Plus(q, δ) = Exp(δ) ⊗ q,
-/// Minus(p, q) = Log(p ⊗ q*) (so3::plus_left, so3::minus_left; ceres::QuaternionManifold's
-/// convention).
+/// Minus(p, q) = Log(p ⊗ q*) (so3::plus_left, so3::minus_left; the side of
+/// ceres::QuaternionManifold, whose tangent is half of this one's: its δ is a rotation of 2|δ|).
 class LeftQuaternionManifold : public detail::QuaternionManifoldImpl<false> {};
 
 }  // namespace rotkit

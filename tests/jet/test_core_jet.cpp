@@ -103,7 +103,9 @@ TEST(CoreJet, RotationMatrix) {
       }, Vec<double, 1>(t));
     }
   for (const auto& r : rotation_vectors()) {
-    const double hk = std::min(1e-4, r.norm() / 64);  // maps with the angle |r|: a kink at 0
+    // Maps with the angle |r| have a kink at 0: the step stays below |r|, and the differences'
+    // own error (rounding ~1e-19/h, truncation ~(h/|r|)⁴) sets the bound there.
+    const double hk = std::min(1e-4, r.norm() / 64), tk = 1e-11 + 1e-17 / hk + 4 * std::pow(hk / r.norm(), 4);
     check<3>("RotationMatrix::from_rotation_vector", [](const auto& x) {
       using S = Sc<std::decay_t<decltype(x)>>;
       return flat(rotkit::RotationMatrix<S>::from_rotation_vector(x).matrix());
@@ -119,10 +121,19 @@ TEST(CoreJet, RotationMatrix) {
       const RM R = RM::from_rotation_vector(x), B = RM::Rx(S(0.3)) * RM::Ry(S(-1.2));
       const Vec<S, 3> p = (R.inverse() * B) * Vec<S, 3>(S(1), S(2), S(-0.5));
       return Vec<S, 5>(R.angle(), R.angle_to(B), p[0], p[1], p[2]);
-    }, r, r.norm() > 3 ? 1e-7 : hk);
+    }, r, r.norm() > 3 ? 1e-7 : hk, r.norm() > 3 ? 1e-11 : tk);
+    {  // closed form: d|r|/dr = r/|r|, also for the series regime
+      Vec<J3, 3> rj;
+      for (int i = 0; i < 3; ++i) rj[i] = J3(r[i], i);
+      const J3 a = rotkit::RotationMatrix<J3>::from_rotation_vector(rj).angle();
+      const J3 b = rotkit::UnitQuaternion<J3>::from_rotation_vector(rj).angle();
+      EXPECT_LE((a.v - r / r.norm()).norm(), 4 * eps) << r.norm();
+      EXPECT_LE((b.v - r / r.norm()).norm(), 4 * eps) << r.norm();
+    }
     check<3>("RotationMatrix::from_axis_angle", [](const auto& x) {
       using S = Sc<std::decay_t<decltype(x)>>;
-      const Vec<S, 3> axis(S(0.36), S(-0.48), S(0.8));
+      Vec<S, 3> axis(S(0.36), S(-0.48), S(0.8));
+      axis /= axis.norm();  // unit to the precision of S (long double's tolerance is tighter)
       return flat(rotkit::RotationMatrix<S>::from_axis_angle(axis, S(x[0] + x[1] * x[2])).matrix());
     }, r);
   }
@@ -139,6 +150,7 @@ TEST(CoreJet, RotationMatrix) {
 TEST(CoreJet, Quaternions) {
   for (const auto& r : rotation_vectors()) {
     const double h = r.norm() > 3 ? 1e-7 : 1e-4;
+    const double hk = std::min(1e-4, r.norm() / 64), tk = 1e-11 + 1e-17 / hk + 4 * std::pow(hk / r.norm(), 4);
     check<3>("UnitQuaternion::from_rotation_vector", [](const auto& x) {
       using S = Sc<std::decay_t<decltype(x)>>;
       return rotkit::UnitQuaternion<S>::from_rotation_vector(x).coeffs_wxyz();
@@ -161,7 +173,7 @@ TEST(CoreJet, Quaternions) {
       Vec<S, 14> out;
       out << flat(q.to_rotation_matrix().matrix()), p, q.angle(), q.angle_to(b);
       return out;
-    }, r, std::min(h, r.norm() / 64));
+    }, r, std::min(h, hk), r.norm() > 3 ? 1e-11 : tk);
     check<3>("AxisAngle", [](const auto& x) {
       using S = Sc<std::decay_t<decltype(x)>>;
       const auto R = rotkit::RotationMatrix<S>::from_rotation_vector(x);
@@ -348,9 +360,13 @@ TEST(CoreJet, AnglesKinematicsRotation2) {
   }, Vec<double, 1>(2.5));
 }
 
-TEST(CoreJet, WorstDisagreement) {
-  std::printf("[ core ] worst |J_jet - J_fd| / max(1, |J|): %.3g (%s)\n", worst.err, worst.where.c_str());
-  EXPECT_GT(worst.err, 0);
-}
+// The worst disagreement over whichever tests ran, printed once at the end.
+class PrintWorst : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    std::printf("[ core ] worst |J_jet - J_fd| / max(1, |J|): %.3g (%s)\n", worst.err, worst.where.c_str());
+  }
+};
+const auto* const print_worst = ::testing::AddGlobalTestEnvironment(new PrintWorst);
 
 }  // namespace

@@ -65,12 +65,15 @@ void check_against_jets(int slot) {
   }
 }
 
-TEST(So3Jet, JacobiansMatrixVsAutodiff) { check_against_jets<rotkit::RotationMatrix>(0); }
-TEST(So3Jet, JacobiansQuaternionVsAutodiff) { check_against_jets<rotkit::UnitQuaternion>(1); }
-TEST(So3Jet, WorstAutodiffDisagreement) {
-  std::printf("[ so3 ] worst |J_analytic - J_jet| (max entry): matrix %.3g (%s); quaternion %.3g (%s)\n", worst_jet[0],
-              worst_jet_where[0].c_str(), worst_jet[1], worst_jet_where[1].c_str());
-  EXPECT_GT(worst_jet[0] + worst_jet[1], 0);
+TEST(So3Jet, JacobiansMatrixVsAutodiff) {
+  check_against_jets<rotkit::RotationMatrix>(0);
+  std::printf("[ so3 ] worst |J_analytic - J_jet| (max entry), matrix: %.3g (%s)\n", worst_jet[0],
+              worst_jet_where[0].c_str());
+}
+TEST(So3Jet, JacobiansQuaternionVsAutodiff) {
+  check_against_jets<rotkit::UnitQuaternion>(1);
+  std::printf("[ so3 ] worst |J_analytic - J_jet| (max entry), quaternion: %.3g (%s)\n", worst_jet[1],
+              worst_jet_where[1].c_str());
 }
 
 // Log at exactly π (w = 0) and where the angle rounds beyond π_hi (w = 1e-17): the kernel

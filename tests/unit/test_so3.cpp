@@ -48,7 +48,7 @@ Eigen::Matrix<ld, 3, 3> central_differences(Map&& g) {
   return J;
 }
 
-/// Worst disagreement seen per group type (printed by the last test).
+/// Worst disagreement seen per group type (printed by each test).
 double worst_fd[2] = {0, 0};
 std::string worst_fd_where[2];
 
@@ -77,14 +77,15 @@ void check_against_fd(int slot) {
   }
 }
 
-TEST(So3, JacobiansMatrixVsFiniteDifferences) { check_against_fd<rotkit::RotationMatrix>(0); }
-TEST(So3, JacobiansQuaternionVsFiniteDifferences) { check_against_fd<rotkit::UnitQuaternion>(1); }
-TEST(So3, WorstFiniteDifferenceDisagreement) {
-  std::printf("[ so3 ] worst |J_analytic - J_fd| (max entry): matrix %.3g (%s); quaternion %.3g (%s)\n", worst_fd[0],
-              worst_fd_where[0].c_str(), worst_fd[1], worst_fd_where[1].c_str());
-  EXPECT_GT(worst_fd[0], 0);  // the checks above ran
+TEST(So3, JacobiansMatrixVsFiniteDifferences) {
+  check_against_fd<rotkit::RotationMatrix>(0);
+  std::printf("[ so3 ] worst |J_analytic - J_fd| (max entry), matrix: %.3g (%s)\n", worst_fd[0], worst_fd_where[0].c_str());
 }
-
+TEST(So3, JacobiansQuaternionVsFiniteDifferences) {
+  check_against_fd<rotkit::UnitQuaternion>(1);
+  std::printf("[ so3 ] worst |J_analytic - J_fd| (max entry), quaternion: %.3g (%s)\n", worst_fd[1],
+              worst_fd_where[1].c_str());
+}
 // CONVENTIONS §5 / §1: Exp(θ e_z) = Rz(θ), and the closed form of J_r about a coordinate axis:
 // J_r(θ e_z) = [sin θ/θ, (1 − cos θ)/θ, 0; −(1 − cos θ)/θ, sin θ/θ, 0; 0, 0, 1].
 TEST(So3, ClosedFormsAboutAnAxis) {
