@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <string>
 #include <tuple>
+#include <vector>
 #include <rotkit/rotkit.hpp>
 
 using J3 = ceres::Jet<double, 3>;
@@ -41,7 +42,7 @@ Vec<S, R * C> flat(const Eigen::Matrix<S, R, C>& M) {
 struct Worst {
   double err = 0;
   std::string where;
-} worst;
+} worst, worst_regular;  // regular: steps >= 1e-6, where the differences are good to ~1e-12
 
 /// Jet derivative of f at x vs central differences (long double, steps h and h/2 combined by
 /// Richardson), relative to max(1, |J|); the jet's value vs the double f (within value_tol
@@ -76,6 +77,7 @@ double check(const std::string& what, F&& f, const Vec<double, N>& x, double h =
     EXPECT_LE(std::fabs(out[r].a - vd[r]), value_tol * std::max(1.0, std::fabs(vd[r]))) << what << " value " << r;
   }
   if (err > worst.err) worst = {err, what};
+  if (h >= 1e-6 && err > worst_regular.err) worst_regular = {err, what};
   return err;
 }
 
@@ -353,6 +355,16 @@ TEST(CoreJet, AnglesKinematicsRotation2) {
     out << flat(R1.matrix()), q1.coeffs_wxyz(), flat(R2.matrix());
     return out;
   }, Vec<double, 3>(0.7, 0.1, -0.5));
+  check<3>("convert euler-ZYX -> quat-wxyz, rotvec, matrix", [](const auto& x) {
+    using S = Sc<std::decay_t<decltype(x)>>;
+    const std::vector<S> in{x[0], x[1], x[2]};
+    const auto e = rotkit::Representation::from_name("euler-ZYX");
+    const auto q = rotkit::convert(e, in, rotkit::Representation::from_name("quat-wxyz"));
+    const auto r = rotkit::convert(e, in, rotkit::Representation::from_name("rotvec"));
+    Vec<S, 7> out;
+    out << q.values[0], q.values[1], q.values[2], q.values[3], r.values[0], r.values[1], r.values[2];
+    return out;
+  }, Vec<double, 3>(0.7, 0.1, -0.5));
   check<1>("Rotation2", [](const auto& x) {
     using S = Sc<std::decay_t<decltype(x)>>;
     const rotkit::Rotation2<S> r(x[0]);
@@ -364,7 +376,8 @@ TEST(CoreJet, AnglesKinematicsRotation2) {
 class PrintWorst : public ::testing::Environment {
  public:
   void TearDown() override {
-    std::printf("[ core ] worst |J_jet - J_fd| / max(1, |J|): %.3g (%s)\n", worst.err, worst.where.c_str());
+    std::printf("[ core ] worst |J_jet - J_fd| / max(1, |J|): %.3g (%s); with steps >= 1e-6: %.3g (%s)\n", worst.err,
+                worst.where.c_str(), worst_regular.err, worst_regular.where.c_str());
   }
 };
 const auto* const print_worst = ::testing::AddGlobalTestEnvironment(new PrintWorst);
