@@ -42,7 +42,7 @@ Vec<S, R * C> flat(const Eigen::Matrix<S, R, C>& M) {
 struct Worst {
   double err = 0;
   std::string where;
-} worst, worst_regular;  // regular: steps >= 1e-6, where the differences are good to ~1e-12
+} worst, worst_regular;  // regular: step >= 1e-6 and the default bound (differences good to ~1e-12)
 
 /// Jet derivative of f at x vs central differences (long double, steps h and h/2 combined by
 /// Richardson), relative to max(1, |J|); the jet's value vs the double f (within value_tol
@@ -77,7 +77,7 @@ double check(const std::string& what, F&& f, const Vec<double, N>& x, double h =
     EXPECT_LE(std::fabs(out[r].a - vd[r]), value_tol * std::max(1.0, std::fabs(vd[r]))) << what << " value " << r;
   }
   if (err > worst.err) worst = {err, what};
-  if (h >= 1e-6 && err > worst_regular.err) worst_regular = {err, what};
+  if (h >= 1e-6 && tol <= 1e-11 && err > worst_regular.err) worst_regular = {err, what};
   return err;
 }
 
@@ -376,7 +376,7 @@ TEST(CoreJet, AnglesKinematicsRotation2) {
 class PrintWorst : public ::testing::Environment {
  public:
   void TearDown() override {
-    std::printf("[ core ] worst |J_jet - J_fd| / max(1, |J|): %.3g (%s); with steps >= 1e-6: %.3g (%s)\n", worst.err,
+    std::printf("[ core ] worst |J_jet - J_fd| / max(1, |J|): %.3g (%s); with steps >= 1e-6 at the default bound: %.3g (%s)\n", worst.err,
                 worst.where.c_str(), worst_regular.err, worst_regular.where.c_str());
   }
 };
