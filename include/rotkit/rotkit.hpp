@@ -17,5 +17,6 @@
 #include "rotation2d.hpp"
 #include "rotation_matrix.hpp"
 #include "spline.hpp"
+#include "so3.hpp"
 #include "tolerances.hpp"
 #include "typed.hpp"
