@@ -65,10 +65,14 @@ add_test(NAME readme_api_tour
 
 # Autodiff: the core and rotkit/so3.hpp on ceres::Jet, and the Ceres manifold (tests/jet/*.cpp).
 # A separate executable: the Ceres headers are heavy, and rotkit_tests stays free of them.
-find_package(Ceres REQUIRED)  # libceres-dev (scripts/install-deps.sh)
-file(GLOB ROTKIT_JET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/jet/*.cpp)
-add_executable(rotkit_jet_tests ${ROTKIT_JET_SOURCES})
-target_link_libraries(rotkit_jet_tests PRIVATE rotkit::rotkit rotkit_dev_flags Ceres::ceres GTest::gmock GTest::gtest
-                      GTest::gtest_main)  # gmock: ceres/manifold_test_utils.h
-target_include_directories(rotkit_jet_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-add_test(NAME jet COMMAND rotkit_jet_tests --gtest_brief=1)
+# Not in the sanitizer build: it costs ~2 CPU minutes to compile, and the kernels it runs on
+# jets are the ones rotkit_tests already runs under ASan + UBSan (CI's 30-minute budget).
+if(NOT ROTKIT_SANITIZE)
+  find_package(Ceres REQUIRED)  # libceres-dev (scripts/install-deps.sh)
+  file(GLOB ROTKIT_JET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/jet/*.cpp)
+  add_executable(rotkit_jet_tests ${ROTKIT_JET_SOURCES})
+  target_link_libraries(rotkit_jet_tests PRIVATE rotkit::rotkit rotkit_dev_flags Ceres::ceres GTest::gmock GTest::gtest
+                        GTest::gtest_main)  # gmock: ceres/manifold_test_utils.h
+  target_include_directories(rotkit_jet_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME jet COMMAND rotkit_jet_tests --gtest_brief=1)
+endif()
