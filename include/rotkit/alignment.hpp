@@ -1,0 +1,328 @@
+// rotkit — rotations from vector observations: Wahba's problem (align_vectors), the TRIAD
+// construction, and the shortest rotation taking one direction onto another.
+//
+// Conventions: docs/CONVENTIONS.md §1 and §4. Frames are explicit: the same physical vectors are
+// observed as a_A (expressed in frame A) and b_B (expressed in frame B), and every function here
+// returns R_AB with a_A ≈ R_AB b_B — the convention of scipy's Rotation.align_vectors(a, b)
+// (its result "transforms b to a").
+//
+// Method (align_vectors). The loss L(R) = ½ Σ wᵢ ‖aᵢ − R bᵢ‖² is minimized by maximizing
+// tr(Rᵀ B) with the attitude profile matrix B = Σ wᵢ aᵢ bᵢᵀ. With the SVD B = U S Vᵀ the optimum
+// is R = U diag(1, 1, d) Vᵀ, d = det(U) det(V) = ±1 (the "det correction": without it a
+// reflection can come out). This is the SVD method (Markley 1988; Kabsch), chosen over
+// Davenport's q-method, QUEST and ESOQ because it is the most robust of them near degenerate
+// geometry (no characteristic polynomial or Newton iteration; Eigen's JacobiSVD is accurate to
+// a few eps relative to the largest singular value), it is what scipy 1.10 does (so results
+// can be compared entry by entry), and the singular values give both the degeneracy test and
+// the sensitivity matrix directly. The cost (one 3×3 SVD) does not matter for this problem.
+//
+// Degeneracy. The rotation is unique exactly when s₂ + d·s₃ > 0 (singular values s₁ ≥ s₂ ≥ s₃
+// of B): i.e. when at least two observations with positive weight are not collinear. The polar
+// factor U diag(1, 1, d) Vᵀ has the condition number ~2/(s₂ + d s₃), so the rounding in forming
+// B and in the SVD moves the result by about eps·s₁/(s₂ + d s₃) rad; align_vectors refuses
+// (s₂ + d s₃) <= tol·s₁ with the default tol = alignment_degeneracy_tolerance<T>() = sqrt(eps)
+// (1.5e-8 for double): beyond that, half of the digits of the answer would be noise. Pass a
+// smaller tolerance to go further. Note that s₂ + s₃ shrinks like the *square* of the angle δ
+// between the two most different directions (two unit pairs: s₂ = 1 − cos δ), so the default
+// refuses δ below ~2.4e-4 rad; triad and exact_primary work from the vectors themselves, with
+// an error ~eps/δ, and are the better choice for nearly parallel observations.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "detail/checks.hpp"
+#include "detail/kernels/norm.hpp"
+#include "detail/numeric.hpp"
+#include "errors.hpp"
+#include "quaternion.hpp"
+#include "rotation_matrix.hpp"
+
+namespace rotkit {
+
+/// Default of AlignmentOptions::degeneracy_tolerance and of triad's collinearity test: sqrt(eps)
+/// (1.5e-8 for double). See the file comment for why.
+template <typename T>
+detail::real_t<T> alignment_degeneracy_tolerance() {
+  using std::sqrt;
+  return sqrt(detail::eps<T>());
+}
+
+/// How align_vectors treats its input.
+template <typename T>
+struct AlignmentOptions {
+  /// Match the first pair exactly: R_AB b̂₀ = â₀ (directions; lengths are ignored for it), and
+  /// choose the rotation about â₀ that minimizes the weighted loss of the other pairs (weights[0]
+  /// is then ignored). This is what scipy >= 1.11 does for an infinite weight; scipy 1.10 has no
+  /// such option (an infinite weight makes its SVD fail with "SVD did not converge"), and rotkit
+  /// refuses infinite weights, so this flag is the way to ask for it. No sensitivity matrix is
+  /// computed in this mode (Alignment::has_sensitivity is false).
+  bool exact_primary = false;
+  /// The degeneracy test (file comment): refuse when (s₂ + d s₃) <= tol · s₁; in exact_primary
+  /// mode, when the other pairs' lever about â₀ is <= tol times their total weighted size.
+  detail::real_t<T> degeneracy_tolerance = alignment_degeneracy_tolerance<T>();
+};
+
+/// The result of align_vectors.
+template <typename T>
+struct Alignment {
+  using Matrix3 = Eigen::Matrix<T, 3, 3>;
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  /// The optimal rotation: a_A ≈ R_AB b_B.
+  RotationMatrix<T> R_AB;
+  /// Root of the weighted sum of squared residuals, sqrt(Σ wᵢ ‖aᵢ − R_AB bᵢ‖²) = sqrt(2 L_min)
+  /// (scipy's `rssd`). Computed from the residuals themselves, not as scipy does from
+  /// Σ wᵢ(‖aᵢ‖² + ‖bᵢ‖²) − 2 Σ sᵢ, which cancels to ~sqrt(eps) for a near-perfect fit. In
+  /// exact_primary mode the sum runs over the other pairs only (the primary pair's weight is
+  /// "infinite"; its own residual is ‖â₀‖a₀‖ − R b₀‖ = |‖a₀‖ − ‖b₀‖|).
+  T rssd{0};
+  /// scipy's sensitivity matrix (return_sensitivity=True): mean(w) / ζ · (κ I + B Bᵀ), with the
+  /// sign-corrected singular values s of B, ζ = (s₁+s₂)(s₂+s₃)(s₃+s₁), κ = s₁s₂ + s₂s₃ + s₃s₁
+  /// (Markley 1993). It is proportional to the covariance of the small rotation vector, in frame
+  /// A, by which the estimate is off: multiplied by the harmonic mean of the observation
+  /// variances σᵢ² (with weights wᵢ ∝ 1/σᵢ²) it is that covariance. Zero when has_sensitivity
+  /// is false.
+  Matrix3 sensitivity = Matrix3::Zero();
+  bool has_sensitivity = false;
+  /// The singular values of B = Σ wᵢ aᵢ bᵢᵀ, the third with the sign d of the det correction
+  /// (s₁ >= s₂ >= |s₃|). Zero in exact_primary mode.
+  Vector3 singular_values = Vector3::Zero();
+};
+
+namespace detail {
+
+template <typename T>
+using Vectors3 = std::vector<Eigen::Matrix<T, 3, 1>>;
+
+/// The common input checks of align_vectors and triad: sizes, finiteness, non-zero vectors,
+/// weights finite and >= 0. Messages name the pair (0-based) and the value.
+template <typename T>
+void check_observations(const Vectors3<T>& a_A, const Vectors3<T>& b_B, const std::vector<T>& w, const char* who,
+                        bool primary) {
+  if (a_A.size() != b_B.size())
+    throw invalid_input(who, "a_A has " + std::to_string(a_A.size()) + " vectors and b_B " +
+                                 std::to_string(b_B.size()) + "; give one vector in each frame per observation");
+  if (!w.empty() && w.size() != a_A.size())
+    throw invalid_input(who, "there are " + std::to_string(w.size()) + " weights for " + std::to_string(a_A.size()) +
+                                 " vector pairs; give one weight per pair, or none for equal weights");
+  const auto where = [](std::size_t i, const char* which) {
+    return std::string(which) + "[" + std::to_string(i) + "]";
+  };
+  for (std::size_t i = 0; i < a_A.size(); ++i) {
+    for (const auto* v : {&a_A[i], &b_B[i]}) {
+      const std::string name = where(i, v == &a_A[i] ? "a_A" : "b_B");
+      if (!all_finite(*v))
+        throw non_finite_input(who, name + " = (" + fmt((*v)[0]) + ", " + fmt((*v)[1]) + ", " + fmt((*v)[2]) +
+                                        ") has a NaN or Inf component; finite vectors are required");
+      if (value_of((*v)[0]) == 0 && value_of((*v)[1]) == 0 && value_of((*v)[2]) == 0)
+        throw invalid_input(who, name + " is the zero vector: it has no direction to align; drop the pair " +
+                                     std::to_string(i) + " (or give it weight 0 and a non-zero vector)");
+    }
+    if (!w.empty()) {
+      if (!is_finite(w[i]))
+        throw non_finite_input(who, where(i, "weights") + " = " + fmt(w[i]) +
+                                        " is not finite; weights must be finite and >= 0" +
+                                        " (to match a pair exactly, put it first and set exact_primary)");
+      if (value_of(w[i]) < 0)
+        throw invalid_input(who, where(i, "weights") + " = " + fmt(w[i]) + " is negative; weights must be >= 0");
+    }
+  }
+  const std::size_t needed = 2;
+  if (a_A.size() < needed)
+    throw invalid_input(who, "got " + std::to_string(a_A.size()) +
+                                 " vector pair(s); at least two non-collinear pairs are needed to fix a rotation" +
+                                 (primary ? "" : " (for one pair, shortest_rotation gives the smallest rotation)"));
+}
+
+
+/// The body of shortest_rotation (documented there), for finite non-zero vectors.
+template <typename T>
+UnitQuaternion<T> shortest_rotation_of(const Eigen::Matrix<T, 3, 1>& from_B, const Eigen::Matrix<T, 3, 1>& to_A) {
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  Vector3 u = from_B, v = to_A;
+  normalize3(u[0], u[1], u[2]);
+  normalize3(v[0], v[1], v[2]);
+  // The half-way formula for û -> t (û·t >= 0): q = (û·h, û × h), h = (û + t)/‖û + t‖, ‖û + t‖ >= √2.
+  const auto half_way = [](const Vector3& a, const Vector3& t) {
+    Vector3 h = a + t;
+    normalize3(h[0], h[1], h[2]);
+    const Vector3 c = a.cross(h);
+    return Quaternion<T>::from_wxyz(a.dot(h), c[0], c[1], c[2]);
+  };
+  if (value_of(u.dot(v)) >= 0) return UnitQuaternion<T>::normalized(half_way(u, v)).canonical();
+  Vector3 p = u.cross(v);
+  p -= p.dot(u) * u;  // exactly (to rounding) perpendicular to û, so the half turn maps û to −û
+  if (value_of(p[0]) == 0 && value_of(p[1]) == 0 && value_of(p[2]) == 0) {
+    int k = 0;
+    for (int m = 1; m < 3; ++m)
+      if (std::fabs(value_of(u[m])) < std::fabs(value_of(u[k]))) k = m;
+    p = u.cross(Vector3::Unit(k));
+  }
+  normalize3(p[0], p[1], p[2]);
+  const Quaternion<T> q = half_way(Vector3(-u), v) * Quaternion<T>::pure(p);
+  return UnitQuaternion<T>::normalized(q).canonical();
+}
+
+}  // namespace detail
+
+/// Wahba's problem: the rotation R_AB minimizing L(R) = ½ Σ wᵢ ‖a_Aᵢ − R b_Bᵢ‖², i.e. the one
+/// that best maps the vectors b_B (observed in frame B) onto a_A (the same vectors observed in
+/// frame A): a_A ≈ R_AB b_B, as scipy's Rotation.align_vectors(a, b, weights). Solved by the SVD
+/// of B = Σ wᵢ aᵢ bᵢᵀ with the det correction (file comment). Vectors need not be unit: longer
+/// vectors count more, as in scipy. Weights default to 1 (empty `weights`); zero weights are
+/// allowed (the pair is ignored, but its vectors are still checked).
+/// Returns the rotation, the residual rssd and scipy's sensitivity matrix (Alignment).
+/// @throws invalid_input if the sizes differ, fewer than two pairs are given, a vector is zero,
+///   a weight is negative, or the observations do not fix the rotation (all pairs with positive
+///   weight collinear — the message gives (s₂ + d s₃)/s₁ and the tolerance); non_finite_input
+///   for NaN/Inf in a vector or weight.
+template <typename T>
+Alignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a_A, const std::vector<Eigen::Matrix<T, 3, 1>>& b_B,
+                           const std::vector<T>& weights = {}, const AlignmentOptions<T>& options = {}) {
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  using Matrix3 = Eigen::Matrix<T, 3, 3>;
+  using detail::fmt;
+  const char* who = "align_vectors";
+  detail::check_observations<T>(a_A, b_B, weights, who, options.exact_primary);
+  const std::size_t n = a_A.size();
+  const auto w = [&weights](std::size_t i) { return weights.empty() ? T(1) : weights[i]; };
+  const auto residual = [&](const Matrix3& R, std::size_t first) {
+    T sum(0);
+    for (std::size_t i = first; i < n; ++i) sum += w(i) * (a_A[i] - R * b_B[i]).squaredNorm();
+    using std::sqrt;
+    return sqrt(sum);
+  };
+  Alignment<T> out;
+  if (options.exact_primary) {
+    // R = R_φ(â₀) R₁ with R₁ the shortest rotation b̂₀ → â₀; the angle φ about n = â₀ maximizes
+    // Σ wᵢ aᵢ · R_φ cᵢ (cᵢ = R₁ bᵢ) = Σ wᵢ [cos φ (aᵢ·cᵢ − (aᵢ·n)(cᵢ·n)) + sin φ aᵢ·(n × cᵢ)] + const.
+    Vector3 nA = a_A[0];
+    detail::normalize3(nA[0], nA[1], nA[2]);
+    const Matrix3 R1 = detail::shortest_rotation_of<T>(b_B[0], a_A[0]).to_rotation_matrix().matrix();
+    T cos_sum(0), sin_sum(0), size(0);
+    for (std::size_t i = 1; i < n; ++i) {
+      const Vector3 c = R1 * b_B[i];
+      cos_sum += w(i) * (a_A[i].dot(c) - a_A[i].dot(nA) * c.dot(nA));
+      sin_sum += w(i) * a_A[i].dot(nA.cross(c));
+      size += w(i) * a_A[i].norm() * c.norm();
+    }
+    using std::atan2;
+    using std::hypot;
+    const T lever = hypot(cos_sum, sin_sum);
+    if (!(detail::value_of(lever) > options.degeneracy_tolerance * detail::value_of(size)))
+      throw invalid_input(who, "the rotation about the primary direction a_A[0] is not determined: the other pairs "
+                               "with positive weight are (nearly) parallel to the primary pair (their lever about it, " +
+                                   fmt(lever) + ", is " + fmt(detail::value_of(size) > 0 ? lever / size : T(0)) +
+                                   " of their weighted size, <= the tolerance " + fmt(options.degeneracy_tolerance) +
+                                   "); add a pair that is not parallel to the primary one");
+    const T phi = atan2(sin_sum, cos_sum);
+    const Matrix3 R = RotationMatrix<T>::from_axis_angle(nA, phi).matrix() * R1;
+    out.R_AB = RotationMatrix<T>::make_unchecked(R);
+    out.rssd = residual(R, 1);
+    return out;
+  }
+  Matrix3 B = Matrix3::Zero();
+  T total(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    B += w(i) * a_A[i] * b_B[i].transpose();
+    total += w(i);
+  }
+  if (!(detail::value_of(total) > 0))
+    throw invalid_input(who, "every weight is 0; at least two non-collinear pairs need a positive weight");
+  const Eigen::JacobiSVD<Matrix3> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Matrix3 U = svd.matrixU();
+  const Matrix3 V = svd.matrixV();
+  Vector3 s = svd.singularValues();
+  if (detail::value_of(U.determinant() * V.determinant()) < 0) {
+    U.col(2) = -U.col(2);
+    s[2] = -s[2];
+  }
+  if (!(detail::value_of(s[1] + s[2]) > options.degeneracy_tolerance * detail::value_of(s[0])))
+    throw invalid_input(who, "the vectors do not determine the rotation: the pairs with positive weight are (nearly) "
+                             "collinear (singular values of B = Σ wᵢ aᵢ bᵢᵀ: " +
+                                 fmt(s[0]) + ", " + fmt(s[1]) + ", " + fmt(s[2]) + "; (s₂ + s₃)/s₁ = " +
+                                 fmt(detail::value_of(s[0]) > 0 ? T((s[1] + s[2]) / s[0]) : T(0)) +
+                                 " <= the tolerance " + fmt(options.degeneracy_tolerance) +
+                                 "). Give at least two pairs that are not parallel (for nearly parallel pairs, triad "
+                                 "or exact_primary stay accurate), or use shortest_rotation for one direction");
+  const Matrix3 R = U * V.transpose();
+  // U Vᵀ of an accurate SVD is orthonormal to a few eps; nearest() makes the invariant certain.
+  out.R_AB = RotationMatrix<T>::nearest(R);
+  out.rssd = residual(out.R_AB.matrix(), 0);
+  out.singular_values = s;
+  const T zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0]);
+  const T kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0];
+  out.sensitivity = (total / T(static_cast<double>(n))) / zeta * (kappa * Matrix3::Identity() + B * B.transpose());
+  out.has_sensitivity = true;
+  return out;
+}
+
+/// The TRIAD construction (Black 1964): the rotation R_AB that maps b_B[0] exactly onto the
+/// direction of a_A[0] and puts b_B[1] in the half-plane of a_A[1] about it:
+///   t₁ = â₀, t₂ = (a₀ × a₁)/‖a₀ × a₁‖, t₃ = t₁ × t₂ (the same from b), R_AB = [tᴬ₁ tᴬ₂ tᴬ₃][tᴮ₁ tᴮ₂ tᴮ₃]ᵀ.
+/// The first pair is trusted more (matched exactly); it equals align_vectors with exact_primary
+/// for two pairs. Lengths are ignored.
+/// @throws non_finite_input for NaN/Inf; invalid_input for a zero vector or a collinear pair in
+///   either frame (‖u × v‖ <= alignment_degeneracy_tolerance · ‖u‖ ‖v‖; the message gives the ratio).
+template <typename T>
+RotationMatrix<T> triad(const std::array<Eigen::Matrix<T, 3, 1>, 2>& a_A, const std::array<Eigen::Matrix<T, 3, 1>, 2>& b_B) {
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  using Matrix3 = Eigen::Matrix<T, 3, 3>;
+  const char* who = "triad";
+  detail::check_observations<T>({a_A[0], a_A[1]}, {b_B[0], b_B[1]}, {}, who, true);
+  const auto frame = [who](const Vector3& u, const Vector3& v, const char* name) {
+    Vector3 t1 = u, t2 = u.cross(v);
+    const T ratio = t2.norm() / (u.norm() * v.norm());
+    if (!(detail::value_of(ratio) > alignment_degeneracy_tolerance<T>()))
+      throw invalid_input(who, std::string("the two vectors ") + name + " are (nearly) collinear: |sin angle| = " +
+                                   detail::fmt(ratio) + " <= the tolerance " +
+                                   detail::fmt(alignment_degeneracy_tolerance<T>()) +
+                                   "; the rotation about them is not determined. Give two directions that are not "
+                                   "parallel");
+    detail::normalize3(t1[0], t1[1], t1[2]);
+    detail::normalize3(t2[0], t2[1], t2[2]);
+    Matrix3 M;
+    M.col(0) = t1;
+    M.col(1) = t2;
+    M.col(2) = t1.cross(t2);
+    return M;
+  };
+  const Matrix3 TA = frame(a_A[0], a_A[1], "a_A[0], a_A[1]");
+  const Matrix3 TB = frame(b_B[0], b_B[1], "b_B[0], b_B[1]");
+  return RotationMatrix<T>::nearest(TA * TB.transpose());
+}
+
+/// The shortest rotation taking the direction of `from_B` onto the direction of `to_A`:
+/// q_AB with q_AB · (from_B/‖from_B‖) = to_A/‖to_A‖, about the axis from × to by the angle
+/// θ = atan2(‖from × to‖, from · to) ∈ [0, π] between them (lengths are ignored; Eigen's
+/// Quaternion::FromTwoVectors(from, to) is the same rotation away from 180°).
+///  - θ <= 90°: q = (û·h, û × h) with the half-way direction h = (û + v̂)/‖û + v̂‖.
+///  - θ > 90°: the half turn about p = the unit vector along û × v̂ (made exactly ⟂ û) taking û to
+///    −û, followed by the small rotation −û → v̂ by the half-way formula. Both steps are
+///    well conditioned, so v̂ is hit to a few eps even where the axis itself is ill-conditioned
+///    (near 180° the axis of the shortest rotation depends on the inputs like 1/(π − θ)).
+///  - Exactly 180° (û × v̂ = 0 with û·v̂ < 0: every axis ⟂ û is "shortest"): the axis is the unit
+///    vector along û × e_k, where e_k is the coordinate axis with the smallest |û_k| (the first
+///    such k on ties), with the canonical sign of the quaternion (first non-zero of x, y, z
+///    positive). E.g. from (1, 0, 0) to (−1, 0, 0): e_k = y, axis x × y = z, so q = (0, 0, 0, 1).
+/// Returned canonical (w >= 0; w > 0 unless θ = 180°).
+/// @throws non_finite_input for NaN/Inf; invalid_input for a zero vector (no direction).
+template <typename T>
+UnitQuaternion<T> shortest_rotation(const Eigen::Matrix<T, 3, 1>& from_B, const Eigen::Matrix<T, 3, 1>& to_A) {
+  const char* who = "shortest_rotation";
+  for (const auto* v : {&from_B, &to_A}) {
+    const char* name = v == &from_B ? "from_B" : "to_A";
+    detail::require_finite_vector(*v, who, name);
+    if (detail::value_of((*v)[0]) == 0 && detail::value_of((*v)[1]) == 0 && detail::value_of((*v)[2]) == 0)
+      throw invalid_input(who, std::string(name) + " is the zero vector; it has no direction to rotate onto");
+  }
+  return detail::shortest_rotation_of<T>(from_B, to_A);
+}
+
+}  // namespace rotkit
