@@ -28,10 +28,10 @@
 //
 // Coordinate axes (each exactly x, y or z) are an Euler sequence and are extracted by
 // euler_from_quaternion directly, so the answers are Euler's bit for bit. For other axes the lock
-// test (gimbal_lock_tolerance, 1 eps) is made on the rotation in the frame C, which carries a few
-// eps of rounding from the change of frame: a rotation within a few eps of the lock can then be
-// reported unlocked, with outer angles that are individually ill-conditioned but still
-// reproduce the rotation to a few eps.
+// test is made on the rotation in the frame C, which carries a few eps of rounding from the change
+// of frame, with the wider band davenport_lock_tolerance (16 eps): a rotation built at the lock
+// in double is then (nearly always) reported locked; one that is not has outer angles that are
+// individually ill-conditioned but still reproduce the rotation to a few eps.
 #pragma once
 
 #include <Eigen/Core>
@@ -55,6 +55,16 @@ namespace rotkit {
 template <typename T>
 constexpr detail::real_t<T> davenport_orthogonality_tolerance() {
   return orthonormality_tolerance<T>();
+}
+
+/// Davenport extraction about axes other than coordinate axes reports gimbal lock when the sine
+/// of the middle angle's distance from the lock (β − λ from 0 or π) is <= this: 16 eps (3.6e-15
+/// for double). Wider than Euler's 1 eps (gimbal_lock_tolerance) because the change of frame
+/// rounds the rotation by a few eps; applying the lock policy then changes the reconstructed
+/// rotation by at most ~2 · 16 eps rad.
+template <typename T>
+constexpr detail::real_t<T> davenport_lock_tolerance() {
+  return 16 * detail::eps<T>();
 }
 
 /// Three rotation axes for Davenport angles, checked: unit (within unit_norm_tolerance, then
@@ -184,8 +194,13 @@ EulerSolution<T> davenport_from_quaternion(const UnitQuaternion<T>& q_AB, const 
   const UnitQuaternion<T> q_X = q_C.inverse() * q_AB * UnitQuaternion<T>::from_axis_angle(m2, -lambda) * q_C;
   // The user's first angle is the intrinsic third one for extrinsic axes.
   const bool zero_alpha = (policy == GimbalLockPolicy::zero_first) == in;
-  const EulerSolution<T> e = euler_from_quaternion(
-      q_X, sequences::XYX, zero_alpha ? GimbalLockPolicy::zero_first : GimbalLockPolicy::zero_third);
+  // euler_from_quaternion's kernel (the same call as detail::extract), with the lock band of
+  // davenport_lock_tolerance instead of 1 eps: the change of frame has rounded q_X.
+  const detail::IntrinsicAxes xyx = detail::intrinsic_axes(detail::euler_axes(sequences::XYX));
+  const detail::real_t<T> tol = davenport_lock_tolerance<T>();
+  const EulerSolution<T> e = detail::to_solution<T>(detail::compute<T>(
+      [&](const auto& x) { return detail::euler_from_quat(x, xyx, zero_alpha, tol); },
+      detail::unit_quat_in(q_X.coeffs_wxyz())));
   EulerSolution<T> s;
   s.gimbal_lock = e.gimbal_lock;
   // β = λ + β' (plus) or λ − β' (minus, the other solution), by the range rule of the file comment.

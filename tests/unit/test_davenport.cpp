@@ -122,6 +122,7 @@ TEST(Davenport, GeneralAxesRoundTrip) {
 
 TEST(Davenport, LockAtBetaEqualLambda) {
   ref::Rng rng(1303);
+  int locked = 0;
   for (int k = 0; k < 200; ++k) {
     const bool intrinsic = k % 2 == 0;
     const auto ax = random_axes(rng, intrinsic);
@@ -133,7 +134,10 @@ TEST(Davenport, LockAtBetaEqualLambda) {
     const UnitQuaterniond q = rotkit::davenport_to_quaternion(ax, a);
     const auto s = rotkit::davenport_from_quaternion(q, ax);
     const auto t = rotkit::davenport_from_quaternion(q, ax, GimbalLockPolicy::zero_third);
-    if (!s.gimbal_lock) continue;  // λ + π rounded can miss the 1-eps lock band; the general test covers it
+    // Rounding in the change of frame can miss the 1-eps lock band (file comment of davenport.hpp):
+    // the general round-trip test covers the unlocked answers; most must be caught.
+    if (!s.gimbal_lock) continue;
+    ++locked;
     EXPECT_EQ(s.angles[0], 0.0);
     EXPECT_EQ(t.angles[2], 0.0);
     EXPECT_TRUE(t.gimbal_lock);
@@ -141,6 +145,8 @@ TEST(Davenport, LockAtBetaEqualLambda) {
     EXPECT_LE(ref::rotation_error(reference_matrix(ax, t.angles), q.to_rotation_matrix().matrix()), 64 * eps);
     EXPECT_LE(ref::rotation_error(reference_matrix(ax, s.alternate), q.to_rotation_matrix().matrix()), 64 * eps);
   }
+  std::printf("Davenport lock detected in %d of 200 rotations built at the lock about random axes\n", locked);
+  EXPECT_GE(locked, 190);
   // A hand example: n₁ = x, n₂ = z, n₃ = (x + y)/√2 (λ = atan2((x × z)·n₃, x·n₃) = atan2(−1, 1) = −45°).
   const DavenportAxes<double> ax(V3::UnitX(), V3::UnitZ(), V3(1, 1, 0) / std::sqrt(2.0));
   EXPECT_NEAR(ax.lambda(), -ref::pi_d / 4, eps);
