@@ -44,6 +44,7 @@
 #include "euler.hpp"
 #include "quaternion.hpp"
 #include "representation.hpp"
+#include "rodrigues.hpp"
 #include "rotation_matrix.hpp"
 #include "tolerances.hpp"
 
@@ -78,6 +79,8 @@ enum class ConversionStatus : int {
   overflow,             ///< finite values the library refuses to convert: the result overflows (e.g. a
                         ///< rotation vector near 1.8e308 long), or its angle cannot be determined
                         ///< (a rotation vector in degrees beyond ~1e23° long)
+  singular,             ///< output only: the rotation has no finite value in the representation
+                        ///< (the Gibbs vector of a rotation by 180°)
 };
 
 /// The status as an identifier ("ok", "not_a_rotation", ...), for logs and bindings.
@@ -97,6 +100,7 @@ inline const char* to_string(ConversionStatus s) {
     case ConversionStatus::non_unit_axis: return "non_unit_axis";
     case ConversionStatus::norm_overflow: return "norm_overflow";
     case ConversionStatus::overflow: return "overflow";
+    case ConversionStatus::singular: return "singular";
   }
   return "unknown";
 }
@@ -116,7 +120,7 @@ struct ConversionDiagnostic {
   T norm{0};                     ///< non_unit_*, norm_overflow of a quaternion or axis: its norm
   std::size_t value_count = 0;   ///< wrong_value_count: the number given
   int value_index = -1;          ///< non_finite: the first non-finite value (0-based)
-  std::string library_message;   ///< projection_failed, overflow: the library's message() (no prefix)
+  std::string library_message;   ///< projection_failed, overflow, singular: the library's message() (no prefix)
 };
 
 /// How a front end spells the options in messages (the CLI's flags by default; a binding
@@ -249,6 +253,8 @@ std::string conversion_message(const Representation& in, const ConversionDiagnos
                "the scale)";
       return normalize + ": the norm of the " + (in.is_quaternion() ? "quaternion" : "axis") +
              " exceeds the largest double (" + largest + "); scale its components down first";
+    case ConversionStatus::singular:
+      return d.library_message.empty() ? "the rotation has no finite value as " + in.name() : d.library_message;
     case ConversionStatus::overflow:
       return d.library_message.empty() ? "the result overflows the largest double (" + largest + ")"
                                        : d.library_message;
@@ -368,6 +374,13 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
         rot.R_AB = euler_to_rotation_matrix(in.sequence(), a);
         return ConversionStatus::ok;
       }
+      case RepresentationKind::mrp:
+      case RepresentationKind::gibbs: {
+        const Vector3 p(values[0], values[1], values[2]);
+        rot.q_AB = in.kind() == RepresentationKind::mrp ? mrp_to_quaternion(p) : gibbs_to_quaternion(p);
+        rot.R_AB = rot.q_AB.to_rotation_matrix();
+        return ConversionStatus::ok;
+      }
       case RepresentationKind::rpy: {
         const T roll = ang(values[0]), pitch = ang(values[1]), yaw = ang(values[2]);
         rot.q_AB = euler_to_quaternion(sequences::ZYX, Vector3(yaw, pitch, roll));  // rpy is ZYX reversed
@@ -384,8 +397,9 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
 }
 
 /// Writes `rot` as the values of `out` (radians unless o.degrees; Euler and rpy with
-/// o.policy at gimbal lock; quaternions canonical, w >= 0). Does not throw: the status is ok,
-/// or overflow if a value would not be finite.
+/// o.policy at gimbal lock; quaternions canonical, w >= 0; mrp with |p| <= 1). Does not throw:
+/// the status is ok, overflow if a value would not be finite, or singular for a representation
+/// that is infinite at the rotation (gibbs at 180°).
 template <typename T>
 ConversionStatus try_write_rotation(const Representation& out, const ConvertedRotation<T>& rot,
                                     const ConversionOptions& o, RepresentationValues<T>& result,
@@ -396,6 +410,9 @@ ConversionStatus try_write_rotation(const Representation& out, const ConvertedRo
   result.count = out.value_count();
   const auto put3 = [&result, &out_ang](const Vector3& a) {
     for (int n = 0; n < 3; ++n) result.values[static_cast<std::size_t>(n)] = out_ang(a[n]);
+  };
+  const auto put_plain = [&result](const Vector3& a) {
+    for (int n = 0; n < 3; ++n) result.values[static_cast<std::size_t>(n)] = a[n];
   };
   const auto put_solution = [&](const EulerSolution<T>& s) {
     put3(s.angles);
@@ -439,6 +456,12 @@ ConversionStatus try_write_rotation(const Representation& out, const ConvertedRo
         put_solution(rot.from_matrix() ? euler_from_rotation_matrix(rot.R_AB, out.sequence(), o.policy)
                                        : euler_from_quaternion(rot.q_AB, out.sequence(), o.policy));
         break;
+      case RepresentationKind::mrp:
+        put_plain(rot.from_matrix() ? mrp_from_rotation_matrix(rot.R_AB) : mrp_from_quaternion(rot.q_AB));
+        break;
+      case RepresentationKind::gibbs:
+        put_plain(rot.from_matrix() ? gibbs_from_rotation_matrix(rot.R_AB) : gibbs_from_quaternion(rot.q_AB));
+        break;
       case RepresentationKind::rpy: {
         const RollPitchYaw<T> s = rot.from_matrix() ? to_rpy(rot.R_AB, o.policy) : to_rpy(rot.q_AB, o.policy);
         put3(s.vector());
@@ -451,6 +474,9 @@ ConversionStatus try_write_rotation(const Representation& out, const ConvertedRo
   } catch (const invalid_input& e) {
     if (diag) diag->library_message = e.message();
     return detail::fail(diag, ConversionStatus::overflow);
+  } catch (const singular_configuration& e) {  // gibbs at 180°
+    if (diag) diag->library_message = e.message();
+    return detail::fail(diag, ConversionStatus::singular);
   }
   for (int n = 0; n < result.count; ++n)
     if (!detail::is_finite(result.values[static_cast<std::size_t>(n)])) return detail::fail(diag, ConversionStatus::overflow);

@@ -10,6 +10,8 @@
 //   quat-xyzw    4       qx qy qz qw                            none   (scalar last)
 //   rotvec       3       rx ry rz                               all three (its length is the angle)
 //   axis-angle   4       ax ay az angle                         angle
+//   mrp          3       px py pz                               none   (tan(θ/4) n, |p| <= 1 on output)
+//   gibbs        3       gx gy gz                               none   (tan(θ/2) n, refused at θ = π)
 //   euler-SEQ    3       SEQ_1 SEQ_2 SEQ_3 (e.g. ZYX_1 ZYX_2 ZYX_3)  all three (in the order SEQ is written)
 //   rpy          3       roll pitch yaw                         all three
 //
@@ -31,7 +33,7 @@
 namespace rotkit {
 
 /// The families of representations (euler stands for all 24 sequences).
-enum class RepresentationKind { matrix, quat_wxyz, quat_xyzw, rotvec, axis_angle, euler, rpy };
+enum class RepresentationKind { matrix, quat_wxyz, quat_xyzw, rotvec, axis_angle, euler, rpy, mrp, gibbs };
 
 /// One family of the table: everything that does not depend on an Euler sequence.
 struct RepresentationFamily {
@@ -44,8 +46,8 @@ struct RepresentationFamily {
 };
 
 /// The families, in the order help lists them.
-inline const std::array<RepresentationFamily, 7>& representation_families() {
-  static const std::array<RepresentationFamily, 7> table = {{
+inline const std::array<RepresentationFamily, 9>& representation_families() {
+  static const std::array<RepresentationFamily, 9> table = {{
       {RepresentationKind::matrix, "matrix", 9,
        "9 numbers r11 r12 r13 r21 r22 r23 r31 r32 r33 (row-major) of R_AB, whose\n"
        "columns are frame B's axes in frame A (CONVENTIONS §1)"},
@@ -54,6 +56,12 @@ inline const std::array<RepresentationFamily, 7>& representation_families() {
       {RepresentationKind::quat_xyzw, "quat-xyzw", 4, "x y z w  scalar last (ROS / scipy order)"},
       {RepresentationKind::rotvec, "rotvec", 3, "x y z    rotation vector = angle × unit axis (exp/log map)"},
       {RepresentationKind::axis_angle, "axis-angle", 4, "x y z a  unit axis, then the angle"},
+      {RepresentationKind::mrp, "mrp", 3,
+       "x y z    modified Rodrigues parameters tan(angle/4) × unit axis; output has\n"
+       "|p| <= 1 (the shadow -p/|p|² is the same rotation); any p is accepted"},
+      {RepresentationKind::gibbs, "gibbs", 3,
+       "x y z    Gibbs (Rodrigues) vector tan(angle/2) × unit axis; infinite at 180°,\n"
+       "where it is refused (in --to all: null in JSON, 'undefined' in the table)"},
       {RepresentationKind::euler, "euler-SEQ", 3,
        "a b c    Euler angles in the order SEQ is written; SEQ is one of the 24\n"
        "sequences: upper case = intrinsic (about the moving axes), lower case =\n"
@@ -102,12 +110,13 @@ class Representation {
   static Representation euler(const EulerSequence& seq) { return Representation(RepresentationKind::euler, seq); }
 
   /// Every representation, in the order of `rotkit convert --to all`: matrix, quat-wxyz,
-  /// quat-xyzw, rotvec, axis-angle, rpy, then euler-SEQ for EulerSequence::all() (the 12
+  /// quat-xyzw, rotvec, axis-angle, mrp, gibbs, rpy, then euler-SEQ for EulerSequence::all() (the 12
   /// intrinsic sequences, then the 12 extrinsic ones).
   static std::vector<Representation> all() {
     std::vector<Representation> out;
     for (RepresentationKind k : {RepresentationKind::matrix, RepresentationKind::quat_wxyz, RepresentationKind::quat_xyzw,
-                                 RepresentationKind::rotvec, RepresentationKind::axis_angle, RepresentationKind::rpy})
+                                 RepresentationKind::rotvec, RepresentationKind::axis_angle, RepresentationKind::mrp,
+                                 RepresentationKind::gibbs, RepresentationKind::rpy})
       out.push_back(of(k));
     for (const EulerSequence& s : EulerSequence::all()) out.push_back(euler(s));
     return out;
@@ -132,7 +141,7 @@ class Representation {
   /// Number of values: 9 (matrix), 4 (quaternions, axis-angle) or 3.
   int value_count() const { return family().value_count; }
   /// The name of value n (0-based; see the file comment): r11..r33, qw qx qy qz, qx qy qz qw,
-  /// rx ry rz, ax ay az angle, SEQ_1 SEQ_2 SEQ_3, roll pitch yaw.
+  /// rx ry rz, ax ay az angle, SEQ_1 SEQ_2 SEQ_3, roll pitch yaw, px py pz (mrp), gx gy gz (gibbs).
   std::string value_name(int n) const {
     static const char* const matrix[9] = {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
     static const char* const wxyz[4] = {"qw", "qx", "qy", "qz"};
@@ -140,6 +149,8 @@ class Representation {
     static const char* const rotvec[3] = {"rx", "ry", "rz"};
     static const char* const axis_angle[4] = {"ax", "ay", "az", "angle"};
     static const char* const rpy[3] = {"roll", "pitch", "yaw"};
+    static const char* const mrp[3] = {"px", "py", "pz"};
+    static const char* const gibbs[3] = {"gx", "gy", "gz"};
     if (n < 0 || n >= value_count()) return std::string();
     switch (kind_) {
       case RepresentationKind::matrix: return matrix[n];
@@ -149,6 +160,8 @@ class Representation {
       case RepresentationKind::axis_angle: return axis_angle[n];
       case RepresentationKind::euler: return seq_.to_string() + "_" + std::to_string(n + 1);
       case RepresentationKind::rpy: return rpy[n];
+      case RepresentationKind::mrp: return mrp[n];
+      case RepresentationKind::gibbs: return gibbs[n];
     }
     return std::string();
   }
@@ -165,7 +178,9 @@ class Representation {
     switch (kind_) {
       case RepresentationKind::matrix:
       case RepresentationKind::quat_wxyz:
-      case RepresentationKind::quat_xyzw: return false;
+      case RepresentationKind::quat_xyzw:
+      case RepresentationKind::mrp:
+      case RepresentationKind::gibbs: return false;
       case RepresentationKind::axis_angle: return n == 3;
       default: return true;
     }
@@ -180,6 +195,8 @@ class Representation {
       case RepresentationKind::rotvec: return "x y z";
       case RepresentationKind::axis_angle: return "axis x y z, then the angle";
       case RepresentationKind::rpy: return "roll pitch yaw";
+      case RepresentationKind::mrp:
+      case RepresentationKind::gibbs: return "x y z";
       case RepresentationKind::euler:
         return "three angles, in the order the sequence " + seq_.to_string() + " is written";
     }
@@ -196,6 +213,8 @@ class Representation {
       case RepresentationKind::rotvec: return "rotvec (x, y, z; length = angle in " + unit + ")";
       case RepresentationKind::axis_angle: return "axis-angle";
       case RepresentationKind::rpy: return "rpy (roll, pitch, yaw in " + unit + "; = euler-ZYX (yaw, pitch, roll))";
+      case RepresentationKind::mrp: return "mrp (x, y, z = tan(angle/4) × axis; |p| <= 1)";
+      case RepresentationKind::gibbs: return "gibbs (x, y, z = tan(angle/2) × axis)";
       case RepresentationKind::euler: {
         const std::string s = seq_.to_string();
         return name() + " (" + (seq_.is_intrinsic() ? "intrinsic" : "extrinsic") + " " + s.substr(0, 1) + "-" +

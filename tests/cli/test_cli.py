@@ -144,7 +144,7 @@ def is_tait_bryan(seq):
 
 ALL_SEQS = ["XYZ", "YZX", "ZXY", "XZY", "ZYX", "YXZ", "ZXZ", "XYX", "YZY", "ZYZ", "XZX", "YXY",
             "xyz", "yzx", "zxy", "xzy", "zyx", "yxz", "zxz", "xyx", "yzy", "zyz", "xzx", "yxy"]
-ALL_KEYS = ["matrix", "quat-wxyz", "quat-xyzw", "rotvec", "axis-angle", "rpy"] + ["euler-" + s for s in ALL_SEQS]
+ALL_KEYS = ["matrix", "quat-wxyz", "quat-xyzw", "rotvec", "axis-angle", "mrp", "gibbs", "rpy"] + ["euler-" + s for s in ALL_SEQS]
 DEG = math.pi / 180
 
 
@@ -201,6 +201,11 @@ def check_all_outputs(obj, R, what, deg=False, tol=1e-13):
     check(0 <= aa[3] * unit <= math.pi + 1e-15, f"{what}: axis-angle angle outside [0, pi]: {aa}")
     check(max_diff(flat(rotvec_matrix([v * aa[3] * unit for v in aa[:3]])), flat(R)) < tol,
           f"{what}: axis-angle {aa} is not the rotation")
+    p = obj["mrp"]  # not angles: the same with --deg
+    check(len(p) == 3 and math.sqrt(sum(v * v for v in p)) <= 1 + 1e-15, f"{what}: |mrp| > 1: {p}")
+    check(max_diff(flat(mrp_matrix(p)), flat(R)) < tol, f"{what}: mrp {p} is not the rotation")
+    g = obj["gibbs"]
+    check(len(g) == 3 and max_diff(flat(gibbs_matrix(g)), flat(R)) < tol, f"{what}: gibbs {g} is not the rotation")
     roll, pitch, yaw = [v * unit for v in obj["rpy"]]
     check(max_diff(flat(matmul(matmul(Rz(yaw), Ry(pitch)), Rx(roll))), flat(R)) < tol,
           f"{what}: rpy {obj['rpy']} is not Rz(yaw) Ry(pitch) Rx(roll) = R")
@@ -216,6 +221,18 @@ def check_all_outputs(obj, R, what, deg=False, tol=1e-13):
         check(max_diff(flat(euler_matrix(s, a)), flat(R)) < tol, f"{what}: euler-{s} angles {a} are not the rotation")
         check(max_diff(flat(euler_matrix(s, alt)), flat(R)) < tol, f"{what}: euler-{s} alternate {alt} is not the rotation")
         check(max_diff(a, alt) > 0.1, f"{what}: euler-{s} alternate equals the solution")
+
+
+def mrp_matrix(p):
+    """CONVENTIONS §5: the rotation of MRP p, q = ((1 - |p|²), 2p) / (1 + |p|²)."""
+    s = sum(v * v for v in p)
+    return quat_matrix((1 - s) / (1 + s), *[2 * v / (1 + s) for v in p])
+
+
+def gibbs_matrix(g):
+    """CONVENTIONS §5: the rotation of Gibbs vector g, q = (1, g) / sqrt(1 + |g|²)."""
+    n = math.sqrt(1 + sum(v * v for v in g))
+    return quat_matrix(1 / n, *[v / n for v in g])
 
 
 def Q_of(R):
@@ -305,6 +322,8 @@ inputs = {
     "rotvec": ROTVEC0,
     "axis-angle": AXIS0 + [ANGLE0],
     "rpy": [PHI, THETA, PSI],
+    "mrp": [v / (1 + canonical(Q0)[0]) for v in canonical(Q0)[1:]],
+    "gibbs": [v / canonical(Q0)[0] for v in canonical(Q0)[1:]],
     "euler-ZYX": [PSI, THETA, PHI],
     "euler-xyz": [PHI, THETA, PSI],
 }
@@ -313,7 +332,7 @@ for fmt, vals in inputs.items():
     if o:
         check_all_outputs(o, R0, f"--from {fmt} --to all")
     # the same in degrees (angles scaled in and out; matrix and quaternions unchanged)
-    dvals = vals if fmt in ("matrix", "quat-wxyz", "quat-xyzw") else (
+    dvals = vals if fmt in ("matrix", "quat-wxyz", "quat-xyzw", "mrp", "gibbs") else (
         vals[:3] + [vals[3] / DEG] if fmt == "axis-angle" else [v / DEG for v in vals])
     o = convert_json("--from", fmt, "--to", "all", "--deg", "--", *[repr(v) for v in dvals])
     if o:
@@ -560,7 +579,7 @@ check(rc == 0 and "Examples:" in out and "rotkit convert --from" in out and "con
 rc, out, err = run("convert", "--help")
 check(rc == 0 and "Examples:" in out and out.count("rotkit convert --from") >= 5, "rotkit convert --help lacks examples")
 for needle in ("--from", "--to", "--deg", "--json", "--project", "--normalize", "--gimbal-policy", "quat-wxyz", "quat-xyzw",
-               "rotvec", "axis-angle", "euler-SEQ", "rpy", "all", "Exit codes"):
+               "rotvec", "axis-angle", "mrp", "gibbs", "euler-SEQ", "rpy", "all", "Exit codes"):
     check(needle in out, f"rotkit convert --help does not mention {needle}")
 rc, out, err = run("--version")
 check(rc == 0 and re.fullmatch(r"rotkit \d+\.\d+\.\d+\n", out) is not None, f"--version: {out!r}")
@@ -585,6 +604,45 @@ if rc == 0 and o:
     check("alternate" in out and re.search(r"gimbal lock\s+no", out), "human Euler block lacks alternate / lock flag")
 rc, out, err = run("convert", "--from", "euler-ZYX", "--to", "rotvec,euler-ZYX", 0.1, 0.2, 0.3)
 check(rc == 0 and "rad" in out and "deg" not in out, f"radians labelled: {out!r}")
+
+# ---- 10. mrp and gibbs (CONVENTIONS §5) ----------------------------------------------------
+
+# A quarter turn about z: p = tan(22.5°) z, g = tan(45°) z = z (closed forms).
+o = convert_json("--from", "rotvec", "--to", "mrp,gibbs", 0, 0, math.pi / 2)
+if o:
+    check(max_diff(o["mrp"], [0, 0, math.tan(math.pi / 8)]) < 1e-16, f"mrp of 90° about z: {o['mrp']}")
+    check(max_diff(o["gibbs"], [0, 0, 1]) < 3e-16, f"gibbs of 90° about z: {o['gibbs']}")
+    check(o["__keys__"] == ["mrp", "gibbs"], f"keys {o['__keys__']}")
+# Input: any mrp (|p| = 3 is the shadow of -p/9: output |p| <= 1), any gibbs; --deg changes nothing.
+o = convert_json("--from", "mrp", "--to", "mrp,matrix", 0, 3, 0)
+if o:
+    check(max_diff(o["mrp"], [0, -1 / 3, 0]) < 1e-16, f"mrp shadow switch: {o['mrp']}")
+    check(max_diff(o["matrix"], flat(mrp_matrix([0, 3, 0]))) < 1e-15, f"mrp [0, 3, 0] matrix {o['matrix']}")
+o1 = convert_json("--from", "gibbs", "--to", "gibbs,mrp", 0.1, -0.2, 0.3)
+o2 = convert_json("--from", "gibbs", "--to", "gibbs,mrp", "--deg", 0.1, -0.2, 0.3)
+if o1 and o2:
+    check(o1["gibbs"] == o2["gibbs"] and o1["mrp"] == o2["mrp"], f"--deg changed mrp/gibbs: {o1} {o2}")
+    check(max_diff(o1["gibbs"], [0.1, -0.2, 0.3]) < 1e-16, f"gibbs round trip {o1['gibbs']}")
+# 180°: the mrp has |p| = 1; gibbs is refused when named, undefined (null) within 'all'.
+o = convert_json("--from", "quat-wxyz", "--to", "mrp", 0, 0, 0.6, 0.8)
+if o:
+    check(o["mrp"] == [0, 0.6, 0.8], f"mrp of a half turn: {o['mrp']}")
+rc, out, err = run("convert", "--from", "quat-wxyz", "--to", "gibbs", 0, 0, 0.6, 0.8)
+check(rc == 3 and "rotkit: error:" in err and "infinite at θ = π" in err and "π − 0 rad" in err,
+      f"gibbs of a half turn: rc {rc}, {err!r}")
+o = convert_json("--from", "quat-wxyz", "--to", "all", 0, 0, 0.6, 0.8)
+if o:
+    check(o["gibbs"] is None and o["__keys__"] == ALL_KEYS, f"--to all of a half turn: gibbs {o.get('gibbs')!r}")
+    check(max_diff(flat(mrp_matrix(o["mrp"])), o["matrix"]) < 1e-15, "--to all of a half turn: mrp")
+rc, out, err = run("convert", "--from", "quat-wxyz", "--to", "all", 0, 0, 0.6, 0.8)
+check(rc == 0 and re.search(r"gibbs .*\n\s+undefined: the rotation angle is π − 0 rad", out) is not None,
+      f"human table of a half turn: {out[:2000]!r}")
+rc, out, err = run("convert", "--from", "mrp", "--to", "gibbs", 0, "nan", 0)
+check(rc == 3 and "value 2 (py) is NaN or Inf" in err, f"mrp NaN: rc {rc}, {err!r}")
+rc, out, err = run("convert", "--from", "gibbs", "--to", "mrp", 1, 2)
+check(rc == 2 and "--from gibbs needs 3 values, got 2 (expected x y z)" in err, f"gibbs count: rc {rc}, {err!r}")
+rc, out, err = run("convert", "--from", "mrp", "--to", "mrp", "--normalize", 1, 2, 3)
+check(rc == 2 and "--normalize applies to quaternion and axis-angle input only" in err, f"mrp --normalize: {err!r}")
 
 print(f"{checks} checks, {len(failures)} failed")
 sys.exit(1 if failures else 0)

@@ -45,7 +45,7 @@ std::vector<double> values(const RepresentationValues<double>& v) { return {v.va
 
 TEST(Representation, EveryNameRoundTrips) {
   const std::vector<Representation> all = Representation::all();
-  ASSERT_EQ(all.size(), 30u);
+  ASSERT_EQ(all.size(), 32u);
   std::set<std::string> names;
   for (const Representation& r : all) {
     EXPECT_TRUE(names.insert(r.name()).second) << r.name();
@@ -55,11 +55,11 @@ TEST(Representation, EveryNameRoundTrips) {
     EXPECT_EQ(found.representation.name(), r.name());
     EXPECT_EQ(Representation::from_name(r.name()), r);
   }
-  // --to all order: the six non-Euler ones, then the 24 sequences in EulerSequence::all() order.
-  const std::vector<std::string> first = {"matrix", "quat-wxyz", "quat-xyzw", "rotvec", "axis-angle", "rpy"};
+  // --to all order: the eight non-Euler ones, then the 24 sequences in EulerSequence::all() order.
+  const std::vector<std::string> first = {"matrix", "quat-wxyz", "quat-xyzw", "rotvec", "axis-angle", "mrp", "gibbs", "rpy"};
   for (size_t n = 0; n < first.size(); ++n) EXPECT_EQ(all[n].name(), first[n]);
   const auto seqs = EulerSequence::all();
-  for (size_t n = 0; n < 24; ++n) EXPECT_EQ(all[6 + n].name(), "euler-" + seqs[n].to_string());
+  for (size_t n = 0; n < 24; ++n) EXPECT_EQ(all[8 + n].name(), "euler-" + seqs[n].to_string());
 }
 
 TEST(Representation, CountsNamesAndAngles) {
@@ -72,6 +72,8 @@ TEST(Representation, CountsNamesAndAngles) {
   EXPECT_EQ(names("rpy"), (std::vector<std::string>{"roll", "pitch", "yaw"}));
   EXPECT_EQ(names("euler-ZYX"), (std::vector<std::string>{"ZYX_1", "ZYX_2", "ZYX_3"}));
   EXPECT_EQ(names("euler-zxz"), (std::vector<std::string>{"zxz_1", "zxz_2", "zxz_3"}));
+  EXPECT_EQ(names("mrp"), (std::vector<std::string>{"px", "py", "pz"}));
+  EXPECT_EQ(names("gibbs"), (std::vector<std::string>{"gx", "gy", "gz"}));
   for (const Representation& r : Representation::all()) {
     EXPECT_EQ(static_cast<int>(r.value_names().size()), r.value_count()) << r.name();
     EXPECT_EQ(r.value_name(-1), "");
@@ -79,7 +81,8 @@ TEST(Representation, CountsNamesAndAngles) {
     EXPECT_EQ(r.family().value_count, r.value_count());
     int angles = 0;
     for (int n = 0; n < r.value_count(); ++n) angles += r.is_angle(n);
-    const int expected = r.kind() == RepresentationKind::matrix || r.is_quaternion() ? 0
+    const bool rodrigues = r.kind() == RepresentationKind::mrp || r.kind() == RepresentationKind::gibbs;
+    const int expected = r.kind() == RepresentationKind::matrix || r.is_quaternion() || rodrigues ? 0
                          : r.kind() == RepresentationKind::axis_angle             ? 1
                                                                                   : 3;
     EXPECT_EQ(angles, expected) << r.name();
@@ -97,7 +100,7 @@ TEST(Representation, CountsNamesAndAngles) {
   EXPECT_EQ(rep("euler-ZYX").layout(), "three angles, in the order the sequence ZYX is written");
   EXPECT_EQ(rep("rpy").zeroed_at_lock(GimbalLockPolicy::zero_first), "yaw");
   EXPECT_EQ(rep("euler-XYZ").zeroed_at_lock(GimbalLockPolicy::zero_third), "third angle");
-  EXPECT_EQ(representation_families().size(), 7u);
+  EXPECT_EQ(representation_families().size(), 9u);
   EXPECT_TRUE(contains(representation_names(), "euler-SEQ (SEQ one of the 24 sequences"));
 }
 
@@ -129,7 +132,7 @@ TEST(Conversion, StatusNames) {
         ConversionStatus::normalize_not_applicable, ConversionStatus::non_finite, ConversionStatus::not_a_rotation,
         ConversionStatus::reflection, ConversionStatus::projection_failed, ConversionStatus::zero_quaternion,
         ConversionStatus::non_unit_quaternion, ConversionStatus::zero_axis, ConversionStatus::non_unit_axis,
-        ConversionStatus::norm_overflow, ConversionStatus::overflow})
+        ConversionStatus::norm_overflow, ConversionStatus::overflow, ConversionStatus::singular})
     EXPECT_STRNE(to_string(s), "unknown");
   EXPECT_TRUE(is_request_error(ConversionStatus::wrong_value_count));
   EXPECT_FALSE(is_request_error(ConversionStatus::not_a_rotation));
@@ -334,6 +337,49 @@ TEST(Conversion, AcceptedQuaternionIsWrittenNormalized) {
   Read r = read("quat-wxyz", {0.7071067811865476, 0, 0, 0.7071067811865476});
   EXPECT_EQ(values(write_rotation(rep("quat-wxyz"), r.rot, ConversionOptions{})),
             (std::vector<double>{0.7071067811865476, 0, 0, 0.7071067811865476}));
+}
+
+// ---- mrp and gibbs (rodrigues.hpp, CONVENTIONS §5) ---------------------------------------
+
+// A quarter turn about z: p = tan(π/8) z, g = tan(π/4) z = z; read back, every path agrees.
+TEST(Conversion, MrpAndGibbs) {
+  const double qz = std::sqrt(0.5);
+  const auto mrp = values(convert(rep("quat-wxyz"), {qz, 0.0, 0.0, qz}, rep("mrp")));
+  EXPECT_NEAR(mrp[0], 0, 0);
+  EXPECT_NEAR(mrp[2], std::tan(ref::pi_d / 8), 2 * ref::eps);
+  const auto g = values(convert(rep("matrix"), {0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0}, rep("gibbs")));
+  EXPECT_NEAR(g[2], 1.0, 2 * ref::eps);
+  const auto q = values(convert(rep("gibbs"), {0.0, 0.0, 1.0}, rep("quat-wxyz")));
+  EXPECT_NEAR(q[0], qz, 2 * ref::eps);
+  EXPECT_NEAR(q[3], qz, 2 * ref::eps);
+  // mrp of any length is read (|p| = 3: the shadow, angle 4 atan 3 − 2π), written with |p| <= 1.
+  const auto back = values(convert(rep("mrp"), {0.0, 3.0, 0.0}, rep("mrp")));
+  EXPECT_NEAR(back[1], -1.0 / 3, 2 * ref::eps);
+  // --deg does not touch them (not angles).
+  ConversionOptions deg;
+  deg.degrees = true;
+  EXPECT_EQ(values(convert(rep("mrp"), {0.1, 0.2, 0.3}, rep("mrp"), deg)), values(convert(rep("mrp"), {0.1, 0.2, 0.3}, rep("mrp"))));
+}
+
+TEST(Conversion, GibbsAt180IsSingular) {
+  ConvertedRotation<double> rot;
+  ConversionReport<double> report;
+  ASSERT_EQ(try_read_rotation(rep("quat-wxyz"), std::vector<double>{0, 1, 0, 0}.data(), 4, ConversionOptions{}, rot, report),
+            ConversionStatus::ok);
+  RepresentationValues<double> v;
+  ConversionDiagnostic<double> diag;
+  EXPECT_EQ(try_write_rotation(rep("gibbs"), rot, ConversionOptions{}, v, &diag), ConversionStatus::singular);
+  const std::string msg = conversion_message(rep("gibbs"), diag);
+  EXPECT_TRUE(contains(msg, "the rotation angle is π − 0 rad")) << msg;
+  EXPECT_EQ(msg.rfind("rotkit::", 0), std::string::npos) << msg;
+  EXPECT_EQ(try_write_rotation(rep("mrp"), rot, ConversionOptions{}, v, &diag), ConversionStatus::ok);
+  EXPECT_EQ(v.values[0], 1.0);
+  try {
+    convert(rep("quat-wxyz"), {0.0, 1.0, 0.0, 0.0}, rep("gibbs"));
+    ADD_FAILURE() << "no exception";
+  } catch (const conversion_error& e) {
+    EXPECT_EQ(e.status(), ConversionStatus::singular);
+  }
 }
 
 }  // namespace

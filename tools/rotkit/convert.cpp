@@ -65,6 +65,16 @@ std::vector<Representation> parse_outputs(const std::string& to) {
   return out;
 }
 
+/// Is `f` named in --to by itself (not only through 'all')? A representation that is undefined
+/// at the rotation (gibbs at 180°) is an error when named, and printed as undefined within 'all'.
+bool named_explicitly(const std::string& to, const Representation& f) {
+  for (const std::string& item : split_commas(to))
+    if (item != "all" && Representation::lookup(item).status == Representation::Lookup::found &&
+        Representation::lookup(item).representation == f)
+      return true;
+  return false;
+}
+
 // ---- human-readable table --------------------------------------------------------------
 
 struct Row {
@@ -114,6 +124,7 @@ std::string render(const Block& b) {
 struct Output {
   Representation format;
   RepresentationValues<double> result;
+  std::string undefined;  ///< non-empty: no value at this rotation (why), shown as null / undefined
   std::vector<double> values() const { return {result.values.begin(), result.values.begin() + result.count}; }
   std::vector<double> alternate() const { return {result.alternate.begin(), result.alternate.end()}; }
 };
@@ -122,7 +133,9 @@ Block block_of(const Output& o, const ConversionOptions& options) {
   const Representation& f = o.format;
   const std::vector<double> v = o.values();
   Block b{f.heading(options.degrees), {}};
-  if (f.has_euler_solution()) {
+  if (!o.undefined.empty()) {
+    b.rows = {{"", {}, "undefined: " + o.undefined}};
+  } else if (f.has_euler_solution()) {
     const std::string lock = o.result.gimbal_lock ? "yes (only the " + f.lock_pair() + " sum or difference is defined; " +
                                                         f.zeroed_at_lock(options.policy) + " set to 0)"
                                                   : "no";
@@ -158,9 +171,13 @@ void run_convert(const ConvertOptions& o, const Context& ctx) {
     throw invalid_input_error(conversion_message(in, diag));
   std::vector<Output> results;
   for (const Representation& f : outs) {
-    Output r{f, {}};
-    if (try_write_rotation(f, rot, options, r.result, &diag) != ConversionStatus::ok)
+    Output r{f, {}, {}};
+    const ConversionStatus s = try_write_rotation(f, rot, options, r.result, &diag);
+    if (s == ConversionStatus::singular && !named_explicitly(o.to, f)) {
+      r.undefined = conversion_message(f, diag);
+    } else if (s != ConversionStatus::ok) {
       throw invalid_input_error(conversion_message(f, diag));
+    }
     results.push_back(std::move(r));
   }
   const std::string normalized_what = in.is_quaternion() ? "quaternion" : "axis";
@@ -168,7 +185,9 @@ void run_convert(const ConvertOptions& o, const Context& ctx) {
   if (o.json) {
     JsonObject doc(/*one_member_per_line=*/true);
     for (const Output& r : results) {
-      if (r.format.kind() == RepresentationKind::euler) {
+      if (!r.undefined.empty()) {
+        doc.add(r.format.name(), "null");
+      } else if (r.format.kind() == RepresentationKind::euler) {
         doc.add(r.format.name(), JsonObject()
                                      .add("angles", json_array(r.values()))
                                      .add("gimbal_lock", r.result.gimbal_lock ? "true" : "false")
@@ -239,6 +258,9 @@ Outputs:
   and Craig's choice); --gimbal-policy zero-third sets the third to 0 (scipy's choice).
   Either way the angles reproduce the rotation exactly. rpy at pitch ±90° sets yaw to 0.
   Numbers are printed in shortest round-trip form: reading them back gives the same doubles.
+  mrp has |p| <= 1 (angle <= 180°; the shadow -p/|p|² of a longer p is the same rotation).
+  gibbs is infinite at 180°: --to gibbs refuses such a rotation (exit 3); within --to all it
+  is printed as undefined (JSON null).
   --json prints one object: each requested format name (as typed) maps to an array of
   numbers (matrix: 9, row-major), except euler-SEQ, which maps to
   {"angles": [a, b, c], "gimbal_lock": true|false, "alternate": [a, b, c]}; with
@@ -262,6 +284,7 @@ Examples:
   rotkit convert --from euler-ZYX --to all --deg -- 30 45 60
   rotkit convert --from quat-wxyz --to rpy,rotvec --deg 0.9238795325112867 0 0 0.3826834323650898
   rotkit convert --from quat-xyzw --to euler-zyz --json -0.5 0.5 -0.5 0.5
+  rotkit convert --from rotvec --to mrp,gibbs 0 0 1.5707963267948966
   rotkit convert --from matrix --to quat-xyzw 0 -1 0 1 0 0 0 0 1
   rotkit convert --from matrix --to euler-ZYX --deg --project 0.866 -0.5 0 0.5 0.866 0 0 0 1
   rotkit convert --from axis-angle --to matrix --deg --normalize 1 1 0 90
