@@ -31,6 +31,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -66,6 +67,7 @@ struct AlignmentOptions {
   bool exact_primary = false;
   /// The degeneracy test (file comment): refuse when (s₂ + d s₃) <= tol · s₁; in exact_primary
   /// mode, when the other pairs' lever about â₀ is <= tol times their total weighted size.
+  /// (In exact_primary mode weights[0] is ignored and may be +Inf, scipy >= 1.11's spelling.)
   detail::real_t<T> degeneracy_tolerance = alignment_degeneracy_tolerance<T>();
 };
 
@@ -124,7 +126,11 @@ void check_observations(const Vectors3<T>& a_A, const Vectors3<T>& b_B, const st
         throw invalid_input(who, name + " is the zero vector: it has no direction to align; drop the pair " +
                                      std::to_string(i) + " (or give it weight 0 and a non-zero vector)");
     }
-    if (!w.empty()) {
+    if (!w.empty() && primary && i == 0) {  // exact_primary: weights[0] is ignored; +Inf says the same
+      if (std::isnan(value_of(w[i])) || value_of(w[i]) < 0)
+        throw invalid_input(who, "weights[0] = " + fmt(w[i]) + " must be >= 0 or +Inf (it is ignored: the primary pair "
+                                 "is matched exactly)");
+    } else if (!w.empty()) {
       if (!is_finite(w[i]))
         throw non_finite_input(who, where(i, "weights") + " = " + fmt(w[i]) +
                                         " is not finite; weights must be finite and >= 0" +
@@ -190,27 +196,53 @@ Alignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a_A, const
   using detail::fmt;
   const char* who = "align_vectors";
   detail::check_observations<T>(a_A, b_B, weights, who, options.exact_primary);
+  // Scale by powers of two (exact): vectors so that their largest component is in [0.5, 1),
+  // weights by an even power to the same range. The rotation does not depend on the scales, and
+  // B = Σ wᵢ aᵢ bᵢᵀ can then neither overflow (vectors near 1e200) nor underflow (near 1e-200);
+  // rssd, the sensitivity and the singular values are scaled back at the end.
   const std::size_t n = a_A.size();
-  const auto w = [&weights](std::size_t i) { return weights.empty() ? T(1) : weights[i]; };
-  const auto residual = [&](const Matrix3& R, std::size_t first) {
+  const std::size_t first = options.exact_primary ? 1 : 0;
+  detail::real_t<T> max_v = 0, max_w = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int j = 0; j < 3; ++j)
+      max_v = std::max({max_v, std::fabs(detail::value_of(a_A[i][j])), std::fabs(detail::value_of(b_B[i][j]))});
+    if (!weights.empty() && i >= first) max_w = std::max(max_w, std::fabs(detail::value_of(weights[i])));
+  }
+  int kv = 0, kw = 0;
+  std::frexp(max_v, &kv);
+  if (max_w > 0) std::frexp(max_w, &kw);
+  kw += kw & 1;  // even: sqrt(w) scales by 2^(kw/2)
+  std::vector<Vector3> as(n), bs(n);
+  std::vector<T> ws(n, T(1));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      as[i][j] = detail::times_pow2(a_A[i][j], -kv);
+      bs[i][j] = detail::times_pow2(b_B[i][j], -kv);
+    }
+    if (!weights.empty() && i >= first) ws[i] = detail::times_pow2(weights[i], -kw);
+  }
+  if (weights.empty()) kw = 0;
+  const auto w = [&ws](std::size_t i) { return ws[i]; };
+  // sqrt(Σ wᵢ ‖aᵢ − R bᵢ‖²) of the scaled values, scaled back by 2^(kv + kw/2).
+  const auto residual = [&](const Matrix3& R, std::size_t from) {
     T sum(0);
-    for (std::size_t i = first; i < n; ++i) sum += w(i) * (a_A[i] - R * b_B[i]).squaredNorm();
+    for (std::size_t i = from; i < n; ++i) sum += w(i) * (as[i] - R * bs[i]).squaredNorm();
     using std::sqrt;
-    return sqrt(sum);
+    return detail::times_pow2(T(sqrt(sum)), kv + kw / 2);
   };
   Alignment<T> out;
   if (options.exact_primary) {
     // R = R_φ(â₀) R₁ with R₁ the shortest rotation b̂₀ → â₀; the angle φ about n = â₀ maximizes
     // Σ wᵢ aᵢ · R_φ cᵢ (cᵢ = R₁ bᵢ) = Σ wᵢ [cos φ (aᵢ·cᵢ − (aᵢ·n)(cᵢ·n)) + sin φ aᵢ·(n × cᵢ)] + const.
-    Vector3 nA = a_A[0];
+    Vector3 nA = as[0];
     detail::normalize3(nA[0], nA[1], nA[2]);
-    const Matrix3 R1 = detail::shortest_rotation_of<T>(b_B[0], a_A[0]).to_rotation_matrix().matrix();
+    const Matrix3 R1 = detail::shortest_rotation_of<T>(bs[0], as[0]).to_rotation_matrix().matrix();
     T cos_sum(0), sin_sum(0), size(0);
     for (std::size_t i = 1; i < n; ++i) {
-      const Vector3 c = R1 * b_B[i];
-      cos_sum += w(i) * (a_A[i].dot(c) - a_A[i].dot(nA) * c.dot(nA));
-      sin_sum += w(i) * a_A[i].dot(nA.cross(c));
-      size += w(i) * a_A[i].norm() * c.norm();
+      const Vector3 c = R1 * bs[i];
+      cos_sum += w(i) * (as[i].dot(c) - as[i].dot(nA) * c.dot(nA));
+      sin_sum += w(i) * as[i].dot(nA.cross(c));
+      size += w(i) * as[i].norm() * c.norm();
     }
     using std::atan2;
     using std::hypot;
@@ -230,7 +262,7 @@ Alignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a_A, const
   Matrix3 B = Matrix3::Zero();
   T total(0);
   for (std::size_t i = 0; i < n; ++i) {
-    B += w(i) * a_A[i] * b_B[i].transpose();
+    B += w(i) * as[i] * bs[i].transpose();
     total += w(i);
   }
   if (!(detail::value_of(total) > 0))
@@ -246,7 +278,9 @@ Alignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a_A, const
   if (!(detail::value_of(s[1] + s[2]) > options.degeneracy_tolerance * detail::value_of(s[0])))
     throw invalid_input(who, "the vectors do not determine the rotation: the pairs with positive weight are (nearly) "
                              "collinear (singular values of B = Σ wᵢ aᵢ bᵢᵀ: " +
-                                 fmt(s[0]) + ", " + fmt(s[1]) + ", " + fmt(s[2]) + "; (s₂ + s₃)/s₁ = " +
+                                 fmt(detail::times_pow2(s[0], 2 * kv + kw)) + ", " +
+                                 fmt(detail::times_pow2(s[1], 2 * kv + kw)) + ", " +
+                                 fmt(detail::times_pow2(s[2], 2 * kv + kw)) + "; (s₂ + s₃)/s₁ = " +
                                  fmt(detail::value_of(s[0]) > 0 ? T((s[1] + s[2]) / s[0]) : T(0)) +
                                  " <= the tolerance " + fmt(options.degeneracy_tolerance) +
                                  "). Give at least two pairs that are not parallel (for nearly parallel pairs, triad "
@@ -255,10 +289,11 @@ Alignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a_A, const
   // U Vᵀ of an accurate SVD is orthonormal to a few eps; nearest() makes the invariant certain.
   out.R_AB = RotationMatrix<T>::nearest(R);
   out.rssd = residual(out.R_AB.matrix(), 0);
-  out.singular_values = s;
   const T zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0]);
   const T kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0];
-  out.sensitivity = (total / T(static_cast<double>(n))) / zeta * (kappa * Matrix3::Identity() + B * B.transpose());
+  const Matrix3 S = (total / T(static_cast<double>(n))) / zeta * (kappa * Matrix3::Identity() + B * B.transpose());
+  for (int i = 0; i < 9; ++i) out.sensitivity(i) = detail::times_pow2(S(i), -2 * kv);  // S ∝ 1/(‖a‖ ‖b‖)
+  for (int i = 0; i < 3; ++i) out.singular_values[i] = detail::times_pow2(s[i], 2 * kv + kw);
   out.has_sensitivity = true;
   return out;
 }

@@ -162,6 +162,9 @@ TEST(AlignVectors, ExactPrimary) {
     const Vs a = random_vectors(rng, n), b = random_vectors(rng, n);
     const auto al = align_vectors(a, b, {}, o);
     EXPECT_FALSE(al.has_sensitivity);
+    std::vector<double> w_inf(static_cast<std::size_t>(n), 1.0);
+    w_inf[0] = INFINITY;  // scipy >= 1.11's spelling of the same request: accepted, ignored
+    EXPECT_EQ(align_vectors(a, b, w_inf, o).R_AB.matrix(), al.R_AB.matrix());
     EXPECT_LE((al.R_AB * b[0].normalized() - a[0].normalized()).norm(), 8 * eps) << k;
     const double L0 = loss(al.R_AB.matrix(), a, b, {}, 1);
     EXPECT_NEAR(std::sqrt(2 * L0), al.rssd, 1e-14 * (1 + al.rssd));
@@ -175,6 +178,32 @@ TEST(AlignVectors, ExactPrimary) {
       const double sb = b[0].normalized().cross(b[1].normalized()).norm();
       EXPECT_LE(T.angle_to(al.R_AB), 16 * eps / std::min(sa, sb)) << k;
     }
+  }
+}
+
+// Scale: vectors near 1e200 and 1e-200 and weights near 1e300 give the same rotation, with rssd,
+// sensitivity and singular values scaled as their formulas say (no overflow or underflow).
+TEST(AlignVectors, ExtremeScales) {
+  ref::Rng rng(1106);
+  const Vs b = random_vectors(rng, 5);
+  Vs a;
+  for (const V3& v : b) a.push_back(rotkit::rpy(0.1, 0.2, 0.3) * v + 0.01 * rng.unit_vector());
+  std::vector<double> w = {1, 2, 3, 4, 5};
+  const auto ref_al = align_vectors(a, b, w);
+  for (const int e : {660, -660}) {
+    const double c = std::ldexp(1.0, e);
+    Vs ac, bc;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ac.push_back(a[i] * c);
+      bc.push_back(b[i] * c);
+    }
+    std::vector<double> wc;
+    for (const double x : w) wc.push_back(x * 0x1p+996);
+    const auto al = align_vectors(ac, bc, wc);
+    EXPECT_EQ(al.R_AB.matrix(), ref_al.R_AB.matrix());
+    EXPECT_DOUBLE_EQ(al.rssd, std::ldexp(ref_al.rssd, e + 498));
+    EXPECT_DOUBLE_EQ(al.singular_values[0], std::ldexp(ref_al.singular_values[0], 2 * e + 996));
+    EXPECT_DOUBLE_EQ(al.sensitivity(0, 0), std::ldexp(ref_al.sensitivity(0, 0), -2 * e));
   }
 }
 
