@@ -85,6 +85,38 @@ TEST(AlignVectors, SensitivityClosedForm) {
   EXPECT_LE((al.singular_values - V3(1, 1, 1)).cwiseAbs().maxCoeff(), 8 * eps);
 }
 
+// What the sensitivity means (Markley 1993, scipy's Notes): with noise of standard deviation σ on
+// every component of a (unit weights), the error δ of the estimate, R_est = Exp(δ) R_true (a small
+// rotation vector in frame A), has the covariance σ² S. Monte Carlo: 4000 trials, σ = 1e-3; the
+// sample covariance agrees with σ² S to within 10% (the sampling error is ~3%).
+TEST(AlignVectors, SensitivityIsTheCovariance) {
+  ref::Rng rng(1107);
+  const RotationMatrixd R = rotkit::rpy(0.4, -0.3, 2.0);
+  const Vs b = {V3(1, 0.2, 0), V3(0, 1, 0.3), V3(0.2, -0.4, 1), V3(-0.7, 0.5, 0.5)};
+  const double sigma = 1e-3;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero(), S = Eigen::Matrix3d::Zero();
+  const int trials = 4000;
+  for (int t = 0; t < trials; ++t) {
+    Vs a;
+    for (const V3& v : b) {
+      V3 noise;
+      for (int j = 0; j < 3; ++j) {  // Box–Muller from the portable uniforms
+        const double u1 = rng.uniform(1e-300, 1), u2 = rng.uniform(0, 1);
+        noise[j] = sigma * std::sqrt(-2 * std::log(u1)) * std::cos(2 * ref::pi_d * u2);
+      }
+      a.push_back(R * v + noise);
+    }
+    const auto al = align_vectors(a, b);
+    const V3 d = (al.R_AB * R.inverse()).to_rotation_vector();
+    cov += d * d.transpose() / trials;
+    if (t == 0) S = al.sensitivity;
+  }
+  const Eigen::Matrix3d expect = sigma * sigma * S;
+  EXPECT_LE((cov - expect).norm(), 0.1 * expect.norm()) << cov << "\n" << expect;
+  std::printf("sensitivity vs Monte-Carlo covariance (4000 trials): relative difference %.3g\n",
+              (cov - expect).norm() / expect.norm());
+}
+
 // A mirrored set: the unconstrained optimum U Vᵀ is a reflection; the det correction gives a
 // proper rotation (det +1) with s₃ < 0, as scipy.
 TEST(AlignVectors, DetCorrection) {
