@@ -174,9 +174,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   static const char* formats[] = {"matrix", "quat-wxyz", "quat-xyzw", "rotvec", "axis-angle", "euler-ZYX",
-                                  "euler-zxz", "rpy"};
-  static const int counts[] = {9, 4, 4, 3, 4, 3, 3, 3};
-  const int f = in.byte() % 8;
+                                  "euler-zxz", "rpy", "mrp", "gibbs"};
+  static const int counts[] = {9, 4, 4, 3, 4, 3, 3, 3, 3, 3};
+  const int f = in.byte() % 10;
   const uint8_t flags = in.byte();
   args = {"convert", "--from", formats[f], "--to", "matrix,quat-wxyz", "--json"};
   if (flags & 1) args.push_back("--deg");
