@@ -344,21 +344,21 @@ TEST(Conversion, AcceptedQuaternionIsWrittenNormalized) {
 // A quarter turn about z: p = tan(π/8) z, g = tan(π/4) z = z; read back, every path agrees.
 TEST(Conversion, MrpAndGibbs) {
   const double qz = std::sqrt(0.5);
-  const auto mrp = values(convert(rep("quat-wxyz"), {qz, 0.0, 0.0, qz}, rep("mrp")));
+  const auto mrp = values(convert<double>(rep("quat-wxyz"), {qz, 0.0, 0.0, qz}, rep("mrp")));
   EXPECT_NEAR(mrp[0], 0, 0);
   EXPECT_NEAR(mrp[2], std::tan(ref::pi_d / 8), 2 * ref::eps);
-  const auto g = values(convert(rep("matrix"), {0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0}, rep("gibbs")));
+  const auto g = values(convert<double>(rep("matrix"), {0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0}, rep("gibbs")));
   EXPECT_NEAR(g[2], 1.0, 2 * ref::eps);
-  const auto q = values(convert(rep("gibbs"), {0.0, 0.0, 1.0}, rep("quat-wxyz")));
+  const auto q = values(convert<double>(rep("gibbs"), {0.0, 0.0, 1.0}, rep("quat-wxyz")));
   EXPECT_NEAR(q[0], qz, 2 * ref::eps);
   EXPECT_NEAR(q[3], qz, 2 * ref::eps);
   // mrp of any length is read (|p| = 3: the shadow, angle 4 atan 3 − 2π), written with |p| <= 1.
-  const auto back = values(convert(rep("mrp"), {0.0, 3.0, 0.0}, rep("mrp")));
+  const auto back = values(convert<double>(rep("mrp"), {0.0, 3.0, 0.0}, rep("mrp")));
   EXPECT_NEAR(back[1], -1.0 / 3, 2 * ref::eps);
   // --deg does not touch them (not angles).
   ConversionOptions deg;
   deg.degrees = true;
-  EXPECT_EQ(values(convert(rep("mrp"), {0.1, 0.2, 0.3}, rep("mrp"), deg)), values(convert(rep("mrp"), {0.1, 0.2, 0.3}, rep("mrp"))));
+  EXPECT_EQ(values(convert<double>(rep("mrp"), {0.1, 0.2, 0.3}, rep("mrp"), deg)), values(convert<double>(rep("mrp"), {0.1, 0.2, 0.3}, rep("mrp"))));
 }
 
 TEST(Conversion, GibbsAt180IsSingular) {
@@ -375,7 +375,7 @@ TEST(Conversion, GibbsAt180IsSingular) {
   EXPECT_EQ(try_write_rotation(rep("mrp"), rot, ConversionOptions{}, v, &diag), ConversionStatus::ok);
   EXPECT_EQ(v.values[0], 1.0);
   try {
-    convert(rep("quat-wxyz"), {0.0, 1.0, 0.0, 0.0}, rep("gibbs"));
+    convert<double>(rep("quat-wxyz"), {0.0, 1.0, 0.0, 0.0}, rep("gibbs"));
     ADD_FAILURE() << "no exception";
   } catch (const conversion_error& e) {
     EXPECT_EQ(e.status(), ConversionStatus::singular);
