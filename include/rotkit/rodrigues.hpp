@@ -103,7 +103,7 @@ Eigen::Matrix<T, 3, 1> gibbs_from_quaternion(const UnitQuaternion<T>& q_AB) {
             "°, |w| = " + detail::fmt(fabs(q_AB.w())) +
             "): the Gibbs vector g = tan(θ/2) n is infinite at θ = π" +
             (detail::value_of(q_AB.w()) == 0 ? std::string() : std::string(" and overflows this close to it")) +
-            ". Use the MRP (mrp_from_quaternion, |p| <= 1), the rotation vector or the quaternion instead");
+            ". Use the MRP (|p| <= 1 there), the rotation vector or the quaternion instead");
   }
   return g;
 }

@@ -638,7 +638,7 @@ rc, out, err = run("convert", "--from", "quat-wxyz", "--to", "all", 0, 0, 0.6, 0
 check(rc == 0 and re.search(r"gibbs .*\n\s+undefined: the rotation angle is π − 0 rad", out) is not None,
       f"human table of a half turn: {out[:2000]!r}")
 rc, out, err = run("convert", "--from", "mrp", "--to", "gibbs", 0, "nan", 0)
-check(rc == 3 and "value 2 (py) is NaN or Inf" in err, f"mrp NaN: rc {rc}, {err!r}")
+check(rc == 3 and "value 2 'nan' is not finite" in err, f"mrp NaN: rc {rc}, {err!r}")
 rc, out, err = run("convert", "--from", "gibbs", "--to", "mrp", 1, 2)
 check(rc == 2 and "--from gibbs needs 3 values, got 2 (expected x y z)" in err, f"gibbs count: rc {rc}, {err!r}")
 rc, out, err = run("convert", "--from", "mrp", "--to", "mrp", "--normalize", 1, 2, 3)

@@ -48,13 +48,13 @@ double ks_statistic(std::vector<double> x, const std::function<double(double)>& 
 }
 
 struct UniformityResult {
-  double d_angle, p_angle, d_z, p_z, d_azimuth, p_azimuth, d_z_small, p_z_small;
-  double min_p() const { return std::min({p_angle, p_z, p_azimuth, p_z_small}); }
+  double d_angle, p_angle, d_z, p_z, d_azimuth, p_azimuth, d_x_small, p_x_small;
+  double min_p() const { return std::min({p_angle, p_z, p_azimuth, p_x_small}); }
 };
 
 /// The KS tests of the file comment on N rotations drawn by `next`.
 UniformityResult test_uniformity(const std::function<UnitQuaterniond()>& next) {
-  std::vector<double> angle, z, azimuth, z_small;
+  std::vector<double> angle, z, azimuth, x_small;
   for (int i = 0; i < N; ++i) {
     const UnitQuaterniond q = next();
     const double theta = q.angle();
@@ -62,7 +62,7 @@ UniformityResult test_uniformity(const std::function<UnitQuaterniond()>& next) {
     angle.push_back(theta);
     z.push_back(n[2]);
     azimuth.push_back(std::atan2(n[1], n[0]));
-    if (theta < pi / 2) z_small.push_back(n[0]);  // the axis of the small rotations alone
+    if (theta < pi / 2) x_small.push_back(n[0]);  // the axis of the small rotations alone
   }
   const auto angle_cdf = [](double t) { return (t - std::sin(t)) / pi; };
   const auto z_cdf = [](double v) { return (v + 1) / 2; };
@@ -74,8 +74,8 @@ UniformityResult test_uniformity(const std::function<UnitQuaterniond()>& next) {
   r.p_z = ks_p_value(r.d_z, N);
   r.d_azimuth = ks_statistic(azimuth, az_cdf);
   r.p_azimuth = ks_p_value(r.d_azimuth, N);
-  r.d_z_small = ks_statistic(z_small, z_cdf);
-  r.p_z_small = ks_p_value(r.d_z_small, static_cast<int>(z_small.size()));
+  r.d_x_small = ks_statistic(x_small, z_cdf);
+  r.p_x_small = ks_p_value(r.d_x_small, static_cast<int>(x_small.size()));
   return r;
 }
 
@@ -90,11 +90,11 @@ TEST(RandomRotations, HaarUniform) {
   const UniformityResult r = test_uniformity([&s] { return s.quaternion(); });
   std::printf("Haar test, N = %d, seed 20261217: angle D = %.5f p = %.3f; axis z D = %.5f p = %.3f; "
               "azimuth D = %.5f p = %.3f; axis x of theta < pi/2 D = %.5f p = %.3f\n",
-              N, r.d_angle, r.p_angle, r.d_z, r.p_z, r.d_azimuth, r.p_azimuth, r.d_z_small, r.p_z_small);
+              N, r.d_angle, r.p_angle, r.d_z, r.p_z, r.d_azimuth, r.p_azimuth, r.d_x_small, r.p_x_small);
   EXPECT_GT(r.p_angle, alpha);
   EXPECT_GT(r.p_z, alpha);
   EXPECT_GT(r.p_azimuth, alpha);
-  EXPECT_GT(r.p_z_small, alpha);
+  EXPECT_GT(r.p_x_small, alpha);
 }
 
 // The test rejects a rotation with a uniform angle on [0, π] (about a uniform axis) ...
