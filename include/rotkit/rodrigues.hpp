@@ -85,12 +85,10 @@ RotationMatrix<T> mrp_to_rotation_matrix(const Eigen::Matrix<T, 3, 1>& p) {
   return mrp_to_quaternion(p).to_rotation_matrix();
 }
 
-/// The Gibbs vector g = v / w = n tan(θ/2) of a unit quaternion (either sign of q gives the same g).
-/// @throws singular_configuration at θ = π (w = 0), and where tan(θ/2) overflows (θ within
-///   ~1e-308 rad of π): the message gives how far the angle is from π and names the
-///   representations that stay finite there (MRP, rotation vector, quaternion).
+namespace detail {
+/// gibbs_from_quaternion's body, with `who` (the public function called) named in the message.
 template <typename T>
-Eigen::Matrix<T, 3, 1> gibbs_from_quaternion(const UnitQuaternion<T>& q_AB) {
+Eigen::Matrix<T, 3, 1> gibbs_of(const UnitQuaternion<T>& q_AB, const char* who) {
   const Eigen::Matrix<T, 3, 1> g = q_AB.vec() / q_AB.w();
   if (detail::value_of(q_AB.w()) == 0 || !detail::all_finite(g)) {
     using std::atan2;
@@ -98,7 +96,7 @@ Eigen::Matrix<T, 3, 1> gibbs_from_quaternion(const UnitQuaternion<T>& q_AB) {
     const T v = q_AB.vec().norm();
     const auto gap = T(2) * atan2(fabs(q_AB.w()), v);  // π − θ
     throw singular_configuration(
-        "gibbs_from_quaternion",
+        who,
         "the rotation angle is π − " + detail::fmt(gap) + " rad (180° − " + detail::fmt(T(gap * T(57.29577951308232))) +
             "°, |w| = " + detail::fmt(fabs(q_AB.w())) +
             "): the Gibbs vector g = tan(θ/2) n is infinite at θ = π" +
@@ -107,11 +105,21 @@ Eigen::Matrix<T, 3, 1> gibbs_from_quaternion(const UnitQuaternion<T>& q_AB) {
   }
   return g;
 }
+}  // namespace detail
+
+/// The Gibbs vector g = v / w = n tan(θ/2) of a unit quaternion (either sign of q gives the same g).
+/// @throws singular_configuration at θ = π (w = 0), and where tan(θ/2) overflows (θ within
+///   ~1e-308 rad of π): the message gives how far the angle is from π and names the
+///   representations that stay finite there (MRP, rotation vector, quaternion).
+template <typename T>
+Eigen::Matrix<T, 3, 1> gibbs_from_quaternion(const UnitQuaternion<T>& q_AB) {
+  return detail::gibbs_of(q_AB, "gibbs_from_quaternion");
+}
 
 /// The Gibbs vector of a rotation matrix (through its quaternion). @throws as gibbs_from_quaternion.
 template <typename T>
 Eigen::Matrix<T, 3, 1> gibbs_from_rotation_matrix(const RotationMatrix<T>& R_AB) {
-  return gibbs_from_quaternion(UnitQuaternion<T>::from_rotation_matrix(R_AB));
+  return detail::gibbs_of(UnitQuaternion<T>::from_rotation_matrix(R_AB), "gibbs_from_rotation_matrix");
 }
 
 /// The rotation of any finite Gibbs vector: q = (1, g)/√(1 + ‖g‖²) (normalized without overflow,

@@ -77,6 +77,16 @@ Vector3d unit_w(double) { return Vector3d::UnitZ(); }
 const Vector3d overflowing(DBL_MAX, DBL_MAX, 0);
 
 const std::vector<Row> kRows = {
+    // ---- alignment.hpp (issue 11)
+    {"alignment.hpp", "align_vectors", "collinear", is<invalid_input>, [] {
+       (void)align_vectors(std::vector<Vector3d>{Vector3d::UnitX(), -Vector3d::UnitX()},
+                           std::vector<Vector3d>{Vector3d::UnitY(), -Vector3d::UnitY()});
+     }},
+    {"alignment.hpp", "triad", "zero", is<invalid_input>,
+     [] { (void)triad<double>({Vector3d::UnitX(), zero3}, {Vector3d::UnitX(), Vector3d::UnitY()}); }},
+    {"alignment.hpp", "shortest_rotation", "nan", is<non_finite_input>,
+     [] { (void)shortest_rotation(nan3, Vector3d(1, 0, 0)); }},
+
     // ---- angles.hpp
     {"angles.hpp", "rotation_vector_deg_to_rad", "too_long", is<invalid_input>,
      [] { (void)rotation_vector_deg_to_rad(Vector3d(1e25, 1e25, 0)); }},
@@ -109,6 +119,14 @@ const std::vector<Row> kRows = {
        (void)convert(Representation::from_name("euler-zxz"), std::vector<double>{0, nan, 0},
                      Representation::from_name("quat-xyzw"));
      }},
+
+    // ---- davenport.hpp (issue 11)
+    {"davenport.hpp", "DavenportAxes", "not_perpendicular", is<invalid_input>,
+     [] { DavenportAxes<double> a(Vector3d::UnitX(), Vector3d::UnitX(), Vector3d::UnitZ()); }},
+    {"davenport.hpp", "davenport_to_quaternion", "nan", is<non_finite_input>,
+     [] { (void)davenport_to_quaternion(DavenportAxes<double>::from_euler(ZYX), nan3); }},
+    {"davenport.hpp", "davenport_to_rotation_matrix", "nan", is<non_finite_input>,
+     [] { (void)davenport_to_rotation_matrix(DavenportAxes<double>::from_euler(ZYX), nan3); }},
 
     // ---- euler.hpp
     {"euler.hpp", "EulerSequence", "repeated_axis", is<invalid_euler_sequence>, [] { EulerSequence s("ZZX"); }},
@@ -289,6 +307,19 @@ const std::vector<Row> kRows = {
     {"representation.hpp", "Representation::from_name", "bad_sequence", is<invalid_euler_sequence>,
      [] { (void)Representation::from_name("euler-ZZX"); }},
 
+    // ---- rodrigues.hpp (issue 11)
+    {"rodrigues.hpp", "mrp_shadow", "zero", is<invalid_input>, [] { (void)mrp_shadow(zero3); }},
+    {"rodrigues.hpp", "mrp_to_quaternion", "nan", is<non_finite_input>, [] { (void)mrp_to_quaternion(nan3); }},
+    {"rodrigues.hpp", "mrp_to_rotation_matrix", "nan", is<non_finite_input>,
+     [] { (void)mrp_to_rotation_matrix(nan3); }},
+    {"rodrigues.hpp", "gibbs_from_quaternion", "half_turn", is<singular_configuration>,
+     [] { (void)gibbs_from_quaternion(UnitQuaterniond::from_wxyz(0, 1, 0, 0)); }},
+    {"rodrigues.hpp", "gibbs_from_rotation_matrix", "half_turn", is<singular_configuration>,
+     [] { (void)gibbs_from_rotation_matrix(RotationMatrixd(Vector3d(1, -1, -1).asDiagonal())); }},
+    {"rodrigues.hpp", "gibbs_to_quaternion", "nan", is<non_finite_input>, [] { (void)gibbs_to_quaternion(nan3); }},
+    {"rodrigues.hpp", "gibbs_to_rotation_matrix", "nan", is<non_finite_input>,
+     [] { (void)gibbs_to_rotation_matrix(nan3); }},
+
     // ---- rotation2d.hpp
     {"rotation2d.hpp", "Rotation2", "nan", is<non_finite_input>, [] { Rotation2d r(nan); }},
     {"rotation2d.hpp", "Rotation2::from_matrix", "reflection", is<not_a_rotation>,
@@ -325,10 +356,12 @@ const std::vector<Row> kRows = {
 
 /// The throwing public functions, header by header, written by hand from the @throws comments.
 const std::map<std::string, std::set<std::string>> kThrowingFunctions = {
+    {"alignment.hpp", {"align_vectors", "triad", "shortest_rotation"}},
     {"angles.hpp", {"rotation_vector_deg_to_rad", "wrap_to_pi"}},
     {"axis_angle.hpp",
      {"AxisAngle", "AxisAngle::normalized", "AxisAngle::from_rotation_vector"}},
     {"conversion.hpp", {"read_rotation", "write_rotation", "convert"}},
+    {"davenport.hpp", {"DavenportAxes", "davenport_to_quaternion", "davenport_to_rotation_matrix"}},
     {"euler.hpp", {"EulerSequence", "euler_to_rotation_matrix", "euler_to_quaternion", "euler_lock_distance", "rpy"}},
     {"euler_rates.hpp",
      {"euler_rate_matrix_body", "euler_rate_matrix_fixed", "euler_rate_matrix_derivative_body",
@@ -355,6 +388,9 @@ const std::map<std::string, std::set<std::string>> kThrowingFunctions = {
       "UnitQuaternion::Ry", "UnitQuaternion::Rz", "UnitQuaternion::pow", "UnitQuaternion::slerp",
       "UnitQuaternion::cast"}},
     {"representation.hpp", {"Representation::from_name"}},
+    {"rodrigues.hpp",
+     {"mrp_shadow", "mrp_to_quaternion", "mrp_to_rotation_matrix", "gibbs_from_quaternion", "gibbs_from_rotation_matrix",
+      "gibbs_to_quaternion", "gibbs_to_rotation_matrix"}},
     {"rotation2d.hpp", {"Rotation2", "Rotation2::from_matrix"}},
     {"rotation_matrix.hpp",
      {"RotationMatrix", "RotationMatrix::from_columns", "RotationMatrix::from_direction_cosines",
@@ -417,7 +453,7 @@ TEST(ErrorNamesTable, TableCoversEveryThrowingFunction) {
           << header << ": " << f << " has a row but is not in kThrowingFunctions";
   size_t listed = 0;
   for (const auto& entry : kThrowingFunctions) listed += entry.second.size();
-  EXPECT_EQ(listed, 83u);  // the number of throwing public functions (update with the list)
+  EXPECT_EQ(listed, 96u);  // the number of throwing public functions (update with the list)
 }
 
 }  // namespace
