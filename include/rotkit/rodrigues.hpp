@@ -92,13 +92,13 @@ Eigen::Matrix<T, 3, 1> gibbs_of(const UnitQuaternion<T>& q_AB, const char* who) 
   const Eigen::Matrix<T, 3, 1> g = q_AB.vec() / q_AB.w();
   if (detail::value_of(q_AB.w()) == 0 || !detail::all_finite(g)) {
     using std::atan2;
-    using std::fabs;
+    using std::abs;
     const T v = q_AB.vec().norm();
-    const auto gap = T(2) * atan2(fabs(q_AB.w()), v);  // π − θ
+    const auto gap = T(2) * atan2(abs(q_AB.w()), v);  // π − θ
     throw singular_configuration(
         who,
         "the rotation angle is π − " + detail::fmt(gap) + " rad (180° − " + detail::fmt(T(gap * T(57.29577951308232))) +
-            "°, |w| = " + detail::fmt(fabs(q_AB.w())) +
+            "°, |w| = " + detail::fmt(abs(q_AB.w())) +
             "): the Gibbs vector g = tan(θ/2) n is infinite at θ = π" +
             (detail::value_of(q_AB.w()) == 0 ? std::string() : std::string(" and overflows this close to it")) +
             ". Use the MRP (|p| <= 1 there), the rotation vector or the quaternion instead");
