@@ -6,7 +6,9 @@ find_package(CLI11 CONFIG REQUIRED)
 add_library(rotkit_cli_lib STATIC
   rotkit/run.cpp
   rotkit/convert.cpp
-  rotkit/rates.cpp)
+  rotkit/rates.cpp
+  rotkit/svg.cpp
+  rotkit/draw.cpp)
 target_include_directories(rotkit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rotkit)
 target_link_libraries(rotkit_cli_lib PUBLIC rotkit::rotkit CLI11::CLI11 PRIVATE rotkit_dev_flags)
 target_compile_definitions(rotkit_cli_lib PRIVATE ROTKIT_VERSION="${PROJECT_VERSION}")

@@ -204,11 +204,24 @@ inline std::string library_message(const rotkit::detail::message_parts& e) {
   return e.message();
 }
 
+// ---- format and policy options (defined in convert.cpp, shared by every subcommand) -----
+
+/// The representation named `name` (as typed after `flag`, e.g. "--from").
+/// @throws cli_error exit_usage for an unknown name or a malformed Euler sequence (the message
+///   lists the formats, or says what is wrong with the sequence).
+Representation parse_format(const std::string& name, const std::string& flag);
+/// The --gimbal-policy text ("zero-first" or "zero-third", checked by CLI11) as the policy.
+GimbalLockPolicy gimbal_policy(const std::string& text);
+
 // ---- subcommands (each defined in its own .cpp) ----------------------------------------
 
 /// `rotkit convert`: between rotation representations (convert.cpp).
 void register_convert(CLI::App& app, const Context& ctx);
 /// `rotkit rates`: Euler rates <-> angular velocity (rates.cpp).
 void register_rates(CLI::App& app, const Context& ctx);
+/// `rotkit draw`: a picture of one rotation, or of its Euler decomposition (draw.cpp).
+void register_draw(CLI::App& app, const Context& ctx);
+/// `rotkit plot`: converted values of a CSV file against row or time, as a picture (plot.cpp).
+void register_plot(CLI::App& app, const Context& ctx);
 
 }  // namespace rotkit::cli

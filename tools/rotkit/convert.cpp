@@ -32,6 +32,8 @@ struct ConvertOptions {
   std::vector<std::string> values;
 };
 
+}  // namespace
+
 /// The one place where the --gimbal-policy text becomes the library's policy.
 GimbalLockPolicy gimbal_policy(const std::string& text) {
   return text == "zero-third" ? GimbalLockPolicy::zero_third : GimbalLockPolicy::zero_first;
@@ -48,6 +50,8 @@ Representation parse_format(const std::string& name, const std::string& flag) {
   throw usage_error(flag + ": unknown format '" + name + "'; expected one of " + representation_names() +
                     (to ? ", or all" : ""));
 }
+
+namespace {
 
 std::vector<Representation> parse_outputs(const std::string& to) {
   std::vector<Representation> out;

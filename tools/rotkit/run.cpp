@@ -71,6 +71,7 @@ int run(const std::vector<std::string>& in, std::ostream& out, std::ostream& err
     app.footer(top_footer);
     register_convert(app, ctx);
     register_rates(app, ctx);
+    register_draw(app, ctx);
     try {
       std::vector<std::string> args = protect_values(in);
       std::reverse(args.begin(), args.end());  // CLI11 consumes a reversed vector
