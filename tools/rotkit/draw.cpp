@@ -559,7 +559,7 @@ std::string draw_steps(const ReadRotation& r, const DrawOptions& o, const EulerS
         intrinsic ? "about " + letter + primes(k) + " (moving axis of frame " + std::to_string(k) + ")"
                   : "about " + letter + " (fixed axis of frame A)";
     doc.text({x0 + 16, top + 40}, about_text, about, "step-axis");
-    placer.block({x0, top, x0 + panel_w, top + 46});
+    placer.block({x0, top, x0 + panel_w, top + (sol.gimbal_lock && k == zeroed ? 64 : 46)});
     placer.block({x0, top + panel_h - 26, x0 + panel_w, top + panel_h});
 
     draw_floor(doc, P, 0.9);
