@@ -730,8 +730,8 @@ Output: -o NAME.svg writes the SVG (default: standard output); --png also writes
 
 Formats, units, input checks: as `rotkit convert --help` (the same parser and messages).
 
-Exit codes: 0 ok, 2 usage error, 3 invalid input (or a file that cannot be written),
-  4 PNG asked for but the converter is missing or failed (an SVG file asked for is kept).
+Exit codes: 0 ok, 2 usage error, 3 invalid input, 4 writing failed: a file cannot be written,
+  or PNG asked for and the converter is missing or failed (an SVG file asked for is kept).
 
 Examples:
   rotkit draw --from euler-ZYX --deg -o frame.svg 30 45 60

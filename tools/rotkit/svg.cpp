@@ -232,21 +232,21 @@ std::string temporary_beside(const std::string& path) {
 
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) throw invalid_input_error("cannot write '" + path + "': " + std::strerror(errno));
+  if (!f) throw cli_error(exit_io, "cannot write '" + path + "': " + std::strerror(errno));
   f << text;
   f.close();
-  if (!f) throw invalid_input_error("cannot write '" + path + "' (disk full?)");
+  if (!f) throw cli_error(exit_io, "cannot write '" + path + "' (disk full?)");
 }
 
 void commit(const std::string& tmp, const std::string& path) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
-    throw invalid_input_error("cannot write '" + path + "': " + why);
+    throw cli_error(exit_io, "cannot write '" + path + "': " + why);
   }
 }
 
-// Runs the converter on `svg_path`, writing `png_path`; throws exit_no_converter on failure.
+// Runs the converter on `svg_path`, writing `png_path`; throws exit_io on failure.
 void svg_to_png(const std::string& svg_path, const std::string& png_path, const std::string& svg_note) {
   const char* env = std::getenv("ROTKIT_SVG_TO_PNG");
   const std::string program = env && *env ? env : "rsvg-convert";
@@ -260,12 +260,12 @@ void svg_to_png(const std::string& svg_path, const std::string& png_path, const 
   const bool spawned = rc == 0 && ::waitpid(pid, &status, 0) == pid;
   const bool missing = !spawned || (WIFEXITED(status) && WEXITSTATUS(status) == 127);
   if (missing)
-    throw cli_error(exit_no_converter, "PNG output needs the SVG converter '" + program +
+    throw cli_error(exit_io, "PNG output needs the SVG converter '" + program +
                                            "', which was not found (Debian/Ubuntu: apt install librsvg2-bin, or "
                                            "set ROTKIT_SVG_TO_PNG to a compatible program)" + svg_note);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
     std::remove(png_path.c_str());
-    throw cli_error(exit_no_converter, "the SVG converter '" + program + "' failed (" +
+    throw cli_error(exit_io, "the SVG converter '" + program + "' failed (" +
                                            (WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
                                                               : std::string("killed by a signal")) +
                                            ") and no PNG was written" + svg_note);

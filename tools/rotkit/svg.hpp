@@ -125,10 +125,6 @@ double text_width(std::string_view text, double size, bool mono = false);
 
 namespace rotkit::cli {
 
-/// Exit code when PNG output was asked for and the converter is missing or failed (the SVG,
-/// when written to a file, is kept).
-inline constexpr int exit_no_converter = 4;
-
 /// Where a picture goes: `out` = "" or "-" is standard output (SVG only); a name ending in
 /// ".png" (any case) is a PNG only; any other name gets the SVG, and with `png` also a PNG
 /// beside it (".svg" replaced by ".png", or ".png" appended). Files are written to a
@@ -141,8 +137,8 @@ struct PictureOutput {
   /// A usage error (exit 2) for --png without a file name. Call before any work.
   void check() const;
   /// Writes `svg_text`; `stdout_stream` is used for "-". Returns the names of the files
-  /// written. @throws cli_error: exit 3 if a file cannot be written, exit_no_converter if the
-  ///   PNG converter is missing or fails.
+  /// written. @throws cli_error exit_io (4) if a file cannot be written, or if the PNG
+  ///   converter is missing or fails (an SVG file asked for is kept).
   std::vector<std::string> write(const std::string& svg_text, std::ostream& stdout_stream) const;
 };
 
