@@ -35,6 +35,8 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   # issue 7: the bad input that used to get through the CLI, over sequences, formats and magnitudes
   add_test(NAME cli_bad_input
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input_cli.py $<TARGET_FILE:rotkit_cli>)
+  # issue 10: rotkit draw / rotkit plot, the SVG read back (elements, labels, projected frames, breaks)
+  add_test(NAME cli_draw COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_draw_cli.py $<TARGET_FILE:rotkit_cli>)
 endif()
 
 # The batch engine's ISA tiers share no inline/template symbol with other objects (see the script).

@@ -388,7 +388,7 @@ std::string draw_single(const ReadRotation& r, const DrawOptions& o) {
   double y = view_h + 16;
   svg::TextStyle t;
   t.size = text_size;
-  doc.text({20, y}, "Input  " + input_text(r.in, r.values, o.deg), t, "input");
+  doc.text({20, y}, "Input  " + input_text(r.in, r.values, o.deg), t, "input", "input");
   y += 22;
   svg::TextStyle grey = t;
   grey.fill = "#555";
@@ -666,7 +666,7 @@ std::string draw_steps(const ReadRotation& r, const DrawOptions& o, const EulerS
   }
   svg::TextStyle t;
   t.size = text_size;
-  doc.text({margin + 5, y + 4}, "Input  " + input_text(r.in, r.values, o.deg), t, "input");
+  doc.text({margin + 5, y + 4}, "Input  " + input_text(r.in, r.values, o.deg), t, "input", "input");
   y += 26;
   svg::TextStyle grey = t;
   grey.fill = "#444";
