@@ -37,6 +37,10 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input_cli.py $<TARGET_FILE:rotkit_cli>)
   # issue 10: rotkit draw / rotkit plot, the SVG read back (elements, labels, projected frames, breaks)
   add_test(NAME cli_draw COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_draw_cli.py $<TARGET_FILE:rotkit_cli>)
+  # the plot picture as a function of columns in memory (tools/rotkit/plot.hpp)
+  add_executable(rotkit_cli_render_tests ${CMAKE_CURRENT_SOURCE_DIR}/cli_unit/test_plot_render.cpp)
+  target_link_libraries(rotkit_cli_render_tests PRIVATE rotkit_cli_lib rotkit_dev_flags GTest::gtest GTest::gtest_main)
+  add_test(NAME cli_plot_render COMMAND rotkit_cli_render_tests --gtest_brief=1)
 endif()
 
 # The batch engine's ISA tiers share no inline/template symbol with other objects (see the script).
