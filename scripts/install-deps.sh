@@ -17,6 +17,11 @@ packages=(
 if [ "${1:-}" = "--peers" ]; then
   packages+=(liborocos-kdl-dev libceres-dev libglm-dev python3-numpy python3-scipy python3-transforms3d)
 fi
+# --png: rsvg-convert, for the PNGs of `rotkit draw/plot --png` (optional: the SVG needs
+# nothing, and the tests skip the PNG checks without it).
+for arg in "$@"; do
+  if [ "$arg" = "--png" ]; then packages+=(librsvg2-bin); fi
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

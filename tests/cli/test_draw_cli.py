@@ -14,6 +14,7 @@ failed check and exits non-zero if there was any.
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -337,16 +338,22 @@ for policy, zeroed, angles in (("zero-first", 0, [0.0, 90 * D, phi]), ("zero-thi
 
 # ---- PNG output --------------------------------------------------------------------------------
 
-png = os.path.join(TMP, "frame.png")
-rc, out, err = run("draw", "--from", "euler-ZYX", "--deg", "-o", png, "30", "45", "60")
-if check(rc == 0, f"draw -o frame.png: exit {rc} {err}"):
-    with open(png, "rb") as f:
-        check(f.read(8) == b"\x89PNG\r\n\x1a\n", "draw -o frame.png writes a PNG")
-svg = os.path.join(TMP, "steps.svg")
-rc, out, err = run("draw", "--from", "euler-ZYX", "--deg", "--steps", "ZYX", "-o", svg, "--png", "30", "45", "60")
-check(rc == 0 and os.path.exists(svg) and os.path.exists(os.path.join(TMP, "steps.png")),
-      f"draw -o steps.svg --png writes both: exit {rc} {err}")
-check(sorted(os.listdir(TMP)) == ["frame.png", "steps.png", "steps.svg"], f"no temporary files left: {os.listdir(TMP)}")
+# rsvg-convert is optional (scripts/install-deps.sh --png): without it the PNG checks are
+# skipped, and the missing-converter path below is tested either way.
+HAVE_RSVG = shutil.which("rsvg-convert") is not None
+if HAVE_RSVG:
+    png = os.path.join(TMP, "frame.png")
+    rc, out, err = run("draw", "--from", "euler-ZYX", "--deg", "-o", png, "30", "45", "60")
+    if check(rc == 0, f"draw -o frame.png: exit {rc} {err}"):
+        with open(png, "rb") as f:
+            check(f.read(8) == b"\x89PNG\r\n\x1a\n", "draw -o frame.png writes a PNG")
+    svg = os.path.join(TMP, "steps.svg")
+    rc, out, err = run("draw", "--from", "euler-ZYX", "--deg", "--steps", "ZYX", "-o", svg, "--png", "30", "45", "60")
+    check(rc == 0 and os.path.exists(svg) and os.path.exists(os.path.join(TMP, "steps.png")),
+          f"draw -o steps.svg --png writes both: exit {rc} {err}")
+    check(sorted(os.listdir(TMP)) == ["frame.png", "steps.png", "steps.svg"], f"no temporary files left: {os.listdir(TMP)}")
+else:
+    print("note: rsvg-convert not found; PNG output checks skipped")
 env = dict(os.environ, ROTKIT_SVG_TO_PNG=os.path.join(TMP, "no-such-converter"))
 kept = os.path.join(TMP, "kept.svg")
 rc, out, err = run("draw", "--from", "rpy", "-o", kept, "--png", "0", "0", "0", env=env)
@@ -489,8 +496,10 @@ if root is not None:
     seg, _ = series_pieces(root, 1)
     check(len(seg) == 1 and len(points(seg[0])) == 3, "--on-error skip: the row is left out")
 out_svg = os.path.join(TMP, "plot.svg")
-rc, out, err = run("plot", "--from", "quat-wxyz", "--to", "rotvec", "-", "-o", out_svg, "--png", stdin=bad.replace("0.9", "1"))
-check(rc == 0 and os.path.exists(out_svg) and os.path.exists(os.path.join(TMP, "plot.png")), f"plot -o --png: {rc} {err}")
+rc, out, err = run("plot", "--from", "quat-wxyz", "--to", "rotvec", "-", "-o", out_svg, *(["--png"] if HAVE_RSVG else []),
+                   stdin=bad.replace("0.9", "1"))
+check(rc == 0 and os.path.exists(out_svg) and (not HAVE_RSVG or os.path.exists(os.path.join(TMP, "plot.png"))),
+      f"plot -o [--png]: {rc} {err}")
 rc, out, err = run("plot", "--from", "quat-wxyz", "--to", "rotvec", "--time", "nope", "-", stdin="qw,qx,qy,qz\n1,0,0,0\n")
 check(rc == 2, f"--time with an unknown column is a usage error: {rc} {err.strip()}")
 

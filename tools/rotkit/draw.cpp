@@ -501,7 +501,7 @@ std::string draw_steps(const ReadRotation& r, const DrawOptions& o, const EulerS
   }
   const double top = 70;
   const double text_top = top + panel_h + 20;
-  const double lock_h = sol.gimbal_lock ? note_box_height(lock_lines.size(), 13) + 14 : 0;
+  const double lock_h = sol.gimbal_lock ? note_box_height(lock_lines.size(), 13) + 24 : 0;
   const double H = text_top + lock_h + 150;
   svg::Document doc(W, H, "rotkit draw --steps euler-" + s + ": the three elementary rotations");
 

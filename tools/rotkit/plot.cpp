@@ -200,9 +200,11 @@ std::string render_plot(const PlotData& d) {
   svg::Style mark;
   mark.fill = "#c0392b";
   mark.opacity = 0.85;
+  std::vector<std::pair<double, double>> mark_rects;  // drawn over the lines, below
   runs(d.locked, [&](double a, double b) {
     const double xa = px(std::min(a, b)), xb = px(std::max(a, b));
-    doc.rect(xa, T, std::max(2.0, xb - xa), 7, mark, "lock-mark");
+    const double w = std::max(4.0, xb - xa);
+    mark_rects.emplace_back(0.5 * (xa + xb) - 0.5 * w, w);
     ++marks;
   });
   doc.end_group();
@@ -301,6 +303,11 @@ std::string render_plot(const PlotData& d) {
     doc.end_group();
   }
   doc.end_group();
+  if (!mark_rects.empty()) {
+    doc.begin_group("lock-marks", "lock");
+    for (const auto& r : mark_rects) doc.rect(r.first, T, r.second, 9, mark, "lock-mark");
+    doc.end_group();
+  }
 
   // The legend, beside the plot (it never covers a line).
   doc.begin_group("legend", "legend");
@@ -354,7 +361,7 @@ std::string render_plot(const PlotData& d) {
     ly = y + 6;
   }
   if (marks > 0) {
-    doc.rect(R + 18, ly - 6, 26, 7, mark, "legend-swatch");
+    doc.rect(R + 18, ly - 6, 26, 9, mark, "legend-swatch");
     double y = ly + 4;
     doc.text({R + 52, y}, "at gimbal lock", lt, "legend-entry");
     y += 16;
