@@ -62,8 +62,13 @@ std::vector<Tick> nice_ticks(double lo, double hi, int target) {
   const double norm = raw / mag;
   const double step = (norm < 1.5 ? 1 : norm < 3 ? 2 : norm < 7 ? 5 : 10) * mag;
   const int decimals = static_cast<int>(std::max(0.0, -std::floor(std::log10(step) + 1e-9)));
-  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + step * 1e-9; t += step)
-    out.push_back({std::fabs(t) < step * 1e-9 ? 0 : t, fixed(std::fabs(t) < step * 1e-9 ? 0 : t, decimals)});
+  // By index, not by repeated addition: near 1e17 a step of 2 would not move t at all.
+  const double k0 = std::ceil(lo / step - 1e-9), k1 = std::floor(hi / step + 1e-9);
+  if (!(k1 - k0 < 100)) return out;  // a range the step cannot resolve (x differences below an ulp)
+  for (double k = k0; k <= k1; ++k) {
+    const double t = k == 0 ? 0 : k * step;
+    out.push_back({t, fixed(t, decimals)});
+  }
   return out;
 }
 
@@ -140,7 +145,11 @@ std::string render_plot(const PlotData& d) {
       x1 = std::max(x1, x);
     }
   if (!(x1 >= x0)) x0 = 0, x1 = 1;
-  if (x1 == x0) x0 -= 0.5, x1 += 0.5;
+  if (!(x1 - x0 > 1e-9 * std::max(1.0, std::fabs(x0)))) {  // one x value (or all within rounding)
+    const double pad = std::max(0.5, 1e-6 * std::fabs(x0));
+    x0 -= pad;
+    x1 += pad;
+  }
   const double half = d.degrees ? 180 : pi;
   double y0 = -1, y1 = 1;
   if (d.kind == PlotKind::angles) {
@@ -160,8 +169,9 @@ std::string render_plot(const PlotData& d) {
     y0 = -1.08;
     y1 = 1.08;
   }
-  const auto px = [&](double x) { return L + (x - x0) / (x1 - x0) * (R - L); };
-  const auto py = [&](double y) { return B - (y - y0) / (y1 - y0) * (B - T); };
+  // Halves, so that a range such as [-1e308, 1e308] does not overflow.
+  const auto px = [&](double x) { return L + (0.5 * x - 0.5 * x0) / (0.5 * x1 - 0.5 * x0) * (R - L); };
+  const auto py = [&](double y) { return B - (0.5 * y - 0.5 * y0) / (0.5 * y1 - 0.5 * y0) * (B - T); };
 
   svg::TextStyle title;
   title.size = 16;
@@ -174,8 +184,9 @@ std::string render_plot(const PlotData& d) {
   int bands = 0, marks = 0;
   const auto half_gap = [&](std::size_t i, bool before) {
     // Half the distance to the neighbour, so that a band covers its rows' share of the axis.
-    if (before) return i > 0 ? 0.5 * (d.x[i] - d.x[i - 1]) : (n > 1 ? 0.5 * (d.x[1] - d.x[0]) : 0.5);
-    return i + 1 < n ? 0.5 * (d.x[i + 1] - d.x[i]) : (n > 1 ? 0.5 * (d.x[n - 1] - d.x[n - 2]) : 0.5);
+    const auto gap = [&](std::size_t a, std::size_t b) { return 0.5 * d.x[b] - 0.5 * d.x[a]; };
+    if (before) return i > 0 ? gap(i - 1, i) : (n > 1 ? gap(0, 1) : 0.5);
+    return i + 1 < n ? gap(i, i + 1) : (n > 1 ? gap(n - 2, n - 1) : 0.5);
   };
   const auto runs = [&](const std::vector<std::uint8_t>& flags, auto draw) {
     for (std::size_t i = 0; i < flags.size();) {
@@ -193,6 +204,7 @@ std::string render_plot(const PlotData& d) {
   band.fill = "#f5b041";
   band.opacity = 0.28;
   runs(d.near_lock, [&](double a, double b) {
+    if (!std::isfinite(px(a)) || !std::isfinite(px(b))) return;
     const double xa = px(std::min(a, b)), xb = px(std::max(a, b));
     doc.rect(xa, T, std::max(1.0, xb - xa), B - T, band, "lock-band");
     ++bands;
@@ -202,6 +214,7 @@ std::string render_plot(const PlotData& d) {
   mark.opacity = 0.85;
   std::vector<std::pair<double, double>> mark_rects;  // drawn over the lines, below
   runs(d.locked, [&](double a, double b) {
+    if (!std::isfinite(px(a)) || !std::isfinite(px(b))) return;
     const double xa = px(std::min(a, b)), xb = px(std::max(a, b));
     const double w = std::max(4.0, xb - xa);
     mark_rects.emplace_back(0.5 * (xa + xb) - 0.5 * w, w);
@@ -272,7 +285,7 @@ std::string render_plot(const PlotData& d) {
       if (piece.size() == 1) {  // a lone point: a dot, so that it is not invisible
         svg::Style dot;
         dot.fill = line.stroke;
-        doc.circle(piece[0], 1.6, dot, "point");
+        doc.circle(piece[0], 2.5, dot, "point");
       } else if (piece.size() > 1) {
         doc.polyline(decimate(piece), line, "segment");
       }
@@ -350,7 +363,7 @@ std::string render_plot(const PlotData& d) {
     }
     if (!line.empty()) put();
   };
-  if (bands > 0 || !d.near_lock_label.empty()) {
+  if (bands > 0) {
     ly += 6;
     svg::Style sw = band;
     doc.rect(R + 18, ly - 8, 26, 16, sw, "legend-swatch");
@@ -501,9 +514,15 @@ void run_plot(const PlotOptions& o, const Context& ctx) {
         }
       } else if (!time_col.empty()) {
         const csv::RowStatus ts = csv::read_number_field(table.kept[i], t);
-        if (ts != csv::RowStatus::ok || !std::isfinite(t))
-          why = "--time " + csv::column_label(time_col[0], header) + ": '" + std::string(table.kept[i]) +
-                "' is not a finite number";
+        if (ts != csv::RowStatus::ok || !std::isfinite(t)) {
+          // A row without a time has no place on the x axis: it is left out (or stops the run).
+          ++bad;
+          if (mode == OnError::fail)
+            throw invalid_input_error("line " + std::to_string(line) + ", --time " +
+                                      csv::column_label(time_col[0], header) + ": '" + std::string(table.kept[i]) +
+                                      "' is not a finite number");
+          continue;
+        }
       }
       if (!why.empty()) {
         ++bad;
@@ -530,8 +549,9 @@ void run_plot(const PlotOptions& o, const Context& ctx) {
   }
   if (rows == 0) throw invalid_input_error("the input has no rows to plot");
   if (bad > 0)
-    ctx.err << "rotkit: note: " << bad << " of " << rows << " rows could not be converted and are "
-            << (mode == OnError::skip ? "left out" : "gaps in the lines") << "\n";
+    ctx.err << "rotkit: note: " << bad << " of " << rows << " rows could not be converted"
+            << (time_col.empty() ? "" : " or have no time") << "; they are "
+            << (mode == OnError::skip ? "left out" : "gaps in the lines (rows without a time are left out)") << "\n";
 
   const std::string unit = o.deg ? "deg" : "rad";
   switch (out.kind()) {
