@@ -10,14 +10,11 @@
 #include "plot.hpp"
 
 #include <CLI/CLI.hpp>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <memory>
 #include <stdexcept>
@@ -442,20 +439,8 @@ void run_plot(const PlotOptions& o, const Context& ctx) {
   if (!(o.lock_band >= 0 && o.lock_band < 90))
     throw usage_error("--lock-band must be in [0, 90) degrees, got " + shortest(o.lock_band));
 
-  std::FILE* file = stdin;
-  struct Closer {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::unique_ptr<std::FILE, Closer> owned;
-  if (o.input != "-") {
-    struct stat st {};
-    if (::stat(o.input.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-      throw usage_error("'" + o.input + "' is a directory; give a CSV file (or - for standard input)");
-    file = std::fopen(o.input.c_str(), "rb");
-    if (!file) throw usage_error("cannot open '" + o.input + "': " + std::strerror(errno));
-    owned.reset(file);
-  }
-  csv::LineBlockReader reader(file, std::size_t(1) << 20);
+  const csv::InputFile input(o.input);
+  csv::LineBlockReader reader(input.get(), std::size_t(1) << 20);
   csv::Header header;
   std::string first_line;
   if (!o.no_header) {
@@ -464,18 +449,7 @@ void run_plot(const PlotOptions& o, const Context& ctx) {
     header = csv::Header::parse(first_line, delimiter);
   }
   const std::size_t k = static_cast<std::size_t>(in.value_count());
-  std::vector<std::size_t> value_cols;
-  if (o.columns.empty()) {
-    for (std::size_t j = 0; j < k; ++j) value_cols.push_back(j);
-    if (header.present && header.names.size() < k)
-      throw usage_error("--from " + in.name() + " needs " + std::to_string(k) + " columns (" + in.layout() +
-                        "), but the header has " + std::to_string(header.names.size()) + "; pick them with --columns");
-  } else {
-    value_cols = csv::resolve_columns(split_commas(o.columns), header, "--columns");
-    if (value_cols.size() != k)
-      throw usage_error("--columns names " + std::to_string(value_cols.size()) + " columns, but --from " + in.name() +
-                        " needs " + std::to_string(k) + " (" + in.layout() + ")");
-  }
+  const std::vector<std::size_t> value_cols = value_columns(in, o.columns, header, delimiter);
   std::vector<std::size_t> time_col;
   if (!o.time.empty()) {
     time_col = csv::resolve_columns({o.time}, header, "--time");
