@@ -713,6 +713,9 @@ The picture (SVG 1.1, self-contained: no scripts, no external references, no fon
   a point p of A is drawn at X = X0 + s (p · r), Y = Y0 − s (p · u) (SVG pixels, y down), with
   r = (−sin 35°, cos 35°, 0), u = (−sin 25° cos 35°, −sin 25° sin 35°, cos 25°), and s = 150 px
   for a unit axis (100 px in the --steps panels). Underneath: the input as given and R_AB.
+  The --steps panels use the same view unless one of their arcs would be seen nearly edge-on;
+  then the view from a short list (azimuth 5°-80°, elevation 15°-35°) that shows every arc
+  best, and the picture states the view it used.
   Numbers in the picture are rounded to 4 decimals (`rotkit convert` prints them exactly).
 
 --steps euler-SEQ (or just SEQ): the decomposition of R_AB into SEQ (canonical angles, as
@@ -747,7 +750,7 @@ void register_draw(CLI::App& app, const Context& ctx) {
   auto opts = std::make_shared<DrawOptions>();
   CLI::App* sub = app.add_subcommand("draw", "Draw a rotation as an SVG picture (frames, Euler steps)");
   restores_values(sub->add_option("--from", opts->from, "Input format, as for convert (e.g. euler-ZYX, quat-wxyz)")->required());
-  sub->add_flag("--deg", opts->deg, "Angles in degrees, in and in the picture");
+  sub->add_flag("--deg", opts->deg, "Angles in degrees: the input values and the picture's text");
   restores_values(sub->add_option("--steps", opts->steps,
                                   "Draw the decomposition into this Euler sequence, one panel per rotation (euler-SEQ)"));
   restores_values(sub->add_option("-o,--output", opts->out, "Output file: NAME.svg, NAME.png, or - for stdout (default)"));

@@ -27,11 +27,12 @@ const char* const top_footer = R"(Examples:
   rotkit rates --seq zxz --angles 0.1 0.5 0.2 --rates 1 0 0 --json
   rotkit batch --from quat-xyzw --to euler-ZYX --deg --columns qx,qy,qz,qw --keep t imu.csv -o angles.csv
   rotkit draw --from euler-ZYX --deg --steps euler-ZYX -o steps.svg 30 45 60
-  rotkit plot --from quat-xyzw --to euler-ZYX --deg --time t imu.csv -o angles.svg
+  rotkit plot --from quat-xyzw --to euler-ZYX --deg --columns qx,qy,qz,qw --time t imu.csv -o angles.svg
 
 'rotkit convert --help' lists the formats, units, ranges and checks;
 'rotkit rates --help' the Euler-rate directions, frames and the gimbal-lock refusal;
-'rotkit batch --help' the CSV columns, output names and bad-row modes.
+'rotkit batch --help' the CSV columns, output names and bad-row modes;
+'rotkit draw --help' the projection and the step panels; 'rotkit plot --help' the breaks and shading.
 Exit codes: 0 ok, 2 usage error, 3 invalid input. Conventions: docs/CONVENTIONS.md.)";
 
 // Values that CLI11 would take for options, rewritten before "--" (tokens after it are values
