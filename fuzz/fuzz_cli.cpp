@@ -170,10 +170,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     if (!cur.empty()) args.push_back(cur);
     if (args.size() > 64) return 0;
-    // `batch` reads files or standard input and writes files: not for random command lines
-    // (its CSV parsing and messages are tested by tests/cli/test_batch_cli.py).
+    // `batch` and `plot` read files or standard input, and they and `draw` write files (and
+    // run a PNG converter): not for random command lines (tested by tests/cli/test_batch_cli.py
+    // and test_draw_cli.py).
     for (const std::string& a : args)
-      if (a == "batch") return 0;
+      if (a == "batch" || a == "plot" || a == "draw") return 0;
     check_run(args, run_cli(args));
     return 0;
   }
