@@ -374,6 +374,8 @@ for args, code, what in [
     (["draw", "--from", "euler-ZYX", "--gimbal-policy", "zero-second", "1", "2", "3"], 2, "bad policy"),
     (["draw", "--from", "euler-ZYX", "--bogus", "1", "2", "3"], 2, "unknown flag"),
     (["draw", "--from", "quat-wxyz", "1", "1", "0", "0"], 3, "non-unit quaternion"),
+    (["draw", "--from", "rpy", "-o", TMP, "0", "0", "0"], 2, "-o names a directory"),
+    (["draw", "--from", "rpy", "-o", os.path.join(TMP, "no-such-dir", "x.svg"), "0", "0", "0"], 4, "-o unwritable"),
     (["draw", "--from", "matrix", "1", "0", "0", "0", "1", "0", "0", "0", "-1"], 3, "reflection"),
     (["plot", "--from", "quat-wxyz", "--to", "euler-ZYX,rotvec", "-"], 2, "two --to formats"),
     (["plot", "--from", "quat-wxyz", "--to", "rotvec", os.path.join(TMP, "missing.csv")], 2, "missing input"),

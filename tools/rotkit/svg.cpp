@@ -2,6 +2,7 @@
 #include "svg.hpp"
 
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -230,12 +231,16 @@ std::string temporary_beside(const std::string& path) {
   return path + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
 }
 
-void write_file(const std::string& path, const std::string& text) {
+// Writes `text` to `path` (a temporary name); messages name `shown`, the file asked for.
+void write_file(const std::string& path, const std::string& text, const std::string& shown) {
   std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) throw cli_error(exit_io, "cannot write '" + path + "': " + std::strerror(errno));
+  if (!f) throw cli_error(exit_io, "cannot write '" + shown + "': " + std::strerror(errno));
   f << text;
   f.close();
-  if (!f) throw cli_error(exit_io, "cannot write '" + path + "' (disk full?)");
+  if (!f) {
+    std::remove(path.c_str());
+    throw cli_error(exit_io, "cannot write '" + shown + "' (disk full?)");
+  }
 }
 
 void commit(const std::string& tmp, const std::string& path) {
@@ -275,6 +280,9 @@ void svg_to_png(const std::string& svg_path, const std::string& png_path, const 
 }  // namespace
 
 void PictureOutput::check() const {
+  struct stat st {};
+  if (!out.empty() && out != "-" && ::stat(out.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw usage_error("-o: '" + out + "' is a directory; give a file name (NAME.svg or NAME.png)");
   if (png && (out.empty() || out == "-"))
     throw usage_error("--png needs an output file name (-o NAME.svg or -o NAME.png); a PNG is not written to stdout");
 }
@@ -287,7 +295,7 @@ std::vector<std::string> PictureOutput::write(const std::string& svg_text, std::
   }
   if (ends_with_png(out)) {
     const std::string tmp_svg = temporary_beside(out) + ".svg", tmp_png = temporary_beside(out) + ".png";
-    write_file(tmp_svg, svg_text);
+    write_file(tmp_svg, svg_text, out);
     try {
       svg_to_png(tmp_svg, tmp_png, "");
     } catch (...) {
@@ -300,7 +308,7 @@ std::vector<std::string> PictureOutput::write(const std::string& svg_text, std::
     return {out};
   }
   const std::string tmp = temporary_beside(out);
-  write_file(tmp, svg_text);
+  write_file(tmp, svg_text, out);
   commit(tmp, out);
   if (!png) return {out};
   const bool has_svg_ext = out.size() >= 4 && (out.compare(out.size() - 4, 4, ".svg") == 0 ||
