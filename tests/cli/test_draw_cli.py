@@ -247,7 +247,8 @@ def check_steps(args, seq, angles, what):
         check_frame(panel, f"frame-{k}", F[k], 100, f"{what} step {k + 1}", az, el)
         check_frame(panel, f"frame-{k + 1}", F[k + 1], 100, f"{what} step {k + 1}", az, el)
         # The axis turned about: the moving axis F_{k-1} e_a (intrinsic), the fixed e_a (extrinsic).
-        a = "xyz".index(seq[k].lower())
+        letter = seq[k].lower()
+        a = "xyz".index(letter)
         axis = col(F[k], a) if seq.isupper() else [float(i == a) for i in range(3)]
         line = [l for l in panel.iter(NS + "line") if has_class(l, "rotation-axis")]
         if check(len(line) == 1, f"{what} step {k + 1}: one rotation-axis line"):
@@ -260,7 +261,6 @@ def check_steps(args, seq, angles, what):
                   f"{what} step {k + 1}: the rotation axis {p0}-{p1} is not the projected axis {w0}-{w1}")
             check(l.get("stroke-dasharray") is not None, f"{what} step {k + 1}: the rotation axis is dashed")
         label = "".join(panel.find(f".//*[@class='rotation-axis-label']").itertext())
-        letter = seq[k].lower()
         check(label == ("moving " + letter + "′" * k if seq.isupper() else "fixed " + letter),
               f"{what} step {k + 1}: axis label {label!r}")
         # The angle as an arc (none for a zero angle): intrinsic from 0.7 F_{k-1} e_u to 0.7 F_k e_u.
@@ -277,6 +277,22 @@ def check_steps(args, seq, angles, what):
                 s1 = project([0.7 * c for c in col(F[k + 1], u)], origin, 100, az, el)
                 check(math.dist(pts[0], s0) < 2e-3 and math.dist(pts[-1], s1) < 2e-3,
                       f"{what} step {k + 1}: the arc runs {pts[0]} -> {pts[-1]}, not {s0} -> {s1}")
+            else:
+                # Extrinsic: in the plane through the origin perpendicular to the fixed axis, from
+                # the in-plane part of the moving axis farthest from it, turned by the angle.
+                best, w = -1, None
+                for j in range(3):
+                    v = col(F[k], j)
+                    d = sum(vi * ai for vi, ai in zip(v, axis))
+                    perp = [vi - d * ai for vi, ai in zip(v, axis)]
+                    norm = math.sqrt(sum(c * c for c in perp))
+                    if j != a and norm > best + 1e-9:
+                        best, w = norm, [c / norm for c in perp]
+                origin = frame_tips(panel, f"frame-{k}")["x"][0]
+                s0 = project([0.7 * c for c in w], origin, 100, az, el)
+                s1 = project([0.7 * c for c in matvec(AXIS_R[letter](angles[k]), w)], origin, 100, az, el)
+                check(math.dist(pts[0], s0) < 2e-3 and math.dist(pts[-1], s1) < 2e-3,
+                      f"{what} step {k + 1}: the extrinsic arc runs {pts[0]} -> {pts[-1]}, not {s0} -> {s1}")
         title = "".join(panel.find(f".//*[@class='step-title']").itertext())
         check(f"R{letter}(" in title, f"{what} step {k + 1}: title {title!r} names R{letter}")
     return root
