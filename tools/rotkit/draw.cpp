@@ -292,7 +292,11 @@ double draw_matrix(svg::Document& doc, svg::Point at, const Mat3& R, double size
 
 // The input as typed, with its format heading: "euler-ZYX (intrinsic Z-Y-X, deg):  30  45  60".
 std::string input_text(const Representation& in, const std::vector<double>& v, bool deg) {
-  std::string out = in.heading(deg) + " = (";
+  // The heading without what it promises of outputs (an input quaternion need not be canonical).
+  std::string out = in.heading(deg);
+  const std::string canonical = "; canonical, w >= 0";
+  if (const auto p = out.find(canonical); p != std::string::npos) out.erase(p, canonical.size());
+  out += " = (";
   for (size_t n = 0; n < v.size(); ++n) out += (n ? ", " : "") + shortest(v[n]);
   return out + ")";
 }
@@ -574,11 +578,16 @@ std::string draw_steps(const ReadRotation& r, const DrawOptions& o, const EulerS
     placer.add_segment(a0, a1);
     // Its label at the upper end (the lower one is often crowded by the arrows below the floor).
     pending_axis_label = a1.y <= a0.y ? std::make_pair(a1, unit_dir(a0, a1)) : std::make_pair(a0, unit_dir(a1, a0));
-    draw_frame(doc, P, before, {"frame-" + std::to_string(k), primes(k), false, true, 1}, placer, labels);
-    draw_frame(doc, P, after, {"frame-" + std::to_string(k + 1), primes(k + 1), false, false, 1}, placer, labels);
+    // The frames go over the angle's wedge and under its arc.
+    bool frames_drawn = false;
+    const auto draw_frames = [&] {
+      draw_frame(doc, P, before, {"frame-" + std::to_string(k), primes(k), false, true, 1}, placer, labels);
+      draw_frame(doc, P, after, {"frame-" + std::to_string(k + 1), primes(k + 1), false, false, 1}, placer, labels);
+      frames_drawn = true;
+    };
 
     // The angle as an arc on the path of a turning axis: the one of the frame before that is
-    // farthest from the rotation axis (perpendicular to it for an intrinsic turn), at 0.62 of
+    // farthest from the rotation axis (perpendicular to it for an intrinsic turn), at 0.7 of
     // its length, so that the arc runs from the old arrow to the new one.
     const double theta = ang[ku];
     int u = (ax + 1) % 3;
@@ -615,6 +624,7 @@ std::string draw_steps(const ReadRotation& r, const DrawOptions& o, const EulerS
       fill.fill = "#f2b705";
       fill.opacity = 0.28;
       doc.polygon(wedge, fill, "angle-wedge");
+      draw_frames();
       svg::Style arc;
       arc.stroke = "#111";
       arc.stroke_width = 2;
@@ -629,6 +639,7 @@ std::string draw_steps(const ReadRotation& r, const DrawOptions& o, const EulerS
       angle_label.anchor = "middle";
       doc.text({c.x, c.y + 5}, lab, angle_label, "angle-label");
     }
+    if (!frames_drawn) draw_frames();
     draw_labels(doc, placer, labels, 15);
     {
       const std::string lab = intrinsic ? "moving " + letter + primes(k) : "fixed " + letter;
