@@ -101,8 +101,10 @@ namespace {
 
 // Reduces a piece of line to at most 4 points per pixel column (first, lowest, highest, last),
 // which renders the same picture as every point.
+// Every piece is reduced, however short: a fast-spinning angle wraps often, and its many short
+// pieces would otherwise keep every point.
 std::vector<svg::Point> decimate(const std::vector<svg::Point>& pts) {
-  if (pts.size() < 2000) return pts;
+  if (pts.size() < 8) return pts;
   std::vector<svg::Point> out;
   std::size_t start = 0;
   while (start < pts.size()) {
