@@ -76,9 +76,11 @@ int run(const std::vector<std::string>& in, std::ostream& out, std::ostream& err
     app.footer(top_footer);
     register_convert(app, ctx);
     register_rates(app, ctx);
+#ifndef ROTKIT_CLI_WITHOUT_BATCH  // the fuzz build (fuzz/CMakeLists.txt): no batch engine, no file-writing subcommands
     register_batch(app, ctx);
     register_draw(app, ctx);
     register_plot(app, ctx);
+#endif
     try {
       std::vector<std::string> args = protect_values(in);
       std::reverse(args.begin(), args.end());  // CLI11 consumes a reversed vector
