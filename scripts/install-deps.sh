@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages rotkit's build and tests need (idempotent); with --peers
-# also the peer libraries of the accuracy report.
+# also the peer libraries of the accuracy report; with --png librsvg2-bin (rsvg-convert, for
+# the PNG output of rotkit draw/plot; the SVG and the tests need nothing).
 # Run as root (or through sudo). The list is the single source for README and CI.
 set -euo pipefail
 packages=(
