@@ -10,9 +10,10 @@
 //  - with --steps euler-SEQ, one panel per elementary rotation of the decomposition of R_AB
 //    into SEQ (CONVENTIONS §2): the frame before (faded) and after (solid), the axis turned
 //    about (dashed: the moving axis of the frame before for an intrinsic sequence, the fixed
-//    axis of A for an extrinsic one) and the angle as an arc with an arrowhead, drawn on the
-//    path of a turning axis. At gimbal lock the picture says so and names the angle the lock
-//    policy set to 0.
+//    axis of A for an extrinsic one) and the angle as an arc with an arrowhead over a light
+//    wedge (intrinsic: on the path of a turning axis, from its old arrow to its new one;
+//    extrinsic: in the plane perpendicular to the fixed axis). At gimbal lock the picture says
+//    so and names the angle the lock policy set to 0.
 //
 // Projection (documented in --help, recomputed by tests/cli/test_draw_cli.py): orthographic,
 // looking at the origin from azimuth 35° (from +x towards +y) and elevation 25° (above the
