@@ -183,8 +183,10 @@ class Progress {
     const double s = std::chrono::duration<double>(now - start_).count();
     char buf[200];
     const double rate = s > 0 ? static_cast<double>(rows_) / s : 0;
-    int n = std::snprintf(buf, sizeof buf, "rotkit batch: %llu rows, %.3g rows/s",
-                          static_cast<unsigned long long>(rows_), rate);
+    const char* unit = rate >= 1e6 ? "M" : rate >= 1e3 ? "k" : "";
+    const double scaled = rate >= 1e6 ? rate / 1e6 : rate >= 1e3 ? rate / 1e3 : rate;
+    int n = std::snprintf(buf, sizeof buf, "rotkit batch: %llu row%s, %.1f%s rows/s",
+                          static_cast<unsigned long long>(rows_), rows_ == 1 ? "" : "s", scaled, unit);
     std::string line(buf, static_cast<std::size_t>(std::max(n, 0)));
     if (total_ > 0) {
       const double f = std::min(1.0, static_cast<double>(bytes_) / static_cast<double>(total_));
@@ -375,7 +377,7 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const unsigned threads = std::min(o.threads == 0 ? hw : o.threads, 64u);  // blocks in memory: threads + 2
   std::uint64_t line_base = header.present ? 1 : 0;  // lines before the current block
-  std::uint64_t rows_in = 0, rows_out = 0, bad = 0, bytes_done = first_line.size() + (header.present ? 1 : 0);
+  std::uint64_t rows_in = 0, bad = 0, bytes_done = first_line.size() + (header.present ? 1 : 0);
   std::vector<std::uint64_t> bad_lines;  // the first few
   std::string first_bad_message;
   std::uint64_t first_bad_line = 0;
@@ -406,7 +408,6 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
     }
     sink.write(b->text);
     rows_in += t.rows;
-    rows_out += mode == OnError::skip ? t.rows - b->bad_rows.size() : t.rows;
     line_base += t.lines;
     bytes_done += b->data.size();
     progress.update(rows_in, bytes_done);
@@ -450,7 +451,6 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
               << first_bad_message << "\n";
     }
   }
-  (void)rows_out;
 }
 
 const char* const batch_footer = R"(Input: CSV (or TSV with --delimiter tab) from IN, or standard input for '-' or no IN. The first
