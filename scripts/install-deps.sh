@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages rotkit's build and tests need (idempotent); with --peers
-# also the peer libraries of the accuracy report.
+# also the peer libraries of the accuracy report; with --png librsvg2-bin (rsvg-convert, for
+# the PNG output of rotkit draw/plot; the SVG and the tests need nothing).
 # Run as root (or through sudo). The list is the single source for README and CI.
 set -euo pipefail
 packages=(
@@ -19,6 +20,11 @@ packages=(
 if [ "${1:-}" = "--peers" ]; then
   packages+=(liborocos-kdl-dev libglm-dev python3-numpy python3-scipy python3-transforms3d)
 fi
+# --png: rsvg-convert, for the PNGs of `rotkit draw/plot --png` (optional: the SVG needs
+# nothing, and the tests skip the PNG checks without it).
+for arg in "$@"; do
+  if [ "$arg" = "--png" ]; then packages+=(librsvg2-bin); fi
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

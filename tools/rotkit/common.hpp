@@ -231,6 +231,10 @@ void register_convert(CLI::App& app, const Context& ctx);
 void register_rates(CLI::App& app, const Context& ctx);
 /// `rotkit batch`: CSV/TSV files of rotations, streamed (batch.cpp).
 void register_batch(CLI::App& app, const Context& ctx);
+/// `rotkit draw`: a picture of one rotation, or of its Euler decomposition (draw.cpp).
+void register_draw(CLI::App& app, const Context& ctx);
+/// `rotkit plot`: converted values of a CSV file against row or time, as a picture (plot.cpp).
+void register_plot(CLI::App& app, const Context& ctx);
 
 // ---- format names on the command line (convert.cpp; shared by every subcommand) ----------
 

@@ -26,10 +26,13 @@ const char* const top_footer = R"(Examples:
   rotkit rates --seq ZYX --angles 10 20 30 --omega-body 0.1 0.2 0.3 --deg
   rotkit rates --seq zxz --angles 0.1 0.5 0.2 --rates 1 0 0 --json
   rotkit batch --from quat-xyzw --to euler-ZYX --deg --columns qx,qy,qz,qw --keep t imu.csv -o angles.csv
+  rotkit draw --from euler-ZYX --deg --steps euler-ZYX -o steps.svg 30 45 60
+  rotkit plot --from quat-xyzw --to euler-ZYX --deg --columns qx,qy,qz,qw --time t imu.csv -o angles.svg
 
 'rotkit convert --help' lists the formats, units, ranges and checks;
 'rotkit rates --help' the Euler-rate directions, frames and the gimbal-lock refusal;
-'rotkit batch --help' the CSV columns, output names and bad-row modes.
+'rotkit batch --help' the CSV columns, output names and bad-row modes;
+'rotkit draw --help' the projection and the step panels; 'rotkit plot --help' the breaks and shading.
 Exit codes: 0 ok, 2 usage error, 3 invalid input. Conventions: docs/CONVENTIONS.md.)";
 
 // Values that CLI11 would take for options, rewritten before "--" (tokens after it are values
@@ -73,8 +76,10 @@ int run(const std::vector<std::string>& in, std::ostream& out, std::ostream& err
     app.footer(top_footer);
     register_convert(app, ctx);
     register_rates(app, ctx);
-#ifndef ROTKIT_CLI_WITHOUT_BATCH  // the fuzz build (fuzz/CMakeLists.txt) has no batch engine
+#ifndef ROTKIT_CLI_WITHOUT_BATCH  // the fuzz build (fuzz/CMakeLists.txt): no batch engine, no file-writing subcommands
     register_batch(app, ctx);
+    register_draw(app, ctx);
+    register_plot(app, ctx);
 #endif
     try {
       std::vector<std::string> args = protect_values(in);
