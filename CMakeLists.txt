@@ -35,6 +35,7 @@ option(ROTKIT_BUILD_TOOLS "Build the rotkit command-line tool" ${PROJECT_IS_TOP_
 option(ROTKIT_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(ROTKIT_BUILD_EXAMPLES "Build the lecture examples" ${PROJECT_IS_TOP_LEVEL})
 option(ROTKIT_BUILD_BENCH "Build the benchmarks and the accuracy report" ${PROJECT_IS_TOP_LEVEL})
+option(ROTKIT_BUILD_PYTHON "Build the Python module when Python 3 dev files and pybind11 are found" ${PROJECT_IS_TOP_LEVEL})
 option(ROTKIT_SANITIZE "Build our targets with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Warnings are errors in our own code (never exported to users).
@@ -68,3 +69,6 @@ foreach(dir tools tests examples bench)
     add_subdirectory(${dir})
   endif()
 endforeach()
+if(ROTKIT_BUILD_PYTHON AND NOT ROTKIT_SANITIZE)
+  add_subdirectory(python)
+endif()

@@ -1,0 +1,45 @@
+# The Python module (issue 12): rotkit._rotkit (pybind11, python/src/module.cpp) and the pure
+# Python package python/rotkit/. Built whenever Python 3's development files and pybind11 are
+# installed (Debian: python3-dev, pybind11-dev / python3-pybind11); skipped with a message
+# otherwise. The package is assembled in <build>/python/rotkit, so
+#   PYTHONPATH=<build>/python /usr/bin/python3 -c "import rotkit"
+# works from the build tree; `pip install --no-build-isolation .` builds the same target
+# through setup.py.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  # Debian's interpreter (it has numpy, scipy, pytest, dask), not whichever python3 is first on PATH.
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "rotkit: the Python module is not built (needs python3-dev and pybind11-dev)")
+  return()
+endif()
+message(STATUS "rotkit: the Python module is built for ${Python3_EXECUTABLE} (${Python3_VERSION})")
+
+set(ROTKIT_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotkit)
+pybind11_add_module(_rotkit MODULE src/module.cpp)
+target_link_libraries(_rotkit PRIVATE rotkit::rotkit rotkit_dev_flags)
+set_target_properties(_rotkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ROTKIT_PYTHON_PACKAGE_DIR})
+# pybind11 headers are not ours: no -Werror on their warnings.
+get_target_property(ROTKIT_PYBIND11_INCLUDES pybind11::headers INTERFACE_INCLUDE_DIRECTORIES)
+if(ROTKIT_PYBIND11_INCLUDES)
+  target_include_directories(_rotkit SYSTEM PRIVATE ${ROTKIT_PYBIND11_INCLUDES})
+endif()
+
+# The pure-Python files next to the compiled module (copied at every build).
+file(GLOB ROTKIT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rotkit/*.py)
+add_custom_command(TARGET _rotkit POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${ROTKIT_PYTHON_SOURCES} ${ROTKIT_PYTHON_PACKAGE_DIR}
+  COMMENT "rotkit: assembling the Python package in ${ROTKIT_PYTHON_PACKAGE_DIR}")
+
+if(ROTKIT_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/python)
+  # The pytest suite (against scipy 1.10 on the same inputs) and the Dask test, with the
+  # module from this build tree. -p no:cacheprovider: nothing written into the source tree.
+  add_test(NAME python
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
+endif()

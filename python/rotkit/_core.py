@@ -1,0 +1,84 @@
+"""Shared plumbing of the Python layer: threads, array preparation, and turning the batch
+engine's per-element report into an exception carrying the C++ library's message.
+
+Conventions: docs/CONVENTIONS.md §5a (arrays) and §6 (bad input).
+"""
+import os
+
+import numpy as np
+
+from . import _rotkit
+
+InvalidInput = _rotkit.InvalidInput
+NotARotation = _rotkit.NotARotation
+InvalidQuaternion = _rotkit.InvalidQuaternion
+InvalidEulerSequence = _rotkit.InvalidEulerSequence
+NonFiniteInput = _rotkit.NonFiniteInput
+SingularConfiguration = _rotkit.SingularConfiguration
+
+# Status codes (rotkit::ConversionStatus, conversion.hpp) the batch engine reports per element.
+STATUS_NAMES = {
+    0: "ok", 4: "non_finite", 5: "not_a_rotation", 6: "reflection", 7: "projection_failed",
+    8: "zero_quaternion", 9: "non_unit_quaternion", 12: "norm_overflow", 13: "overflow",
+}
+
+_EXCEPTION_OF_STATUS = {
+    4: NonFiniteInput, 5: NotARotation, 6: NotARotation, 7: NotARotation,
+    8: InvalidQuaternion, 9: InvalidQuaternion, 12: InvalidInput, 13: InvalidInput,
+}
+
+
+def _threads_from_env():
+    try:
+        return max(0, int(os.environ.get("ROTKIT_THREADS", "1")))
+    except ValueError:
+        return 1
+
+
+_threads = _threads_from_env()
+
+
+def set_threads(n):
+    """Threads of the batch engine for every later call: 1 (the default, or the environment
+    variable ROTKIT_THREADS) runs on the calling thread, 0 uses every hardware thread. Batches
+    below 16384 elements per thread use fewer. Results never depend on it."""
+    global _threads
+    n = int(n)
+    if n < 0:
+        raise ValueError(f"threads must be >= 0 (0 = every hardware thread), got {n}")
+    _threads = n
+
+
+def get_threads():
+    """The number of threads set by set_threads (0 = every hardware thread)."""
+    return _threads
+
+
+def threads():
+    return _threads
+
+
+def as_float_array(x):
+    """x as a float64 array; C-contiguous float64 arrays are returned as they are (no copy)."""
+    return np.asarray(x, dtype=np.float64)
+
+
+def raise_first_invalid(result, values, representation, what, normalize=False):
+    """Raises for the first element the batch engine refused, with the conversion engine's
+    message (the same text the CLI prints) and rotkit's exception type for its status."""
+    _, _, _, invalid, _, first = result
+    if invalid == 0:
+        return
+    width = {"quat-xyzw": 4, "quat-wxyz": 4, "matrix": 9, "rotvec": 3}.get(representation, 3)
+    element = np.ascontiguousarray(np.asarray(values, dtype=np.float64).reshape(-1, width)[first])
+    status, _, message = _rotkit.element_message(representation, element, normalize)
+    exc = _EXCEPTION_OF_STATUS.get(status, InvalidInput)
+    more = f" ({invalid} of the elements are refused)" if invalid > 1 else ""
+    raise exc(f"{what}[{first}]: {message}{more}")
+
+
+def check(result, values, representation, what, normalize=False):
+    """The output of a batch call, after raising for the first refused element (if any)."""
+    if result[3]:
+        raise_first_invalid(result, values, representation, what, normalize)
+    return result[0]

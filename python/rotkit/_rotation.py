@@ -1,0 +1,427 @@
+"""rotkit.Rotation and rotkit.Slerp: scipy 1.10's scipy.spatial.transform API on rotkit's
+batch engine.
+
+Conventions: docs/CONVENTIONS.md §5a. Where scipy's semantics differ from rotkit's native API,
+this module follows scipy: quaternions are scalar-last (x, y, z, w), from_quat normalizes, and
+at gimbal lock as_euler sets the *third* angle to zero and warns with UserWarning. Bad input
+raises rotkit's exceptions, which derive from ValueError (scipy's type for the same input),
+with the C++ library's messages. The places where rotkit chooses not to copy scipy are listed
+in docs/python.md.
+
+A Rotation holds an (N, 4) C-contiguous float64 array of unit quaternions, scalar last, and
+a flag for a single rotation; every method hands that array to the batch engine as it is.
+"""
+import warnings
+
+import numpy as np
+
+from . import _core, _rotkit
+from ._core import as_float_array, check, threads
+
+_ORDER = "xyzw"
+_LOCK_WARNING = ("Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely "
+                 "determine all angles.")
+
+
+def _rows(x, width):
+    """x as an (n, width) view without copying when it is C-contiguous float64 already."""
+    return np.ascontiguousarray(x, dtype=np.float64).reshape(-1, width)
+
+
+def _parse_euler_sequence(seq, allow_short):
+    """(sequence for the batch engine, number of given axes). A 1- or 2-axis sequence (scipy's
+    from_euler accepts them) is padded to a valid 3-axis one whose extra angles are zero; a
+    malformed one raises InvalidEulerSequence with the library's message (about `seq`)."""
+    if not isinstance(seq, str):
+        raise TypeError(f"seq must be a str such as 'ZYX' or 'xyz', got {type(seq).__name__}")
+    num = len(seq)
+    if allow_short and num in (1, 2):
+        last = seq[-1].lower()
+        pad = next(c for c in "xyz" if c != last)
+        if seq[-1].isupper():
+            pad = pad.upper()
+        full = seq + pad + (seq if num == 1 else "")
+        try:
+            _rotkit.check_sequence(full)
+        except _core.InvalidEulerSequence as e:
+            # The padding comes after the given letters: the positions in the message hold.
+            raise _core.InvalidEulerSequence(str(e).replace(f'"{full}"', f'"{seq}"')) from None
+        return full, num
+    if allow_short and num != 3:
+        raise _core.InvalidEulerSequence(
+            f'rotkit::EulerSequence: "{seq}" is not an Euler sequence: from_euler takes 1 to 3 axis letters, '
+            'upper case for intrinsic rotations (about the moving axes, e.g. "ZYX") or lower case for extrinsic '
+            'ones (about the fixed axes, e.g. "xyz"), with consecutive letters different')
+    _rotkit.check_sequence(seq)  # raises InvalidEulerSequence with the library's message
+    return seq, 3
+
+
+class Rotation:
+    """Rotation in 3 dimensions (scipy.spatial.transform.Rotation's API, scipy 1.10).
+
+    Create it with the from_... methods (from_quat, from_matrix, from_rotvec, from_euler,
+    from_mrp), identity, random, align_vectors or concatenate; not with the constructor,
+    which, as scipy's, takes quaternions (x, y, z, w) and is kept for compatibility.
+    """
+
+    __slots__ = ("_quat", "_single")
+
+    def __init__(self, quat, normalize=True, copy=True):
+        quat = np.asarray(quat, dtype=np.float64)
+        if quat.ndim not in (1, 2) or quat.shape[-1] != 4:
+            raise ValueError(f"Expected `quat` to have shape (4,) or (N x 4), got {quat.shape}.")
+        self._single = quat.ndim == 1
+        rows = quat.reshape(-1, 4)
+        if normalize:
+            res = _rotkit.normalize_quat(rows, False)
+            self._quat = check(res, rows, "quat-xyzw", "quat", normalize=True).reshape(-1, 4)
+        else:
+            self._quat = np.array(rows, order="C", copy=True) if copy else np.ascontiguousarray(rows)
+
+    @classmethod
+    def _from_rows(cls, q, single):
+        """Wraps an (N, 4) C-contiguous float64 array of unit quaternions (no check, no copy)."""
+        r = cls.__new__(cls)
+        r._quat = q
+        r._single = bool(single)
+        return r
+
+    # ---- the single / stack distinction ----------------------------------------------------
+    @property
+    def single(self):
+        """Whether this instance represents a single rotation."""
+        return self._single
+
+    def __len__(self):
+        if self._single:
+            raise TypeError("Single rotation has no len().")
+        return self._quat.shape[0]
+
+    def __bool__(self):
+        return True
+
+    def __getitem__(self, indexer):
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        q = self._quat[indexer]
+        return self._from_rows(np.ascontiguousarray(q.reshape(-1, 4)), q.ndim == 1)
+
+    def __setitem__(self, indexer, value):
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        if not isinstance(value, Rotation):
+            raise TypeError("value must be a Rotation object")
+        self._quat[indexer] = value.as_quat()
+
+    def __iter__(self):
+        if self._single:
+            raise TypeError("Single rotation is not subscriptable.")
+        for i in range(self._quat.shape[0]):
+            yield self._from_rows(self._quat[i:i + 1], True)
+
+    def __repr__(self):
+        q = self.as_quat()
+        return f"rotkit.Rotation.from_quat({np.array2string(q, separator=', ', precision=17)})"
+
+    # ---- pickling and copying (workers of Dask receive Rotations this way) -----------------
+    def __getstate__(self):
+        return self._quat, self._single
+
+    def __setstate__(self, state):
+        q, single = state
+        self._quat = np.ascontiguousarray(q, dtype=np.float64).reshape(-1, 4)
+        self._single = bool(single)
+
+    def __copy__(self):
+        return self._from_rows(self._quat.copy(), self._single)
+
+    def __deepcopy__(self, memo):
+        return self.__copy__()
+
+    # ---- quaternions -----------------------------------------------------------------------
+    @classmethod
+    def from_quat(cls, quat):
+        """From quaternions (x, y, z, w), scalar last; each is divided by its norm.
+        quat: (4,) or (N, 4). Raises InvalidQuaternion (a ValueError) for a zero quaternion and
+        NonFiniteInput for NaN or Inf."""
+        return cls(quat, normalize=True)
+
+    def as_quat(self):
+        """The quaternions (x, y, z, w), scalar last, of unit norm: (4,) or (N, 4). The sign is
+        the one stored (q and -q are the same rotation)."""
+        q = self._quat.copy()
+        return q[0] if self._single else q
+
+    # ---- matrices --------------------------------------------------------------------------
+    @classmethod
+    def from_matrix(cls, matrix):
+        """From rotation matrices, (3, 3) or (N, 3, 3). Unlike scipy, a matrix that is not a
+        rotation within 128 eps (max|MᵀM − I|, det M > 0) is refused with NotARotation (a
+        ValueError) instead of being silently replaced: repair it explicitly with
+        rotkit.native.nearest_rotation."""
+        m = np.asarray(matrix, dtype=np.float64)
+        if m.ndim not in (2, 3) or m.shape[-2:] != (3, 3):
+            raise ValueError(f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
+        rows = _rows(m, 9)
+        res = _rotkit.matrix_to_quat(rows, _ORDER, threads(), False)
+        return cls._from_rows(check(res, rows, "matrix", "matrix"), m.ndim == 2)
+
+    def as_matrix(self):
+        """The rotation matrices, (3, 3) or (N, 3, 3)."""
+        res = _rotkit.quat_to_matrix(self._quat, _ORDER, False, threads(), False)
+        R = check(res, self._quat, "quat-xyzw", "quat").reshape(-1, 3, 3)
+        return R[0] if self._single else R
+
+    # ---- rotation vectors ------------------------------------------------------------------
+    @classmethod
+    def from_rotvec(cls, rotvec, degrees=False):
+        """From rotation vectors (angle × unit axis; radians, or degrees if `degrees`): (3,) or
+        (N, 3)."""
+        v = np.asarray(rotvec, dtype=np.float64)
+        if v.ndim not in (1, 2) or v.shape[-1] != 3:
+            raise ValueError(f"Expected `rot_vec` to have shape (3,) or (N, 3), got {v.shape}")
+        if degrees:
+            v = np.deg2rad(v)
+        rows = _rows(v, 3)
+        res = _rotkit.rotvec_to_quat(rows, _ORDER, threads(), False)
+        return cls._from_rows(check(res, rows, "rotvec", "rotvec"), v.ndim == 1)
+
+    def as_rotvec(self, degrees=False):
+        """The rotation vectors, of length <= π (or 180 if `degrees`): (3,) or (N, 3)."""
+        res = _rotkit.quat_to_rotvec(self._quat, _ORDER, False, threads(), False)
+        v = check(res, self._quat, "quat-xyzw", "quat")
+        if degrees:
+            v = np.rad2deg(v)
+        return v[0] if self._single else v
+
+    # ---- Euler angles ----------------------------------------------------------------------
+    @classmethod
+    def from_euler(cls, seq, angles, degrees=False):
+        """From Euler angles: `seq` has 1 to 3 axis letters, upper case intrinsic, lower case
+        extrinsic (CONVENTIONS §2); angles in radians (degrees if `degrees`), shaped as scipy
+        takes them: a float or (N,) for one axis, (n_axes,) or (N, n_axes) otherwise.
+        A malformed `seq` raises InvalidEulerSequence (a ValueError) with the library's message."""
+        full, num = _parse_euler_sequence(seq, allow_short=True)
+        a = np.asarray(angles, dtype=np.float64)
+        single = False
+        if num == 1:
+            if a.ndim == 0:
+                a = a.reshape(1, 1)
+                single = True
+            elif a.ndim == 1:
+                a = a[:, None]
+            elif a.ndim == 2 and a.shape[-1] != 1:
+                raise ValueError(f"Expected `angles` parameter to have shape (N, 1), got {a.shape}.")
+            elif a.ndim > 2:
+                raise ValueError("Expected float, 1D array, or 2D array for parameter `angles` corresponding "
+                                 f"to `seq`, got shape {a.shape}.")
+        else:
+            if a.ndim not in (1, 2) or a.shape[-1] != num:
+                raise ValueError("Expected `angles` to be at most 2-dimensional with width equal to number of "
+                                 f"axes specified, got {a.shape} for shape")
+            if a.ndim == 1:
+                a = a[None, :]
+                single = True
+        if degrees:
+            a = np.deg2rad(a)
+        if num < 3:
+            padded = np.zeros((a.shape[0], 3))
+            padded[:, :num] = a
+            a = padded
+        rows = _rows(a, 3)
+        res = _rotkit.euler_to_quat(full, rows, _ORDER, threads(), False)
+        return cls._from_rows(check(res, rows, "euler-" + full, "angles"), single)
+
+    def as_euler(self, seq, degrees=False):
+        """Euler angles in sequence `seq` (three letters), radians (degrees if `degrees`):
+        (3,) or (N, 3); first and third in (−π, π], middle in [−π/2, π/2] (Tait–Bryan) or
+        [0, π] (proper Euler). At gimbal lock the third angle is set to 0 and a UserWarning
+        is issued (scipy's policy; rotkit.native.as_euler offers the others and the flags).
+        Gimbal lock is where the middle angle is within 1 eps of its singular value (scipy
+        1.10: 1e-7, which costs it up to ~1e-7 rad); closer to it than that the outer angles
+        are not separable in double precision."""
+        if not isinstance(seq, str) or len(seq) != 3:
+            raise _core.InvalidEulerSequence(f"Expected 3 axes, got {seq}.")
+        _parse_euler_sequence(seq, allow_short=False)
+        res = _rotkit.quat_to_euler(self._quat, _ORDER, seq, "zero_third", False, threads(), False, False)
+        a = check(res, self._quat, "quat-xyzw", "quat")
+        if res[4]:
+            warnings.warn(_LOCK_WARNING, UserWarning, stacklevel=2)
+        if degrees:
+            a = np.rad2deg(a)
+        return a[0] if self._single else a
+
+    # ---- construction of special rotations -------------------------------------------------
+    @classmethod
+    def identity(cls, num=None):
+        """The identity rotation (single if num is None, else num of them)."""
+        if num is None:
+            q = np.zeros((1, 4))
+        else:
+            q = np.zeros((num, 4))
+        q[:, 3] = 1
+        return cls._from_rows(q, num is None)
+
+    @classmethod
+    def concatenate(cls, rotations):
+        """One stack of the rotations of a sequence of Rotation objects (single or stacks)."""
+        if not all(isinstance(x, Rotation) for x in rotations):
+            raise TypeError("input must contain Rotation objects only")
+        qs = [x._quat for x in rotations]
+        return cls._from_rows(np.ascontiguousarray(np.concatenate(qs, axis=0)), False)
+
+    @classmethod
+    def create_group(cls, group, axis="Z"):
+        """A 3-D point group: 'I' (icosahedral, 60), 'O' (octahedral, 24), 'T' (tetrahedral,
+        12), 'Dn' (dihedral, 2n) or 'Cn' (cyclic, n), with the n-fold axis of Cn and Dn along
+        `axis` (x, y or z, either case). The same set of rotations as scipy's; the order of
+        the elements is rotkit's own (docs/python.md)."""
+        from ._groups import create_group
+        return cls._from_rows(create_group(group, axis), False)
+
+    # ---- operations ------------------------------------------------------------------------
+    def __mul__(self, other):
+        """The composition self ∘ other (apply other first): R = R_self R_other. Either side
+        may be a single rotation (or a stack of one); else the lengths must be equal."""
+        if not isinstance(other, Rotation):
+            return NotImplemented
+        a, b = self._quat, other._quat
+        na, nb = a.shape[0], b.shape[0]
+        if na != nb:
+            if na == 1:
+                a = np.ascontiguousarray(np.broadcast_to(a, b.shape))
+            elif nb == 1:
+                b = np.ascontiguousarray(np.broadcast_to(b, a.shape))
+            else:
+                raise ValueError("Expected equal number of rotations in both or a single rotation in either "
+                                 f"object, got {na} rotations in first and {nb} rotations in second object.")
+        res = _rotkit.multiply(a, b, _ORDER, False, threads(), False)
+        q = check(res, a, "quat-xyzw", "quat")
+        return self._from_rows(q, self._single and other._single)
+
+    def inv(self):
+        """The inverse rotations (conjugate quaternions)."""
+        q = self._quat.copy()
+        q[:, :3] *= -1
+        return self._from_rows(q, self._single)
+
+    def apply(self, vectors, inverse=False):
+        """Rotates vectors, (3,) or (P, 3): v' = R v (R⁻¹ v if `inverse`). A single rotation
+        applies to every vector, a single vector is rotated by every rotation; else the
+        numbers must be equal. Returns (3,) only for a single rotation and a single vector."""
+        v = np.asarray(vectors, dtype=np.float64)
+        if v.ndim not in (1, 2) or v.shape[-1] != 3:
+            raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
+        single_vector = v.ndim == 1
+        v = _rows(v, 3)
+        q = self.inv()._quat if inverse else self._quat
+        n, p = q.shape[0], v.shape[0]
+        if n == 1 and p != 1:
+            # One rotation for many vectors: one matrix, then a matrix product (BLAS).
+            R = check(_rotkit.quat_to_matrix(q, _ORDER, False, threads(), False), q, "quat-xyzw", "quat")
+            out = v @ R.reshape(3, 3).T
+        else:
+            if p == 1 and n != 1:
+                v = np.ascontiguousarray(np.broadcast_to(v, (n, 3)))
+            elif n != p:
+                raise ValueError("Expected equal numbers of rotations and vectors , or a single rotation, or a "
+                                 f"single vector, got {n} rotations and {p} vectors.")
+            res = _rotkit.rotate(q, _ORDER, v, False, threads(), False)
+            if res[3]:
+                bad = res[5]
+                if not np.all(np.isfinite(v[bad])):
+                    raise _core.NonFiniteInput(f"vectors[{bad}]: a vector entry is NaN or Inf; finite values are "
+                                               "required")
+            out = check(res, q, "quat-xyzw", "quat")
+        if self._single and single_vector:
+            return out[0]
+        return out
+
+    def magnitude(self):
+        """The rotation angles in [0, π] (radians): a float for a single rotation, else (N,)."""
+        res = _rotkit.magnitude(self._quat, False, False)
+        m = check(res, self._quat, "quat-xyzw", "quat").reshape(-1)
+        return float(m[0]) if self._single else m
+
+    def reduce(self, left=None, right=None, return_indices=False):
+        """q = l * p * r with l from `left` and r from `right` (rotation groups) chosen so that
+        q has the smallest magnitude; returns q (and the indices of l and r if asked)."""
+        if left is None and right is None:
+            reduced = self._from_rows(self._quat.copy(), self._single)
+            return (reduced, None, None) if return_indices else reduced
+        if right is None:
+            right = Rotation.identity()
+        elif left is None:
+            left = Rotation.identity()
+        L, P, Rn = left._quat.shape[0], self._quat.shape[0], right._quat.shape[0]
+        # Every combination l_i * p_j * r_k at once on the batch engine; the largest |w| is the
+        # smallest magnitude.
+        lq = np.ascontiguousarray(np.broadcast_to(left._quat[:, None, None, :], (L, P, Rn, 4))).reshape(-1, 4)
+        pq = np.ascontiguousarray(np.broadcast_to(self._quat[None, :, None, :], (L, P, Rn, 4))).reshape(-1, 4)
+        rq = np.ascontiguousarray(np.broadcast_to(right._quat[None, None, :, :], (L, P, Rn, 4))).reshape(-1, 4)
+        lp = check(_rotkit.multiply(lq, pq, _ORDER, False, threads(), False), lq, "quat-xyzw", "quat")
+        lpr = check(_rotkit.multiply(lp, rq, _ORDER, False, threads(), False), lp, "quat-xyzw", "quat")
+        w = np.abs(lpr[:, 3]).reshape(L, P, Rn).transpose(1, 0, 2).reshape(P, L * Rn)
+        best = np.argmax(w, axis=1)
+        il, ir = np.divmod(best, Rn)
+        q = lpr.reshape(L, P, Rn, 4)[il, np.arange(P), ir]
+        reduced = self._from_rows(np.ascontiguousarray(q), self._single)
+        if return_indices:
+            if self._single:
+                il, ir = il[0], ir[0]
+            return reduced, (il if left._single is False or L > 1 else il), ir
+        return reduced
+
+
+class Slerp:
+    """Spherical linear interpolation of rotations at increasing key times (scipy's Slerp):
+    between keys i and i+1, the rotation along the shorter arc at the fraction of the time."""
+
+    def __init__(self, times, rotations):
+        if not isinstance(rotations, Rotation):
+            raise TypeError("`rotations` must be a `Rotation` instance.")
+        if rotations.single or len(rotations) == 1:
+            raise ValueError("`rotations` must be a sequence of at least 2 rotations.")
+        times = np.asarray(times, dtype=np.float64)
+        if times.ndim != 1:
+            raise ValueError(f"Expected times to be specified in a 1 dimensional array, got {times.ndim} dimensions.")
+        if times.shape[0] != len(rotations):
+            raise ValueError("Expected number of rotations to be equal to number of timestamps given, got "
+                             f"{len(rotations)} rotations and {times.shape[0]} timestamps.")
+        if not np.all(np.isfinite(times)):
+            raise _core.NonFiniteInput("Slerp: a key time is NaN or Inf; finite times are required")
+        self.times = times
+        self.timedelta = np.diff(times)
+        if np.any(self.timedelta <= 0):
+            raise ValueError("Times must be in strictly increasing order.")
+        self.rotations = rotations
+
+    def __getstate__(self):
+        return self.times, self.rotations
+
+    def __setstate__(self, state):
+        self.times, self.rotations = state
+        self.timedelta = np.diff(self.times)
+
+    def __call__(self, times):
+        """The interpolated rotations at `times` (a float: a single rotation; (N,): N)."""
+        compute_times = np.asarray(times, dtype=np.float64)
+        if compute_times.ndim > 1:
+            raise ValueError("`times` must be at most 1-dimensional.")
+        single = compute_times.ndim == 0
+        t = np.atleast_1d(compute_times)
+        if not np.all(np.isfinite(t)):
+            raise _core.NonFiniteInput("Slerp: an interpolation time is NaN or Inf; finite times are required")
+        if t.size and (t.min() < self.times[0] or t.max() > self.times[-1]):
+            raise ValueError("Interpolation times must be within the range "
+                             f"[{self.times[0]}, {self.times[-1]}], both inclusive.")
+        # The interval of each time (the last key belongs to the last interval).
+        ind = np.searchsorted(self.times, t, side="right") - 1
+        ind = np.clip(ind, 0, len(self.times) - 2)
+        alpha = np.ascontiguousarray((t - self.times[ind]) / self.timedelta[ind])
+        q = self.rotations._quat
+        q0 = np.ascontiguousarray(q[ind])
+        q1 = np.ascontiguousarray(q[ind + 1])
+        res = _rotkit.slerp_at(q0, q1, alpha, _ORDER, False, False)
+        out = check(res, q0, "quat-xyzw", "quat")
+        return Rotation._from_rows(out, single)

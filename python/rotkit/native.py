@@ -1,0 +1,233 @@
+"""rotkit's own API beside the scipy-compatible one: every gimbal-lock policy with the lock
+flags and the alternate solution, Euler rates for every sequence in both frames,
+nearest_rotation, and the batch engine's functions on raw arrays with per-element status.
+
+Conventions: docs/CONVENTIONS.md (§2 Euler angles and gimbal lock, §3 rates, §4 quaternions,
+§5a arrays, §6 bad input). Unlike rotkit.Rotation, quaternions here are in the order you name
+(`order="wxyz"`, scalar first, by default, as rotkit's C++ API; or "xyzw"), are not normalized
+unless `normalize=True`, and the default gimbal-lock policy is the lecture's ("zero_first").
+
+The raw functions (quat_to_matrix, ..., slerp) never raise for bad elements: they return a
+BatchResult whose `out` holds NaN for each refused element, `status` its reason (a code of
+STATUS_NAMES) and `invalid` / `first_invalid` the count and the first index. Inputs are
+C-contiguous float64 arrays used in place (anything else is converted once); the GIL is
+released during the work; rotkit.set_threads(n) chooses the threads.
+"""
+from collections import namedtuple
+
+import numpy as np
+
+from . import _core, _rotkit
+from ._core import STATUS_NAMES, get_threads, set_threads  # noqa: F401 (re-exported)
+
+BatchResult = namedtuple("BatchResult", "out status gimbal_lock invalid locked first_invalid")
+BatchResult.__doc__ = """The result of a raw batch call: out (n, ...) float64 (NaN where refused),
+status (n,) uint8 (0 = ok, else a code of STATUS_NAMES), gimbal_lock (n,) bool or None,
+invalid (count of refused elements), locked (count at gimbal lock), first_invalid (-1 if none)."""
+
+EulerSolutions = namedtuple("EulerSolutions", "angles gimbal_lock alternate status")
+EulerSolutions.__doc__ = """Euler angles (n, 3) in the canonical ranges, the gimbal-lock flags
+(n,) bool, the alternate solution (n, 3) (at gimbal lock: the other policy's solution), and
+the per-element status (n,) uint8."""
+
+POLICIES = ("zero_first", "zero_third")
+
+
+def simd_level():
+    """The instruction set the batch engine runs on: "avx512", "avx2", "sse2" or "scalar"
+    (capped by the environment variable ROTKIT_SIMD)."""
+    return _rotkit.simd_level()
+
+
+def _rows(x, width):
+    a = np.asarray(x, dtype=np.float64)
+    if a.size % width:
+        raise _core.InvalidInput(f"expected elements of {width} values (shape (n, {width})), got shape {a.shape}")
+    return np.ascontiguousarray(a).reshape(-1, width)
+
+
+def _result(res, shape):
+    out, status, lock, invalid, locked, first = res
+    return BatchResult(out.reshape(shape), status, None if lock is None else lock.astype(bool), invalid, locked,
+                       first)
+
+
+def _policy(policy):
+    if policy not in POLICIES:
+        raise _core.InvalidInput(f'policy must be "zero_first" (the lecture\'s) or "zero_third" (scipy\'s), '
+                                 f'got {policy!r}')
+    return policy
+
+
+# ---- the batch engine on raw arrays --------------------------------------------------------
+def quat_to_matrix(q, order="wxyz", normalize=False):
+    """R(q) for (n, 4) quaternions: (n, 3, 3)."""
+    q = _rows(q, 4)
+    return _result(_rotkit.quat_to_matrix(q, order, normalize, get_threads(), True), (-1, 3, 3))
+
+
+def matrix_to_quat(R, order="wxyz"):
+    """Canonical (w >= 0) quaternions of (n, 3, 3) rotation matrices (Shepperd's method)."""
+    R = _rows(R, 9)
+    return _result(_rotkit.matrix_to_quat(R, order, get_threads(), True), (-1, 4))
+
+
+def euler_to_matrix(seq, angles):
+    """R of (n, 3) Euler angles (radians, in the order `seq` is written)."""
+    a = _rows(angles, 3)
+    return _result(_rotkit.euler_to_matrix(seq, a, get_threads(), True), (-1, 3, 3))
+
+
+def euler_to_quat(seq, angles, order="wxyz"):
+    """q of (n, 3) Euler angles: the product of the three axis quaternions (not sign-normalized)."""
+    a = _rows(angles, 3)
+    return _result(_rotkit.euler_to_quat(seq, a, order, get_threads(), True), (-1, 4))
+
+
+def matrix_to_euler(R, seq, policy="zero_first"):
+    """Euler angles (n, 3) of (n, 3, 3) matrices, canonical ranges; at gimbal lock the policy's
+    solution, flagged in gimbal_lock."""
+    R = _rows(R, 9)
+    return _result(_rotkit.matrix_to_euler(R, seq, _policy(policy), get_threads(), True, True), (-1, 3))
+
+
+def quat_to_euler(q, seq, order="wxyz", policy="zero_first", normalize=False):
+    """Euler angles (n, 3) of (n, 4) quaternions (Bernardes & Viollet's direct method),
+    canonical ranges; at gimbal lock the policy's solution, flagged in gimbal_lock."""
+    q = _rows(q, 4)
+    return _result(_rotkit.quat_to_euler(q, order, seq, _policy(policy), normalize, get_threads(), True, True),
+                   (-1, 3))
+
+
+def rotvec_to_quat(r, order="wxyz"):
+    """exp: (n, 3) rotation vectors (radians) -> (cos(θ/2), sin(θ/2) n)."""
+    r = _rows(r, 3)
+    return _result(_rotkit.rotvec_to_quat(r, order, get_threads(), True), (-1, 4))
+
+
+def quat_to_rotvec(q, order="wxyz", normalize=False):
+    """log: (n, 4) quaternions -> rotation vectors of length <= π."""
+    q = _rows(q, 4)
+    return _result(_rotkit.quat_to_rotvec(q, order, normalize, get_threads(), True), (-1, 3))
+
+
+def rotvec_to_matrix(r):
+    """exp: (n, 3) rotation vectors -> (n, 3, 3) matrices."""
+    r = _rows(r, 3)
+    return _result(_rotkit.rotvec_to_matrix(r, get_threads(), True), (-1, 3, 3))
+
+
+def matrix_to_rotvec(R):
+    """log: (n, 3, 3) matrices -> rotation vectors of length <= π."""
+    R = _rows(R, 9)
+    return _result(_rotkit.matrix_to_rotvec(R, get_threads(), True), (-1, 3))
+
+
+def multiply(a, b, order="wxyz", normalize=False):
+    """a_i ⊗ b_i (Hamilton product; R(a ⊗ b) = R(a) R(b))."""
+    a, b = _rows(a, 4), _rows(b, 4)
+    return _result(_rotkit.multiply(a, b, order, normalize, get_threads(), True), (-1, 4))
+
+
+def rotate(q, v, order="wxyz", normalize=False):
+    """R(q_i) v_i for (n, 4) quaternions and (n, 3) vectors."""
+    q, v = _rows(q, 4), _rows(v, 3)
+    return _result(_rotkit.rotate(q, order, v, normalize, get_threads(), True), (-1, 3))
+
+
+def slerp(q0, q1, t, order="wxyz", normalize=False):
+    """UnitQuaternion::slerp(q0_i, q1_i, t) along the shorter arc; `t` a float for every
+    element, or an (n,) array of one time per element."""
+    q0, q1 = _rows(q0, 4), _rows(q1, 4)
+    if np.ndim(t) == 0:
+        return _result(_rotkit.slerp(q0, q1, order, float(t), normalize, get_threads(), True), (-1, 4))
+    t = _rows(t, 1)
+    return _result(_rotkit.slerp_at(q0, q1, t, order, normalize, True), (-1, 4))
+
+
+def normalize_quat(q):
+    """q / ‖q‖ per element (scaled: exact for huge and tiny norms); zero and non-finite
+    quaternions are refused (status)."""
+    q = _rows(q, 4)
+    return _result(_rotkit.normalize_quat(q, True), (-1, 4))
+
+
+# ---- Euler angles with every policy, the flags and the alternate solution -----------------
+def euler_solutions(x, seq, input="wxyz", policy="zero_first", normalize=False, degrees=False):
+    """Euler angles of rotations given as (n, 4) quaternions (input="wxyz" or "xyzw") or
+    (n, 3, 3) matrices (input="matrix"), with the gimbal-lock flag and the alternate
+    solution: (α + π, π − β, γ + π) for Tait–Bryan, (α + π, −β, γ + π) for proper Euler, outer
+    angles wrapped to (−π, π]; at gimbal lock, the other policy's solution (CONVENTIONS §2).
+    Accepts a rotkit.Rotation too. Refused elements are NaN with their status."""
+    from ._rotation import Rotation
+    if isinstance(x, Rotation):
+        x, input = x._quat, "xyzw"
+    rows = _rows(x, 9 if input == "matrix" else 4)
+    angles, alternate, status, lock, _ = _rotkit.euler_solutions(rows, input, seq, _policy(policy), normalize)
+    if degrees:
+        angles, alternate = np.rad2deg(angles), np.rad2deg(alternate)
+    return EulerSolutions(angles, lock.astype(bool), alternate, status)
+
+
+def nearest_rotation(M, return_status=False):
+    """The rotation nearest to each matrix M (3, 3) or (n, 3, 3) in the Frobenius norm (the
+    orthogonal polar factor, RotationMatrix::nearest): the explicit repair for matrices that
+    from_matrix refuses. Raises NotARotation (the library's message) for a zero,
+    rank-deficient or reflecting matrix, unless return_status: then a BatchResult."""
+    m = np.asarray(M, dtype=np.float64)
+    if m.shape[-2:] != (3, 3) or m.ndim not in (2, 3):
+        raise ValueError(f"Expected `M` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
+    rows = _rows(m, 9)
+    res = _rotkit.nearest_rotation(rows, True)
+    if return_status:
+        return _result(res, (-1, 3, 3))
+    if res[3]:
+        first = res[5]
+        if res[1][first] == 4:
+            raise _core.NonFiniteInput(f"M[{first}]: an entry is NaN or Inf; finite values are required")
+        try:
+            _rotkit.nearest_rotation_message(np.ascontiguousarray(rows[first]))
+        except _core.InvalidInput as e:
+            raise type(e)(f"M[{first}]: {e}") from None
+    out = res[0].reshape(-1, 3, 3)
+    return out[0] if m.ndim == 2 else out
+
+
+# ---- Euler rates (euler_rates.hpp), every sequence, body (w_B) or fixed (w_A) frame ----------
+RATE_LOCK_TOLERANCE = _rotkit.euler_rate_lock_tolerance
+GIMBAL_LOCK_TOLERANCE = _rotkit.gimbal_lock_tolerance
+
+
+def _frame(frame):
+    if frame not in ("body", "fixed"):
+        raise _core.InvalidInput(f'frame must be "body" (w_B, the moving frame) or "fixed" (w_A), got {frame!r}')
+    return frame
+
+
+def angular_velocity_from_euler_rates(seq, angles, rates, frame="body"):
+    """w = E(Θ) Θ̇ (rad/s) for (n, 3) angles (rad) and rates (rad/s): w_B in the moving
+    frame (frame="body", what a body-mounted gyro measures) or w_A in the fixed frame.
+    Defined everywhere; NaN/Inf raise NonFiniteInput."""
+    a, r = _rows(angles, 3), _rows(rates, 3)
+    res = _rotkit.euler_rates(seq, a, r, _frame(frame), False, 0.0, True)
+    if res[3]:
+        raise _core.NonFiniteInput(f"element {res[5]}: an angle or rate is NaN or Inf; finite values are required")
+    return res[0].reshape(np.shape(angles))
+
+
+def euler_rates_from_angular_velocity(seq, angles, w, frame="body", tol=None, return_status=False):
+    """Θ̇ = E(Θ)⁻¹ w (rad/s). Within `tol` (default RATE_LOCK_TOLERANCE = sqrt(eps) rad) of
+    gimbal lock the map is singular: raises SingularConfiguration with the library's message
+    (distance to the lock, tolerance, alternatives), or with return_status a BatchResult whose
+    refused elements are NaN with status 13."""
+    tol = RATE_LOCK_TOLERANCE if tol is None else float(tol)
+    a, v = _rows(angles, 3), _rows(w, 3)
+    res = _rotkit.euler_rates(seq, a, v, _frame(frame), True, tol, True)
+    if return_status:
+        return _result(res, (-1, 3))
+    if res[3]:
+        first = res[5]
+        _rotkit.euler_rates_message(seq, np.ascontiguousarray(a[first]), np.ascontiguousarray(v[first]), frame,
+                                    tol)
+        raise _core.InvalidInput(f"element {first}: refused")  # the call above raises first
+    return res[0].reshape(np.shape(angles))

@@ -1,0 +1,644 @@
+// rotkit._rotkit — the compiled half of the Python module (python/rotkit/ is the other half).
+//
+// Conventions: docs/CONVENTIONS.md §5a (arrays) and §6 (bad input).
+//
+// Every array function takes its inputs as C-contiguous float64 numpy arrays of any shape
+// whose size is a multiple of the element width (4 for quaternions, 9 for matrices, 3 for
+// angles and vectors): such arrays are used in place, anything else (other dtypes, strides,
+// lists) is converted once by pybind11's forcecast. The work runs with the GIL released, on
+// the batch engine (rotkit/batch.hpp) where it has the operation, otherwise on the scalar
+// API in one C++ loop (normalization, slerp at per-element times, nearest rotation, Euler
+// rates, magnitudes). Nothing here loops in Python.
+//
+// Every array function returns a tuple (out, status, lock, invalid, locked, first_invalid):
+//   out            float64, flat n × width (the Python layer reshapes it, which costs nothing)
+//   status         uint8 n (a batch::Status code per element) or None when not asked for
+//   lock           uint8 n (1 = Euler output at gimbal lock) or None when not asked for
+//   invalid        number of refused elements (their outputs are NaN)
+//   locked         number of Euler outputs at gimbal lock
+//   first_invalid  index of the first refused element, -1 if none
+// so the Python layer can raise for the first refused element with element_message(), which
+// builds the conversion engine's message for it (conversion.hpp: the same text as the CLI).
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "rotkit/batch.hpp"
+#include "rotkit/rotkit.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+using rotkit::batch::Options;
+using rotkit::batch::QuatOrder;
+using rotkit::batch::Report;
+using Arr = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using Status = rotkit::ConversionStatus;
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+
+QuatOrder parse_order(const std::string& s) {
+  if (s == "xyzw") return QuatOrder::xyzw;
+  if (s == "wxyz") return QuatOrder::wxyz;
+  throw rotkit::invalid_input("quaternion order must be \"xyzw\" (scalar last) or \"wxyz\" (scalar first), got \"" +
+                              s + "\"");
+}
+
+rotkit::GimbalLockPolicy parse_policy(const std::string& s) {
+  if (s == "zero_third") return rotkit::GimbalLockPolicy::zero_third;
+  if (s == "zero_first") return rotkit::GimbalLockPolicy::zero_first;
+  throw rotkit::invalid_input("gimbal-lock policy must be \"zero_third\" (scipy's) or \"zero_first\" (the lecture's), "
+                              "got \"" + s + "\"");
+}
+
+/// The number of elements of width `w` in `a`. @throws invalid_input if the size is not a multiple of w.
+std::size_t count(const Arr& a, py::ssize_t w, const char* what) {
+  const py::ssize_t size = a.size();
+  if (size % w != 0)
+    throw rotkit::invalid_input(std::string(what) + " must hold a multiple of " + std::to_string(w) +
+                                " values (elements of " + std::to_string(w) + "), got " + std::to_string(size));
+  return static_cast<std::size_t>(size / w);
+}
+
+py::array_t<double> empty_out(std::size_t n, py::ssize_t w) {
+  return py::array_t<double>({static_cast<py::ssize_t>(n), w});
+}
+
+/// Options plus the status and lock arrays the caller asked for.
+struct Call {
+  Options o;
+  py::object status = py::none(), lock = py::none();
+  Call(std::size_t n, unsigned threads, bool normalize, bool want_status, bool want_lock) {
+    o.threads = threads;
+    o.normalize = normalize;
+    if (want_status) {
+      py::array_t<std::uint8_t> s(static_cast<py::ssize_t>(n));
+      o.status = s.mutable_data();
+      status = s;
+    }
+    if (want_lock) {
+      py::array_t<std::uint8_t> l(static_cast<py::ssize_t>(n));
+      o.gimbal_lock = l.mutable_data();
+      lock = l;
+    }
+  }
+  py::tuple result(const py::object& out, const Report& r) const {
+    const long long first = r.first_invalid == SIZE_MAX ? -1LL : static_cast<long long>(r.first_invalid);
+    return py::make_tuple(out, status, lock, r.invalid, r.gimbal_lock, first);
+  }
+};
+
+/// A unary batch operation: `in` of width win -> out of width wout.
+template <typename F>
+py::tuple unary(const Arr& in, py::ssize_t win, py::ssize_t wout, const char* what, unsigned threads, bool normalize,
+                bool want_status, bool want_lock, F f) {
+  const std::size_t n = count(in, win, what);
+  auto out = empty_out(n, wout);
+  Call c(n, threads, normalize, want_status, want_lock);
+  const double* pin = in.data();
+  double* pout = out.mutable_data();
+  Report r;
+  {
+    py::gil_scoped_release nogil;
+    r = f(pin, pout, n, c.o);
+  }
+  return c.result(out, r);
+}
+
+/// A per-element loop over the scalar API, for operations the batch engine does not have:
+/// body(i) returns the element's status; refused elements are counted like the engine does.
+template <typename F>
+Report element_loop(std::size_t n, const Options& o, F body) {
+  Report r;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Status s = body(i);
+    if (o.status) o.status[i] = static_cast<std::uint8_t>(s);
+    if (s != Status::ok) {
+      if (r.invalid == 0) r.first_invalid = i;
+      ++r.invalid;
+    }
+  }
+  return r;
+}
+
+bool finite(const double* p, int k) {
+  for (int c = 0; c < k; ++c)
+    if (!std::isfinite(p[c])) return false;
+  return true;
+}
+
+void fill_nan(double* p, int k) {
+  for (int c = 0; c < k; ++c) p[c] = nan_value;
+}
+
+/// One quaternion read as the batch engine reads it (finite; non-zero; unit within tolerance
+/// unless `normalize`).
+Status read_quat(const double* p, QuatOrder order, bool normalize, rotkit::UnitQuaternion<double>& q) {
+  if (!finite(p, 4)) return Status::non_finite;
+  const rotkit::Quaterniond raw = order == QuatOrder::wxyz ? rotkit::Quaterniond::from_wxyz(p[0], p[1], p[2], p[3])
+                                                           : rotkit::Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]);
+  try {
+    q = normalize ? rotkit::UnitQuaternion<double>::normalized(raw) : rotkit::UnitQuaternion<double>::from_quaternion(raw);
+  } catch (const rotkit::invalid_quaternion&) {
+    return raw.norm() == 0 ? Status::zero_quaternion : Status::non_unit_quaternion;
+  }
+  return Status::ok;
+}
+
+void write_quat(double* p, QuatOrder order, const rotkit::UnitQuaternion<double>& q) {
+  const Eigen::Vector4d c = order == QuatOrder::wxyz ? q.coeffs_wxyz() : q.coeffs_xyzw();
+  for (int k = 0; k < 4; ++k) p[k] = c[k];
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_rotkit, m) {
+  m.doc() = "rotkit's compiled kernels for numpy arrays (use the rotkit package, not this module)";
+
+  // ---- exceptions: rotkit's hierarchy (errors.hpp), rooted in ValueError as scipy's are ----
+  static py::exception<rotkit::invalid_input> invalid_input(m, "InvalidInput", PyExc_ValueError);
+  static py::exception<rotkit::not_a_rotation> not_a_rotation(m, "NotARotation", invalid_input.ptr());
+  static py::exception<rotkit::invalid_quaternion> invalid_quaternion(m, "InvalidQuaternion", invalid_input.ptr());
+  static py::exception<rotkit::invalid_euler_sequence> invalid_sequence(m, "InvalidEulerSequence", invalid_input.ptr());
+  static py::exception<rotkit::non_finite_input> non_finite(m, "NonFiniteInput", invalid_input.ptr());
+  static py::exception<rotkit::singular_configuration> singular(m, "SingularConfiguration", PyExc_ValueError);
+  // Python shows the message without the "rotkit::function: " prefix only where the library
+  // offers it (message()); what() keeps the function name, which helps in a traceback.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const rotkit::not_a_rotation& e) {
+      PyErr_SetString(not_a_rotation.ptr(), e.what());
+    } catch (const rotkit::invalid_quaternion& e) {
+      PyErr_SetString(invalid_quaternion.ptr(), e.what());
+    } catch (const rotkit::invalid_euler_sequence& e) {
+      PyErr_SetString(invalid_sequence.ptr(), e.what());
+    } catch (const rotkit::non_finite_input& e) {
+      PyErr_SetString(non_finite.ptr(), e.what());
+    } catch (const rotkit::invalid_input& e) {
+      PyErr_SetString(invalid_input.ptr(), e.what());
+    } catch (const rotkit::singular_configuration& e) {
+      PyErr_SetString(singular.ptr(), e.what());
+    }
+  });
+
+  m.def("simd_level", [] { return std::string(rotkit::batch::simd_level()); },
+        "The instruction set the batch engine runs on (avx512, avx2, sse2 or scalar).");
+  m.def("hardware_threads", [] { return std::thread::hardware_concurrency(); });
+
+  m.def(
+      "check_sequence",
+      [](const std::string& seq) {
+        const rotkit::EulerSequence s(seq);
+        return py::make_tuple(s.to_string(), s.is_intrinsic(), s.is_proper_euler());
+      },
+      "Parses an Euler sequence (rotkit's rules, CONVENTIONS §2); raises InvalidEulerSequence with the "
+      "library's message.");
+
+  m.def(
+      "element_message",
+      [](const std::string& representation, const Arr& values, bool normalize) {
+        const rotkit::Representation in = rotkit::Representation::from_name(representation);
+        rotkit::ConversionOptions o;
+        o.normalize = normalize;
+        rotkit::ConvertedRotation<double> rot;
+        rotkit::ConversionReport<double> rep;
+        rotkit::ConversionDiagnostic<double> diag;
+        const std::vector<double> v(values.data(), values.data() + values.size());
+        const Status s = rotkit::try_read_rotation(in, v.data(), v.size(), o, rot, rep, &diag);
+        rotkit::ConversionOptionNames names;
+        names.project = "rotkit.native.nearest_rotation";
+        names.normalize = "normalize=True";
+        names.from = "from";
+        return py::make_tuple(static_cast<int>(s), std::string(rotkit::to_string(s)),
+                              s == Status::ok ? std::string() : rotkit::conversion_message(in, diag, names));
+      },
+      "The conversion engine's status and message for one element given as `representation` "
+      "(\"quat-xyzw\", \"matrix\", \"rotvec\", \"euler-ZYX\", ...).");
+
+  // ---- the batch engine -------------------------------------------------------------------
+  m.def(
+      "quat_to_matrix",
+      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(q, 4, 9, "q", threads, normalize, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::quat_to_matrix(a, ord, b, n, o);
+                     });
+      },
+      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "matrix_to_quat",
+      [](const Arr& R, const std::string& order, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(R, 9, 4, "R", threads, false, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::matrix_to_quat(a, b, ord, n, o);
+                     });
+      },
+      py::arg("R"), py::arg("order"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "euler_to_matrix",
+      [](const std::string& seq, const Arr& angles, unsigned threads, bool want_status) {
+        const rotkit::EulerSequence s(seq);
+        return unary(angles, 3, 9, "angles", threads, false, want_status, false,
+                     [s](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::euler_to_matrix(s, a, b, n, o);
+                     });
+      },
+      py::arg("seq"), py::arg("angles"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "euler_to_quat",
+      [](const std::string& seq, const Arr& angles, const std::string& order, unsigned threads, bool want_status) {
+        const rotkit::EulerSequence s(seq);
+        const QuatOrder ord = parse_order(order);
+        return unary(angles, 3, 4, "angles", threads, false, want_status, false,
+                     [s, ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::euler_to_quat(s, a, b, ord, n, o);
+                     });
+      },
+      py::arg("seq"), py::arg("angles"), py::arg("order"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "matrix_to_euler",
+      [](const Arr& R, const std::string& seq, const std::string& policy, unsigned threads, bool want_status,
+         bool want_lock) {
+        const rotkit::EulerSequence s(seq);
+        const auto pol = parse_policy(policy);
+        return unary(R, 9, 3, "R", threads, false, want_status, want_lock,
+                     [s, pol](const double* a, double* b, std::size_t n, Options o) {
+                       o.policy = pol;
+                       return rotkit::batch::matrix_to_euler(a, s, b, n, o);
+                     });
+      },
+      py::arg("R"), py::arg("seq"), py::arg("policy"), py::arg("threads"), py::arg("want_status"),
+      py::arg("want_lock"));
+  m.def(
+      "quat_to_euler",
+      [](const Arr& q, const std::string& order, const std::string& seq, const std::string& policy, bool normalize,
+         unsigned threads, bool want_status, bool want_lock) {
+        const rotkit::EulerSequence s(seq);
+        const QuatOrder ord = parse_order(order);
+        const auto pol = parse_policy(policy);
+        return unary(q, 4, 3, "q", threads, normalize, want_status, want_lock,
+                     [s, ord, pol](const double* a, double* b, std::size_t n, Options o) {
+                       o.policy = pol;
+                       return rotkit::batch::quat_to_euler(a, ord, s, b, n, o);
+                     });
+      },
+      py::arg("q"), py::arg("order"), py::arg("seq"), py::arg("policy"), py::arg("normalize"), py::arg("threads"),
+      py::arg("want_status"), py::arg("want_lock"));
+  m.def(
+      "rotvec_to_quat",
+      [](const Arr& r, const std::string& order, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(r, 3, 4, "r", threads, false, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::rotvec_to_quat(a, b, ord, n, o);
+                     });
+      },
+      py::arg("r"), py::arg("order"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "quat_to_rotvec",
+      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(q, 4, 3, "q", threads, normalize, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::quat_to_rotvec(a, ord, b, n, o);
+                     });
+      },
+      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "rotvec_to_matrix",
+      [](const Arr& r, unsigned threads, bool want_status) {
+        return unary(r, 3, 9, "r", threads, false, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::rotvec_to_matrix(a, b, n, o);
+                     });
+      },
+      py::arg("r"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "matrix_to_rotvec",
+      [](const Arr& R, unsigned threads, bool want_status) {
+        return unary(R, 9, 3, "R", threads, false, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::matrix_to_rotvec(a, b, n, o);
+                     });
+      },
+      py::arg("R"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "multiply",
+      [](const Arr& a, const Arr& b, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        const std::size_t n = count(a, 4, "a");
+        if (count(b, 4, "b") != n)
+          throw rotkit::invalid_input("multiply needs as many quaternions in b as in a, got " +
+                                      std::to_string(count(b, 4, "b")) + " and " + std::to_string(n));
+        auto out = empty_out(n, 4);
+        Call c(n, threads, normalize, want_status, false);
+        const double *pa = a.data(), *pb = b.data();
+        double* po = out.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = rotkit::batch::multiply(pa, pb, ord, po, n, c.o);
+        }
+        return c.result(out, r);
+      },
+      py::arg("a"), py::arg("b"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "rotate",
+      [](const Arr& q, const std::string& order, const Arr& v, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        const std::size_t n = count(q, 4, "q");
+        if (count(v, 3, "v") != n)
+          throw rotkit::invalid_input("rotate needs as many vectors as quaternions, got " +
+                                      std::to_string(count(v, 3, "v")) + " and " + std::to_string(n));
+        auto out = empty_out(n, 3);
+        Call c(n, threads, normalize, want_status, false);
+        const double *pq = q.data(), *pv = v.data();
+        double* po = out.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = rotkit::batch::rotate(pq, ord, pv, po, n, c.o);
+        }
+        return c.result(out, r);
+      },
+      py::arg("q"), py::arg("order"), py::arg("v"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "slerp",
+      [](const Arr& q0, const Arr& q1, const std::string& order, double t, bool normalize, unsigned threads,
+         bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        const std::size_t n = count(q0, 4, "q0");
+        if (count(q1, 4, "q1") != n)
+          throw rotkit::invalid_input("slerp needs as many quaternions in q1 as in q0, got " +
+                                      std::to_string(count(q1, 4, "q1")) + " and " + std::to_string(n));
+        auto out = empty_out(n, 4);
+        Call c(n, threads, normalize, want_status, false);
+        const double *pa = q0.data(), *pb = q1.data();
+        double* po = out.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = rotkit::batch::slerp(pa, pb, ord, t, po, n, c.o);
+        }
+        return c.result(out, r);
+      },
+      py::arg("q0"), py::arg("q1"), py::arg("order"), py::arg("t"), py::arg("normalize"), py::arg("threads"),
+      py::arg("want_status"));
+
+  // ---- loops over the scalar API (operations the batch engine does not have) ---------------
+  m.def(
+      "normalize_quat",
+      [](const Arr& q, bool want_status) {
+        // The order does not matter for the norm; xyzw is read and written alike.
+        return unary(q, 4, 4, "q", 1, true, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return element_loop(n, o, [&](std::size_t i) {
+                         rotkit::UnitQuaternion<double> u;
+                         const Status s = read_quat(a + 4 * i, QuatOrder::xyzw, true, u);
+                         if (s == Status::ok) {
+                           write_quat(b + 4 * i, QuatOrder::xyzw, u);
+                         } else {
+                           fill_nan(b + 4 * i, 4);
+                         }
+                         return s;
+                       });
+                     });
+      },
+      py::arg("q"), py::arg("want_status"),
+      "q / ‖q‖ per element (UnitQuaternion::normalized: scaled, so huge and tiny norms are exact); "
+      "zero and non-finite quaternions are refused.");
+  m.def(
+      "slerp_at",
+      [](const Arr& q0, const Arr& q1, const Arr& t, const std::string& order, bool normalize, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        const std::size_t n = count(q0, 4, "q0");
+        if (count(q1, 4, "q1") != n || count(t, 1, "t") != n)
+          throw rotkit::invalid_input("slerp_at needs as many quaternions in q0 and q1 as times");
+        auto out = empty_out(n, 4);
+        Call c(n, 1, normalize, want_status, false);
+        const double *pa = q0.data(), *pb = q1.data(), *pt = t.data();
+        double* po = out.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = element_loop(n, c.o, [&](std::size_t i) {
+            rotkit::UnitQuaternion<double> a, b;
+            Status s = read_quat(pa + 4 * i, ord, normalize, a);
+            if (s == Status::ok) s = read_quat(pb + 4 * i, ord, normalize, b);
+            if (s == Status::ok && !std::isfinite(pt[i])) s = Status::non_finite;
+            if (s == Status::ok) {
+              try {
+                write_quat(po + 4 * i, ord, rotkit::UnitQuaternion<double>::slerp(a, b, pt[i]));
+              } catch (const rotkit::invalid_input&) {
+                s = Status::overflow;
+              }
+            }
+            if (s != Status::ok) fill_nan(po + 4 * i, 4);
+            return s;
+          });
+        }
+        return c.result(out, r);
+      },
+      py::arg("q0"), py::arg("q1"), py::arg("t"), py::arg("order"), py::arg("normalize"), py::arg("want_status"),
+      "UnitQuaternion::slerp(q0_i, q1_i, t_i) per element (the shorter arc).");
+  m.def(
+      "magnitude",
+      [](const Arr& q, bool normalize, bool want_status) {
+        return unary(q, 4, 1, "q", 1, normalize, want_status, false,
+                     [normalize](const double* a, double* b, std::size_t n, const Options& o) {
+                       return element_loop(n, o, [&](std::size_t i) {
+                         rotkit::UnitQuaternion<double> u;
+                         const Status s = read_quat(a + 4 * i, QuatOrder::xyzw, normalize, u);
+                         b[i] = s == Status::ok ? u.angle() : nan_value;
+                         return s;
+                       });
+                     });
+      },
+      py::arg("q"), py::arg("normalize"), py::arg("want_status"),
+      "The rotation angle 2 atan2(‖v‖, |w|) in [0, π] of each quaternion (UnitQuaternion::angle).");
+  m.def(
+      "nearest_rotation",
+      [](const Arr& M, bool want_status) {
+        return unary(M, 9, 9, "M", 1, false, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return element_loop(n, o, [&](std::size_t i) {
+                         const double* p = a + 9 * i;
+                         double* r = b + 9 * i;
+                         Status s = Status::ok;
+                         if (!finite(p, 9)) {
+                           s = Status::non_finite;
+                         } else {
+                           Eigen::Matrix3d X;
+                           for (int row = 0; row < 3; ++row)
+                             for (int col = 0; col < 3; ++col) X(row, col) = p[3 * row + col];
+                           try {
+                             const auto R = rotkit::RotationMatrix<double>::nearest(X);
+                             for (int row = 0; row < 3; ++row)
+                               for (int col = 0; col < 3; ++col) r[3 * row + col] = R(row, col);
+                           } catch (const rotkit::invalid_input&) {
+                             s = Status::projection_failed;
+                           }
+                         }
+                         if (s != Status::ok) fill_nan(r, 9);
+                         return s;
+                       });
+                     });
+      },
+      py::arg("M"), py::arg("want_status"),
+      "RotationMatrix::nearest (the orthogonal polar factor) of each row-major 3×3 matrix.");
+  m.def(
+      "nearest_rotation_message",
+      [](const Arr& M) {
+        if (M.size() != 9) throw rotkit::invalid_input("nearest_rotation_message takes one 3×3 matrix");
+        Eigen::Matrix3d X;
+        for (int row = 0; row < 3; ++row)
+          for (int col = 0; col < 3; ++col) X(row, col) = M.data()[3 * row + col];
+        (void)rotkit::RotationMatrix<double>::nearest(X);  // throws not_a_rotation with the library's message
+        return std::string();
+      },
+      py::arg("M"));
+
+  // Euler angles with the lock flag and the alternate solution (EulerSolution, euler.hpp).
+  m.def(
+      "euler_solutions",
+      [](const Arr& x, const std::string& input, const std::string& seq, const std::string& policy, bool normalize) {
+        const rotkit::EulerSequence s(seq);
+        const auto pol = parse_policy(policy);
+        const bool matrix = input == "matrix";
+        const QuatOrder ord = matrix ? QuatOrder::xyzw : parse_order(input);
+        const std::size_t n = count(x, matrix ? 9 : 4, "input");
+        auto angles = empty_out(n, 3), alternate = empty_out(n, 3);
+        Call c(n, 1, normalize, true, true);
+        const double* px = x.data();
+        double *pa = angles.mutable_data(), *pb = alternate.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = element_loop(n, c.o, [&](std::size_t i) {
+            Status st = Status::ok;
+            rotkit::EulerSolution<double> sol;
+            c.o.gimbal_lock[i] = 0;
+            if (matrix) {
+              const double* p = px + 9 * i;
+              if (!finite(p, 9)) {
+                st = Status::non_finite;
+              } else {
+                Eigen::Matrix3d M;
+                for (int row = 0; row < 3; ++row)
+                  for (int col = 0; col < 3; ++col) M(row, col) = p[3 * row + col];
+                const auto d = rotkit::RotationMatrix<double>::measure(M);
+                if (!d.is_rotation(rotkit::orthonormality_tolerance<double>())) {
+                  st = d.determinant_sign < 0 ? Status::reflection : Status::not_a_rotation;
+                } else {
+                  sol = rotkit::euler_from_rotation_matrix(rotkit::RotationMatrix<double>(M), s, pol);
+                }
+              }
+            } else {
+              rotkit::UnitQuaternion<double> q;
+              st = read_quat(px + 4 * i, ord, normalize, q);
+              if (st == Status::ok) sol = rotkit::euler_from_quaternion(q, s, pol);
+            }
+            if (st != Status::ok) {
+              fill_nan(pa + 3 * i, 3);
+              fill_nan(pb + 3 * i, 3);
+              return st;
+            }
+            for (int k = 0; k < 3; ++k) {
+              pa[3 * i + k] = sol.angles[k];
+              pb[3 * i + k] = sol.alternate[k];
+            }
+            c.o.gimbal_lock[i] = sol.gimbal_lock ? 1 : 0;
+            return st;
+          });
+        }
+        return py::make_tuple(angles, alternate, c.status, c.lock, r.invalid);
+      },
+      py::arg("x"), py::arg("input"), py::arg("seq"), py::arg("policy"), py::arg("normalize"),
+      "Euler angles (euler_from_quaternion / euler_from_rotation_matrix per element) with the lock "
+      "flag and the alternate solution; input is \"matrix\" or a quaternion order.");
+
+  // Euler rates <-> angular velocity for every sequence, both frames (euler_rates.hpp).
+  m.def(
+      "euler_rates",
+      [](const std::string& seq, const Arr& angles, const Arr& v, const std::string& frame, bool inverse,
+         double tol, bool want_status) {
+        const rotkit::EulerSequence s(seq);
+        const bool body = frame == "body";
+        if (!body && frame != "fixed")
+          throw rotkit::invalid_input("frame must be \"body\" (w_B, the moving frame) or \"fixed\" (w_A), got \"" +
+                                      frame + "\"");
+        const std::size_t n = count(angles, 3, "angles");
+        if (count(v, 3, "v") != n)
+          throw rotkit::invalid_input("euler_rates needs as many vectors as angle triples, got " +
+                                      std::to_string(count(v, 3, "v")) + " and " + std::to_string(n));
+        auto out = empty_out(n, 3);
+        Call c(n, 1, false, want_status, false);
+        const double *pa = angles.data(), *pv = v.data();
+        double* po = out.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = element_loop(n, c.o, [&](std::size_t i) {
+            double* o = po + 3 * i;
+            if (!finite(pa + 3 * i, 3) || !finite(pv + 3 * i, 3)) {
+              fill_nan(o, 3);
+              return Status::non_finite;
+            }
+            const Eigen::Vector3d a(pa[3 * i], pa[3 * i + 1], pa[3 * i + 2]);
+            const Eigen::Vector3d x(pv[3 * i], pv[3 * i + 1], pv[3 * i + 2]);
+            Eigen::Vector3d y;
+            try {
+              if (!inverse) {
+                y = body ? rotkit::angular_velocity_from_euler_rates_body(s, a, x)
+                         : rotkit::angular_velocity_from_euler_rates_fixed(s, a, x);
+              } else {
+                const auto res = body ? rotkit::euler_rates_from_angular_velocity_body_status(s, a, x, tol)
+                                      : rotkit::euler_rates_from_angular_velocity_fixed_status(s, a, x, tol);
+                if (!res.ok) {
+                  fill_nan(o, 3);
+                  return Status::overflow;  // reported as "singular" by the Python layer
+                }
+                y = res.value;
+              }
+            } catch (const rotkit::invalid_input&) {
+              fill_nan(o, 3);
+              return Status::overflow;
+            }
+            for (int k = 0; k < 3; ++k) o[k] = y[k];
+            return Status::ok;
+          });
+        }
+        return c.result(out, r);
+      },
+      py::arg("seq"), py::arg("angles"), py::arg("v"), py::arg("frame"), py::arg("inverse"), py::arg("tol"),
+      py::arg("want_status"));
+  m.def(
+      "euler_rates_message",
+      [](const std::string& seq, const Arr& angles, const Arr& v, const std::string& frame, double tol) {
+        const rotkit::EulerSequence s(seq);
+        const Eigen::Vector3d a(angles.data()[0], angles.data()[1], angles.data()[2]);
+        const Eigen::Vector3d x(v.data()[0], v.data()[1], v.data()[2]);
+        if (frame == "body") {
+          (void)rotkit::euler_rates_from_angular_velocity_body(s, a, x, tol);
+        } else {
+          (void)rotkit::euler_rates_from_angular_velocity_fixed(s, a, x, tol);
+        }
+        return std::string();
+      },
+      "Raises the scalar API's exception for one element (for the message).");
+  m.attr("euler_rate_lock_tolerance") = rotkit::euler_rate_lock_tolerance<double>();
+  m.attr("gimbal_lock_tolerance") = rotkit::gimbal_lock_tolerance<double>();
+  m.attr("orthonormality_tolerance") = rotkit::orthonormality_tolerance<double>();
+  m.attr("unit_norm_tolerance") = rotkit::unit_norm_tolerance<double>();
+}
