@@ -29,11 +29,13 @@ if(ROTKIT_PYBIND11_INCLUDES)
   target_include_directories(_rotkit SYSTEM PRIVATE ${ROTKIT_PYBIND11_INCLUDES})
 endif()
 
-# The pure-Python files next to the compiled module (copied at every build).
+# The pure-Python files next to the compiled module (copied whenever _rotkit is built).
 file(GLOB ROTKIT_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/rotkit/*.py)
-add_custom_command(TARGET _rotkit POST_BUILD
+add_custom_target(rotkit_python_files
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ROTKIT_PYTHON_PACKAGE_DIR}
   COMMAND ${CMAKE_COMMAND} -E copy_if_different ${ROTKIT_PYTHON_SOURCES} ${ROTKIT_PYTHON_PACKAGE_DIR}
-  COMMENT "rotkit: assembling the Python package in ${ROTKIT_PYTHON_PACKAGE_DIR}")
+  COMMENT "rotkit: the Python package in ${ROTKIT_PYTHON_PACKAGE_DIR}")
+add_dependencies(_rotkit rotkit_python_files)
 
 if(ROTKIT_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/python)
   # The pytest suite (against scipy 1.10 on the same inputs) and the Dask test, with the

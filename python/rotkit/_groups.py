@@ -55,29 +55,26 @@ def _cyclic_perm(v, axis):
 
 
 def create_group(group, axis="Z"):
-    if not isinstance(group, str) or not group:
-        raise ValueError("`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn'")
-    if not isinstance(axis, str) or axis.lower() not in _AXES or len(axis) != 1:
+    if not isinstance(group, str):
+        raise ValueError("`group` argument must be a string")
+    if not isinstance(axis, str) or len(axis) != 1 or axis.lower() not in _AXES:
         raise ValueError("`axis` must be one of x, y, z, X, Y, Z")
     a = _AXES[axis.lower()]
-    kind, rest = group[0].upper(), group[1:]
+    group = group.upper()
     phi = (1 + 5 ** 0.5) / 2
-    if group.upper() == "I":
+    if group == "I":
         return _closure([_quat([phi, 0, 1], 2 * np.pi / 5), _quat([1, 1, 1], 2 * np.pi / 3)])
-    if group.upper() == "O":
+    if group == "O":
         return _closure([_quat([0, 0, 1], np.pi / 2), _quat([1, 1, 1], 2 * np.pi / 3)])
-    if group.upper() == "T":
+    if group == "T":
         return _closure([_quat([0, 0, 1], np.pi), _quat([1, 1, 1], 2 * np.pi / 3)])
-    if kind in "CD" and group[0] in "CDcd":
-        try:
-            n = int(rest)
-        except ValueError:
-            raise ValueError("`group` must be one of 'I', 'O', 'T', 'Dn', 'Cn'") from None
+    if len(group) >= 2 and group[0] in "CD" and group[1:].isdigit():
+        n = int(group[1:])
         if n < 1:
             raise ValueError("Group order must be positive")
         main = _cyclic_perm((0.0, 0.0, 1.0), a)
         qs = [_canonical(_quat(main, 2 * np.pi * k / n)) for k in range(n)]
-        if kind == "D":
+        if group[0] == "D":
             for k in range(n):
                 t = np.pi * k / n
                 qs.append(_canonical(_quat(_cyclic_perm((np.cos(t), np.sin(t), 0.0), a), np.pi)))

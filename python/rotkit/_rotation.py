@@ -300,9 +300,9 @@ class Rotation:
         return self._from_rows(q, self._single and other._single)
 
     def inv(self):
-        """The inverse rotations (conjugate quaternions)."""
+        """The inverse rotations: (x, y, z, −w), the conjugate's negative, as scipy returns it."""
         q = self._quat.copy()
-        q[:, :3] *= -1
+        q[:, 3] *= -1
         return self._from_rows(q, self._single)
 
     def apply(self, vectors, inverse=False):
@@ -369,7 +369,7 @@ class Rotation:
         if return_indices:
             if self._single:
                 il, ir = il[0], ir[0]
-            return reduced, (il if left._single is False or L > 1 else il), ir
+            return reduced, il, ir
         return reduced
 
 
@@ -415,9 +415,10 @@ class Slerp:
         if t.size and (t.min() < self.times[0] or t.max() > self.times[-1]):
             raise ValueError("Interpolation times must be within the range "
                              f"[{self.times[0]}, {self.times[-1]}], both inclusive.")
-        # The interval of each time (the last key belongs to the last interval).
-        ind = np.searchsorted(self.times, t, side="right") - 1
-        ind = np.clip(ind, 0, len(self.times) - 2)
+        # The interval of each time: a key time ends the interval before it (alpha = 1), as in
+        # scipy, so the sign of the quaternion returned at a key is scipy's too.
+        ind = np.searchsorted(self.times, t) - 1
+        ind[ind < 0] = 0
         alpha = np.ascontiguousarray((t - self.times[ind]) / self.timedelta[ind])
         q = self.rotations._quat
         q0 = np.ascontiguousarray(q[ind])
