@@ -11,6 +11,10 @@ packages=(
   libgtest-dev librapidcheck-dev                   # unit and property tests
   libbenchmark-dev                                 # the speed benchmark (bench/speed, Google Benchmark)
   python3                                          # the CLI tests (standard library only)
+  python3-dev pybind11-dev python3-pybind11        # the Python module (python/, built when found)
+  python3-numpy python3-scipy python3-pytest       # its tests (tests/python: scipy 1.10 is the reference)
+  python3-dask python3-distributed                 # its Dask test and example
+  python3-setuptools python3-venv python3-pip      # `pip install --no-build-isolation .` in a venv
 )
 # --peers: the other libraries the accuracy report compares against (optional: the report
 # builds and runs with any subset of them, and CI runs it on rotkit alone).

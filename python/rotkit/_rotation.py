@@ -339,7 +339,7 @@ class Rotation:
 
     def magnitude(self):
         """The rotation angles in [0, π] (radians): a float for a single rotation, else (N,)."""
-        res = _rotkit.magnitude(self._quat, False, False)
+        res = _rotkit.magnitude(self._quat, _ORDER, False, threads(), False)
         m = check(res, self._quat, "quat-xyzw", "quat").reshape(-1)
         return float(m[0]) if self._single else m
 

@@ -454,19 +454,20 @@ PYBIND11_MODULE(_rotkit, m) {
       "UnitQuaternion::slerp(q0_i, q1_i, t_i) per element (the shorter arc).");
   m.def(
       "magnitude",
-      [](const Arr& q, bool normalize, bool want_status) {
-        return unary(q, 4, 1, "q", 1, normalize, want_status, false,
-                     [normalize](const double* a, double* b, std::size_t n, const Options& o) {
-                       return element_loop(n, o, [&](std::size_t i) {
-                         rotkit::UnitQuaternion<double> u;
-                         const Status s = read_quat(a + 4 * i, QuatOrder::xyzw, normalize, u);
-                         b[i] = s == Status::ok ? u.angle() : nan_value;
-                         return s;
-                       });
+      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(q, 4, 1, "q", threads, normalize, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       // The length of the batch engine's log (SIMD), so every angle is the one
+                       // as_rotvec reports; refused elements are NaN there already.
+                       std::vector<double> r(3 * n);
+                       const Report rep = rotkit::batch::quat_to_rotvec(a, ord, r.data(), n, o);
+                       for (std::size_t i = 0; i < n; ++i) b[i] = rotkit::detail::norm3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
+                       return rep;
                      });
       },
-      py::arg("q"), py::arg("normalize"), py::arg("want_status"),
-      "The rotation angle 2 atan2(‖v‖, |w|) in [0, π] of each quaternion (UnitQuaternion::angle).");
+      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"),
+      "The rotation angle in [0, π] of each quaternion: the length of its rotation vector.");
   m.def(
       "nearest_rotation",
       [](const Arr& M, bool want_status) {
