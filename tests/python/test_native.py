@@ -148,3 +148,15 @@ def test_euler_rates_singular_at_lock():
     res = N.euler_rates_from_angular_velocity("ZYX", a, w, return_status=True)
     assert res.invalid == 1 and res.first_invalid == 0 and np.isnan(res.out[0]).all()
     assert np.isfinite(res.out[1]).all()
+
+
+def test_normalize_is_the_scalar_apis():
+    # The fast path (no scaling in range) and the scaled kernel give UnitQuaternion::normalized's
+    # result; compare against the batch engine's normalize option, which runs the same kernel.
+    q = np.concatenate([random_quats(500, seed=8), [[1e-200, 3e-200, 0, 1e-200], [1e200, 0, -2e200, 1e199],
+                                                   [5e-324, 0, 0, 0]]])
+    u = N.normalize_quat(q)
+    assert u.invalid == 0
+    ref = N.quat_to_matrix(q, order="xyzw", normalize=True).out
+    np.testing.assert_array_equal(N.quat_to_matrix(u.out, order="xyzw").out, ref)
+    np.testing.assert_array_equal(u.out[-1], [1, 0, 0, 0])
