@@ -1,8 +1,8 @@
 """rotkit for Python: 3-D rotations on rotkit's C++ batch engine.
 
-    from rotkit import Rotation, Slerp        # instead of scipy.spatial.transform
+    from rotkit import Rotation, Slerp, RotationSpline   # instead of scipy.spatial.transform
 
-rotkit.Rotation and rotkit.Slerp follow scipy 1.10's API (scalar-last quaternions, from_quat
+rotkit.Rotation, rotkit.Slerp and rotkit.RotationSpline follow scipy 1.10's API (scalar-last quaternions, from_quat
 normalizes, gimbal lock zeroes the third angle with a UserWarning); docs/python.md lists the
 few places where rotkit deliberately differs. rotkit's own functions (every gimbal-lock
 policy with the lock flags and the alternate solution, Euler rates, nearest_rotation, the raw
@@ -14,8 +14,8 @@ NotARotation, InvalidQuaternion, InvalidEulerSequence, NonFiniteInput.
 from . import native
 from ._core import (InvalidEulerSequence, InvalidInput, InvalidQuaternion, NonFiniteInput, NotARotation,
                     SingularConfiguration, get_threads, set_threads)
-from ._rotation import Rotation, Slerp
+from ._rotation import Rotation, RotationSpline, Slerp
 
-__all__ = ["Rotation", "Slerp", "native", "InvalidInput", "NotARotation", "InvalidQuaternion",
+__all__ = ["Rotation", "Slerp", "RotationSpline", "native", "InvalidInput", "NotARotation", "InvalidQuaternion",
            "InvalidEulerSequence", "NonFiniteInput", "SingularConfiguration", "set_threads", "get_threads"]
 __version__ = "0.1.0"

@@ -251,6 +251,27 @@ class Rotation:
             a = np.rad2deg(a)
         return a[0] if self._single else a
 
+    # ---- modified Rodrigues parameters (rodrigues.hpp) ---------------------------------------
+    @classmethod
+    def from_mrp(cls, mrp):
+        """From modified Rodrigues parameters p = n tan(θ/4), (3,) or (N, 3); any finite p (‖p‖ > 1
+        is the shadow set of the same rotation). The quaternion is canonical (w >= 0)."""
+        p = np.asarray(mrp, dtype=np.float64)
+        if p.ndim not in (1, 2) or p.shape[-1] != 3:
+            raise ValueError(f"Expected `mrp` to have shape (3,) or (N, 3), got {p.shape}")
+        rows = _rows(p, 3)
+        res = _rotkit.mrp_to_quat(rows, False)
+        if res[3]:
+            first = res[5]
+            raise _core.NonFiniteInput(f"mrp[{first}]: a component is NaN or Inf; finite values are required")
+        return cls._from_rows(res[0], p.ndim == 1)
+
+    def as_mrp(self):
+        """The modified Rodrigues parameters, ‖p‖ <= 1 (of the canonical quaternion): (3,) or (N, 3)."""
+        res = _rotkit.quat_to_mrp(self._quat, False)
+        p = check(res, self._quat, "quat-xyzw", "quat")
+        return p[0] if self._single else p
+
     # ---- construction of special rotations -------------------------------------------------
     @classmethod
     def identity(cls, num=None):
@@ -261,6 +282,60 @@ class Rotation:
             q = np.zeros((num, 4))
         q[:, 3] = 1
         return cls._from_rows(q, num is None)
+
+    @classmethod
+    def random(cls, num=None, random_state=None):
+        """Uniformly distributed rotations (Haar measure; UniformRotationSampler, random.hpp):
+        single if num is None. `random_state` (None, an int seed, a numpy Generator or
+        RandomState) draws the sampler's 64-bit seed, so the same state gives the same rotations;
+        they are not the numbers scipy draws for that state (docs/python.md)."""
+        rs = random_state
+        if rs is None or isinstance(rs, (int, np.integer)):
+            rs = np.random.RandomState(rs) if rs is not None else np.random.mtrand._rand
+        if isinstance(rs, np.random.Generator):
+            seed = int(rs.integers(0, 2 ** 63, dtype=np.int64))
+        elif isinstance(rs, np.random.RandomState):
+            seed = int(rs.randint(0, 2 ** 63 - 1, dtype=np.int64))
+        else:
+            raise ValueError(f"{random_state!r} cannot be used to seed a numpy.random.RandomState instance")
+        n = 1 if num is None else int(num)
+        if n < 0:
+            raise ValueError("negative dimensions are not allowed")
+        return cls._from_rows(_rotkit.random_quats(n, seed), num is None)
+
+    @classmethod
+    def align_vectors(cls, a, b, weights=None, return_sensitivity=False):
+        """The rotation R (single) that best maps the vectors b onto a: a_i ≈ R b_i, minimizing
+        ½ Σ w_i ‖a_i − R b_i‖² (Wahba's problem; align_vectors in alignment.hpp). Returns
+        (rotation, rssd) or, with return_sensitivity, (rotation, rssd, sensitivity (3, 3)).
+        Observations that do not fix the rotation (fewer than two non-collinear pairs with
+        positive weight) raise InvalidInput, where scipy 1.10 warns and returns one of the
+        many solutions."""
+        a = np.asarray(a, dtype=np.float64)
+        b = np.asarray(b, dtype=np.float64)
+        if a.ndim != 2 or a.shape[-1] != 3:
+            raise ValueError(f"Expected input `a` to have shape (N, 3), got {a.shape}")
+        if b.ndim != 2 or b.shape[-1] != 3:
+            raise ValueError(f"Expected input `b` to have shape (N, 3), got {b.shape}")
+        if a.shape != b.shape:
+            raise ValueError("Expected inputs `a` and `b` to have same shapes, got "
+                             f"{a.shape} and {b.shape} respectively.")
+        if weights is None:
+            w = np.ones(a.shape[0])
+        else:
+            w = np.asarray(weights, dtype=np.float64)
+            if w.ndim != 1:
+                raise ValueError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
+            if w.shape[0] != a.shape[0]:
+                raise ValueError("Expected `weights` to have number of values equal to number of input vectors, "
+                                 f"got {w.shape[0]} values and {a.shape[0]} vectors.")
+            if np.any(w < 0):
+                raise ValueError("`weights` may not contain negative values")
+        q, rssd, sensitivity = _rotkit.align_vectors(_rows(a, 3), _rows(b, 3), np.ascontiguousarray(w))
+        rot = cls._from_rows(q, True)
+        if return_sensitivity:
+            return rot, np.float64(rssd), sensitivity
+        return rot, np.float64(rssd)
 
     @classmethod
     def concatenate(cls, rotations):
@@ -342,6 +417,27 @@ class Rotation:
         res = _rotkit.magnitude(self._quat, _ORDER, False, threads(), False)
         m = check(res, self._quat, "quat-xyzw", "quat").reshape(-1)
         return float(m[0]) if self._single else m
+
+    def mean(self, weights=None):
+        """The weighted chordal L2 mean (a single rotation): the top eigenvector of
+        Σ w_i q_i q_iᵀ (chordal_mean, mean.hpp; scipy's definition). weights: (N,), >= 0, not
+        all zero. rotkit.native.mean also reports whether the mean is unique."""
+        if self._single:
+            raise TypeError("Single rotation has no len().")
+        n = self._quat.shape[0]
+        if weights is None:
+            w = np.ones(n)
+        else:
+            w = np.asarray(weights, dtype=np.float64)
+            if w.ndim != 1:
+                raise ValueError(f"Expected `weights` to be 1 dimensional, got shape {w.shape}.")
+            if w.shape[0] != n:
+                raise ValueError("Expected `weights` to have number of values equal to number of rotations, "
+                                 f"got {w.shape[0]} values and {n} rotations.")
+            if np.any(w < 0):
+                raise ValueError("`weights` must be non-negative.")
+        q, _, _ = _rotkit.chordal_mean(self._quat, np.ascontiguousarray(w))
+        return self._from_rows(q, True)
 
     def reduce(self, left=None, right=None, return_indices=False):
         """q = l * p * r with l from `left` and r from `right` (rotation groups) chosen so that
@@ -426,3 +522,51 @@ class Slerp:
         res = _rotkit.slerp_at(q0, q1, alpha, _ORDER, False, False)
         out = check(res, q0, "quat-xyzw", "quat")
         return Rotation._from_rows(out, single)
+
+
+class RotationSpline:
+    """A C2 spline of rotations through keys at increasing times, with continuous angular
+    velocity and acceleration (scipy's RotationSpline; RotationSpline in spline.hpp, whose key
+    rates are solved to rounding, where scipy 1.10 stops at 1e-9)."""
+
+    def __init__(self, times, rotations):
+        if not isinstance(rotations, Rotation):
+            raise TypeError("`rotations` must be a `Rotation` instance.")
+        if rotations.single:
+            raise ValueError("`rotations` must be a sequence of rotations.")
+        if len(rotations) == 1:
+            raise ValueError("`rotations` must contain at least 2 rotations.")
+        times = np.asarray(times, dtype=np.float64)
+        if times.ndim != 1:
+            raise ValueError(f"`times` must be 1-dimensional, got {times.ndim} dimensions.")
+        if times.shape[0] != len(rotations):
+            raise ValueError("Expected number of rotations to be equal to number of timestamps given, got "
+                             f"{len(rotations)} rotations and {times.shape[0]} timestamps.")
+        if not np.all(np.isfinite(times)):
+            raise _core.NonFiniteInput("RotationSpline: a key time is NaN or Inf; finite times are required")
+        if np.any(np.diff(times) <= 0):
+            raise ValueError("Values in `times` must be in a strictly increasing order.")
+        self.times = times
+        self.rotations = rotations
+        self._spline = _rotkit.Spline(np.ascontiguousarray(times), rotations._quat)
+
+    def __getstate__(self):
+        return self.times, self.rotations
+
+    def __setstate__(self, state):
+        self.__init__(*state)
+
+    def __call__(self, times, order=0):
+        """order 0: the rotations at `times`; 1: the angular rates (rad/s), 2: the angular
+        accelerations (rad/s²), (3,) for a scalar time, else (N, 3). Outside the key times the
+        end segments are extrapolated, as in scipy."""
+        if order not in (0, 1, 2):
+            raise ValueError("`order` must be 0, 1 or 2.")
+        t = np.asarray(times, dtype=np.float64)
+        if t.ndim > 1:
+            raise ValueError("`times` must be at most 1-dimensional.")
+        single = t.ndim == 0
+        out = self._spline.evaluate(np.ascontiguousarray(t.reshape(-1)), order)
+        if order == 0:
+            return Rotation._from_rows(out, single)
+        return out[0] if single else out

@@ -158,6 +158,72 @@ void write_quat(double* p, QuatOrder order, const rotkit::UnitQuaternion<double>
   for (int k = 0; k < 4; ++k) p[k] = c[k];
 }
 
+
+/// (n, 4) xyzw quaternions as the library's type: each checked as the batch engine checks it.
+/// @throws invalid_quaternion / non_finite_input naming the element.
+std::vector<rotkit::UnitQuaternion<double>> quats_of(const Arr& q, const char* what) {
+  const std::size_t n = count(q, 4, what);
+  std::vector<rotkit::UnitQuaternion<double>> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Status s = read_quat(q.data() + 4 * i, QuatOrder::xyzw, false, out[i]);
+    if (s == Status::non_finite)
+      throw rotkit::non_finite_input(std::string(what) + "[" + std::to_string(i) + "] has a NaN or Inf component");
+    if (s != Status::ok)
+      throw rotkit::invalid_quaternion(std::string(what) + "[" + std::to_string(i) + "] is not a unit quaternion (" +
+                                       rotkit::to_string(s) + ")");
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector3d> vectors_of(const Arr& v, const char* what) {
+  const std::size_t n = count(v, 3, what);
+  std::vector<Eigen::Vector3d> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = Eigen::Vector3d(v.data()[3 * i], v.data()[3 * i + 1], v.data()[3 * i + 2]);
+  return out;
+}
+
+std::vector<double> doubles_of(const Arr& a) { return std::vector<double>(a.data(), a.data() + a.size()); }
+
+py::array_t<double> quats_out(const std::vector<rotkit::UnitQuaternion<double>>& q) {
+  auto out = empty_out(q.size(), 4);
+  double* p = out.mutable_data();
+  for (std::size_t i = 0; i < q.size(); ++i) write_quat(p + 4 * i, QuatOrder::xyzw, q[i]);
+  return out;
+}
+
+py::array_t<double> vectors_out(const std::vector<Eigen::Vector3d>& v) {
+  auto out = empty_out(v.size(), 3);
+  double* p = out.mutable_data();
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int k = 0; k < 3; ++k) p[3 * i + k] = v[i][k];
+  return out;
+}
+
+/// RotationSpline<double> on xyzw arrays, for the Python RotationSpline.
+class Spline {
+ public:
+  Spline(const Arr& times, const Arr& q) : spline_(doubles_of(times), quats_of(q, "rotations")) {}
+  py::array_t<double> evaluate(const Arr& ts, int order) const {
+    const std::vector<double> t = doubles_of(ts);
+    if (order == 0) {
+      std::vector<rotkit::UnitQuaternion<double>> q;
+      {
+        py::gil_scoped_release nogil;
+        q = spline_.rotations(t);
+      }
+      return quats_out(q);
+    }
+    std::vector<Eigen::Vector3d> v;
+    {
+      py::gil_scoped_release nogil;
+      v = order == 1 ? spline_.angular_velocities(t) : spline_.angular_accelerations(t);
+    }
+    return vectors_out(v);
+  }
+
+ private:
+  rotkit::RotationSpline<double> spline_;
+};
 }  // namespace
 
 PYBIND11_MODULE(_rotkit, m) {
@@ -657,6 +723,89 @@ PYBIND11_MODULE(_rotkit, m) {
         return std::string();
       },
       "Raises the scalar API's exception for one element (for the message).");
+  // ---- issue 11's functions: mean, spline, alignment, random rotations, MRP -------------------
+  m.def(
+      "chordal_mean",
+      [](const Arr& q, const Arr& weights) {
+        const auto qs = quats_of(q, "rotations");
+        const std::vector<double> w = doubles_of(weights);
+        rotkit::ChordalMean<double> r;
+        {
+          py::gil_scoped_release nogil;
+          r = rotkit::chordal_mean(qs, w);
+        }
+        return py::make_tuple(quats_out({r.q_mean}), r.unique, r.relative_gap);
+      },
+      py::arg("q"), py::arg("weights"), "chordal_mean (mean.hpp): (q_mean (1, 4) xyzw, unique, relative_gap).");
+  py::class_<Spline>(m, "Spline")
+      .def(py::init<const Arr&, const Arr&>(), py::arg("times"), py::arg("q"))
+      .def("evaluate", &Spline::evaluate, py::arg("ts"), py::arg("order"));
+  m.def(
+      "align_vectors",
+      [](const Arr& a, const Arr& b, const Arr& weights) {
+        const auto av = vectors_of(a, "a"), bv = vectors_of(b, "b");
+        const std::vector<double> w = doubles_of(weights);
+        rotkit::Alignment<double> r;
+        {
+          py::gil_scoped_release nogil;
+          r = rotkit::align_vectors(av, bv, w);
+        }
+        auto S = empty_out(3, 3);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) S.mutable_data()[3 * i + j] = r.sensitivity(i, j);
+        return py::make_tuple(quats_out({rotkit::UnitQuaternion<double>::from_rotation_matrix(r.R_AB)}), r.rssd, S);
+      },
+      py::arg("a"), py::arg("b"), py::arg("weights"),
+      "align_vectors (alignment.hpp): (q_AB (1, 4) xyzw, rssd, sensitivity (3, 3)).");
+  m.def(
+      "random_quats",
+      [](std::size_t n, std::uint64_t seed) {
+        std::vector<rotkit::UnitQuaternion<double>> q;
+        {
+          py::gil_scoped_release nogil;
+          q = rotkit::UniformRotationSampler(seed).quaternions(n);
+        }
+        return quats_out(q);
+      },
+      py::arg("n"), py::arg("seed"),
+      "n Haar-uniform rotations of UniformRotationSampler(seed) (random.hpp), xyzw, canonical.");
+  m.def(
+      "quat_to_mrp",
+      [](const Arr& q, bool want_status) {
+        return unary(q, 4, 3, "q", 1, false, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return element_loop(n, o, [&](std::size_t i) {
+                         rotkit::UnitQuaternion<double> u;
+                         const Status s = read_quat(a + 4 * i, QuatOrder::xyzw, false, u);
+                         if (s != Status::ok) {
+                           fill_nan(b + 3 * i, 3);
+                           return s;
+                         }
+                         const Eigen::Vector3d p = rotkit::mrp_from_quaternion(u);
+                         for (int k = 0; k < 3; ++k) b[3 * i + k] = p[k];
+                         return s;
+                       });
+                     });
+      },
+      py::arg("q"), py::arg("want_status"), "mrp_from_quaternion (rodrigues.hpp) per element: ‖p‖ <= 1.");
+  m.def(
+      "mrp_to_quat",
+      [](const Arr& p, bool want_status) {
+        return unary(p, 3, 4, "p", 1, false, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return element_loop(n, o, [&](std::size_t i) {
+                         if (!finite(a + 3 * i, 3)) {
+                           fill_nan(b + 4 * i, 4);
+                           return Status::non_finite;
+                         }
+                         const Eigen::Vector3d v(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
+                         write_quat(b + 4 * i, QuatOrder::xyzw, rotkit::mrp_to_quaternion(v));
+                         return Status::ok;
+                       });
+                     });
+      },
+      py::arg("p"), py::arg("want_status"), "mrp_to_quaternion (rodrigues.hpp) per element, canonical (w >= 0).");
+
   m.attr("euler_rate_lock_tolerance") = rotkit::euler_rate_lock_tolerance<double>();
   m.attr("gimbal_lock_tolerance") = rotkit::gimbal_lock_tolerance<double>();
   m.attr("orthonormality_tolerance") = rotkit::orthonormality_tolerance<double>();
