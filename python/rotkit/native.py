@@ -231,3 +231,31 @@ def euler_rates_from_angular_velocity(seq, angles, w, frame="body", tol=None, re
                                     tol)
         raise _core.InvalidInput(f"element {first}: refused")  # the call above raises first
     return res[0].reshape(np.shape(angles))
+
+
+# ---- issue 11's estimators with their reports ---------------------------------------------------
+MeanResult = namedtuple("MeanResult", "q_mean unique relative_gap")
+MeanResult.__doc__ = """The chordal L2 mean (4,) in the order asked for, canonical (w >= 0); whether it is
+unique (the top eigenvalue of Σ w_i q_i q_iᵀ is simple beyond sqrt(eps)); the relative gap
+(λ1 − λ2)/λ1."""
+
+
+def mean(q, weights=None, order="wxyz"):
+    """The weighted chordal L2 mean of (n, 4) unit quaternions (chordal_mean, mean.hpp) with its
+    uniqueness report (rotkit.Rotation.mean returns the rotation only, as scipy)."""
+    q = _rows(q, 4)
+    if order == "wxyz":
+        q = np.ascontiguousarray(np.roll(q, -1, axis=1))
+    elif order != "xyzw":
+        raise _core.InvalidInput(f'order must be "wxyz" or "xyzw", got {order!r}')
+    w = np.ones(q.shape[0]) if weights is None else np.ascontiguousarray(weights, dtype=np.float64)
+    m, unique, gap = _rotkit.chordal_mean(q, w)
+    m = m[0]
+    return MeanResult(np.roll(m, 1) if order == "wxyz" else m, bool(unique), float(gap))
+
+
+def random_quaternions(n, seed, order="wxyz"):
+    """n Haar-uniform unit quaternions (canonical, w >= 0) of UniformRotationSampler(seed)
+    (random.hpp): the same numbers on every platform, and as the C++ API gives them."""
+    q = _rotkit.random_quats(int(n), int(seed))
+    return np.ascontiguousarray(np.roll(q, 1, axis=1)) if order == "wxyz" else q

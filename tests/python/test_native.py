@@ -160,3 +160,16 @@ def test_normalize_is_the_scalar_apis():
     ref = N.quat_to_matrix(q, order="xyzw", normalize=True).out
     np.testing.assert_array_equal(N.quat_to_matrix(u.out, order="xyzw").out, ref)
     np.testing.assert_array_equal(u.out[-1], [1, 0, 0, 0])
+
+
+def test_mean_report_and_random_stream():
+    q = N.random_quaternions(50, 7)
+    assert q.shape == (50, 4) and np.all(q[:, 0] >= 0)
+    np.testing.assert_array_equal(N.random_quaternions(50, 7, order="xyzw"), np.roll(q, -1, axis=1))
+    m = N.mean(q)
+    ref = rotkit.Rotation.from_quat(np.roll(q, -1, axis=1)).mean().as_quat()
+    np.testing.assert_array_equal(np.roll(m.q_mean, -1), ref)
+    assert m.unique and 0 < m.relative_gap <= 1
+    # two rotations π apart with equal weights: every unit vector of a plane is a mean
+    two = np.array([[1.0, 0, 0, 0], [0, 1.0, 0, 0]])
+    assert not N.mean(two).unique
