@@ -8,7 +8,9 @@ Each cell is the minimum over --repetitions runs (default 5) of the mean time of
 calls long enough to last about --min-time seconds (at least one call), measured side by
 side in one process, scipy and rotkit alternating. rotkit runs on one thread (the default,
 like scipy); --threads 0 uses every core. Inputs: random quaternions (not normalized), their
-matrices, rotation vectors, ZYX angles, vectors, and a Slerp over 10 keys.
+matrices, rotation vectors, ZYX angles, vectors, MRPs; Slerp and RotationSpline over 10 keys
+evaluated at N times; mean and align_vectors of N rotations / vector pairs (N = 1: of one
+rotation / two pairs); random draws N rotations.
 """
 import argparse
 import gc
@@ -20,6 +22,7 @@ import numpy as np
 import rotkit
 import scipy
 from scipy.spatial.transform import Rotation as SRotation
+from scipy.spatial.transform import RotationSpline as SSpline
 from scipy.spatial.transform import Slerp as SSlerp
 
 
@@ -43,13 +46,18 @@ def inputs(n, seed=0):
     return d
 
 
-def cases(mod, Slerp, d):
+def cases(mod, Slerp, Spline, d):
     """(name, callable) for one module; the objects are built outside the timed calls."""
     R = mod
     r = R.from_quat(d["quat"])
     o = R.from_quat(d["other"])
     keys = R.from_quat(np.random.default_rng(1).normal(size=(10, 4)))
     sl = Slerp(np.arange(10.0), keys)
+    sp = Spline(np.arange(10.0), keys)
+    many = r if not r.single else R.from_quat(np.atleast_2d(d["quat"]))
+    a, b = np.atleast_2d(d["vectors"]), many.apply(np.atleast_2d(d["vectors"]))
+    if a.shape[0] == 1:  # align_vectors needs two pairs
+        a, b = np.vstack([a, [[0.0, 0, 1]]]), np.vstack([b, many.apply([0.0, 0, 1])])
     return [
         ("from_quat", lambda: R.from_quat(d["quat"])),
         ("as_quat", lambda: r.as_quat()),
@@ -67,6 +75,12 @@ def cases(mod, Slerp, d):
         ("inv", lambda: r.inv()),
         ("magnitude", lambda: r.magnitude()),
         ("Slerp __call__", lambda: sl(d["times"])),
+        ("as_mrp", lambda: r.as_mrp()),
+        ("from_mrp", lambda: R.from_mrp(d["rotvec"] / 4)),
+        ("mean", lambda: many.mean()),
+        ("random", lambda: R.random(None if r.single else len(r), 1)),
+        ("align_vectors", lambda: R.align_vectors(a, b)),
+        ("RotationSpline __call__", lambda: sp(d["times"])),
     ]
 
 
@@ -120,7 +134,8 @@ def main():
     print("|---|---:|---:|---:|---:|")
     for n in sizes:
         d = inputs(n)
-        ours, theirs = cases(rotkit.Rotation, rotkit.Slerp, d), cases(SRotation, SSlerp, d)
+        ours = cases(rotkit.Rotation, rotkit.Slerp, rotkit.RotationSpline, d)
+        theirs = cases(SRotation, SSlerp, SSpline, d)
         for (name, fo), (_, ft) in zip(ours, theirs):
             if only and name not in only:
                 continue
