@@ -74,7 +74,7 @@ class Rotation:
         rows = quat.reshape(-1, 4)
         if normalize:
             res = _rotkit.normalize_quat(rows, False)
-            self._quat = check(res, rows, "quat-xyzw", "quat", normalize=True).reshape(-1, 4)
+            self._quat = check(res, rows, "quat-xyzw", "quat", normalize=True)
         else:
             self._quat = np.array(rows, order="C", copy=True) if copy else np.ascontiguousarray(rows)
 
@@ -389,7 +389,11 @@ class Rotation:
             raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
         single_vector = v.ndim == 1
         v = _rows(v, 3)
-        q = self.inv()._quat if inverse else self._quat
+        if inverse:
+            q = self._quat.copy()
+            q[:, 3] *= -1
+        else:
+            q = self._quat
         n, p = q.shape[0], v.shape[0]
         if n == 1 and p != 1:
             # One rotation for many vectors: one matrix, then a matrix product (BLAS).
@@ -476,8 +480,10 @@ class Slerp:
     def __init__(self, times, rotations):
         if not isinstance(rotations, Rotation):
             raise TypeError("`rotations` must be a `Rotation` instance.")
-        if rotations.single or len(rotations) == 1:
-            raise ValueError("`rotations` must be a sequence of at least 2 rotations.")
+        if rotations.single:
+            raise ValueError("`rotations` must be a sequence of rotations.")
+        if len(rotations) == 1:
+            raise ValueError("`rotations` must contain at least 2 rotations.")
         times = np.asarray(times, dtype=np.float64)
         if times.ndim != 1:
             raise ValueError(f"Expected times to be specified in a 1 dimensional array, got {times.ndim} dimensions.")
@@ -491,6 +497,17 @@ class Slerp:
         if np.any(self.timedelta <= 0):
             raise ValueError("Times must be in strictly increasing order.")
         self.rotations = rotations
+        self._prepare()
+
+    def _prepare(self):
+        # The rotation vector from each key to the next, log(q_i⁻¹ q_{i+1}), |r| <= π (the
+        # shorter arc), once; each call is then exp(α r) composed onto q_i, as scipy computes it.
+        q = self.rotations._quat
+        q0_inv = q[:-1].copy()
+        q0_inv[:, 3] *= -1
+        d = check(_rotkit.multiply(q0_inv, np.ascontiguousarray(q[1:]), _ORDER, False, threads(), False), q,
+                  "quat-xyzw", "quat")
+        self._rotvecs = check(_rotkit.quat_to_rotvec(d, _ORDER, False, threads(), False), d, "quat-xyzw", "quat")
 
     def __getstate__(self):
         return self.times, self.rotations
@@ -498,6 +515,7 @@ class Slerp:
     def __setstate__(self, state):
         self.times, self.rotations = state
         self.timedelta = np.diff(self.times)
+        self._prepare()
 
     def __call__(self, times):
         """The interpolated rotations at `times` (a float: a single rotation; (N,): N)."""
@@ -515,12 +533,11 @@ class Slerp:
         # scipy, so the sign of the quaternion returned at a key is scipy's too.
         ind = np.searchsorted(self.times, t) - 1
         ind[ind < 0] = 0
-        alpha = np.ascontiguousarray((t - self.times[ind]) / self.timedelta[ind])
-        q = self.rotations._quat
-        q0 = np.ascontiguousarray(q[ind])
-        q1 = np.ascontiguousarray(q[ind + 1])
-        res = _rotkit.slerp_at(q0, q1, alpha, _ORDER, False, False)
-        out = check(res, q0, "quat-xyzw", "quat")
+        alpha = (t - self.times[ind]) / self.timedelta[ind]
+        r = self._rotvecs[ind] * alpha[:, None]
+        e = check(_rotkit.rotvec_to_quat(r, _ORDER, threads(), False), r, "rotvec", "rotvec")
+        q0 = self.rotations._quat[ind]
+        out = check(_rotkit.multiply(q0, e, _ORDER, False, threads(), False), q0, "quat-xyzw", "quat")
         return Rotation._from_rows(out, single)
 
 

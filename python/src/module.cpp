@@ -153,6 +153,18 @@ Status read_quat(const double* p, QuatOrder order, bool normalize, rotkit::UnitQ
   return Status::ok;
 }
 
+/// read_quat(xyzw, normalize = false) without its objects and exceptions on the valid path:
+/// finite and |‖q‖ − 1| <= unit_norm_tolerance (the checked constructor's test) -> the
+/// quaternion as given; anything else goes through read_quat for its status.
+Status read_unit_xyzw(const double* p, rotkit::UnitQuaternion<double>& q) {
+  const double s2 = (p[3] * p[3] + p[0] * p[0]) + (p[1] * p[1] + p[2] * p[2]);
+  if (std::isfinite(s2) && std::fabs(std::sqrt(s2) - 1) <= rotkit::unit_norm_tolerance<double>()) {
+    q = rotkit::UnitQuaternion<double>::make_unchecked(rotkit::Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]));
+    return Status::ok;
+  }
+  return read_quat(p, QuatOrder::xyzw, false, q);
+}
+
 void write_quat(double* p, QuatOrder order, const rotkit::UnitQuaternion<double>& q) {
   const Eigen::Vector4d c = order == QuatOrder::wxyz ? q.coeffs_wxyz() : q.coeffs_xyzw();
   for (int k = 0; k < 4; ++k) p[k] = c[k];
@@ -165,7 +177,7 @@ std::vector<rotkit::UnitQuaternion<double>> quats_of(const Arr& q, const char* w
   const std::size_t n = count(q, 4, what);
   std::vector<rotkit::UnitQuaternion<double>> out(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const Status s = read_quat(q.data() + 4 * i, QuatOrder::xyzw, false, out[i]);
+    const Status s = read_unit_xyzw(q.data() + 4 * i, out[i]);
     if (s == Status::non_finite)
       throw rotkit::non_finite_input(std::string(what) + "[" + std::to_string(i) + "] has a NaN or Inf component");
     if (s != Status::ok)
@@ -776,7 +788,7 @@ PYBIND11_MODULE(_rotkit, m) {
                      [](const double* a, double* b, std::size_t n, const Options& o) {
                        return element_loop(n, o, [&](std::size_t i) {
                          rotkit::UnitQuaternion<double> u;
-                         const Status s = read_quat(a + 4 * i, QuatOrder::xyzw, false, u);
+                         const Status s = read_unit_xyzw(a + 4 * i, u);
                          if (s != Status::ok) {
                            fill_nan(b + 3 * i, 3);
                            return s;
