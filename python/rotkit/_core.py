@@ -16,11 +16,9 @@ InvalidEulerSequence = _rotkit.InvalidEulerSequence
 NonFiniteInput = _rotkit.NonFiniteInput
 SingularConfiguration = _rotkit.SingularConfiguration
 
-# Status codes (rotkit::ConversionStatus, conversion.hpp) the batch engine reports per element.
-STATUS_NAMES = {
-    0: "ok", 4: "non_finite", 5: "not_a_rotation", 6: "reflection", 7: "projection_failed",
-    8: "zero_quaternion", 9: "non_unit_quaternion", 12: "norm_overflow", 13: "overflow",
-}
+# Status codes (rotkit::ConversionStatus, conversion.hpp) the batch engine reports per element:
+# code -> name ("ok", "non_finite", "not_a_rotation", ...), as the library names them.
+STATUS_NAMES = dict(_rotkit.status_names)
 
 _EXCEPTION_OF_STATUS = {
     4: NonFiniteInput, 5: NotARotation, 6: NotARotation, 7: NotARotation,

@@ -219,7 +219,7 @@ def euler_rates_from_angular_velocity(seq, angles, w, frame="body", tol=None, re
     """Θ̇ = E(Θ)⁻¹ w (rad/s). Within `tol` (default RATE_LOCK_TOLERANCE = sqrt(eps) rad) of
     gimbal lock the map is singular: raises SingularConfiguration with the library's message
     (distance to the lock, tolerance, alternatives), or with return_status a BatchResult whose
-    refused elements are NaN with status 13."""
+    refused elements are NaN with status 14 ("singular"; 13 "overflow" where the rates overflow)."""
     tol = RATE_LOCK_TOLERANCE if tol is None else float(tol)
     a, v = _rows(angles, 3), _rows(w, 3)
     res = _rotkit.euler_rates(seq, a, v, _frame(frame), True, tol, True)

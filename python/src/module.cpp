@@ -705,7 +705,7 @@ PYBIND11_MODULE(_rotkit, m) {
                                       : rotkit::euler_rates_from_angular_velocity_fixed_status(s, a, x, tol);
                 if (!res.ok) {
                   fill_nan(o, 3);
-                  return Status::overflow;  // reported as "singular" by the Python layer
+                  return Status::singular;
                 }
                 y = res.value;
               }
@@ -818,6 +818,16 @@ PYBIND11_MODULE(_rotkit, m) {
       },
       py::arg("p"), py::arg("want_status"), "mrp_to_quaternion (rodrigues.hpp) per element, canonical (w >= 0).");
 
+  {
+    // The status codes and their names, from the library (conversion.hpp), not copied.
+    py::dict names;
+    for (int code = 0; code < 256; ++code) {
+      const std::string name = rotkit::to_string(static_cast<Status>(code));
+      if (name == "unknown") break;
+      names[py::int_(code)] = name;
+    }
+    m.attr("status_names") = names;
+  }
   m.attr("euler_rate_lock_tolerance") = rotkit::euler_rate_lock_tolerance<double>();
   m.attr("gimbal_lock_tolerance") = rotkit::gimbal_lock_tolerance<double>();
   m.attr("orthonormality_tolerance") = rotkit::orthonormality_tolerance<double>();

@@ -147,6 +147,7 @@ def test_euler_rates_singular_at_lock():
         N.euler_rates_from_angular_velocity("ZYX", a, w)
     res = N.euler_rates_from_angular_velocity("ZYX", a, w, return_status=True)
     assert res.invalid == 1 and res.first_invalid == 0 and np.isnan(res.out[0]).all()
+    assert N.STATUS_NAMES[res.status[0]] == "singular" and res.status[1] == 0
     assert np.isfinite(res.out[1]).all()
 
 
