@@ -531,13 +531,8 @@ class Slerp:
                              f"[{self.times[0]}, {self.times[-1]}], both inclusive.")
         # The interval of each time: a key time ends the interval before it (alpha = 1), as in
         # scipy, so the sign of the quaternion returned at a key is scipy's too.
-        ind = np.searchsorted(self.times, t) - 1
-        ind[ind < 0] = 0
-        alpha = (t - self.times[ind]) / self.timedelta[ind]
-        r = self._rotvecs[ind] * alpha[:, None]
-        e = check(_rotkit.rotvec_to_quat(r, _ORDER, threads(), False), r, "rotvec", "rotvec")
-        q0 = self.rotations._quat[ind]
-        out = check(_rotkit.multiply(q0, e, _ORDER, False, threads(), False), q0, "quat-xyzw", "quat")
+        res = _rotkit.slerp_keys(self.times, self.rotations._quat, self._rotvecs, np.ascontiguousarray(t), threads())
+        out = check(res, self.rotations._quat, "quat-xyzw", "quat")
         return Rotation._from_rows(out, single)
 
 

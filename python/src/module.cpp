@@ -23,6 +23,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -549,6 +550,43 @@ PYBIND11_MODULE(_rotkit, m) {
       },
       py::arg("q0"), py::arg("q1"), py::arg("t"), py::arg("order"), py::arg("normalize"), py::arg("want_status"),
       "UnitQuaternion::slerp(q0_i, q1_i, t_i) per element (the shorter arc).");
+  m.def(
+      "slerp_keys",
+      [](const Arr& key_times, const Arr& key_q, const Arr& key_r, const Arr& t, unsigned threads) {
+        // scipy's Slerp: key k with times[k] < t <= times[k+1] (the first key for t = times[0]),
+        // α = (t − times[k]) / (times[k+1] − times[k]), q = q_k ⊗ exp(α r_k) with r_k =
+        // log(q_k⁻¹ q_{k+1}) precomputed. The gather and scaling in one pass here, exp and the
+        // product on the batch engine.
+        const std::size_t m = count(key_times, 1, "key_times");
+        if (m < 2 || count(key_q, 4, "key_q") != m || count(key_r, 3, "key_r") != m - 1)
+          throw rotkit::invalid_input("slerp_keys needs m >= 2 key times, m quaternions and m - 1 rotation vectors");
+        const std::size_t n = count(t, 1, "t");
+        auto out = empty_out(n, 4);
+        const double *pt = t.data(), *kt = key_times.data(), *kq = key_q.data(), *kr = key_r.data();
+        double* po = out.mutable_data();
+        Options o;
+        o.threads = threads;
+        Report r1, r2;
+        {
+          py::gil_scoped_release nogil;
+          std::vector<double> r(3 * n), q0(4 * n), e(4 * n);
+          for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t idx = static_cast<std::size_t>(std::lower_bound(kt, kt + m, pt[i]) - kt);
+            std::size_t k = idx == 0 ? 0 : idx - 1;
+            if (k > m - 2) k = m - 2;
+            const double alpha = (pt[i] - kt[k]) / (kt[k + 1] - kt[k]);
+            for (int c = 0; c < 3; ++c) r[3 * i + c] = kr[3 * k + c] * alpha;
+            for (int c = 0; c < 4; ++c) q0[4 * i + c] = kq[4 * k + c];
+          }
+          r1 = rotkit::batch::rotvec_to_quat(r.data(), e.data(), QuatOrder::xyzw, n, o);
+          r2 = rotkit::batch::multiply(q0.data(), e.data(), QuatOrder::xyzw, po, n, o);
+        }
+        const Report& r = r1.invalid ? r1 : r2;
+        const long long first = r.first_invalid == SIZE_MAX ? -1LL : static_cast<long long>(r.first_invalid);
+        return py::make_tuple(out, py::none(), py::none(), r.invalid, 0, first);
+      },
+      py::arg("key_times"), py::arg("key_q"), py::arg("key_r"), py::arg("t"), py::arg("threads"),
+      "Slerp between keys at many times (see the comment); t within [times[0], times[m-1]].");
   m.def(
       "magnitude",
       [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
