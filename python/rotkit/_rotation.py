@@ -19,6 +19,9 @@ from . import _core, _rotkit
 from ._core import as_float_array, check, threads
 
 _ORDER = "xyzw"
+# (x, y, z, w) -> (x, y, z, −w): the inverse rotation as scipy writes it; one broadcast
+# product (an in-place `q[:, 3] *= -1` on the strided column costs ~10x more for one element).
+_NEGATE_W = np.array([1.0, 1.0, 1.0, -1.0])
 _LOCK_WARNING = ("Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely "
                  "determine all angles.")
 
@@ -376,9 +379,7 @@ class Rotation:
 
     def inv(self):
         """The inverse rotations: (x, y, z, −w), the conjugate's negative, as scipy returns it."""
-        q = self._quat.copy()
-        q[:, 3] *= -1
-        return self._from_rows(q, self._single)
+        return self._from_rows(self._quat * _NEGATE_W, self._single)
 
     def apply(self, vectors, inverse=False):
         """Rotates vectors, (3,) or (P, 3): v' = R v (R⁻¹ v if `inverse`). A single rotation
@@ -389,11 +390,7 @@ class Rotation:
             raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
         single_vector = v.ndim == 1
         v = _rows(v, 3)
-        if inverse:
-            q = self._quat.copy()
-            q[:, 3] *= -1
-        else:
-            q = self._quat
+        q = self._quat * _NEGATE_W if inverse else self._quat
         n, p = q.shape[0], v.shape[0]
         if n == 1 and p != 1:
             # One rotation for many vectors: one matrix, then a matrix product (BLAS).
@@ -503,8 +500,7 @@ class Slerp:
         # The rotation vector from each key to the next, log(q_i⁻¹ q_{i+1}), |r| <= π (the
         # shorter arc), once; each call is then exp(α r) composed onto q_i, as scipy computes it.
         q = self.rotations._quat
-        q0_inv = q[:-1].copy()
-        q0_inv[:, 3] *= -1
+        q0_inv = q[:-1] * _NEGATE_W
         d = check(_rotkit.multiply(q0_inv, np.ascontiguousarray(q[1:]), _ORDER, False, threads(), False), q,
                   "quat-xyzw", "quat")
         self._rotvecs = check(_rotkit.quat_to_rotvec(d, _ORDER, False, threads(), False), d, "quat-xyzw", "quat")
