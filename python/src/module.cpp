@@ -566,22 +566,32 @@ PYBIND11_MODULE(_rotkit, m) {
         double* po = out.mutable_data();
         Options o;
         o.threads = threads;
-        Report r1, r2;
+        Report r1;
         {
           py::gil_scoped_release nogil;
-          std::vector<double> r(3 * n), q0(4 * n), e(4 * n);
-          for (std::size_t i = 0; i < n; ++i) {
-            const std::size_t idx = static_cast<std::size_t>(std::lower_bound(kt, kt + m, pt[i]) - kt);
-            std::size_t k = idx == 0 ? 0 : idx - 1;
-            if (k > m - 2) k = m - 2;
-            const double alpha = (pt[i] - kt[k]) / (kt[k + 1] - kt[k]);
-            for (int c = 0; c < 3; ++c) r[3 * i + c] = kr[3 * k + c] * alpha;
-            for (int c = 0; c < 4; ++c) q0[4 * i + c] = kq[4 * k + c];
+          // In blocks that stay in cache: the keys' quaternions are gathered into the output,
+          // which the product then overwrites in place (multiply allows out == a).
+          constexpr std::size_t block = 4096;
+          std::vector<double> r(3 * block), e(4 * block);
+          for (std::size_t b0 = 0; b0 < n; b0 += block) {
+            const std::size_t nb = std::min(block, n - b0);
+            for (std::size_t j = 0; j < nb; ++j) {
+              const std::size_t i = b0 + j;
+              const std::size_t idx = static_cast<std::size_t>(std::lower_bound(kt, kt + m, pt[i]) - kt);
+              std::size_t k = idx == 0 ? 0 : idx - 1;
+              if (k > m - 2) k = m - 2;
+              const double alpha = (pt[i] - kt[k]) / (kt[k + 1] - kt[k]);
+              for (int c = 0; c < 3; ++c) r[3 * j + c] = kr[3 * k + c] * alpha;
+              for (int c = 0; c < 4; ++c) po[4 * i + c] = kq[4 * k + c];
+            }
+            // A refused exp (NaN) makes its product refused too: the product's report counts each once.
+            (void)rotkit::batch::rotvec_to_quat(r.data(), e.data(), QuatOrder::xyzw, nb, o);
+            const Report p = rotkit::batch::multiply(po + 4 * b0, e.data(), QuatOrder::xyzw, po + 4 * b0, nb, o);
+            if (p.invalid && r1.invalid == 0) r1.first_invalid = b0 + p.first_invalid;
+            r1.invalid += p.invalid;
           }
-          r1 = rotkit::batch::rotvec_to_quat(r.data(), e.data(), QuatOrder::xyzw, n, o);
-          r2 = rotkit::batch::multiply(q0.data(), e.data(), QuatOrder::xyzw, po, n, o);
         }
-        const Report& r = r1.invalid ? r1 : r2;
+        const Report& r = r1;
         const long long first = r.first_invalid == SIZE_MAX ? -1LL : static_cast<long long>(r.first_invalid);
         return py::make_tuple(out, py::none(), py::none(), r.invalid, 0, first);
       },
