@@ -1,0 +1,883 @@
+// rotkit._rotkit — the compiled half of the Python module (python/rotkit/ is the other half).
+//
+// Conventions: docs/CONVENTIONS.md §5a (arrays) and §6 (bad input).
+//
+// Every array function takes its inputs as C-contiguous float64 numpy arrays of any shape
+// whose size is a multiple of the element width (4 for quaternions, 9 for matrices, 3 for
+// angles and vectors): such arrays are used in place, anything else (other dtypes, strides,
+// lists) is converted once by pybind11's forcecast. The work runs with the GIL released, on
+// the batch engine (rotkit/batch.hpp) where it has the operation, otherwise on the scalar
+// API in one C++ loop (normalization, slerp at per-element times, nearest rotation, Euler
+// rates, magnitudes). Nothing here loops in Python.
+//
+// Every array function returns a tuple (out, status, lock, invalid, locked, first_invalid):
+//   out            float64, flat n × width (the Python layer reshapes it, which costs nothing)
+//   status         uint8 n (a batch::Status code per element) or None when not asked for
+//   lock           uint8 n (1 = Euler output at gimbal lock) or None when not asked for
+//   invalid        number of refused elements (their outputs are NaN)
+//   locked         number of Euler outputs at gimbal lock
+//   first_invalid  index of the first refused element, -1 if none
+// so the Python layer can raise for the first refused element with element_message(), which
+// builds the conversion engine's message for it (conversion.hpp: the same text as the CLI).
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "rotkit/batch.hpp"
+#include "rotkit/rotkit.hpp"
+
+namespace py = pybind11;
+
+namespace {
+
+using rotkit::batch::Options;
+using rotkit::batch::QuatOrder;
+using rotkit::batch::Report;
+using Arr = py::array_t<double, py::array::c_style | py::array::forcecast>;
+using Status = rotkit::ConversionStatus;
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+
+QuatOrder parse_order(const std::string& s) {
+  if (s == "xyzw") return QuatOrder::xyzw;
+  if (s == "wxyz") return QuatOrder::wxyz;
+  throw rotkit::invalid_input("quaternion order must be \"xyzw\" (scalar last) or \"wxyz\" (scalar first), got \"" +
+                              s + "\"");
+}
+
+rotkit::GimbalLockPolicy parse_policy(const std::string& s) {
+  if (s == "zero_third") return rotkit::GimbalLockPolicy::zero_third;
+  if (s == "zero_first") return rotkit::GimbalLockPolicy::zero_first;
+  throw rotkit::invalid_input("gimbal-lock policy must be \"zero_third\" (scipy's) or \"zero_first\" (the lecture's), "
+                              "got \"" + s + "\"");
+}
+
+/// The number of elements of width `w` in `a`. @throws invalid_input if the size is not a multiple of w.
+std::size_t count(const Arr& a, py::ssize_t w, const char* what) {
+  const py::ssize_t size = a.size();
+  if (size % w != 0)
+    throw rotkit::invalid_input(std::string(what) + " must hold a multiple of " + std::to_string(w) +
+                                " values (elements of " + std::to_string(w) + "), got " + std::to_string(size));
+  return static_cast<std::size_t>(size / w);
+}
+
+py::array_t<double> empty_out(std::size_t n, py::ssize_t w) {
+  return py::array_t<double>({static_cast<py::ssize_t>(n), w});
+}
+
+/// Options plus the status and lock arrays the caller asked for.
+struct Call {
+  Options o;
+  py::object status = py::none(), lock = py::none();
+  Call(std::size_t n, unsigned threads, bool normalize, bool want_status, bool want_lock) {
+    o.threads = threads;
+    o.normalize = normalize;
+    if (want_status) {
+      py::array_t<std::uint8_t> s(static_cast<py::ssize_t>(n));
+      o.status = s.mutable_data();
+      status = s;
+    }
+    if (want_lock) {
+      py::array_t<std::uint8_t> l(static_cast<py::ssize_t>(n));
+      o.gimbal_lock = l.mutable_data();
+      lock = l;
+    }
+  }
+  py::tuple result(const py::object& out, const Report& r) const {
+    const long long first = r.first_invalid == SIZE_MAX ? -1LL : static_cast<long long>(r.first_invalid);
+    return py::make_tuple(out, status, lock, r.invalid, r.gimbal_lock, first);
+  }
+};
+
+/// A unary batch operation: `in` of width win -> out of width wout.
+template <typename F>
+py::tuple unary(const Arr& in, py::ssize_t win, py::ssize_t wout, const char* what, unsigned threads, bool normalize,
+                bool want_status, bool want_lock, F f) {
+  const std::size_t n = count(in, win, what);
+  auto out = empty_out(n, wout);
+  Call c(n, threads, normalize, want_status, want_lock);
+  const double* pin = in.data();
+  double* pout = out.mutable_data();
+  Report r;
+  {
+    py::gil_scoped_release nogil;
+    r = f(pin, pout, n, c.o);
+  }
+  return c.result(out, r);
+}
+
+/// A per-element loop over the scalar API, for operations the batch engine does not have:
+/// body(i) returns the element's status; refused elements are counted like the engine does.
+template <typename F>
+Report element_loop(std::size_t n, const Options& o, F body) {
+  Report r;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Status s = body(i);
+    if (o.status) o.status[i] = static_cast<std::uint8_t>(s);
+    if (s != Status::ok) {
+      if (r.invalid == 0) r.first_invalid = i;
+      ++r.invalid;
+    }
+  }
+  return r;
+}
+
+bool finite(const double* p, int k) {
+  for (int c = 0; c < k; ++c)
+    if (!std::isfinite(p[c])) return false;
+  return true;
+}
+
+void fill_nan(double* p, int k) {
+  for (int c = 0; c < k; ++c) p[c] = nan_value;
+}
+
+/// One quaternion read as the batch engine reads it (finite; non-zero; unit within tolerance
+/// unless `normalize`).
+Status read_quat(const double* p, QuatOrder order, bool normalize, rotkit::UnitQuaternion<double>& q) {
+  if (!finite(p, 4)) return Status::non_finite;
+  const rotkit::Quaterniond raw = order == QuatOrder::wxyz ? rotkit::Quaterniond::from_wxyz(p[0], p[1], p[2], p[3])
+                                                           : rotkit::Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]);
+  try {
+    q = normalize ? rotkit::UnitQuaternion<double>::normalized(raw) : rotkit::UnitQuaternion<double>::from_quaternion(raw);
+  } catch (const rotkit::invalid_quaternion&) {
+    return raw.norm() == 0 ? Status::zero_quaternion : Status::non_unit_quaternion;
+  }
+  return Status::ok;
+}
+
+/// read_quat(xyzw, normalize = false) without its objects and exceptions on the valid path:
+/// finite and |‖q‖ − 1| <= unit_norm_tolerance (the checked constructor's test) -> the
+/// quaternion as given; anything else goes through read_quat for its status.
+Status read_unit_xyzw(const double* p, rotkit::UnitQuaternion<double>& q) {
+  const double s2 = (p[3] * p[3] + p[0] * p[0]) + (p[1] * p[1] + p[2] * p[2]);
+  if (std::isfinite(s2) && std::fabs(std::sqrt(s2) - 1) <= rotkit::unit_norm_tolerance<double>()) {
+    q = rotkit::UnitQuaternion<double>::make_unchecked(rotkit::Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]));
+    return Status::ok;
+  }
+  return read_quat(p, QuatOrder::xyzw, false, q);
+}
+
+void write_quat(double* p, QuatOrder order, const rotkit::UnitQuaternion<double>& q) {
+  const Eigen::Vector4d c = order == QuatOrder::wxyz ? q.coeffs_wxyz() : q.coeffs_xyzw();
+  for (int k = 0; k < 4; ++k) p[k] = c[k];
+}
+
+
+/// (n, 4) xyzw quaternions as the library's type: each checked as the batch engine checks it.
+/// @throws invalid_quaternion / non_finite_input naming the element.
+std::vector<rotkit::UnitQuaternion<double>> quats_of(const Arr& q, const char* what) {
+  const std::size_t n = count(q, 4, what);
+  std::vector<rotkit::UnitQuaternion<double>> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Status s = read_unit_xyzw(q.data() + 4 * i, out[i]);
+    if (s == Status::non_finite)
+      throw rotkit::non_finite_input(std::string(what) + "[" + std::to_string(i) + "] has a NaN or Inf component");
+    if (s != Status::ok)
+      throw rotkit::invalid_quaternion(std::string(what) + "[" + std::to_string(i) + "] is not a unit quaternion (" +
+                                       rotkit::to_string(s) + ")");
+  }
+  return out;
+}
+
+std::vector<Eigen::Vector3d> vectors_of(const Arr& v, const char* what) {
+  const std::size_t n = count(v, 3, what);
+  std::vector<Eigen::Vector3d> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = Eigen::Vector3d(v.data()[3 * i], v.data()[3 * i + 1], v.data()[3 * i + 2]);
+  return out;
+}
+
+std::vector<double> doubles_of(const Arr& a) { return std::vector<double>(a.data(), a.data() + a.size()); }
+
+py::array_t<double> quats_out(const std::vector<rotkit::UnitQuaternion<double>>& q) {
+  auto out = empty_out(q.size(), 4);
+  double* p = out.mutable_data();
+  for (std::size_t i = 0; i < q.size(); ++i) write_quat(p + 4 * i, QuatOrder::xyzw, q[i]);
+  return out;
+}
+
+py::array_t<double> vectors_out(const std::vector<Eigen::Vector3d>& v) {
+  auto out = empty_out(v.size(), 3);
+  double* p = out.mutable_data();
+  for (std::size_t i = 0; i < v.size(); ++i)
+    for (int k = 0; k < 3; ++k) p[3 * i + k] = v[i][k];
+  return out;
+}
+
+/// RotationSpline<double> on xyzw arrays, for the Python RotationSpline.
+class Spline {
+ public:
+  Spline(const Arr& times, const Arr& q) : spline_(doubles_of(times), quats_of(q, "rotations")) {}
+  py::array_t<double> evaluate(const Arr& ts, int order) const {
+    const std::vector<double> t = doubles_of(ts);
+    if (order == 0) {
+      std::vector<rotkit::UnitQuaternion<double>> q;
+      {
+        py::gil_scoped_release nogil;
+        q = spline_.rotations(t);
+      }
+      return quats_out(q);
+    }
+    std::vector<Eigen::Vector3d> v;
+    {
+      py::gil_scoped_release nogil;
+      v = order == 1 ? spline_.angular_velocities(t) : spline_.angular_accelerations(t);
+    }
+    return vectors_out(v);
+  }
+
+ private:
+  rotkit::RotationSpline<double> spline_;
+};
+}  // namespace
+
+PYBIND11_MODULE(_rotkit, m) {
+  m.doc() = "rotkit's compiled kernels for numpy arrays (use the rotkit package, not this module)";
+
+  // ---- exceptions: rotkit's hierarchy (errors.hpp), rooted in ValueError as scipy's are ----
+  static py::exception<rotkit::invalid_input> invalid_input(m, "InvalidInput", PyExc_ValueError);
+  static py::exception<rotkit::not_a_rotation> not_a_rotation(m, "NotARotation", invalid_input.ptr());
+  static py::exception<rotkit::invalid_quaternion> invalid_quaternion(m, "InvalidQuaternion", invalid_input.ptr());
+  static py::exception<rotkit::invalid_euler_sequence> invalid_sequence(m, "InvalidEulerSequence", invalid_input.ptr());
+  static py::exception<rotkit::non_finite_input> non_finite(m, "NonFiniteInput", invalid_input.ptr());
+  static py::exception<rotkit::singular_configuration> singular(m, "SingularConfiguration", PyExc_ValueError);
+  // Python shows the message without the "rotkit::function: " prefix only where the library
+  // offers it (message()); what() keeps the function name, which helps in a traceback.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const rotkit::not_a_rotation& e) {
+      PyErr_SetString(not_a_rotation.ptr(), e.what());
+    } catch (const rotkit::invalid_quaternion& e) {
+      PyErr_SetString(invalid_quaternion.ptr(), e.what());
+    } catch (const rotkit::invalid_euler_sequence& e) {
+      PyErr_SetString(invalid_sequence.ptr(), e.what());
+    } catch (const rotkit::non_finite_input& e) {
+      PyErr_SetString(non_finite.ptr(), e.what());
+    } catch (const rotkit::invalid_input& e) {
+      PyErr_SetString(invalid_input.ptr(), e.what());
+    } catch (const rotkit::singular_configuration& e) {
+      PyErr_SetString(singular.ptr(), e.what());
+    }
+  });
+
+  m.def("simd_level", [] { return std::string(rotkit::batch::simd_level()); },
+        "The instruction set the batch engine runs on (avx512, avx2, sse2 or scalar).");
+  m.def("hardware_threads", [] { return std::thread::hardware_concurrency(); });
+
+  m.def(
+      "check_sequence",
+      [](const std::string& seq) {
+        const rotkit::EulerSequence s(seq);
+        return py::make_tuple(s.to_string(), s.is_intrinsic(), s.is_proper_euler());
+      },
+      "Parses an Euler sequence (rotkit's rules, CONVENTIONS §2); raises InvalidEulerSequence with the "
+      "library's message.");
+
+  m.def(
+      "element_message",
+      [](const std::string& representation, const Arr& values, bool normalize) {
+        const rotkit::Representation in = rotkit::Representation::from_name(representation);
+        rotkit::ConversionOptions o;
+        o.normalize = normalize;
+        rotkit::ConvertedRotation<double> rot;
+        rotkit::ConversionReport<double> rep;
+        rotkit::ConversionDiagnostic<double> diag;
+        const std::vector<double> v(values.data(), values.data() + values.size());
+        const Status s = rotkit::try_read_rotation(in, v.data(), v.size(), o, rot, rep, &diag);
+        rotkit::ConversionOptionNames names;
+        names.project = "rotkit.native.nearest_rotation";
+        names.normalize = "normalize=True";
+        names.from = "from";
+        return py::make_tuple(static_cast<int>(s), std::string(rotkit::to_string(s)),
+                              s == Status::ok ? std::string() : rotkit::conversion_message(in, diag, names));
+      },
+      "The conversion engine's status and message for one element given as `representation` "
+      "(\"quat-xyzw\", \"matrix\", \"rotvec\", \"euler-ZYX\", ...).");
+
+  // ---- the batch engine -------------------------------------------------------------------
+  m.def(
+      "quat_to_matrix",
+      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(q, 4, 9, "q", threads, normalize, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::quat_to_matrix(a, ord, b, n, o);
+                     });
+      },
+      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "matrix_to_quat",
+      [](const Arr& R, const std::string& order, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(R, 9, 4, "R", threads, false, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::matrix_to_quat(a, b, ord, n, o);
+                     });
+      },
+      py::arg("R"), py::arg("order"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "euler_to_matrix",
+      [](const std::string& seq, const Arr& angles, unsigned threads, bool want_status) {
+        const rotkit::EulerSequence s(seq);
+        return unary(angles, 3, 9, "angles", threads, false, want_status, false,
+                     [s](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::euler_to_matrix(s, a, b, n, o);
+                     });
+      },
+      py::arg("seq"), py::arg("angles"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "euler_to_quat",
+      [](const std::string& seq, const Arr& angles, const std::string& order, unsigned threads, bool want_status) {
+        const rotkit::EulerSequence s(seq);
+        const QuatOrder ord = parse_order(order);
+        return unary(angles, 3, 4, "angles", threads, false, want_status, false,
+                     [s, ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::euler_to_quat(s, a, b, ord, n, o);
+                     });
+      },
+      py::arg("seq"), py::arg("angles"), py::arg("order"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "matrix_to_euler",
+      [](const Arr& R, const std::string& seq, const std::string& policy, unsigned threads, bool want_status,
+         bool want_lock) {
+        const rotkit::EulerSequence s(seq);
+        const auto pol = parse_policy(policy);
+        return unary(R, 9, 3, "R", threads, false, want_status, want_lock,
+                     [s, pol](const double* a, double* b, std::size_t n, Options o) {
+                       o.policy = pol;
+                       return rotkit::batch::matrix_to_euler(a, s, b, n, o);
+                     });
+      },
+      py::arg("R"), py::arg("seq"), py::arg("policy"), py::arg("threads"), py::arg("want_status"),
+      py::arg("want_lock"));
+  m.def(
+      "quat_to_euler",
+      [](const Arr& q, const std::string& order, const std::string& seq, const std::string& policy, bool normalize,
+         unsigned threads, bool want_status, bool want_lock) {
+        const rotkit::EulerSequence s(seq);
+        const QuatOrder ord = parse_order(order);
+        const auto pol = parse_policy(policy);
+        return unary(q, 4, 3, "q", threads, normalize, want_status, want_lock,
+                     [s, ord, pol](const double* a, double* b, std::size_t n, Options o) {
+                       o.policy = pol;
+                       return rotkit::batch::quat_to_euler(a, ord, s, b, n, o);
+                     });
+      },
+      py::arg("q"), py::arg("order"), py::arg("seq"), py::arg("policy"), py::arg("normalize"), py::arg("threads"),
+      py::arg("want_status"), py::arg("want_lock"));
+  m.def(
+      "rotvec_to_quat",
+      [](const Arr& r, const std::string& order, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(r, 3, 4, "r", threads, false, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::rotvec_to_quat(a, b, ord, n, o);
+                     });
+      },
+      py::arg("r"), py::arg("order"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "quat_to_rotvec",
+      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(q, 4, 3, "q", threads, normalize, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::quat_to_rotvec(a, ord, b, n, o);
+                     });
+      },
+      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "rotvec_to_matrix",
+      [](const Arr& r, unsigned threads, bool want_status) {
+        return unary(r, 3, 9, "r", threads, false, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::rotvec_to_matrix(a, b, n, o);
+                     });
+      },
+      py::arg("r"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "matrix_to_rotvec",
+      [](const Arr& R, unsigned threads, bool want_status) {
+        return unary(R, 9, 3, "R", threads, false, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::matrix_to_rotvec(a, b, n, o);
+                     });
+      },
+      py::arg("R"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "multiply",
+      [](const Arr& a, const Arr& b, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        const std::size_t n = count(a, 4, "a");
+        if (count(b, 4, "b") != n)
+          throw rotkit::invalid_input("multiply needs as many quaternions in b as in a, got " +
+                                      std::to_string(count(b, 4, "b")) + " and " + std::to_string(n));
+        auto out = empty_out(n, 4);
+        Call c(n, threads, normalize, want_status, false);
+        const double *pa = a.data(), *pb = b.data();
+        double* po = out.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = rotkit::batch::multiply(pa, pb, ord, po, n, c.o);
+        }
+        return c.result(out, r);
+      },
+      py::arg("a"), py::arg("b"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "rotate",
+      [](const Arr& q, const std::string& order, const Arr& v, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        const std::size_t n = count(q, 4, "q");
+        if (count(v, 3, "v") != n)
+          throw rotkit::invalid_input("rotate needs as many vectors as quaternions, got " +
+                                      std::to_string(count(v, 3, "v")) + " and " + std::to_string(n));
+        auto out = empty_out(n, 3);
+        Call c(n, threads, normalize, want_status, false);
+        const double *pq = q.data(), *pv = v.data();
+        double* po = out.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = rotkit::batch::rotate(pq, ord, pv, po, n, c.o);
+        }
+        return c.result(out, r);
+      },
+      py::arg("q"), py::arg("order"), py::arg("v"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
+  m.def(
+      "slerp",
+      [](const Arr& q0, const Arr& q1, const std::string& order, double t, bool normalize, unsigned threads,
+         bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        const std::size_t n = count(q0, 4, "q0");
+        if (count(q1, 4, "q1") != n)
+          throw rotkit::invalid_input("slerp needs as many quaternions in q1 as in q0, got " +
+                                      std::to_string(count(q1, 4, "q1")) + " and " + std::to_string(n));
+        auto out = empty_out(n, 4);
+        Call c(n, threads, normalize, want_status, false);
+        const double *pa = q0.data(), *pb = q1.data();
+        double* po = out.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = rotkit::batch::slerp(pa, pb, ord, t, po, n, c.o);
+        }
+        return c.result(out, r);
+      },
+      py::arg("q0"), py::arg("q1"), py::arg("order"), py::arg("t"), py::arg("normalize"), py::arg("threads"),
+      py::arg("want_status"));
+
+  // ---- loops over the scalar API (operations the batch engine does not have) ---------------
+  m.def(
+      "normalize_quat",
+      [](const Arr& q, bool want_status) {
+        // xyzw in and out (the Python layer's order).
+        return unary(q, 4, 4, "q", 1, true, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return element_loop(n, o, [&](std::size_t i) {
+                         // UnitQuaternion::normalized's checks and kernel (quat_normalized, exact
+                         // in range), without building the objects and exceptions around them.
+                         const double* p = a + 4 * i;
+                         double* out = b + 4 * i;
+                         // In the range where neither the squares nor their sum under- or
+                         // overflow, the kernel's power-of-two scaling changes no rounding: the
+                         // same result, without computing the scale.
+                         // Summed as the kernel sums w x y z: (w² + x²) + (y² + z²).
+                         const double s2 = (p[3] * p[3] + p[0] * p[0]) + (p[1] * p[1] + p[2] * p[2]);
+                         if (s2 >= 0x1p-900 && s2 <= 0x1p900) {
+                           const double norm = std::sqrt(s2);
+                           for (int k = 0; k < 4; ++k) out[k] = p[k] / norm;
+                           return Status::ok;
+                         }
+                         if (!finite(p, 4)) {
+                           fill_nan(out, 4);
+                           return Status::non_finite;
+                         }
+                         if (p[0] == 0 && p[1] == 0 && p[2] == 0 && p[3] == 0) {
+                           fill_nan(out, 4);
+                           return Status::zero_quaternion;
+                         }
+                         const Eigen::Vector4d c(p[3], p[0], p[1], p[2]);  // w x y z
+                         const Eigen::Vector4d u = rotkit::detail::compute_plain<double>(
+                             [](const auto& x) { return rotkit::detail::quat_normalized(x); }, c);
+                         for (int k = 0; k < 4; ++k) out[k] = u[(k + 1) % 4];
+                         return Status::ok;
+                       });
+                     });
+      },
+      py::arg("q"), py::arg("want_status"),
+      "q / ‖q‖ per element for xyzw quaternions (UnitQuaternion::normalized(from_xyzw(...)) bit for bit; "
+      "scaled, so huge and tiny norms are exact); zero and non-finite quaternions are refused.");
+  m.def(
+      "slerp_at",
+      [](const Arr& q0, const Arr& q1, const Arr& t, const std::string& order, bool normalize, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        const std::size_t n = count(q0, 4, "q0");
+        if (count(q1, 4, "q1") != n || count(t, 1, "t") != n)
+          throw rotkit::invalid_input("slerp_at needs as many quaternions in q0 and q1 as times");
+        auto out = empty_out(n, 4);
+        Call c(n, 1, normalize, want_status, false);
+        const double *pa = q0.data(), *pb = q1.data(), *pt = t.data();
+        double* po = out.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = element_loop(n, c.o, [&](std::size_t i) {
+            rotkit::UnitQuaternion<double> a, b;
+            Status s = read_quat(pa + 4 * i, ord, normalize, a);
+            if (s == Status::ok) s = read_quat(pb + 4 * i, ord, normalize, b);
+            if (s == Status::ok && !std::isfinite(pt[i])) s = Status::non_finite;
+            if (s == Status::ok) {
+              try {
+                write_quat(po + 4 * i, ord, rotkit::UnitQuaternion<double>::slerp(a, b, pt[i]));
+              } catch (const rotkit::invalid_input&) {
+                s = Status::overflow;
+              }
+            }
+            if (s != Status::ok) fill_nan(po + 4 * i, 4);
+            return s;
+          });
+        }
+        return c.result(out, r);
+      },
+      py::arg("q0"), py::arg("q1"), py::arg("t"), py::arg("order"), py::arg("normalize"), py::arg("want_status"),
+      "UnitQuaternion::slerp(q0_i, q1_i, t_i) per element (the shorter arc).");
+  m.def(
+      "slerp_keys",
+      [](const Arr& key_times, const Arr& key_q, const Arr& key_r, const Arr& t, unsigned threads) {
+        // scipy's Slerp: key k with times[k] < t <= times[k+1] (the first key for t = times[0]),
+        // α = (t − times[k]) / (times[k+1] − times[k]), q = q_k ⊗ exp(α r_k) with r_k =
+        // log(q_k⁻¹ q_{k+1}) precomputed. The gather and scaling in one pass here, exp and the
+        // product on the batch engine.
+        const std::size_t m = count(key_times, 1, "key_times");
+        if (m < 2 || count(key_q, 4, "key_q") != m || count(key_r, 3, "key_r") != m - 1)
+          throw rotkit::invalid_input("slerp_keys needs m >= 2 key times, m quaternions and m - 1 rotation vectors");
+        const std::size_t n = count(t, 1, "t");
+        auto out = empty_out(n, 4);
+        const double *pt = t.data(), *kt = key_times.data(), *kq = key_q.data(), *kr = key_r.data();
+        double* po = out.mutable_data();
+        Options o;
+        o.threads = threads;
+        Report r1;
+        {
+          py::gil_scoped_release nogil;
+          // In blocks that stay in cache: the keys' quaternions are gathered into the output,
+          // which the product then overwrites in place (multiply allows out == a).
+          constexpr std::size_t block = 4096;
+          std::vector<double> r(3 * block), e(4 * block);
+          for (std::size_t b0 = 0; b0 < n; b0 += block) {
+            const std::size_t nb = std::min(block, n - b0);
+            for (std::size_t j = 0; j < nb; ++j) {
+              const std::size_t i = b0 + j;
+              const std::size_t idx = static_cast<std::size_t>(std::lower_bound(kt, kt + m, pt[i]) - kt);
+              std::size_t k = idx == 0 ? 0 : idx - 1;
+              if (k > m - 2) k = m - 2;
+              const double alpha = (pt[i] - kt[k]) / (kt[k + 1] - kt[k]);
+              for (int c = 0; c < 3; ++c) r[3 * j + c] = kr[3 * k + c] * alpha;
+              for (int c = 0; c < 4; ++c) po[4 * i + c] = kq[4 * k + c];
+            }
+            // A refused exp (NaN) makes its product refused too: the product's report counts each once.
+            (void)rotkit::batch::rotvec_to_quat(r.data(), e.data(), QuatOrder::xyzw, nb, o);
+            const Report p = rotkit::batch::multiply(po + 4 * b0, e.data(), QuatOrder::xyzw, po + 4 * b0, nb, o);
+            if (p.invalid && r1.invalid == 0) r1.first_invalid = b0 + p.first_invalid;
+            r1.invalid += p.invalid;
+          }
+        }
+        const Report& r = r1;
+        const long long first = r.first_invalid == SIZE_MAX ? -1LL : static_cast<long long>(r.first_invalid);
+        return py::make_tuple(out, py::none(), py::none(), r.invalid, 0, first);
+      },
+      py::arg("key_times"), py::arg("key_q"), py::arg("key_r"), py::arg("t"), py::arg("threads"),
+      "Slerp between keys at many times (see the comment); t within [times[0], times[m-1]].");
+  m.def(
+      "magnitude",
+      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(q, 4, 1, "q", threads, normalize, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       // The length of the batch engine's log (SIMD), so every angle is the one
+                       // as_rotvec reports; refused elements are NaN there already.
+                       std::vector<double> r(3 * n);
+                       const Report rep = rotkit::batch::quat_to_rotvec(a, ord, r.data(), n, o);
+                       for (std::size_t i = 0; i < n; ++i) b[i] = rotkit::detail::norm3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
+                       return rep;
+                     });
+      },
+      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"),
+      "The rotation angle in [0, π] of each quaternion: the length of its rotation vector.");
+  m.def(
+      "nearest_rotation",
+      [](const Arr& M, bool want_status) {
+        return unary(M, 9, 9, "M", 1, false, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return element_loop(n, o, [&](std::size_t i) {
+                         const double* p = a + 9 * i;
+                         double* r = b + 9 * i;
+                         Status s = Status::ok;
+                         if (!finite(p, 9)) {
+                           s = Status::non_finite;
+                         } else {
+                           Eigen::Matrix3d X;
+                           for (int row = 0; row < 3; ++row)
+                             for (int col = 0; col < 3; ++col) X(row, col) = p[3 * row + col];
+                           try {
+                             const auto R = rotkit::RotationMatrix<double>::nearest(X);
+                             for (int row = 0; row < 3; ++row)
+                               for (int col = 0; col < 3; ++col) r[3 * row + col] = R(row, col);
+                           } catch (const rotkit::invalid_input&) {
+                             s = Status::projection_failed;
+                           }
+                         }
+                         if (s != Status::ok) fill_nan(r, 9);
+                         return s;
+                       });
+                     });
+      },
+      py::arg("M"), py::arg("want_status"),
+      "RotationMatrix::nearest (the orthogonal polar factor) of each row-major 3×3 matrix.");
+  m.def(
+      "nearest_rotation_message",
+      [](const Arr& M) {
+        if (M.size() != 9) throw rotkit::invalid_input("nearest_rotation_message takes one 3×3 matrix");
+        Eigen::Matrix3d X;
+        for (int row = 0; row < 3; ++row)
+          for (int col = 0; col < 3; ++col) X(row, col) = M.data()[3 * row + col];
+        (void)rotkit::RotationMatrix<double>::nearest(X);  // throws not_a_rotation with the library's message
+        return std::string();
+      },
+      py::arg("M"));
+
+  // Euler angles with the lock flag and the alternate solution (EulerSolution, euler.hpp).
+  m.def(
+      "euler_solutions",
+      [](const Arr& x, const std::string& input, const std::string& seq, const std::string& policy, bool normalize) {
+        const rotkit::EulerSequence s(seq);
+        const auto pol = parse_policy(policy);
+        const bool matrix = input == "matrix";
+        const QuatOrder ord = matrix ? QuatOrder::xyzw : parse_order(input);
+        const std::size_t n = count(x, matrix ? 9 : 4, "input");
+        auto angles = empty_out(n, 3), alternate = empty_out(n, 3);
+        Call c(n, 1, normalize, true, true);
+        const double* px = x.data();
+        double *pa = angles.mutable_data(), *pb = alternate.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = element_loop(n, c.o, [&](std::size_t i) {
+            Status st = Status::ok;
+            rotkit::EulerSolution<double> sol;
+            c.o.gimbal_lock[i] = 0;
+            if (matrix) {
+              const double* p = px + 9 * i;
+              if (!finite(p, 9)) {
+                st = Status::non_finite;
+              } else {
+                Eigen::Matrix3d M;
+                for (int row = 0; row < 3; ++row)
+                  for (int col = 0; col < 3; ++col) M(row, col) = p[3 * row + col];
+                const auto d = rotkit::RotationMatrix<double>::measure(M);
+                if (!d.is_rotation(rotkit::orthonormality_tolerance<double>())) {
+                  st = d.determinant_sign < 0 ? Status::reflection : Status::not_a_rotation;
+                } else {
+                  sol = rotkit::euler_from_rotation_matrix(rotkit::RotationMatrix<double>(M), s, pol);
+                }
+              }
+            } else {
+              rotkit::UnitQuaternion<double> q;
+              st = read_quat(px + 4 * i, ord, normalize, q);
+              if (st == Status::ok) sol = rotkit::euler_from_quaternion(q, s, pol);
+            }
+            if (st != Status::ok) {
+              fill_nan(pa + 3 * i, 3);
+              fill_nan(pb + 3 * i, 3);
+              return st;
+            }
+            for (int k = 0; k < 3; ++k) {
+              pa[3 * i + k] = sol.angles[k];
+              pb[3 * i + k] = sol.alternate[k];
+            }
+            c.o.gimbal_lock[i] = sol.gimbal_lock ? 1 : 0;
+            return st;
+          });
+        }
+        return py::make_tuple(angles, alternate, c.status, c.lock, r.invalid);
+      },
+      py::arg("x"), py::arg("input"), py::arg("seq"), py::arg("policy"), py::arg("normalize"),
+      "Euler angles (euler_from_quaternion / euler_from_rotation_matrix per element) with the lock "
+      "flag and the alternate solution; input is \"matrix\" or a quaternion order.");
+
+  // Euler rates <-> angular velocity for every sequence, both frames (euler_rates.hpp).
+  m.def(
+      "euler_rates",
+      [](const std::string& seq, const Arr& angles, const Arr& v, const std::string& frame, bool inverse,
+         double tol, bool want_status) {
+        const rotkit::EulerSequence s(seq);
+        const bool body = frame == "body";
+        if (!body && frame != "fixed")
+          throw rotkit::invalid_input("frame must be \"body\" (w_B, the moving frame) or \"fixed\" (w_A), got \"" +
+                                      frame + "\"");
+        const std::size_t n = count(angles, 3, "angles");
+        if (count(v, 3, "v") != n)
+          throw rotkit::invalid_input("euler_rates needs as many vectors as angle triples, got " +
+                                      std::to_string(count(v, 3, "v")) + " and " + std::to_string(n));
+        auto out = empty_out(n, 3);
+        Call c(n, 1, false, want_status, false);
+        const double *pa = angles.data(), *pv = v.data();
+        double* po = out.mutable_data();
+        Report r;
+        {
+          py::gil_scoped_release nogil;
+          r = element_loop(n, c.o, [&](std::size_t i) {
+            double* o = po + 3 * i;
+            if (!finite(pa + 3 * i, 3) || !finite(pv + 3 * i, 3)) {
+              fill_nan(o, 3);
+              return Status::non_finite;
+            }
+            const Eigen::Vector3d a(pa[3 * i], pa[3 * i + 1], pa[3 * i + 2]);
+            const Eigen::Vector3d x(pv[3 * i], pv[3 * i + 1], pv[3 * i + 2]);
+            Eigen::Vector3d y;
+            try {
+              if (!inverse) {
+                y = body ? rotkit::angular_velocity_from_euler_rates_body(s, a, x)
+                         : rotkit::angular_velocity_from_euler_rates_fixed(s, a, x);
+              } else {
+                const auto res = body ? rotkit::euler_rates_from_angular_velocity_body_status(s, a, x, tol)
+                                      : rotkit::euler_rates_from_angular_velocity_fixed_status(s, a, x, tol);
+                if (!res.ok) {
+                  fill_nan(o, 3);
+                  return Status::singular;
+                }
+                y = res.value;
+              }
+            } catch (const rotkit::invalid_input&) {
+              fill_nan(o, 3);
+              return Status::overflow;
+            }
+            for (int k = 0; k < 3; ++k) o[k] = y[k];
+            return Status::ok;
+          });
+        }
+        return c.result(out, r);
+      },
+      py::arg("seq"), py::arg("angles"), py::arg("v"), py::arg("frame"), py::arg("inverse"), py::arg("tol"),
+      py::arg("want_status"));
+  m.def(
+      "euler_rates_message",
+      [](const std::string& seq, const Arr& angles, const Arr& v, const std::string& frame, double tol) {
+        const rotkit::EulerSequence s(seq);
+        const Eigen::Vector3d a(angles.data()[0], angles.data()[1], angles.data()[2]);
+        const Eigen::Vector3d x(v.data()[0], v.data()[1], v.data()[2]);
+        if (frame == "body") {
+          (void)rotkit::euler_rates_from_angular_velocity_body(s, a, x, tol);
+        } else {
+          (void)rotkit::euler_rates_from_angular_velocity_fixed(s, a, x, tol);
+        }
+        return std::string();
+      },
+      "Raises the scalar API's exception for one element (for the message).");
+  // ---- issue 11's functions: mean, spline, alignment, random rotations, MRP -------------------
+  m.def(
+      "chordal_mean",
+      [](const Arr& q, const Arr& weights) {
+        const auto qs = quats_of(q, "rotations");
+        const std::vector<double> w = doubles_of(weights);
+        rotkit::ChordalMean<double> r;
+        {
+          py::gil_scoped_release nogil;
+          r = rotkit::chordal_mean(qs, w);
+        }
+        return py::make_tuple(quats_out({r.q_mean}), r.unique, r.relative_gap);
+      },
+      py::arg("q"), py::arg("weights"), "chordal_mean (mean.hpp): (q_mean (1, 4) xyzw, unique, relative_gap).");
+  py::class_<Spline>(m, "Spline")
+      .def(py::init<const Arr&, const Arr&>(), py::arg("times"), py::arg("q"))
+      .def("evaluate", &Spline::evaluate, py::arg("ts"), py::arg("order"));
+  m.def(
+      "align_vectors",
+      [](const Arr& a, const Arr& b, const Arr& weights) {
+        const auto av = vectors_of(a, "a"), bv = vectors_of(b, "b");
+        const std::vector<double> w = doubles_of(weights);
+        rotkit::Alignment<double> r;
+        {
+          py::gil_scoped_release nogil;
+          r = rotkit::align_vectors(av, bv, w);
+        }
+        auto S = empty_out(3, 3);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) S.mutable_data()[3 * i + j] = r.sensitivity(i, j);
+        return py::make_tuple(quats_out({rotkit::UnitQuaternion<double>::from_rotation_matrix(r.R_AB)}), r.rssd, S);
+      },
+      py::arg("a"), py::arg("b"), py::arg("weights"),
+      "align_vectors (alignment.hpp): (q_AB (1, 4) xyzw, rssd, sensitivity (3, 3)).");
+  m.def(
+      "random_quats",
+      [](std::size_t n, std::uint64_t seed) {
+        std::vector<rotkit::UnitQuaternion<double>> q;
+        {
+          py::gil_scoped_release nogil;
+          q = rotkit::UniformRotationSampler(seed).quaternions(n);
+        }
+        return quats_out(q);
+      },
+      py::arg("n"), py::arg("seed"),
+      "n Haar-uniform rotations of UniformRotationSampler(seed) (random.hpp), xyzw, canonical.");
+  m.def(
+      "quat_to_mrp",
+      [](const Arr& q, bool want_status) {
+        return unary(q, 4, 3, "q", 1, false, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return element_loop(n, o, [&](std::size_t i) {
+                         rotkit::UnitQuaternion<double> u;
+                         const Status s = read_unit_xyzw(a + 4 * i, u);
+                         if (s != Status::ok) {
+                           fill_nan(b + 3 * i, 3);
+                           return s;
+                         }
+                         const Eigen::Vector3d p = rotkit::mrp_from_quaternion(u);
+                         for (int k = 0; k < 3; ++k) b[3 * i + k] = p[k];
+                         return s;
+                       });
+                     });
+      },
+      py::arg("q"), py::arg("want_status"), "mrp_from_quaternion (rodrigues.hpp) per element: ‖p‖ <= 1.");
+  m.def(
+      "mrp_to_quat",
+      [](const Arr& p, bool want_status) {
+        return unary(p, 3, 4, "p", 1, false, want_status, false,
+                     [](const double* a, double* b, std::size_t n, const Options& o) {
+                       return element_loop(n, o, [&](std::size_t i) {
+                         if (!finite(a + 3 * i, 3)) {
+                           fill_nan(b + 4 * i, 4);
+                           return Status::non_finite;
+                         }
+                         const Eigen::Vector3d v(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
+                         write_quat(b + 4 * i, QuatOrder::xyzw, rotkit::mrp_to_quaternion(v));
+                         return Status::ok;
+                       });
+                     });
+      },
+      py::arg("p"), py::arg("want_status"), "mrp_to_quaternion (rodrigues.hpp) per element, canonical (w >= 0).");
+
+  {
+    // The status codes and their names, from the library (conversion.hpp), not copied.
+    py::dict names;
+    for (int code = 0; code < 256; ++code) {
+      const std::string name = rotkit::to_string(static_cast<Status>(code));
+      if (name == "unknown") break;
+      names[py::int_(code)] = name;
+    }
+    m.attr("status_names") = names;
+  }
+  m.attr("euler_rate_lock_tolerance") = rotkit::euler_rate_lock_tolerance<double>();
+  m.attr("gimbal_lock_tolerance") = rotkit::gimbal_lock_tolerance<double>();
+  m.attr("orthonormality_tolerance") = rotkit::orthonormality_tolerance<double>();
+  m.attr("unit_norm_tolerance") = rotkit::unit_norm_tolerance<double>();
+}
