@@ -10,7 +10,8 @@ function(run)
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
 run(${CMAKE_COMMAND} -S ${ROTKIT_SOURCE_DIR} -B ${WORK_DIR}/rotkit-build -DCMAKE_INSTALL_PREFIX=${prefix}
-    -DROTKIT_BUILD_TOOLS=OFF -DROTKIT_BUILD_TESTS=OFF -DROTKIT_BUILD_EXAMPLES=OFF -DROTKIT_BUILD_BENCH=OFF)
+    -DROTKIT_BUILD_TOOLS=OFF -DROTKIT_BUILD_TESTS=OFF -DROTKIT_BUILD_EXAMPLES=OFF -DROTKIT_BUILD_BENCH=OFF
+    -DROTKIT_BUILD_PYTHON=OFF)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/rotkit-build --parallel 2)  # the batch engine is compiled
 run(${CMAKE_COMMAND} --install ${WORK_DIR}/rotkit-build)
 foreach(mode installed subdirectory)
