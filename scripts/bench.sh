@@ -46,7 +46,7 @@ else
 fi
 # Only the benchmark is built (the machine may be shared: low priority, at most 2 jobs).
 nice -n 10 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=$flags" \
-  -DROTKIT_BUILD_TESTS=OFF -DROTKIT_BUILD_TOOLS=OFF -DROTKIT_BUILD_EXAMPLES=OFF >/dev/null
+  -DROTKIT_BUILD_TESTS=OFF -DROTKIT_BUILD_TOOLS=OFF -DROTKIT_BUILD_EXAMPLES=OFF -DROTKIT_BUILD_PYTHON=OFF >/dev/null
 nice -n 10 cmake --build "$build" --target rotkit_speed -j2
 exe=$build/bench/speed/rotkit_speed
 results=$build/bench/speed/results
