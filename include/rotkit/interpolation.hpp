@@ -96,11 +96,11 @@ UnitQuaternion<T> nlerp(const UnitQuaternion<T>& q0, const UnitQuaternion<T>& q1
   detail::require_finite(t, "nlerp", "t");
   const Eigen::Matrix<T, 4, 1> a = q0.coeffs_wxyz(), b_in = q1.coeffs_wxyz();
   const Eigen::Matrix<T, 4, 1> b = detail::slerp_flips<T>(a, b_in) ? Eigen::Matrix<T, 4, 1>(-b_in) : b_in;
-  using std::fabs;
-  const bool far = detail::value_of(fabs(t)) > 1;
+  using std::abs;  // ADL finds ceres::abs for jets (ceres 2.1 has no fabs); std::abs(double) is fabs
+  const bool far = detail::value_of(abs(t)) > 1;
   // (1 − t) and t, divided by |t| beyond |t| = 1 (a positive factor: the same direction).
-  const T c0 = far ? T((T(1) - t) / fabs(t)) : T(T(1) - t);
-  const T c1 = far ? T(t / fabs(t)) : t;
+  const T c0 = far ? T((T(1) - t) / abs(t)) : T(T(1) - t);
+  const T c1 = far ? T(t / abs(t)) : t;
   const Eigen::Matrix<T, 4, 1> m = a * c0 + b * c1;
   return UnitQuaternion<T>::normalized(Quaternion<T>::from_wxyz(m[0], m[1], m[2], m[3]));
 }
