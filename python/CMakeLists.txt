@@ -20,7 +20,9 @@ endif()
 message(STATUS "rotkit: the Python module is built for ${Python3_EXECUTABLE} (${Python3_VERSION})")
 
 set(ROTKIT_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotkit)
-pybind11_add_module(_rotkit MODULE src/module.cpp)
+# NO_EXTRAS: no link-time optimization (its serial LTRANS link costs CI a minute; the work is in
+# the batch engine, which is compiled and optimized on its own).
+pybind11_add_module(_rotkit MODULE NO_EXTRAS src/module.cpp)
 target_link_libraries(_rotkit PRIVATE rotkit::rotkit rotkit_dev_flags)
 set_target_properties(_rotkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ROTKIT_PYTHON_PACKAGE_DIR})
 # pybind11 headers are not ours: no -Werror on their warnings.
