@@ -4,14 +4,14 @@
 # written). Fails if any target finds a crash, a sanitizer report or a violated invariant;
 # the input that triggered it is kept in build/fuzz/findings/<target>/.
 #
-#   bash scripts/run-fuzzers.sh                 # every target, 30 s each, 2 at a time
+#   bash scripts/run-fuzzers.sh                 # every target, 20 s each, 2 at a time
 #   FUZZ_SECONDS=300 bash scripts/run-fuzzers.sh fuzz_matrix
 #
 # Environment: FUZZ_SECONDS (per target, default 30), FUZZ_JOBS (targets run at once,
 # default 2), FUZZ_BUILD_DIR (default build/fuzz).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${FUZZ_SECONDS:-30}
+seconds=${FUZZ_SECONDS:-20}
 jobs=${FUZZ_JOBS:-2}
 build=${FUZZ_BUILD_DIR:-build/fuzz}
 

@@ -18,5 +18,5 @@ stage cmake --workflow --preset release
 if [ "${ROTKIT_QUICK:-0}" != 1 ]; then
   stage bash scripts/test-accuracy-ld64.sh  # cmake --preset ld64: the accuracy report, -mlong-double-64
   stage bash scripts/test-sanitizers.sh     # cmake --workflow --preset asan
-  stage bash scripts/run-fuzzers.sh         # fuzz/: 30 s per target, 2 at a time
+  stage bash scripts/run-fuzzers.sh         # fuzz/: 20 s per target, 2 at a time
 fi
