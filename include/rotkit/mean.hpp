@@ -23,6 +23,22 @@
 // it, when all q_i lie in an open geodesic ball of radius π/2 (Hartley et al. 2013, §5): the
 // result reports the largest angle from the mean to an input, so the caller can see whether
 // that sufficient condition holds (max_angle < π/2 implies it).
+//
+// Autodiff scalars (ceres::Jet): Eigen's eigensolver does not work on jets, and differentiating
+// through an iteration does not give the derivative of its limit. So for a scalar T whose value
+// type differs from T, both means are computed on the values with the real code (same values as
+// the real functions), then one Newton step in T carries the exact first-order perturbation:
+// - chordal: v = v0 − B⁻¹ (M v0 − (v0ᵀ M v0) v0), B = M0 − λ1 I + v0 v0ᵀ (M0, v0, λ1 the real
+//   matrix, eigenvector, eigenvalue), giving v' = −(M0 − λ1 I)⁺ (I − v0 v0ᵀ) M' v0, the
+//   classical eigenvector perturbation; λ1' = v0ᵀ M' v0, λ2' = u2ᵀ M' u2;
+// - Karcher: ξ = A⁻¹ Σ w_i Log(q0* ⊗ q_i) / Σ w_i, A = Σ w_i J_l⁻¹(φ_i) / Σ w_i (the Jacobian of
+//   the optimality condition, so3.hpp), q = q0 ⊗ Exp(ξ): the implicit-function derivative of the
+//   fixed point. last_step has zero derivative.
+// The value part of each correction (a rounding residual) is dropped, so the values are exactly
+// those of the real path. Derivatives exist only where the mean is a smooth function of the
+// data: for a non-unique chordal mean (repeated top eigenvalue, unique = false) or a Karcher
+// mean outside the uniqueness ball they are meaningless (terms with an exactly zero eigenvalue
+// gap are left out instead of dividing by zero).
 #pragma once
 
 #include <Eigen/Core>
@@ -30,11 +46,13 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "detail/checks.hpp"
 #include "errors.hpp"
 #include "quaternion.hpp"
+#include "so3.hpp"
 
 namespace rotkit {
 
@@ -115,13 +133,52 @@ ChordalMean<T> chordal_mean(const std::vector<UnitQuaternion<T>>& q, const std::
     wsum += w[i];
   }
   M /= wsum;
-  const Eigen::SelfAdjointEigenSolver<Matrix4> es(M);  // eigenvalues ascending
-  const Vector4 v = es.eigenvectors().col(3);
-  ChordalMean<T> out{UnitQuaternion<T>::normalized(Quaternion<T>::from_wxyz(v[0], v[1], v[2], v[3])).canonical(),
-                     es.eigenvalues()[3], es.eigenvalues()[2], T(0), false};
-  out.relative_gap = (out.top_eigenvalue - out.second_eigenvalue) / out.top_eigenvalue;
-  out.unique = detail::value_of(out.relative_gap) > uniqueness_tolerance;
-  return out;
+  using R = detail::real_t<T>;
+  if constexpr (std::is_same_v<T, R>) {
+    const Eigen::SelfAdjointEigenSolver<Matrix4> es(M);  // eigenvalues ascending
+    const Vector4 v = es.eigenvectors().col(3);
+    ChordalMean<T> out{UnitQuaternion<T>::normalized(Quaternion<T>::from_wxyz(v[0], v[1], v[2], v[3])).canonical(),
+                       es.eigenvalues()[3], es.eigenvalues()[2], T(0), false};
+    out.relative_gap = (out.top_eigenvalue - out.second_eigenvalue) / out.top_eigenvalue;
+    out.unique = detail::value_of(out.relative_gap) > uniqueness_tolerance;
+    return out;
+  } else {
+    // Jets (file comment): eigendecomposition of the value matrix, then one Newton step in T.
+    using RMatrix4 = Eigen::Matrix<R, 4, 4>;
+    using RVector4 = Eigen::Matrix<R, 4, 1>;
+    RMatrix4 M0;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) M0(r, c) = detail::value_of(M(r, c));
+    const Eigen::SelfAdjointEigenSolver<RMatrix4> es(M0);  // eigenvalues ascending
+    const RMatrix4 U = es.eigenvectors();
+    const RVector4 lam0 = es.eigenvalues();
+    const auto derivative_part = [](const T& x) { return x - T(detail::value_of(x)); };
+    const Vector4 v0 = U.col(3).template cast<T>();
+    const Vector4 Mv0 = M * v0;
+    const T l1 = v0.dot(Mv0);
+    const Vector4 res = Mv0 - v0 * l1;  // value ~0, derivative (I − v0 v0ᵀ) M' v0
+    // B⁻¹ res through the eigenbasis: B u_k = (λ_k − λ1) u_k (k < 3), B v0 = v0.
+    Vector4 corr = v0 * v0.dot(res);
+    for (int k = 0; k < 3; ++k) {
+      const R gap = lam0[k] - lam0[3];
+      if (gap != 0) corr += U.col(k).template cast<T>() * (U.col(k).template cast<T>().dot(res) / gap);
+    }
+    Vector4 v = v0;
+    for (int k = 0; k < 4; ++k) v[k] -= derivative_part(corr[k]);
+    const Vector4 u2 = U.col(2).template cast<T>();
+    // Values exactly those of the real path: the real normalization, plus T's derivatives.
+    const RVector4 nr =
+        UnitQuaternion<R>::normalized(Quaternion<R>::from_wxyz(U(0, 3), U(1, 3), U(2, 3), U(3, 3)))
+            .coeffs_wxyz();
+    const Vector4 nt = UnitQuaternion<T>::normalized(Quaternion<T>::from_wxyz(v[0], v[1], v[2], v[3])).coeffs_wxyz();
+    Vector4 n;
+    for (int k = 0; k < 4; ++k) n[k] = T(nr[k]) + derivative_part(nt[k]);
+    ChordalMean<T> out{UnitQuaternion<T>::make_unchecked(Quaternion<T>::from_wxyz(n[0], n[1], n[2], n[3])).canonical(),
+                       T(lam0[3]) + derivative_part(l1), T(lam0[2]) + derivative_part(u2.dot(M * u2)), T(0), false};
+    out.relative_gap = (out.top_eigenvalue - out.second_eigenvalue) / out.top_eigenvalue;
+    out.unique = detail::value_of(out.relative_gap) > uniqueness_tolerance;
+    return out;
+  }
 }
 
 /// Options of karcher_mean.
@@ -173,6 +230,46 @@ KarcherMean<T> karcher_mean(const std::vector<UnitQuaternion<T>>& q, const std::
   using Vector3 = Eigen::Matrix<T, 3, 1>;
   T wsum = T(0);
   for (const T& wi : w) wsum += wi;
+  using R = detail::real_t<T>;
+  if constexpr (!std::is_same_v<T, R>) {
+    // Jets (file comment): the real iteration on the values, then one Newton step in T.
+    std::vector<UnitQuaternion<R>> q0(q.size());
+    std::vector<R> w0(q.size());
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const Eigen::Matrix<T, 4, 1> c = q[i].coeffs_wxyz();
+      q0[i] = UnitQuaternion<R>::make_unchecked(Quaternion<R>::from_wxyz(
+          detail::value_of(c[0]), detail::value_of(c[1]), detail::value_of(c[2]), detail::value_of(c[3])));
+      w0[i] = detail::value_of(w[i]);
+    }
+    KarcherMeanOptions<R> options0;
+    options0.tolerance = options.tolerance;
+    options0.max_iterations = options.max_iterations;
+    const KarcherMean<R> r0 = karcher_mean(q0, w0, options0);
+    const Eigen::Matrix<R, 4, 1> m0 = r0.q_mean.coeffs_wxyz();
+    const UnitQuaternion<T> m = UnitQuaternion<T>::make_unchecked(Quaternion<T>::from_wxyz(T(m0[0]), T(m0[1]), T(m0[2]), T(m0[3])));
+    const UnitQuaternion<T> inv = m.inverse();
+    Vector3 delta = Vector3::Zero();
+    Eigen::Matrix<R, 3, 3> A = Eigen::Matrix<R, 3, 3>::Zero();
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (w0[i] > 0) {
+        const Vector3 phi = (inv * q[i]).to_rotation_vector();
+        delta += phi * w[i];
+        const Eigen::Matrix<R, 3, 1> phi0(detail::value_of(phi[0]), detail::value_of(phi[1]), detail::value_of(phi[2]));
+        A += so3::left_jacobian_inverse(phi0) * w0[i];
+      }
+    delta /= wsum;
+    A /= detail::value_of(wsum);
+    Vector3 xi = A.inverse().template cast<T>() * delta;
+    for (int k = 0; k < 3; ++k) xi[k] -= T(detail::value_of(xi[k]));  // keep the real value exactly
+    KarcherMean<T> out{(m * UnitQuaternion<T>::from_rotation_vector(xi)).canonical(), r0.converged, r0.iterations,
+                       T(r0.last_step), T(0)};
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (w0[i] > 0) {
+        const T a = out.q_mean.angle_to(q[i]);
+        if (detail::value_of(a) > detail::value_of(out.max_angle)) out.max_angle = a;
+      }
+    return out;
+  }
   KarcherMean<T> out{chordal_mean(q, w).q_mean, false, 0, T(0), T(0)};
   for (int it = 1; it <= options.max_iterations; ++it) {
     const UnitQuaternion<T> inv = out.q_mean.inverse();
