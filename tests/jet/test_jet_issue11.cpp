@@ -4,8 +4,8 @@
 // against the double functions, derivatives against central differences of the same functions in
 // long double (Richardson), at generic points and at one branch point each (equal inputs, the
 // MRP shadow switch at |p| = 1, shortest_rotation's switch at û·v̂ = 0, the Davenport lock).
-// random.hpp is a sampler: double only, not tested here. mean.hpp (chordal_mean, karcher_mean)
-// is not jet-ready: Eigen's SelfAdjointEigenSolver does not compile for ceres::Jet.
+// random.hpp is a sampler: double only, not tested here. mean.hpp (chordal_mean, karcher_mean):
+// test_jet_mean.cpp.
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
