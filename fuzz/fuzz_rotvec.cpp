@@ -116,14 +116,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const Eigen::Vector3d axis = in.raw_vec3();
     const double angle = in.raw_double();
     const bool fin = finite3(axis) && std::isfinite(angle);
-    const bool unit = fin && std::fabs(norm_ld(axis) - 1) <= 128 * eps;
+    // The library compares its double ‖axis‖ (rounded, within 2 eps of the exact norm) with
+    // 128 eps; within 4 eps of that boundary either verdict is right.
+    const ld unit_defect = fin ? std::fabs(norm_ld(axis) - 1) : ld(INFINITY);
+    const bool unit = unit_defect <= 124 * eps, non_unit = unit_defect > 132 * eps;
     const std::string ctx = "axis " + fuzz::num(axis[0]) + ", " + fuzz::num(axis[1]) + ", " + fuzz::num(axis[2]) +
                             " angle " + fuzz::num(angle);
     try {
       const rotkit::AxisAngled aa(axis, angle);
       const auto q = rotkit::UnitQuaterniond::from_axis_angle(axis, angle);
       const auto R = rotkit::RotationMatrixd::from_axis_angle(axis, angle);
-      fuzz::require(unit, "axis-angle accepted a non-unit or non-finite axis", ctx);
+      fuzz::require(fin && !non_unit, "axis-angle accepted a non-unit or non-finite axis", ctx);
       fuzz::check_unit(q, "UnitQuaternion::from_axis_angle");
       fuzz::check_rotation(R, "RotationMatrix::from_axis_angle");
       // An accepted axis is divided by its norm and no product angle·axis is formed, so every

@@ -126,7 +126,9 @@ for name, (axis, angle) in {"unit-axis": ([0, 0, 1.0], 0.5), "axis-norm-2": ([0,
                             "zero-axis": ([0.0, 0, 0], 1.0),
                             # angle·axis rounded differently by the three axis-angle paths
                             "regress-huge-angle-near-unit-axis": ([1.000000000000007, 4.0474e-320, 4.450419067226172e-308],
-                                                                  5.823949171945637e+252)}.items():
+                                                                  5.823949171945637e+252),
+                            # ‖axis‖ rounds to 1 + 128 eps (accepted) but is 3e-18 longer
+                            "regress-axis-norm-at-tolerance": ([2.5665515338002542e-09, 1.0000000000000284, 0], 0.0)}.items():
     rv[f"axis-{name}"] = b"\x02" + d(*axis, angle)
 rv["matrix-rz"] = b"\x03" + d(*RZ)
 write("fuzz_rotvec", rv)

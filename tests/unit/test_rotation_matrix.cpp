@@ -187,10 +187,25 @@ TEST(RotationMatrix, NearestIsPolarFactor) {
     // a few eps (the polar factor is well conditioned: σ_min >= 0.5).
     EXPECT_LE(ref::rotation_error(polar_factor(M.cast<ld>()), R.matrix()), 8 * eps);
     EXPECT_LE(ref::rotation_error(Q.exact, R.matrix()), 8 * eps);
-    // U Vᵀ from Jacobi SVD: measured up to ~10 eps.
-    EXPECT_LE(ref::orthonormality_defect(R.matrix()), 16 * eps);
+    // U Vᵀ refined by one Björck step: orthonormal to rounding (measured 0.83 eps).
+    EXPECT_LE(ref::orthonormality_defect(R.matrix()), 2 * eps);
     EXPECT_GT(R.matrix().determinant(), 0.0);
   }
+}
+
+// Regression (fuzz_matrix, CI of stop 15): for a rotation plus noise of 2^-1 .. 2^-40 per
+// entry, U Vᵀ of double Jacobi factors was up to 18.9 eps from orthonormal (max|QᵀQ − I|,
+// measured over these inputs), beyond the 16 eps a rotation result promises.
+TEST(RotationMatrix, NearestIsOrthonormalToRounding) {
+  ref::Rng rng(316);
+  ld worst = 0;
+  for (int n = 0; n < 20000; ++n) {
+    Eigen::Matrix3d M = ref::random_rotation(rng).rounded;
+    const double size = std::ldexp(1.0, -1 - n % 40);
+    for (int i = 0; i < 9; ++i) M(i) += rng.uniform(-size, size);
+    worst = std::max(worst, ref::orthonormality_defect(RotationMatrixd::nearest(M).matrix()));
+  }
+  EXPECT_LE(worst, 2 * eps);
 }
 
 TEST(RotationMatrix, NearestIsScaleInvariant) {
@@ -220,7 +235,7 @@ TEST(RotationMatrix, NearestRepairsRoundedInput) {
       M(i) = std::strtod(buf, nullptr);
     }
     const RotationMatrixd R = RotationMatrixd::nearest(M);
-    EXPECT_LE(ref::orthonormality_defect(R.matrix()), 16 * eps);  // U Vᵀ, as above
+    EXPECT_LE(ref::orthonormality_defect(R.matrix()), 2 * eps);  // as above
     EXPECT_LE(static_cast<double>(ref::rotation_error(Q.exact, R.matrix())), 1e-8);
     EXPECT_NO_THROW(RotationMatrixd{R.matrix()});
     // Already a rotation: nearest changes it by rounding only.
