@@ -118,12 +118,13 @@ void check_observations(const Vectors3<T>& a_A, const Vectors3<T>& b_B, const st
   };
   for (std::size_t i = 0; i < a_A.size(); ++i) {
     for (const auto* v : {&a_A[i], &b_B[i]}) {
-      const std::string name = where(i, v == &a_A[i] ? "a_A" : "b_B");
+      // The name is built only for the message: per pair it would cost more than the solve.
+      const auto name = [&] { return where(i, v == &a_A[i] ? "a_A" : "b_B"); };
       if (!all_finite(*v))
-        throw non_finite_input(who, name + " = (" + fmt((*v)[0]) + ", " + fmt((*v)[1]) + ", " + fmt((*v)[2]) +
+        throw non_finite_input(who, name() + " = (" + fmt((*v)[0]) + ", " + fmt((*v)[1]) + ", " + fmt((*v)[2]) +
                                         ") has a NaN or Inf component; finite vectors are required");
       if (value_of((*v)[0]) == 0 && value_of((*v)[1]) == 0 && value_of((*v)[2]) == 0)
-        throw invalid_input(who, name + " is the zero vector: it has no direction to align; drop the pair " +
+        throw invalid_input(who, name() + " is the zero vector: it has no direction to align; drop the pair " +
                                      std::to_string(i) + " (or give it weight 0 and a non-zero vector)");
     }
     if (!w.empty() && primary && i == 0) {  // exact_primary: weights[0] is ignored; +Inf says the same
