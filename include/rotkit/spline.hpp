@@ -142,7 +142,7 @@ class RotationSpline {
     w[0] = r[0] / h_[0];
     for (std::size_t i = 1; i < n; ++i) w[i] = r[i - 1] / h_[i - 1];
     std::vector<detail::SplineCoefficients<T>> cr(m);
-    for (std::size_t k = 0; k < m; ++k) cr[k] = detail::spline_coefficients<T>(r[k].squaredNorm());
+    for (std::size_t k = 0; k < m; ++k) cr[k] = detail::spline_coefficients<T>(r[k]);
     if (n > 2) solve_rates(r, cr, w, options, who);
     // Segment cubics in s = τ/h in [0, 1]: θ = ((a s + b) s + c) s.
     seg_.resize(m);
@@ -286,7 +286,7 @@ class RotationSpline {
     const T u = l.theta.squaredNorm();
     if (!detail::is_finite(u) || !detail::all_finite(l.theta_dot) || !detail::all_finite(l.theta_ddot))
       throw_overflow(t, who);
-    l.c = detail::spline_coefficients<T>(u);
+    l.c = detail::spline_coefficients<T>(l.theta);
     return l;
   }
 

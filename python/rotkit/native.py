@@ -1,6 +1,7 @@
 """rotkit's own API beside the scipy-compatible one: every gimbal-lock policy with the lock
 flags and the alternate solution, Euler rates for every sequence in both frames,
-nearest_rotation, and the batch engine's functions on raw arrays with per-element status.
+nearest_rotation, the batch engine's functions on raw arrays with per-element status, and the
+SO(3) Lie tools (Exp/Log, the Jacobians, ⊕/⊖ with their Jacobians; so3.hpp) on arrays.
 
 Conventions: docs/CONVENTIONS.md (§2 Euler angles and gimbal lock, §3 rates, §4 quaternions,
 §5a arrays, §6 bad input). Unlike rotkit.Rotation, quaternions here are in the order you name
@@ -259,3 +260,99 @@ def random_quaternions(n, seed, order="wxyz"):
     (random.hpp): the same numbers on every platform, and as the C++ API gives them."""
     q = _rotkit.random_quats(int(n), int(seed))
     return np.ascontiguousarray(np.roll(q, 1, axis=1)) if order == "wxyz" else q
+
+
+# ---- the SO(3) Lie tools (so3.hpp): Exp, Log, Jacobians, ⊕ / ⊖, on arrays ----------------------
+LieResult = namedtuple("LieResult", "out jacobians status invalid first_invalid")
+LieResult.__doc__ = """The result of a Lie call with return_status: out (n, ...) (NaN where refused), the
+Jacobians asked for (a tuple of (n, 3, 3) arrays, possibly empty), status (n,) uint8 (STATUS_NAMES),
+invalid (count of refused elements) and first_invalid (-1 if none)."""
+
+
+def _lie(name, a, width_a, b=None, width_b=0, order="wxyz", normalize=False, jacobians=False,
+         return_status=False, matrix_out=False):
+    """One so3.hpp operation per row of a (and b, broadcast when either has one row)."""
+    a = np.asarray(a, dtype=np.float64)
+    rows_a = _rows(a, width_a)
+    rows_b = _rows(b, width_b) if width_b else np.empty((0, 1))
+    out, J1, J2, status, invalid, first = _rotkit.so3(name, rows_a, rows_b, order, normalize, jacobians, False)
+    out = out.reshape((-1, 3, 3) if matrix_out else (-1, out.shape[1]))
+    Js = tuple(J.reshape(-1, 3, 3) for J in (J1, J2) if J is not None)
+    if return_status:
+        return LieResult(out, Js, status, invalid, first)
+    if invalid:
+        # The library's exception and message for the first refused element.
+        ia = 0 if rows_a.shape[0] == 1 else first
+        ib = 0 if rows_b.shape[0] == 1 else first
+        try:
+            _rotkit.so3(name, rows_a[ia:ia + 1], rows_b[ib:ib + 1] if width_b else rows_b, order, normalize,
+                        False, True)
+        except (_core.InvalidInput, _core.SingularConfiguration) as e:
+            raise type(e)(f"element {first}: {e}") from None
+    if a.ndim == 1 and (b is None or np.ndim(b) == 1):
+        out, Js = out[0], tuple(J[0] for J in Js)
+    return (out, *Js) if jacobians else out
+
+
+def so3_exp(tau, order="wxyz", return_jacobian=False, return_status=False):
+    """Exp(τ) = (cos(θ/2), sin(θ/2) τ/θ), θ = |τ| (radians), for (3,) or (n, 3) τ: unit quaternions
+    (4,) or (n, 4), canonical. With return_jacobian also J_r(τ) (Exp(τ + δ) ≈ Exp(τ) Exp(J_r δ)).
+    Raises NonFiniteInput for NaN/Inf, InvalidInput beyond the rotation-vector length limit."""
+    return _lie("exp", tau, 3, order=order, jacobians=return_jacobian, return_status=return_status)
+
+
+def so3_log(q, order="wxyz", normalize=False, return_jacobian=False, return_status=False):
+    """Log(q): rotation vectors (radians, |τ| <= π) of (4,) or (n, 4) unit quaternions. With
+    return_jacobian also J_r(τ)⁻¹ (Log(q Exp(δ)) ≈ τ + J_r⁻¹ δ)."""
+    return _lie("log", q, 4, order=order, normalize=normalize, jacobians=return_jacobian,
+                return_status=return_status)
+
+
+def right_jacobian(tau, return_status=False):
+    """J_r(τ) = I − (1 − cos θ)/θ² S + (θ − sin θ)/θ³ S² (S = hat(τ)), (3, 3) or (n, 3, 3)."""
+    return _lie("right_jacobian", tau, 3, return_status=return_status, matrix_out=True)
+
+
+def left_jacobian(tau, return_status=False):
+    """J_l(τ) = J_r(−τ): Exp(τ + δ) ≈ Exp(J_l δ) Exp(τ)."""
+    return _lie("left_jacobian", tau, 3, return_status=return_status, matrix_out=True)
+
+
+def right_jacobian_inverse(tau, return_status=False):
+    """J_r(τ)⁻¹ = I + ½ S + (1/θ² − (1 + cos θ)/(2θ sin θ)) S². Raises SingularConfiguration
+    for |τ| >= 2π (J_r is singular at 2π)."""
+    return _lie("right_jacobian_inverse", tau, 3, return_status=return_status, matrix_out=True)
+
+
+def left_jacobian_inverse(tau, return_status=False):
+    """J_l(τ)⁻¹ = I − ½ S + (1/θ² − (1 + cos θ)/(2θ sin θ)) S². Raises as right_jacobian_inverse."""
+    return _lie("left_jacobian_inverse", tau, 3, return_status=return_status, matrix_out=True)
+
+
+def adjoint(q, order="wxyz", normalize=False):
+    """Ad_q = R(q): q Exp(τ) q⁻¹ = Exp(Ad_q τ). (3, 3) or (n, 3, 3)."""
+    return _lie("adjoint", q, 4, order=order, normalize=normalize, matrix_out=True)
+
+
+def plus_right(q, tau, order="wxyz", normalize=False, return_jacobians=False, return_status=False):
+    """q ⊕ τ = q Exp(τ), τ in q's body frame (radians). With return_jacobians also
+    (J_out_q = Exp(τ)ᵀ, J_out_tau = J_r(τ))."""
+    return _lie("plus_right", q, 4, tau, 3, order, normalize, return_jacobians, return_status)
+
+
+def plus_left(q, tau, order="wxyz", normalize=False, return_jacobians=False, return_status=False):
+    """τ ⊕ q = Exp(τ) q, τ in the fixed frame (radians). With return_jacobians also
+    (J_out_q = I, J_out_tau = R(q)ᵀ J_r(τ))."""
+    return _lie("plus_left", q, 4, tau, 3, order, normalize, return_jacobians, return_status)
+
+
+def minus_right(q_Y, q_X, order="wxyz", normalize=False, return_jacobians=False, return_status=False):
+    """q_Y ⊖ q_X = Log(q_X⁻¹ q_Y): the body-frame τ (|τ| <= π) with q_X ⊕ τ = q_Y. With
+    return_jacobians also (J_tau_Y = J_r(τ)⁻¹, J_tau_X = −J_l(τ)⁻¹)."""
+    return _lie("minus_right", q_Y, 4, q_X, 4, order, normalize, return_jacobians, return_status)
+
+
+def minus_left(q_Y, q_X, order="wxyz", normalize=False, return_jacobians=False, return_status=False):
+    """Log(q_Y q_X⁻¹): the fixed-frame τ (|τ| <= π) with Exp(τ) q_X = q_Y. With return_jacobians
+    also (J_tau_Y = J_r(τ)⁻¹ R(q_X), J_tau_X = −J_r(τ)⁻¹ R(q_X))."""
+    return _lie("minus_left", q_Y, 4, q_X, 4, order, normalize, return_jacobians, return_status)

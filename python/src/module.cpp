@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -210,6 +211,92 @@ py::array_t<double> vectors_out(const std::vector<Eigen::Vector3d>& v) {
   for (std::size_t i = 0; i < v.size(); ++i)
     for (int k = 0; k < 3; ++k) p[3 * i + k] = v[i][k];
   return out;
+}
+
+// ---- the SO(3) Lie tools (so3.hpp) on arrays ------------------------------------------------
+// One element per row; quaternions in the caller's order (read as the batch engine reads them),
+// tangent vectors τ (radians) in frame-explicit form as so3.hpp documents; Jacobians 3×3
+// row-major. A bad element gets the status of its exception and NaN outputs.
+enum class LieOp { exp, log, right_jacobian, left_jacobian, right_jacobian_inverse, left_jacobian_inverse, adjoint,
+                   plus_right, plus_left, minus_right, minus_left };
+
+struct LieSpec {
+  const char* name;
+  LieOp op;
+  int width_a, width_b, width_out, jacobians;  // width_b = 0: unary
+};
+
+constexpr LieSpec lie_specs[] = {
+    {"exp", LieOp::exp, 3, 0, 4, 1},
+    {"log", LieOp::log, 4, 0, 3, 1},
+    {"right_jacobian", LieOp::right_jacobian, 3, 0, 9, 0},
+    {"left_jacobian", LieOp::left_jacobian, 3, 0, 9, 0},
+    {"right_jacobian_inverse", LieOp::right_jacobian_inverse, 3, 0, 9, 0},
+    {"left_jacobian_inverse", LieOp::left_jacobian_inverse, 3, 0, 9, 0},
+    {"adjoint", LieOp::adjoint, 4, 0, 9, 0},
+    {"plus_right", LieOp::plus_right, 4, 3, 4, 2},
+    {"plus_left", LieOp::plus_left, 4, 3, 4, 2},
+    {"minus_right", LieOp::minus_right, 4, 4, 3, 2},
+    {"minus_left", LieOp::minus_left, 4, 4, 3, 2},
+};
+
+const LieSpec& lie_spec(const std::string& name) {
+  for (const LieSpec& s : lie_specs)
+    if (name == s.name) return s;
+  throw rotkit::invalid_input("unknown SO(3) operation \"" + name + "\"");
+}
+
+void write_matrix(double* p, const Eigen::Matrix3d& M) {
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) p[3 * row + col] = M(row, col);
+}
+
+/// One element of a Lie operation; throws the library's exceptions (lie_status maps them).
+/// a and b are already checked finite; quaternions are read into qa, qb by the caller.
+void lie_element(const LieSpec& spec, const double* a, const double* b, const rotkit::UnitQuaternion<double>& qa,
+                 const rotkit::UnitQuaternion<double>& qb, QuatOrder ord, bool want_jacobians, double* out,
+                 double* J1, double* J2) {
+  namespace so3 = rotkit::so3;
+  using J = so3::Jacobian<double>;
+  const Eigen::Vector3d ta(a[0], a[1], a[2]);
+  J j1, j2;
+  J* p1 = want_jacobians && spec.jacobians >= 1 ? &j1 : nullptr;
+  J* p2 = want_jacobians && spec.jacobians >= 2 ? &j2 : nullptr;
+  const auto vec_out = [&](const Eigen::Vector3d& v) {
+    for (int k = 0; k < 3; ++k) out[k] = v[k];
+  };
+  switch (spec.op) {
+    case LieOp::exp: write_quat(out, ord, so3::exp_quaternion(ta, p1)); break;
+    case LieOp::log: vec_out(so3::log(qa, p1)); break;
+    case LieOp::right_jacobian: write_matrix(out, so3::right_jacobian(ta)); break;
+    case LieOp::left_jacobian: write_matrix(out, so3::left_jacobian(ta)); break;
+    case LieOp::right_jacobian_inverse: write_matrix(out, so3::right_jacobian_inverse(ta)); break;
+    case LieOp::left_jacobian_inverse: write_matrix(out, so3::left_jacobian_inverse(ta)); break;
+    case LieOp::adjoint: write_matrix(out, so3::adjoint(qa)); break;
+    case LieOp::plus_right:
+      write_quat(out, ord, so3::plus_right(qa, Eigen::Vector3d(b[0], b[1], b[2]), p1, p2));
+      break;
+    case LieOp::plus_left:
+      write_quat(out, ord, so3::plus_left(qa, Eigen::Vector3d(b[0], b[1], b[2]), p1, p2));
+      break;
+    case LieOp::minus_right: vec_out(so3::minus_right(qa, qb, p1, p2)); break;
+    case LieOp::minus_left: vec_out(so3::minus_left(qa, qb, p1, p2)); break;
+  }
+  if (p1) write_matrix(J1, j1);
+  if (p2) write_matrix(J2, j2);
+}
+
+/// The status of an element whose operation threw.
+Status lie_status(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const rotkit::non_finite_input&) {
+    return Status::non_finite;
+  } catch (const rotkit::singular_configuration&) {
+    return Status::singular;
+  } catch (const rotkit::invalid_input&) {
+    return Status::overflow;  // a rotation vector beyond the length limit: its angle is undetermined
+  }
 }
 
 /// RotationSpline<double> on xyzw arrays, for the Python RotationSpline.
@@ -865,6 +952,75 @@ PYBIND11_MODULE(_rotkit, m) {
                      });
       },
       py::arg("p"), py::arg("want_status"), "mrp_to_quaternion (rodrigues.hpp) per element, canonical (w >= 0).");
+
+  m.def(
+      "so3",
+      [](const std::string& name, const Arr& a, const Arr& b, const std::string& order, bool normalize,
+         bool want_jacobians, bool raise_errors) {
+        const LieSpec& spec = lie_spec(name);
+        const QuatOrder ord = parse_order(order);
+        const std::size_t n = count(a, spec.width_a, "a");
+        const std::size_t nb = spec.width_b ? count(b, spec.width_b, "b") : n;
+        if (nb != n && nb != 1 && n != 1)
+          throw rotkit::invalid_input(std::string(spec.name) + ": the two inputs have " + std::to_string(n) + " and " +
+                                      std::to_string(nb) + " elements; give as many of each, or one of either");
+        const std::size_t m = std::max(n, nb);
+        const bool jac = want_jacobians && spec.jacobians > 0;
+        auto out = empty_out(m, spec.width_out);
+        py::array_t<double> J1 = empty_out(jac ? m : 0, 9), J2 = empty_out(jac && spec.jacobians > 1 ? m : 0, 9);
+        py::array_t<std::uint8_t> status(static_cast<py::ssize_t>(m));
+        const double *pa = a.data(), *pb = spec.width_b ? b.data() : nullptr;
+        double *po = out.mutable_data(), *p1 = J1.mutable_data(), *p2 = J2.mutable_data();
+        Options o;
+        o.status = status.mutable_data();
+        Report r;
+        {
+          std::optional<py::gil_scoped_release> nogil;
+          if (!raise_errors) nogil.emplace();  // raising builds Python exceptions: keep the GIL
+          r = element_loop(m, o, [&](std::size_t i) {
+            const double* ea = pa + (n == 1 ? 0 : i) * spec.width_a;
+            const double* eb = pb ? pb + (nb == 1 ? 0 : i) * spec.width_b : nullptr;
+            double* eo = po + spec.width_out * i;
+            double* e1 = jac ? p1 + 9 * i : nullptr;
+            double* e2 = jac && spec.jacobians > 1 ? p2 + 9 * i : nullptr;
+            const auto fail = [&](Status st) {
+              fill_nan(eo, spec.width_out);
+              if (e1) fill_nan(e1, 9);
+              if (e2) fill_nan(e2, 9);
+              return st;
+            };
+            rotkit::UnitQuaternion<double> qa, qb;
+            if (raise_errors) {  // one element, for its message: the library's checks throw
+              const auto quat = [&](const double* p) {
+                const auto raw = ord == QuatOrder::wxyz ? rotkit::Quaterniond::from_wxyz(p[0], p[1], p[2], p[3])
+                                                        : rotkit::Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]);
+                return normalize ? rotkit::UnitQuaternion<double>::normalized(raw)
+                                 : rotkit::UnitQuaternion<double>::from_quaternion(raw);
+              };
+              if (spec.width_a == 4) qa = quat(ea);
+              if (spec.width_b == 4) qb = quat(eb);
+              lie_element(spec, ea, eb, qa, qb, ord, jac, eo, e1, e2);
+              return Status::ok;
+            }
+            if (!finite(ea, spec.width_a) || (eb && !finite(eb, spec.width_b))) return fail(Status::non_finite);
+            Status st = spec.width_a == 4 ? read_quat(ea, ord, normalize, qa) : Status::ok;
+            if (st == Status::ok && spec.width_b == 4) st = read_quat(eb, ord, normalize, qb);
+            if (st != Status::ok) return fail(st);
+            try {
+              lie_element(spec, ea, eb, qa, qb, ord, jac, eo, e1, e2);
+            } catch (...) {
+              return fail(lie_status(std::current_exception()));
+            }
+            return Status::ok;
+          });
+        }
+        const long long first = r.first_invalid == SIZE_MAX ? -1LL : static_cast<long long>(r.first_invalid);
+        return py::make_tuple(out, jac ? py::object(J1) : py::none(),
+                              jac && spec.jacobians > 1 ? py::object(J2) : py::none(), status, r.invalid, first);
+      },
+      py::arg("name"), py::arg("a"), py::arg("b"), py::arg("order"), py::arg("normalize"), py::arg("want_jacobians"),
+      py::arg("raise_errors"),
+      "The SO(3) tools of so3.hpp per element: (out, J1 or None, J2 or None, status, invalid, first_invalid).");
 
   {
     // The status codes and their names, from the library (conversion.hpp), not copied.

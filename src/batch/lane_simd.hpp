@@ -80,11 +80,15 @@ struct lane_ops<xsimd::batch<double, A>> {
   static mask lnot(const mask& a) { return !a; }
 
   // g++ 12 warns (falsely) of an uninitialized value inside _mm512_sqrt_pd's own header.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
   static L sqrt(const L& x) { return xsimd::sqrt(x); }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
   static L abs(const L& x) { return xsimd::abs(x); }
   static L sin(const L& x) { return L(fns::sin(x)); }
   static L cos(const L& x) { return L(fns::cos(x)); }

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <algorithm>
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -24,10 +23,12 @@ using detail::Vec4;
 
 /// A valid input of each kind, for the lanes beyond a range's end.
 template <int K>
-constexpr std::array<double, K> pad_of(Kind k) {
-  std::array<double, K> p{};
-  if (k == Kind::quat) p[0] = 1;
-  if (k == Kind::matrix) p[0] = p[4] = p[8] = 1;
+constexpr Pad<K> pad_of(Kind k) {
+  Pad<K> p{};
+  if (k == Kind::quat) p.v[0] = 1;
+  if constexpr (K == 9) {
+    if (k == Kind::matrix) p.v[0] = p.v[4] = p.v[8] = 1;
+  }
   return p;
 }
 

@@ -9,7 +9,6 @@
 // permutes; a range's tail uses the buffer with padding.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <type_traits>
 
@@ -75,10 +74,18 @@ inline void transpose8x8(__m512d (&x)[8]) {
 }
 #endif
 
+/// The padding element of load_lanes. A plain aggregate, not std::array: a compiler that does
+/// not inline std::array::operator[] (clang at -O1) would emit it as a weak function in every
+/// tier, and the linker could then give the SSE2 tier the AVX-512 copy (check-tier-symbols.sh).
+template <int K>
+struct Pad {
+  double v[K];
+};
+
 /// Elements 0 .. m − 1 at p (m <= W), component c of each, as one lane per component. Lanes
 /// beyond m hold `pad` (a valid input: the identity or zero).
 template <typename L, int K>
-void load_lanes(const double* p, int m, const std::array<double, K>& pad, L (&v)[K]) {
+void load_lanes(const double* p, int m, const Pad<K>& pad, L (&v)[K]) {
   constexpr int W = lane_ops<L>::width;
   if constexpr (W == 1) {
     (void)m, (void)pad;
@@ -144,7 +151,7 @@ void load_lanes(const double* p, int m, const std::array<double, K>& pad, L (&v)
 #endif
     alignas(64) double buf[K][W];
     for (int e = 0; e < W; ++e)
-      for (int c = 0; c < K; ++c) buf[c][e] = e < m ? p[e * K + c] : pad[static_cast<std::size_t>(c)];
+      for (int c = 0; c < K; ++c) buf[c][e] = e < m ? p[e * K + c] : pad.v[c];
     for (int c = 0; c < K; ++c) v[c] = L::load_aligned(buf[c]);
   }
 }

@@ -7,7 +7,18 @@
 // The references are independent of rotkit: long double closed forms (reference.hpp) and,
 // for lengths of long rotation vectors, binary128 through libquadmath.
 #include <gtest/gtest.h>
+#if __has_include(<quadmath.h>)
 #include <quadmath.h>
+#else
+// clang finds no quadmath.h (it is in g++'s private include directory) but compiles __float128
+// and links libquadmath, so the sanitizer build (clang) declares the functions used here.
+extern "C" {
+__extension__ __float128 sqrtq(__float128);
+__extension__ __float128 fabsq(__float128);
+__extension__ __float128 fmodq(__float128, __float128);
+__extension__ __float128 acosq(__float128);
+}
+#endif
 
 #include <cmath>
 #include <limits>

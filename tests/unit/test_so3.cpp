@@ -58,7 +58,9 @@ void check_against_fd(int slot) {
   for (const V3d& t : so3cases::points()) {
     // x = Exp(t) with a fixed σ; and a fixed x with σ = t (the ⊕/⊖ Jacobians at t).
     const std::pair<V3d, V3d> configs[] = {{t, V3d(0.3, -0.7, 1.1)}, {rho, t}};
-    for (const auto& [tau, sigma] : configs) {
+    for (const auto& config : configs) {
+      const V3d& tau = config.first;  // not a structured binding: C++17 lambdas cannot capture those
+      const V3d& sigma = config.second;
       so3cases::for_each_jacobian<G>(tau, sigma, p, [&](const std::string& name, const M3d& A, auto&& map) {
         const Eigen::Matrix<ld, 3, 3> N = central_differences(map);
         const double scale = name.rfind("act J_pA_X", 0) == 0 ? p.norm() : 1.0;

@@ -13,20 +13,22 @@
 //     k1 = (1 − cos x)/x²,  k2 = (x − sin x)/x³,  kinv = (1 − (x/2) cot(x/2))/x²,
 //     d1 = −k1'(x)/x = (2 − 2cos x − x sin x)/x⁴,  d2 = k2'(x)/x = (3 sin x − x cos x − 2x)/x⁵.
 //
-// (1) is the right Jacobian of SO(3) (Exp(θ + δ) ≈ Exp(θ) Exp(J_r(θ) δ), CONVENTIONS §5); (2)
-// is the time derivative of (1), written out: d/dt k(x) = k'(x) (θ·θ̇)/x. The closed forms
-// cancel catastrophically for small x (d2's numerator is ~x⁵/60 made of terms of size 3x), so
-// below x = 1 every coefficient comes from its Taylor series in u = x², summed to below eps
-// relative (the terms fall at least 12-fold each step at x < 1): every coefficient is then
-// accurate to a few eps at every x in [0, π], and the spline's rates to a few eps relative.
-// The series have exact rational coefficients, formed by recurrence in T (no decimal tables).
-// Scalar-generic (jets included: the branch is taken on the value of u, and the series is
-// smooth in u, so derivatives stay finite at θ = 0).
+// (1) is the right Jacobian of SO(3) (Exp(θ + δ) ≈ Exp(θ) Exp(J_r(θ) δ), CONVENTIONS §5) and
+// (3) its inverse: k1, k2, kinv are the a, b, c of so3.hpp's kernel (so3_coefficients: series
+// below x = 1, closed forms above, each to a few eps relative), so the spline and the Lie
+// tools share one source for them. (2) is the time derivative of (1), written out:
+// d/dt k(x) = k'(x) (θ·θ̇)/x; only the spline needs d1 and d2. Their closed forms cancel
+// catastrophically for small x (d2's numerator is ~x⁵/60 made of terms of size 3x), so below
+// x = 1 they come from their Taylor series in u = x², summed to below eps relative (the terms
+// fall at least 12-fold each step at x < 1), with exact rational coefficients formed by
+// recurrence in T (no decimal tables). Scalar-generic (jets included: the branch is taken on
+// the value of u, and the series is smooth in u, so derivatives stay finite at θ = 0).
 #pragma once
 
 #include <Eigen/Core>
 #include <cmath>
 
+#include "kernels/so3.hpp"
 #include "numeric.hpp"
 
 namespace rotkit::detail {
@@ -36,57 +38,38 @@ struct SplineCoefficients {
   T k1, k2, d1, d2, kinv;
 };
 
-/// The five coefficients of (1)–(3) at u = |θ|² (radians²).
+/// The five coefficients of (1)–(3) at the rotation vector θ (radians).
 template <typename T>
-SplineCoefficients<T> spline_coefficients(const T& u) {
+SplineCoefficients<T> spline_coefficients(const Eigen::Matrix<T, 3, 1>& theta) {
+  const So3Coefficients<T> j = so3_coefficients<T>(theta);
   SplineCoefficients<T> c;
+  c.k1 = j.a;
+  c.k2 = j.b;
+  c.kinv = j.c;
+  const T u = sum_of_squares(theta);
   if (value_of(u) < 1) {
-    // k1 = Σ (−1)^n u^n/(2n+2)!, k2 = Σ (−1)^n u^n/(2n+3)!, n = 0..11: the last term is below
-    // 1/25! ≈ 6e-26, far below eps relative to k1 = ½, k2 = 1/6.
-    // d1 = Σ_{m>=2} (−1)^m (2m−2) u^{m−2}/(2m)!, d2 = Σ_{m>=2} (−1)^m (2−2m) u^{m−2}/(2m+1)!.
-    T f = T(1) / T(2);  // (−1)^n/(2n+2)!, then its successors
-    T up = T(1);        // u^n
-    c.k1 = T(0);
-    c.k2 = T(0);
+    // d1 = Σ_{m>=2} (−1)^m (2m−2) u^{m−2}/(2m)!, d2 = Σ_{m>=2} (−1)^m (2−2m) u^{m−2}/(2m+1)!,
+    // n = m − 2 = 0..11: the last terms are below 1/27! ≈ 1e-28, far below eps relative to
+    // d1 = 1/12, d2 = −1/60.
+    T f = T(1) / T(24);  // (−1)^m/(2m)! at m = 2, then its successors
+    T up = T(1);         // u^n
     c.d1 = T(0);
     c.d2 = T(0);
     for (int n = 0; n < 12; ++n) {
-      // f = (−1)^n/(2n+2)!: k1's term; (−1)^n/(2n+3)! = f/(2n+3): k2's term. With m = n+2:
-      // (−1)^m/(2m)! = f/((2n+3)(2n+4)), (−1)^m/(2m+1)! = that/(2n+5).
-      const T g = f / T(2 * n + 3);
-      const T h = g / T(2 * n + 4);
-      const T hh = h / T(2 * n + 5);
-      c.k1 += f * up;
-      c.k2 += g * up;
-      c.d1 += h * T(2 * (n + 2) - 2) * up;
-      c.d2 += hh * T(2 - 2 * (n + 2)) * up;
-      f = -h;  // (−1)^(n+1)/(2n+4)!
-      up *= u;
-    }
-    // kinv = Σ_{n>=1} |B_2n| u^(n−1)/(2n)! (Bernoulli numbers; radius of convergence x = 2π,
-    // terms fall ~40-fold per step at x = 1: 12 terms reach 1e-19 relative).
-    static constexpr double bern_num[12] = {1, 1, 1, 1, 5, 691, 7, 3617, 43867, 174611, 854513, 236364091};
-    static constexpr double bern_den[12] = {6, 30, 42, 30, 66, 2730, 6, 510, 798, 330, 138, 2730};
-    T fact = T(1);
-    up = T(1);
-    c.kinv = T(0);
-    for (int n = 1; n <= 12; ++n) {
-      fact *= T(2 * n - 1) * T(2 * n);
-      c.kinv += (T(bern_num[n - 1]) / T(bern_den[n - 1])) / fact * up;
+      const int m = n + 2;
+      c.d1 += f * T(2 * m - 2) * up;
+      c.d2 += f / T(2 * m + 1) * T(2 - 2 * m) * up;
+      f = -f / (T(2 * m + 1) * T(2 * m + 2));  // (−1)^(m+1)/(2m+2)!
       up *= u;
     }
   } else {
     using std::cos;
     using std::sin;
     using std::sqrt;
-    using std::tan;
     const T x = sqrt(u);
     const T s = sin(x), co = cos(x);
-    c.k1 = (T(1) - co) / u;
-    c.k2 = (x - s) / (u * x);
     c.d1 = (T(2) - T(2) * co - x * s) / (u * u);
     c.d2 = (T(3) * s - x * co - T(2) * x) / (u * u * x);
-    c.kinv = (T(1) - (x / T(2)) / tan(x / T(2))) / u;
   }
   return c;
 }
@@ -107,23 +90,15 @@ Eigen::Matrix<T, 3, 1> right_jacobian_inverse_times(const Eigen::Matrix<T, 3, 1>
   return w + cp * T(0.5) + theta.cross(cp) * c.kinv;
 }
 
-/// The matrices of the two maps (for the spline's linear system).
-template <typename T>
-Eigen::Matrix<T, 3, 3> hat3(const Eigen::Matrix<T, 3, 1>& v) {
-  Eigen::Matrix<T, 3, 3> S;
-  S << T(0), -v[2], v[1], v[2], T(0), -v[0], -v[1], v[0], T(0);
-  return S;
-}
+/// The matrices of the two maps (for the spline's linear system), I + α S + β S² as so3.hpp's.
 template <typename T>
 Eigen::Matrix<T, 3, 3> right_jacobian_matrix(const Eigen::Matrix<T, 3, 1>& theta, const SplineCoefficients<T>& c) {
-  const Eigen::Matrix<T, 3, 3> S = hat3(theta);
-  return Eigen::Matrix<T, 3, 3>::Identity() - S * c.k1 + (S * S) * c.k2;
+  return so3_i_plus<T>(theta, T(-c.k1), c.k2);
 }
 template <typename T>
 Eigen::Matrix<T, 3, 3> right_jacobian_inverse_matrix(const Eigen::Matrix<T, 3, 1>& theta,
                                                      const SplineCoefficients<T>& c) {
-  const Eigen::Matrix<T, 3, 3> S = hat3(theta);
-  return Eigen::Matrix<T, 3, 3>::Identity() + S * T(0.5) + (S * S) * c.kinv;
+  return so3_i_plus<T>(theta, T(0.5), c.kinv);
 }
 
 /// N(θ, θ̇) of (2): the part of α_B quadratic in θ̇.
