@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import rotkit
-from conftest import SRotation
+from conftest import SRotation, same_rotation_quat
 
 N = rotkit.native
 
@@ -90,8 +90,7 @@ def test_plus_minus_round_trip_and_jacobians(taus):
     right = wxyz((sq * SRotation.from_rotvec(small)).as_quat())
     left = wxyz((SRotation.from_rotvec(small) * sq).as_quat())
     for ours, ref in ((N.plus_right(q, small), right), (N.plus_left(q, small), left)):
-        ref = ref * np.sign(ref[:, :1])
-        np.testing.assert_allclose(ours, ref, rtol=0, atol=1e-15)
+        assert same_rotation_quat(ours, ref, tol=1e-15)  # a product: either sign
     # Jacobians: J_out_tau of right plus is J_r(τ); of minus_right, J_tau_Y = J_r(τ)⁻¹
     y, J_q, J_tau = N.plus_right(q, small, return_jacobians=True)
     np.testing.assert_array_equal(J_tau, N.right_jacobian(small))
