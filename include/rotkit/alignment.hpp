@@ -102,51 +102,77 @@ namespace detail {
 template <typename T>
 using Vectors3 = std::vector<Eigen::Matrix<T, 3, 1>>;
 
-/// The common input checks of align_vectors and triad: sizes, finiteness, non-zero vectors,
-/// weights finite and >= 0. Messages name the pair (0-based) and the value.
+/// Observations as raw arrays: n vectors of three T (x, y, z) in each frame, row i at 3i, and n
+/// weights or none (w == nullptr: every weight 1). A std::vector of Eigen 3-vectors is such an
+/// array (fixed-size Eigen vectors have no padding), and so are numpy's (n, 3) rows, which the
+/// Python module passes without copying them.
 template <typename T>
-void check_observations(const Vectors3<T>& a_A, const Vectors3<T>& b_B, const std::vector<T>& w, const char* who,
-                        bool primary) {
+struct Observations {
+  std::size_t n = 0;
+  const T* a = nullptr;
+  const T* b = nullptr;
+  const T* w = nullptr;
+  Eigen::Matrix<T, 3, 1> a_A(std::size_t i) const { return {a[3 * i], a[3 * i + 1], a[3 * i + 2]}; }
+  Eigen::Matrix<T, 3, 1> b_B(std::size_t i) const { return {b[3 * i], b[3 * i + 1], b[3 * i + 2]}; }
+};
+
+template <typename T>
+Observations<T> observations(const Vectors3<T>& a_A, const Vectors3<T>& b_B, const std::vector<T>& w) {
+  static_assert(sizeof(Eigen::Matrix<T, 3, 1>) == 3 * sizeof(T), "Eigen 3-vectors are three packed scalars");
+  return {a_A.size(), a_A.empty() ? nullptr : a_A.front().data(), b_B.empty() ? nullptr : b_B.front().data(),
+          w.empty() ? nullptr : w.data()};
+}
+
+/// The sizes: as many vectors in each frame, and one weight per pair or none.
+template <typename T>
+void check_sizes(const Vectors3<T>& a_A, const Vectors3<T>& b_B, const std::vector<T>& w, const char* who) {
   if (a_A.size() != b_B.size())
     throw invalid_input(who, "a_A has " + std::to_string(a_A.size()) + " vectors and b_B " +
                                  std::to_string(b_B.size()) + "; give one vector in each frame per observation");
   if (!w.empty() && w.size() != a_A.size())
     throw invalid_input(who, "there are " + std::to_string(w.size()) + " weights for " + std::to_string(a_A.size()) +
                                  " vector pairs; give one weight per pair, or none for equal weights");
+}
+
+/// The common input checks of align_vectors and triad: finiteness, non-zero vectors, weights
+/// finite and >= 0, at least two pairs. Messages name the pair (0-based) and the value.
+template <typename T>
+void check_observations(const Observations<T>& obs, const char* who, bool primary) {
   const auto where = [](std::size_t i, const char* which) {
     return std::string(which) + "[" + std::to_string(i) + "]";
   };
-  for (std::size_t i = 0; i < a_A.size(); ++i) {
-    for (const auto* v : {&a_A[i], &b_B[i]}) {
+  for (std::size_t i = 0; i < obs.n; ++i) {
+    for (const T* v : {obs.a + 3 * i, obs.b + 3 * i}) {
       // The name is built only for the message: per pair it would cost more than the solve.
-      const auto name = [&] { return where(i, v == &a_A[i] ? "a_A" : "b_B"); };
-      if (!all_finite(*v))
-        throw non_finite_input(who, name() + " = (" + fmt((*v)[0]) + ", " + fmt((*v)[1]) + ", " + fmt((*v)[2]) +
+      const auto name = [&] { return where(i, v == obs.a + 3 * i ? "a_A" : "b_B"); };
+      if (!is_finite(v[0]) || !is_finite(v[1]) || !is_finite(v[2]))
+        throw non_finite_input(who, name() + " = (" + fmt(v[0]) + ", " + fmt(v[1]) + ", " + fmt(v[2]) +
                                         ") has a NaN or Inf component; finite vectors are required");
-      if (value_of((*v)[0]) == 0 && value_of((*v)[1]) == 0 && value_of((*v)[2]) == 0)
+      if (value_of(v[0]) == 0 && value_of(v[1]) == 0 && value_of(v[2]) == 0)
         throw invalid_input(who, name() + " is the zero vector: it has no direction to align; drop the pair " +
                                      std::to_string(i) + " (or give it weight 0 and a non-zero vector)");
     }
-    if (!w.empty() && primary && i == 0) {  // exact_primary: weights[0] is ignored; +Inf says the same
-      if (std::isnan(value_of(w[i])) || value_of(w[i]) < 0)
-        throw invalid_input(who, "weights[0] = " + fmt(w[i]) + " must be >= 0 or +Inf (it is ignored: the primary pair "
+    if (!obs.w) continue;
+    const T& wi = obs.w[i];
+    if (primary && i == 0) {  // exact_primary: weights[0] is ignored; +Inf says the same
+      if (std::isnan(value_of(wi)) || value_of(wi) < 0)
+        throw invalid_input(who, "weights[0] = " + fmt(wi) + " must be >= 0 or +Inf (it is ignored: the primary pair "
                                  "is matched exactly)");
-    } else if (!w.empty()) {
-      if (!is_finite(w[i]))
-        throw non_finite_input(who, where(i, "weights") + " = " + fmt(w[i]) +
+    } else {
+      if (!is_finite(wi))
+        throw non_finite_input(who, where(i, "weights") + " = " + fmt(wi) +
                                         " is not finite; weights must be finite and >= 0" +
                                         " (to match a pair exactly, put it first and set exact_primary)");
-      if (value_of(w[i]) < 0)
-        throw invalid_input(who, where(i, "weights") + " = " + fmt(w[i]) + " is negative; weights must be >= 0");
+      if (value_of(wi) < 0)
+        throw invalid_input(who, where(i, "weights") + " = " + fmt(wi) + " is negative; weights must be >= 0");
     }
   }
   const std::size_t needed = 2;
-  if (a_A.size() < needed)
-    throw invalid_input(who, "got " + std::to_string(a_A.size()) +
+  if (obs.n < needed)
+    throw invalid_input(who, "got " + std::to_string(obs.n) +
                                  " vector pair(s); at least two non-collinear pairs are needed to fix a rotation" +
                                  (primary ? "" : " (for one pair, shortest_rotation gives the smallest rotation)"));
 }
-
 
 /// The body of shortest_rotation (documented there), for finite non-zero vectors.
 template <typename T>
@@ -178,56 +204,48 @@ UnitQuaternion<T> shortest_rotation_of(const Eigen::Matrix<T, 3, 1>& from_B, con
 
 }  // namespace detail
 
-/// Wahba's problem: the rotation R_AB minimizing L(R) = ½ Σ wᵢ ‖a_Aᵢ − R b_Bᵢ‖², i.e. the one
-/// that best maps the vectors b_B (observed in frame B) onto a_A (the same vectors observed in
-/// frame A): a_A ≈ R_AB b_B, as scipy's Rotation.align_vectors(a, b, weights). Solved by the SVD
-/// of B = Σ wᵢ aᵢ bᵢᵀ with the det correction (file comment). Vectors need not be unit: longer
-/// vectors count more, as in scipy. Weights default to 1 (empty `weights`); zero weights are
-/// allowed (the pair is ignored, but its vectors are still checked).
-/// Returns the rotation, the residual rssd and scipy's sensitivity matrix (Alignment).
-/// @throws invalid_input if the sizes differ, fewer than two pairs are given, a vector is zero,
-///   a weight is negative, or the observations do not fix the rotation (all pairs with positive
-///   weight collinear — the message gives (s₂ + d s₃)/s₁ and the tolerance); non_finite_input
-///   for NaN/Inf in a vector or weight.
+namespace detail {
+
+/// align_vectors on raw arrays (Observations; sizes already checked).
 template <typename T>
-Alignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a_A, const std::vector<Eigen::Matrix<T, 3, 1>>& b_B,
-                           const std::vector<T>& weights = {}, const AlignmentOptions<T>& options = {}) {
+Alignment<T> align_observations(const Observations<T>& obs, const AlignmentOptions<T>& options) {
   using Vector3 = Eigen::Matrix<T, 3, 1>;
   using Matrix3 = Eigen::Matrix<T, 3, 3>;
   using detail::fmt;
   const char* who = "align_vectors";
-  detail::check_observations<T>(a_A, b_B, weights, who, options.exact_primary);
-  // Scale by powers of two (exact): vectors so that their largest component is in [0.5, 1),
-  // weights by an even power to the same range. The rotation does not depend on the scales, and
-  // B = Σ wᵢ aᵢ bᵢᵀ can then neither overflow (vectors near 1e200) nor underflow (near 1e-200);
-  // rssd, the sensitivity and the singular values are scaled back at the end.
-  const std::size_t n = a_A.size();
+  detail::check_observations<T>(obs, who, options.exact_primary);
+  // B = Σ wᵢ aᵢ bᵢᵀ must neither overflow (vectors near 1e200) nor underflow (near 1e-200).
+  // Outside a safe range, vectors are scaled by a power of two (exact) to a largest component
+  // in [0.5, 1) and weights by an even power to the same range; the rotation does not depend
+  // on the scales, and rssd, the sensitivity and the singular values are scaled back at the
+  // end. Inside it nothing is scaled: power-of-two scaling commutes with every rounding in the
+  // normal range (and Eigen's SVD divides by the largest entry), so the results are the same
+  // bits either way, without the scaled copies.
+  const std::size_t n = obs.n;
   const std::size_t first = options.exact_primary ? 1 : 0;
   detail::real_t<T> max_v = 0, max_w = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int j = 0; j < 3; ++j)
-      max_v = std::max({max_v, std::fabs(detail::value_of(a_A[i][j])), std::fabs(detail::value_of(b_B[i][j]))});
-    if (!weights.empty() && i >= first) max_w = std::max(max_w, std::fabs(detail::value_of(weights[i])));
-  }
+  for (std::size_t i = 0; i < 3 * n; ++i)
+    max_v = std::max({max_v, std::fabs(detail::value_of(obs.a[i])), std::fabs(detail::value_of(obs.b[i]))});
+  if (obs.w)
+    for (std::size_t i = first; i < n; ++i) max_w = std::max(max_w, std::fabs(detail::value_of(obs.w[i])));
   int kv = 0, kw = 0;
-  std::frexp(max_v, &kv);
-  if (max_w > 0) std::frexp(max_w, &kw);
+  if (!(max_v >= 0x1p-100 && max_v <= 0x1p100)) std::frexp(max_v, &kv);
+  if (max_w > 0 && !(max_w >= 0x1p-200 && max_w <= 0x1p200)) std::frexp(max_w, &kw);
   kw += kw & 1;  // even: sqrt(w) scales by 2^(kw/2)
-  std::vector<Vector3> as(n), bs(n);
-  std::vector<T> ws(n, T(1));
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      as[i][j] = detail::times_pow2(a_A[i][j], -kv);
-      bs[i][j] = detail::times_pow2(b_B[i][j], -kv);
-    }
-    if (!weights.empty() && i >= first) ws[i] = detail::times_pow2(weights[i], -kw);
-  }
-  if (weights.empty()) kw = 0;
-  const auto w = [&ws](std::size_t i) { return ws[i]; };
+  const auto scaled = [](Vector3 v, int k) {
+    if (k != 0)
+      for (int j = 0; j < 3; ++j) v[j] = detail::times_pow2(v[j], -k);
+    return v;
+  };
+  const auto as = [&](std::size_t i) { return scaled(obs.a_A(i), kv); };
+  const auto bs = [&](std::size_t i) { return scaled(obs.b_B(i), kv); };
+  const auto w = [&](std::size_t i) {
+    return obs.w && i >= first ? (kw != 0 ? detail::times_pow2(obs.w[i], -kw) : obs.w[i]) : T(1);
+  };
   // sqrt(Σ wᵢ ‖aᵢ − R bᵢ‖²) of the scaled values, scaled back by 2^(kv + kw/2).
   const auto residual = [&](const Matrix3& R, std::size_t from) {
     T sum(0);
-    for (std::size_t i = from; i < n; ++i) sum += w(i) * (as[i] - R * bs[i]).squaredNorm();
+    for (std::size_t i = from; i < n; ++i) sum += w(i) * (as(i) - R * bs(i)).squaredNorm();
     using std::sqrt;
     return detail::times_pow2(T(sqrt(sum)), kv + kw / 2);
   };
@@ -235,15 +253,16 @@ Alignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a_A, const
   if (options.exact_primary) {
     // R = R_φ(â₀) R₁ with R₁ the shortest rotation b̂₀ → â₀; the angle φ about n = â₀ maximizes
     // Σ wᵢ aᵢ · R_φ cᵢ (cᵢ = R₁ bᵢ) = Σ wᵢ [cos φ (aᵢ·cᵢ − (aᵢ·n)(cᵢ·n)) + sin φ aᵢ·(n × cᵢ)] + const.
-    Vector3 nA = as[0];
+    Vector3 nA = as(0);
     detail::normalize3(nA[0], nA[1], nA[2]);
-    const Matrix3 R1 = detail::shortest_rotation_of<T>(bs[0], as[0]).to_rotation_matrix().matrix();
+    const Matrix3 R1 = detail::shortest_rotation_of<T>(bs(0), as(0)).to_rotation_matrix().matrix();
     T cos_sum(0), sin_sum(0), size(0);
     for (std::size_t i = 1; i < n; ++i) {
-      const Vector3 c = R1 * bs[i];
-      cos_sum += w(i) * (as[i].dot(c) - as[i].dot(nA) * c.dot(nA));
-      sin_sum += w(i) * as[i].dot(nA.cross(c));
-      size += w(i) * as[i].norm() * c.norm();
+      const Vector3 a = as(i), c = R1 * bs(i);
+      const T wi = w(i);
+      cos_sum += wi * (a.dot(c) - a.dot(nA) * c.dot(nA));
+      sin_sum += wi * a.dot(nA.cross(c));
+      size += wi * a.norm() * c.norm();
     }
     using std::atan2;
     using std::hypot;
@@ -263,8 +282,9 @@ Alignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a_A, const
   Matrix3 B = Matrix3::Zero();
   T total(0);
   for (std::size_t i = 0; i < n; ++i) {
-    B += w(i) * as[i] * bs[i].transpose();
-    total += w(i);
+    const T wi = w(i);
+    B += wi * as(i) * bs(i).transpose();
+    total += wi;
   }
   if (!(detail::value_of(total) > 0))
     throw invalid_input(who, "every weight is 0; at least two non-collinear pairs need a positive weight");
@@ -299,6 +319,26 @@ Alignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a_A, const
   return out;
 }
 
+}  // namespace detail
+
+/// Wahba's problem: the rotation R_AB minimizing L(R) = ½ Σ wᵢ ‖a_Aᵢ − R b_Bᵢ‖², i.e. the one
+/// that best maps the vectors b_B (observed in frame B) onto a_A (the same vectors observed in
+/// frame A): a_A ≈ R_AB b_B, as scipy's Rotation.align_vectors(a, b, weights). Solved by the SVD
+/// of B = Σ wᵢ aᵢ bᵢᵀ with the det correction (file comment). Vectors need not be unit: longer
+/// vectors count more, as in scipy. Weights default to 1 (empty `weights`); zero weights are
+/// allowed (the pair is ignored, but its vectors are still checked).
+/// Returns the rotation, the residual rssd and scipy's sensitivity matrix (Alignment).
+/// @throws invalid_input if the sizes differ, fewer than two pairs are given, a vector is zero,
+///   a weight is negative, or the observations do not fix the rotation (all pairs with positive
+///   weight collinear — the message gives (s₂ + d s₃)/s₁ and the tolerance); non_finite_input
+///   for NaN/Inf in a vector or weight.
+template <typename T>
+Alignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a_A, const std::vector<Eigen::Matrix<T, 3, 1>>& b_B,
+                           const std::vector<T>& weights = {}, const AlignmentOptions<T>& options = {}) {
+  detail::check_sizes(a_A, b_B, weights, "align_vectors");
+  return detail::align_observations(detail::observations(a_A, b_B, weights), options);
+}
+
 /// The TRIAD construction (Black 1964): the rotation R_AB that maps b_B[0] exactly onto the
 /// direction of a_A[0] and puts b_B[1] in the half-plane of a_A[1] about it:
 ///   t₁ = â₀, t₂ = (a₀ × a₁)/‖a₀ × a₁‖, t₃ = t₁ × t₂ (the same from b), R_AB = [tᴬ₁ tᴬ₂ tᴬ₃][tᴮ₁ tᴮ₂ tᴮ₃]ᵀ.
@@ -311,7 +351,8 @@ RotationMatrix<T> triad(const std::array<Eigen::Matrix<T, 3, 1>, 2>& a_A, const 
   using Vector3 = Eigen::Matrix<T, 3, 1>;
   using Matrix3 = Eigen::Matrix<T, 3, 3>;
   const char* who = "triad";
-  detail::check_observations<T>({a_A[0], a_A[1]}, {b_B[0], b_B[1]}, {}, who, true);
+  const detail::Vectors3<T> a2{a_A[0], a_A[1]}, b2{b_B[0], b_B[1]};
+  detail::check_observations<T>(detail::observations<T>(a2, b2, {}), who, true);
   const auto frame = [who](const Vector3& u, const Vector3& v, const char* name) {
     Vector3 t1 = u, t2 = u.cross(v);
     const T ratio = t2.norm() / (u.norm() * v.norm());

@@ -189,13 +189,6 @@ std::vector<rotkit::UnitQuaternion<double>> quats_of(const Arr& q, const char* w
   return out;
 }
 
-std::vector<Eigen::Vector3d> vectors_of(const Arr& v, const char* what) {
-  const std::size_t n = count(v, 3, what);
-  std::vector<Eigen::Vector3d> out(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = Eigen::Vector3d(v.data()[3 * i], v.data()[3 * i + 1], v.data()[3 * i + 2]);
-  return out;
-}
-
 std::vector<double> doubles_of(const Arr& a) { return std::vector<double>(a.data(), a.data() + a.size()); }
 
 py::array_t<double> quats_out(const std::vector<rotkit::UnitQuaternion<double>>& q) {
@@ -890,12 +883,16 @@ PYBIND11_MODULE(_rotkit, m) {
   m.def(
       "align_vectors",
       [](const Arr& a, const Arr& b, const Arr& weights) {
-        const auto av = vectors_of(a, "a"), bv = vectors_of(b, "b");
-        const std::vector<double> w = doubles_of(weights);
+        // align_vectors itself, on the numpy rows in place (alignment.hpp's Observations view:
+        // no copy of the vectors); the Python layer has checked the shapes as scipy does.
+        const std::size_t n = count(a, 3, "a");
+        if (count(b, 3, "b") != n || static_cast<std::size_t>(weights.size()) != n)
+          throw rotkit::invalid_input("align_vectors: a, b and weights must have the same number of rows");
+        const rotkit::detail::Observations<double> obs{n, a.data(), b.data(), weights.data()};
         rotkit::Alignment<double> r;
         {
           py::gil_scoped_release nogil;
-          r = rotkit::align_vectors(av, bv, w);
+          r = rotkit::detail::align_observations(obs, rotkit::AlignmentOptions<double>{});
         }
         auto S = empty_out(3, 3);
         for (int i = 0; i < 3; ++i)
