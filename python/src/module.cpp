@@ -175,17 +175,19 @@ void write_quat(double* p, QuatOrder order, const rotkit::UnitQuaternion<double>
 
 /// (n, 4) xyzw quaternions as the library's type: each checked as the batch engine checks it.
 /// @throws invalid_quaternion / non_finite_input naming the element.
+void check_unit_row(const double* p, std::size_t i, const char* what, rotkit::UnitQuaternion<double>& q) {
+  const Status s = read_unit_xyzw(p, q);
+  if (s == Status::non_finite)
+    throw rotkit::non_finite_input(std::string(what) + "[" + std::to_string(i) + "] has a NaN or Inf component");
+  if (s != Status::ok)
+    throw rotkit::invalid_quaternion(std::string(what) + "[" + std::to_string(i) + "] is not a unit quaternion (" +
+                                     rotkit::to_string(s) + ")");
+}
+
 std::vector<rotkit::UnitQuaternion<double>> quats_of(const Arr& q, const char* what) {
   const std::size_t n = count(q, 4, what);
   std::vector<rotkit::UnitQuaternion<double>> out(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Status s = read_unit_xyzw(q.data() + 4 * i, out[i]);
-    if (s == Status::non_finite)
-      throw rotkit::non_finite_input(std::string(what) + "[" + std::to_string(i) + "] has a NaN or Inf component");
-    if (s != Status::ok)
-      throw rotkit::invalid_quaternion(std::string(what) + "[" + std::to_string(i) + "] is not a unit quaternion (" +
-                                       rotkit::to_string(s) + ")");
-  }
+  for (std::size_t i = 0; i < n; ++i) check_unit_row(q.data() + 4 * i, i, what, out[i]);
   return out;
 }
 
@@ -684,10 +686,23 @@ PYBIND11_MODULE(_rotkit, m) {
         return unary(q, 4, 1, "q", threads, normalize, want_status, false,
                      [ord](const double* a, double* b, std::size_t n, const Options& o) {
                        // The length of the batch engine's log (SIMD), so every angle is the one
-                       // as_rotvec reports; refused elements are NaN there already.
-                       std::vector<double> r(3 * n);
-                       const Report rep = rotkit::batch::quat_to_rotvec(a, ord, r.data(), n, o);
-                       for (std::size_t i = 0; i < n; ++i) b[i] = rotkit::detail::norm3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
+                       // as_rotvec reports; refused elements are NaN there already. In blocks,
+                       // so the rotation vectors stay in cache (a temporary of 24 bytes per
+                       // element would cost more page faults than the log itself). With
+                       // threads, one block: the engine splits it across them.
+                       const std::size_t block = o.threads == 1 ? std::min<std::size_t>(n, 1024) : n;
+                       std::vector<double> buffer(3 * block);
+                       double* r = buffer.data();
+                       Report rep;
+                       for (std::size_t start = 0; start < n; start += block) {
+                         const std::size_t m = std::min(block, n - start);
+                         Options ob = o;
+                         if (o.status) ob.status = o.status + start;
+                         const Report part = rotkit::batch::quat_to_rotvec(a + 4 * start, ord, r, m, ob);
+                         if (part.invalid && !rep.invalid) rep.first_invalid = start + part.first_invalid;
+                         rep.invalid += part.invalid;
+                         for (std::size_t i = 0; i < m; ++i) b[start + i] = rotkit::detail::norm3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
+                       }
                        return rep;
                      });
       },
@@ -867,12 +882,22 @@ PYBIND11_MODULE(_rotkit, m) {
   m.def(
       "chordal_mean",
       [](const Arr& q, const Arr& weights) {
-        const auto qs = quats_of(q, "rotations");
-        const std::vector<double> w = doubles_of(weights);
+        // chordal_mean itself, reading the numpy rows in place (mean.hpp's chordal_mean_of),
+        // each checked as quats_of checks it.
+        const std::size_t n = count(q, 4, "rotations");
+        const std::vector<double> w = rotkit::detail::mean_weights(n, doubles_of(weights), "chordal_mean");
+        const double* p = q.data();
         rotkit::ChordalMean<double> r;
         {
           py::gil_scoped_release nogil;
-          r = rotkit::chordal_mean(qs, w);
+          r = rotkit::detail::chordal_mean_of<double>(
+              n,
+              [p](std::size_t i) {
+                rotkit::UnitQuaternion<double> u;
+                check_unit_row(p + 4 * i, i, "rotations", u);
+                return u.coeffs_wxyz();
+              },
+              w.data(), rotkit::mean_uniqueness_tolerance<double>());
         }
         return py::make_tuple(quats_out({r.q_mean}), r.unique, r.relative_gap);
       },
@@ -904,12 +929,14 @@ PYBIND11_MODULE(_rotkit, m) {
   m.def(
       "random_quats",
       [](std::size_t n, std::uint64_t seed) {
-        std::vector<rotkit::UnitQuaternion<double>> q;
+        auto out = empty_out(n, 4);  // written in place: the same stream as quaternions(n)
+        double* p = out.mutable_data();
         {
           py::gil_scoped_release nogil;
-          q = rotkit::UniformRotationSampler(seed).quaternions(n);
+          rotkit::UniformRotationSampler sampler(seed);
+          for (std::size_t i = 0; i < n; ++i) write_quat(p + 4 * i, QuatOrder::xyzw, sampler.quaternion());
         }
-        return quats_out(q);
+        return out;
       },
       py::arg("n"), py::arg("seed"),
       "n Haar-uniform rotations of UniformRotationSampler(seed) (random.hpp), xyzw, canonical.");
