@@ -110,27 +110,30 @@ detail::real_t<T> mean_uniqueness_tolerance() {
   return sqrt(detail::eps<T>());
 }
 
-namespace detail {
-
-/// chordal_mean of n unit quaternions given by quat_wxyz(i) with checked weights w[i] (the
-/// Python module passes its numpy rows through this, without a copy).
-template <typename T, typename QuatAt>
-ChordalMean<T> chordal_mean_of(std::size_t n, QuatAt quat_wxyz, const T* w, real_t<T> uniqueness_tolerance) {
+/// Weighted chordal L2 mean of rotations (file comment): the top eigenvector of
+/// M = Σ w_i q_i q_iᵀ, independent of the signs of the q_i, returned canonical (w >= 0).
+/// Not unique exactly when M's largest eigenvalue is repeated — e.g. two rotations π apart
+/// with equal weights, or inputs spread symmetrically over SO(3) — reported by
+/// `unique = relative_gap > uniqueness_tolerance` (relative_gap = (λ1 − λ2)/λ1).
+/// Cost: one 4×4 symmetric eigendecomposition (Eigen's SelfAdjointEigenSolver) after O(n).
+/// @param weights w_i >= 0, finite, not all zero; empty = equal weights.
+/// @throws invalid_input for no rotations, a size mismatch, a negative weight or all weights
+///   zero; non_finite_input for a NaN/Inf weight.
+template <typename T>
+ChordalMean<T> chordal_mean(const std::vector<UnitQuaternion<T>>& q, const std::vector<T>& weights = {},
+                            detail::real_t<T> uniqueness_tolerance = mean_uniqueness_tolerance<T>()) {
+  const std::vector<T> w = detail::mean_weights(q.size(), weights, "chordal_mean");
   using Matrix4 = Eigen::Matrix<T, 4, 4>;
   using Vector4 = Eigen::Matrix<T, 4, 1>;
-  // The lower triangle of M = Σ w_i q_i q_iᵀ only: the upper one would hold the same products
-  // (c_j c_k = c_k c_j exactly), and the eigensolver reads the lower triangle.
   Matrix4 M = Matrix4::Zero();
   T wsum = T(0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vector4 c = quat_wxyz(i);
-    for (int k = 0; k < 4; ++k)
-      for (int j = k; j < 4; ++j) M(j, k) += (c[j] * c[k]) * w[i];
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const Vector4 c = q[i].coeffs_wxyz();
+    M += (c * c.transpose()) * w[i];
     wsum += w[i];
   }
-  for (int k = 0; k < 4; ++k)
-    for (int j = k; j < 4; ++j) M(k, j) = M(j, k) /= wsum;
-  using R = real_t<T>;
+  M /= wsum;
+  using R = detail::real_t<T>;
   if constexpr (std::is_same_v<T, R>) {
     const Eigen::SelfAdjointEigenSolver<Matrix4> es(M);  // eigenvalues ascending
     const Vector4 v = es.eigenvectors().col(3);
@@ -176,25 +179,6 @@ ChordalMean<T> chordal_mean_of(std::size_t n, QuatAt quat_wxyz, const T* w, real
     out.unique = detail::value_of(out.relative_gap) > uniqueness_tolerance;
     return out;
   }
-}
-
-}  // namespace detail
-
-/// Weighted chordal L2 mean of rotations (file comment): the top eigenvector of
-/// M = Σ w_i q_i q_iᵀ, independent of the signs of the q_i, returned canonical (w >= 0).
-/// Not unique exactly when M's largest eigenvalue is repeated — e.g. two rotations π apart
-/// with equal weights, or inputs spread symmetrically over SO(3) — reported by
-/// `unique = relative_gap > uniqueness_tolerance` (relative_gap = (λ1 − λ2)/λ1).
-/// Cost: one 4×4 symmetric eigendecomposition (Eigen's SelfAdjointEigenSolver) after O(n).
-/// @param weights w_i >= 0, finite, not all zero; empty = equal weights.
-/// @throws invalid_input for no rotations, a size mismatch, a negative weight or all weights
-///   zero; non_finite_input for a NaN/Inf weight.
-template <typename T>
-ChordalMean<T> chordal_mean(const std::vector<UnitQuaternion<T>>& q, const std::vector<T>& weights = {},
-                            detail::real_t<T> uniqueness_tolerance = mean_uniqueness_tolerance<T>()) {
-  const std::vector<T> w = detail::mean_weights(q.size(), weights, "chordal_mean");
-  return detail::chordal_mean_of<T>(
-      q.size(), [&q](std::size_t i) { return q[i].coeffs_wxyz(); }, w.data(), uniqueness_tolerance);
 }
 
 /// Options of karcher_mean.

@@ -882,22 +882,12 @@ PYBIND11_MODULE(_rotkit, m) {
   m.def(
       "chordal_mean",
       [](const Arr& q, const Arr& weights) {
-        // chordal_mean itself, reading the numpy rows in place (mean.hpp's chordal_mean_of),
-        // each checked as quats_of checks it.
-        const std::size_t n = count(q, 4, "rotations");
-        const std::vector<double> w = rotkit::detail::mean_weights(n, doubles_of(weights), "chordal_mean");
-        const double* p = q.data();
+        const auto qs = quats_of(q, "rotations");
+        const std::vector<double> w = doubles_of(weights);
         rotkit::ChordalMean<double> r;
         {
           py::gil_scoped_release nogil;
-          r = rotkit::detail::chordal_mean_of<double>(
-              n,
-              [p](std::size_t i) {
-                rotkit::UnitQuaternion<double> u;
-                check_unit_row(p + 4 * i, i, "rotations", u);
-                return u.coeffs_wxyz();
-              },
-              w.data(), rotkit::mean_uniqueness_tolerance<double>());
+          r = rotkit::chordal_mean(qs, w);
         }
         return py::make_tuple(quats_out({r.q_mean}), r.unique, r.relative_gap);
       },
