@@ -173,7 +173,7 @@ void write_quat(double* p, QuatOrder order, const rotkit::UnitQuaternion<double>
 }
 
 
-/// (n, 4) xyzw quaternions as the library's type: each checked as the batch engine checks it.
+/// Row i (xyzw) as a unit quaternion, checked as the batch engine checks it.
 /// @throws invalid_quaternion / non_finite_input naming the element.
 void check_unit_row(const double* p, std::size_t i, const char* what, rotkit::UnitQuaternion<double>& q) {
   const Status s = read_unit_xyzw(p, q);
@@ -184,6 +184,7 @@ void check_unit_row(const double* p, std::size_t i, const char* what, rotkit::Un
                                      rotkit::to_string(s) + ")");
 }
 
+/// (n, 4) xyzw quaternions as the library's type, each through check_unit_row.
 std::vector<rotkit::UnitQuaternion<double>> quats_of(const Arr& q, const char* what) {
   const std::size_t n = count(q, 4, what);
   std::vector<rotkit::UnitQuaternion<double>> out(n);
@@ -247,7 +248,7 @@ void write_matrix(double* p, const Eigen::Matrix3d& M) {
 }
 
 /// One element of a Lie operation; throws the library's exceptions (lie_status maps them).
-/// a and b are already checked finite; quaternions are read into qa, qb by the caller.
+/// The quaternion inputs come read into qa, qb by the caller.
 void lie_element(const LieSpec& spec, const double* a, const double* b, const rotkit::UnitQuaternion<double>& qa,
                  const rotkit::UnitQuaternion<double>& qb, QuatOrder ord, bool want_jacobians, double* out,
                  double* J1, double* J2) {
