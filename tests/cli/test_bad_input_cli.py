@@ -12,36 +12,11 @@ non-zero if there was any.
 
 import json
 import math
-import subprocess
-import sys
 from fractions import Fraction
 
 from closed_forms import Rx, Ry, Rz, euler_matrix, flat, matmul, max_diff
 
-if len(sys.argv) != 2:
-    print("usage: test_bad_input_cli.py path/to/rotkit", file=sys.stderr)
-    sys.exit(2)
-ROTKIT = sys.argv[1]
-failures = []
-checks = 0
-
-
-def check(cond, what):
-    global checks
-    checks += 1
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
-    return cond
-
-
-def run(*args):
-    p = subprocess.run([ROTKIT, *[str(a) for a in args]], capture_output=True, text=True, timeout=60)
-    return p.returncode, p.stdout, p.stderr
-
-
-def no_constant(name):
-    raise ValueError("non-standard JSON constant " + name)
+from harness import check, finish, no_constant, run
 
 
 def ok_json(*args):
@@ -262,5 +237,4 @@ for axis, unit in (((1.00000000000002, 0, 0), (1, 0, 0)), ((0, 0, 1.000000000000
 for k in (1, 1e200, 1e-200):
     refused(3, ["convert", "--from", "matrix", "--to", "rpy", "--project", "--", k, 0, 0, 0, k, 0, 0, 0, -k], "reflection")
 
-print(f"{checks} checks, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+finish()

@@ -21,33 +21,13 @@ import re
 import select
 import shutil
 import subprocess
-import sys
 import tempfile
 
-from closed_forms import Rx, Ry, Rz, euler_matrix, flat, matmul, max_diff
+from closed_forms import Rx, Rz, euler_matrix, flat, max_diff
 
-if len(sys.argv) != 2:
-    print("usage: test_batch_cli.py path/to/rotkit", file=sys.stderr)
-    sys.exit(2)
-ROTKIT = os.path.abspath(sys.argv[1])
+from harness import ROTKIT, check, failures, finish, run
+
 TMP = tempfile.mkdtemp(prefix="rotkit-batch-test-")
-
-failures = []
-checks = 0
-
-
-def check(cond, what):
-    global checks
-    checks += 1
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
-    return cond
-
-
-def run(*args, stdin=None):
-    p = subprocess.run([ROTKIT, *[str(a) for a in args]], input=stdin, capture_output=True, text=True, timeout=60)
-    return p.returncode, p.stdout, p.stderr
 
 
 def batch(*args, stdin=None):
@@ -466,5 +446,4 @@ for leftover in glob.glob(os.path.join(TMP, "*rotkit-tmp*")):
     check(False, f"temporary file left behind: {leftover}")
 if not failures:
     shutil.rmtree(TMP)  # kept for a look when something failed
-print(f"{checks - len(failures)} passed, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+finish()

@@ -13,32 +13,10 @@ import json
 import math
 import random
 import re
-import subprocess
-import sys
 
 from closed_forms import Rx, Ry, Rz, euler_matrix, flat, matmul, max_diff, transpose
 
-if len(sys.argv) != 2:
-    print("usage: test_cli.py path/to/rotkit", file=sys.stderr)
-    sys.exit(2)
-ROTKIT = sys.argv[1]
-
-failures = []
-checks = 0
-
-
-def check(cond, what):
-    global checks
-    checks += 1
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
-    return cond
-
-
-def run(*args):
-    p = subprocess.run([ROTKIT, *[str(a) for a in args]], capture_output=True, text=True, timeout=60)
-    return p.returncode, p.stdout, p.stderr
+from harness import check, finish, run
 
 
 def convert_json(*args):
@@ -644,5 +622,4 @@ check(rc == 2 and "--from gibbs needs 3 values, got 2 (expected x y z)" in err, 
 rc, out, err = run("convert", "--from", "mrp", "--to", "mrp", "--normalize", 1, 2, 3)
 check(rc == 2 and "--normalize applies to quaternion and axis-angle input only" in err, f"mrp --normalize: {err!r}")
 
-print(f"{checks} checks, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+finish()

@@ -15,37 +15,15 @@ import math
 import os
 import re
 import shutil
-import subprocess
-import sys
 import tempfile
 import xml.etree.ElementTree as ET
 
-from closed_forms import AXIS_R, Rx, Ry, Rz, euler_matrix, matmul, matvec, transpose
+from closed_forms import AXIS_R, Rx, Ry, Rz, euler_matrix, matmul, matvec
 
-if len(sys.argv) != 2:
-    print("usage: test_draw_cli.py path/to/rotkit", file=sys.stderr)
-    sys.exit(2)
-ROTKIT = sys.argv[1]
+from harness import check, finish, run
+
 NS = "{http://www.w3.org/2000/svg}"
 TMP = tempfile.mkdtemp(prefix="rotkit-draw-test-")
-
-failures = []
-checks = 0
-
-
-def check(cond, what):
-    global checks
-    checks += 1
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
-    return cond
-
-
-def run(*args, stdin=None, env=None):
-    p = subprocess.run([ROTKIT, *[str(a) for a in args]], capture_output=True, text=True, input=stdin,
-                       timeout=60, env=env)
-    return p.returncode, p.stdout, p.stderr
 
 
 def svg_of(*args, stdin=None):
@@ -521,5 +499,4 @@ check(rc == 0 and os.path.exists(out_svg) and (not HAVE_RSVG or os.path.exists(o
 rc, out, err = run("plot", "--from", "quat-wxyz", "--to", "rotvec", "--time", "nope", "-", stdin="qw,qx,qy,qz\n1,0,0,0\n")
 check(rc == 2, f"--time with an unknown column is a usage error: {rc} {err.strip()}")
 
-print(f"{checks} checks, {len(failures)} failed")
-sys.exit(1 if failures else 0)
+finish()

@@ -14,35 +14,15 @@ import json
 import math
 import random
 import re
-import subprocess
-import sys
 
 from closed_forms import euler_matrix as euler_R, matmul as mul, matvec as mv, transpose as tr
 
-if len(sys.argv) != 2:
-    print("usage: test_rates.py path/to/rotkit", file=sys.stderr)
-    sys.exit(2)
-ROTKIT = sys.argv[1]
-failures = []
-checks = 0
-
-
-def check(cond, what):
-    global checks
-    checks += 1
-    if not cond:
-        failures.append(what)
-        print("FAIL:", what)
-    return cond
+import harness
+from harness import check, finish, no_constant
 
 
 def run(*args):
-    p = subprocess.run([ROTKIT, "rates", *[str(a) for a in args]], capture_output=True, text=True, timeout=60)
-    return p.returncode, p.stdout, p.stderr
-
-
-def no_constant(name):
-    raise ValueError("non-standard JSON constant " + name)
+    return harness.run("rates", *args)
 
 
 def shortest_ok(text):
@@ -200,5 +180,4 @@ for args, code, needle in cases:
 obj = rates_json("--seq", "ZYX", "--angles", "-0.5", "-.25", "0.1", "--omega-body", "-1", "-2", "-3")
 check(obj is not None, "negative values are accepted")
 
-print(f"{checks - len(failures)} of {checks} checks passed")
-sys.exit(1 if failures else 0)
+finish()
