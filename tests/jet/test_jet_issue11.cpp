@@ -16,6 +16,8 @@
 #include <vector>
 #include <rotkit/rotkit.hpp>
 
+#include "jet_check.hpp"
+
 namespace {
 
 using ld = long double;
@@ -38,37 +40,11 @@ struct Worst {
   std::string where;
 } worst;
 
-/// Jet derivative of f at x vs central differences (long double, steps h and h/2 combined by
-/// Richardson), relative to max(1, |J|); the jet's value vs the double f (value_tol relative).
+/// jet_check::jet_vs_finite_differences with this file's defaults, tracking the worst case.
 template <int N, typename F>
 double check(const std::string& what, F&& f, const Vec<double, N>& x, double h = 1e-4, double tol = 1e-10,
              double value_tol = 16 * eps) {
-  using JN = ceres::Jet<double, N>;
-  Vec<JN, N> xj;
-  for (int i = 0; i < N; ++i) xj[i] = JN(x[i], i);
-  const auto out = f(xj);
-  constexpr int M = decltype(out)::RowsAtCompileTime;
-  Eigen::Matrix<double, M, N> D;
-  for (int r = 0; r < M; ++r) D.row(r) = out[r].v.transpose();
-  Eigen::Matrix<ld, M, N> FD;
-  const Vec<ld, N> xl = x.template cast<ld>();
-  for (int i = 0; i < N; ++i) {
-    const auto diff = [&](ld s) {
-      Vec<ld, N> a = xl, b = xl;
-      a[i] += s;
-      b[i] -= s;
-      return Vec<ld, M>((f(a) - f(b)) / (2 * s));
-    };
-    FD.col(i) = (4 * diff(ld(h) / 2) - diff(ld(h))) / 3;
-  }
-  const double scale = std::max(1.0, static_cast<double>(FD.cwiseAbs().maxCoeff()));
-  const double err = static_cast<double>((D.template cast<ld>() - FD).cwiseAbs().maxCoeff()) / scale;
-  EXPECT_LE(err, tol) << what << " at " << x.transpose() << "\njets:\n" << D << "\nfinite differences:\n" << FD.template cast<double>();
-  const Vec<double, M> vd = f(x);
-  for (int r = 0; r < M; ++r) {
-    EXPECT_TRUE(std::isfinite(out[r].a) && D.row(r).allFinite()) << what;
-    EXPECT_LE(std::fabs(out[r].a - vd[r]), value_tol * std::max(1.0, std::fabs(vd[r]))) << what << " value " << r;
-  }
+  const double err = jet_check::jet_vs_finite_differences<N>(what, f, x, h, tol, value_tol);
   if (err > worst.err) worst = {err, what};
   return err;
 }

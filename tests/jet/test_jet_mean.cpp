@@ -14,6 +14,8 @@
 #include <vector>
 #include <rotkit/rotkit.hpp>
 
+#include "jet_check.hpp"
+
 namespace {
 
 using ld = long double;
@@ -26,39 +28,12 @@ using UQ = rotkit::UnitQuaternion<S>;
 
 double worst_err = 0;
 
-/// Jet derivative of f at x vs central differences (long double, steps h and h/2 combined by
-/// Richardson), relative to max(1, |J|); the jet's values vs f(double) to 16 eps.
+/// jet_check::jet_vs_finite_differences with the values to 16 eps: not bit-exact here, the
+/// double normalization of the raw inputs runs in long double, the jet one in double (exact
+/// values from equal inputs: JetMean.ValuesExact).
 template <int N, typename F>
 double check(const std::string& what, F&& f, const Vec<double, N>& x, double h = 1e-4, double tol = 1e-9) {
-  using JN = ceres::Jet<double, N>;
-  Vec<JN, N> xj;
-  for (int i = 0; i < N; ++i) xj[i] = JN(x[i], i);
-  const auto out = f(xj);
-  constexpr int M = decltype(out)::RowsAtCompileTime;
-  Eigen::Matrix<double, M, N> D;
-  for (int r = 0; r < M; ++r) D.row(r) = out[r].v.transpose();
-  Eigen::Matrix<ld, M, N> FD;
-  const Vec<ld, N> xl = x.template cast<ld>();
-  for (int i = 0; i < N; ++i) {
-    const auto diff = [&](ld s) {
-      Vec<ld, N> a = xl, b = xl;
-      a[i] += s;
-      b[i] -= s;
-      return Vec<ld, M>((f(a) - f(b)) / (2 * s));
-    };
-    FD.col(i) = (4 * diff(ld(h) / 2) - diff(ld(h))) / 3;
-  }
-  const double scale = std::max(1.0, static_cast<double>(FD.cwiseAbs().maxCoeff()));
-  const double err = static_cast<double>((D.template cast<ld>() - FD).cwiseAbs().maxCoeff()) / scale;
-  EXPECT_LE(err, tol) << what << " at " << x.transpose() << "\njets:\n" << D << "\nfinite differences:\n"
-                      << FD.template cast<double>();
-  const Vec<double, M> vd = f(x);
-  for (int r = 0; r < M; ++r) {
-    EXPECT_TRUE(D.row(r).allFinite()) << what << " row " << r;
-    // Not bit-exact here: the double normalization of the raw inputs runs in long double, the
-    // jet one in double (exact values from equal inputs: JetMean.ValuesExact).
-    EXPECT_LE(std::fabs(out[r].a - vd[r]), 16 * 0x1p-52 * std::max(1.0, std::fabs(vd[r]))) << what << " value " << r;
-  }
+  const double err = jet_check::jet_vs_finite_differences<N>(what, f, x, h, tol, 16 * 0x1p-52);
   worst_err = std::max(worst_err, err);
   return err;
 }
