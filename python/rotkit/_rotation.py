@@ -16,7 +16,7 @@ import warnings
 import numpy as np
 
 from . import _core, _rotkit
-from ._core import as_float_array, check, threads
+from ._core import check, threads
 
 _ORDER = "xyzw"
 # (x, y, z, w) -> (x, y, z, −w): the inverse rotation as scipy writes it; one broadcast
@@ -470,29 +470,38 @@ class Rotation:
         return reduced
 
 
+def _key_times(times, rotations, who, ndim_message, order_message):
+    """The key times of Slerp and RotationSpline as a float64 array, checked as scipy checks them
+    (with each class's own scipy wording) and finite."""
+    if not isinstance(rotations, Rotation):
+        raise TypeError("`rotations` must be a `Rotation` instance.")
+    if rotations.single:
+        raise ValueError("`rotations` must be a sequence of rotations.")
+    if len(rotations) == 1:
+        raise ValueError("`rotations` must contain at least 2 rotations.")
+    times = np.asarray(times, dtype=np.float64)
+    if times.ndim != 1:
+        raise ValueError(ndim_message.format(times.ndim))
+    if times.shape[0] != len(rotations):
+        raise ValueError("Expected number of rotations to be equal to number of timestamps given, got "
+                         f"{len(rotations)} rotations and {times.shape[0]} timestamps.")
+    if not np.all(np.isfinite(times)):
+        raise _core.NonFiniteInput(f"{who}: a key time is NaN or Inf; finite times are required")
+    if np.any(np.diff(times) <= 0):
+        raise ValueError(order_message)
+    return times
+
+
 class Slerp:
     """Spherical linear interpolation of rotations at increasing key times (scipy's Slerp):
     between keys i and i+1, the rotation along the shorter arc at the fraction of the time."""
 
     def __init__(self, times, rotations):
-        if not isinstance(rotations, Rotation):
-            raise TypeError("`rotations` must be a `Rotation` instance.")
-        if rotations.single:
-            raise ValueError("`rotations` must be a sequence of rotations.")
-        if len(rotations) == 1:
-            raise ValueError("`rotations` must contain at least 2 rotations.")
-        times = np.asarray(times, dtype=np.float64)
-        if times.ndim != 1:
-            raise ValueError(f"Expected times to be specified in a 1 dimensional array, got {times.ndim} dimensions.")
-        if times.shape[0] != len(rotations):
-            raise ValueError("Expected number of rotations to be equal to number of timestamps given, got "
-                             f"{len(rotations)} rotations and {times.shape[0]} timestamps.")
-        if not np.all(np.isfinite(times)):
-            raise _core.NonFiniteInput("Slerp: a key time is NaN or Inf; finite times are required")
+        times = _key_times(times, rotations, "Slerp",
+                           "Expected times to be specified in a 1 dimensional array, got {} dimensions.",
+                           "Times must be in strictly increasing order.")
         self.times = times
         self.timedelta = np.diff(times)
-        if np.any(self.timedelta <= 0):
-            raise ValueError("Times must be in strictly increasing order.")
         self.rotations = rotations
         self._prepare()
 
@@ -538,22 +547,8 @@ class RotationSpline:
     rates are solved to rounding, where scipy 1.10 stops at 1e-9)."""
 
     def __init__(self, times, rotations):
-        if not isinstance(rotations, Rotation):
-            raise TypeError("`rotations` must be a `Rotation` instance.")
-        if rotations.single:
-            raise ValueError("`rotations` must be a sequence of rotations.")
-        if len(rotations) == 1:
-            raise ValueError("`rotations` must contain at least 2 rotations.")
-        times = np.asarray(times, dtype=np.float64)
-        if times.ndim != 1:
-            raise ValueError(f"`times` must be 1-dimensional, got {times.ndim} dimensions.")
-        if times.shape[0] != len(rotations):
-            raise ValueError("Expected number of rotations to be equal to number of timestamps given, got "
-                             f"{len(rotations)} rotations and {times.shape[0]} timestamps.")
-        if not np.all(np.isfinite(times)):
-            raise _core.NonFiniteInput("RotationSpline: a key time is NaN or Inf; finite times are required")
-        if np.any(np.diff(times) <= 0):
-            raise ValueError("Values in `times` must be in a strictly increasing order.")
+        times = _key_times(times, rotations, "RotationSpline", "`times` must be 1-dimensional, got {} dimensions.",
+                           "Values in `times` must be in a strictly increasing order.")
         self.times = times
         self.rotations = rotations
         self._spline = _rotkit.Spline(np.ascontiguousarray(times), rotations._quat)
