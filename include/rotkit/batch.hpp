@@ -9,7 +9,7 @@
 //   quaternions  n × 4 in the named order (QuatOrder::wxyz: w x y z; QuatOrder::xyzw: x y z w)
 //   matrices     n × 9, each R_AB row-major (R[9i + 3r + c] = R_i(r, c))
 //   angles       n × 3 radians, in the sequence's written order (CONVENTIONS §2)
-//   vectors      n × 3 (rotation vectors in radians, CONVENTIONS §5; points for `rotate`)
+//   vectors      n × 3 (rotation vectors in radians and MRPs, CONVENTIONS §5; points for `rotate`)
 //
 // Validation is the scalar API's: an element is refused when the scalar constructor would
 // throw (a NaN or Inf value; a quaternion whose norm is off 1 by more than
@@ -19,7 +19,7 @@
 // batch: its outputs are NaN, its status (if asked for) is its reason, and the Report counts
 // it. Every other element's outputs are what the scalar API returns for it (to within the
 // last bit where SIMD sin/cos/atan2 round differently from the C library's): quaternions of
-// matrices are canonical (w >= 0, CONVENTIONS §4), rotation vectors have length <= π and Euler
+// matrices and of MRPs are canonical (w >= 0, CONVENTIONS §4), rotation vectors have length <= π and Euler
 // angles are in the canonical ranges (CONVENTIONS §2); quaternions of Euler angles and rotation
 // vectors, products and slerp are the scalar API's (euler_to_quaternion,
 // UnitQuaternion::from_rotation_vector, operator*, slerp: not sign-normalized, w may be < 0).
@@ -114,6 +114,12 @@ Report rotate(const double* q, QuatOrder order, const double* v, double* out, st
 /// invalid_input is thrown before any work).
 Report slerp(const double* q0, const double* q1, QuatOrder order, double t, double* out, std::size_t n,
              const Options& = {});
+/// Modified Rodrigues parameters p = v/(1 + w) of the canonical quaternion, ‖p‖ <= 1
+/// (rodrigues.hpp: mrp_from_quaternion).
+Report quat_to_mrp(const double* q, QuatOrder order, double* p, std::size_t n, const Options& = {});
+/// The canonical unit quaternion of any finite MRP (‖p‖ > 1: through its shadow; rodrigues.hpp:
+/// mrp_to_quaternion).
+Report mrp_to_quat(const double* p, double* q, QuatOrder order, std::size_t n, const Options& = {});
 
 // ---- the same operations on containers of rotkit types -----------------------------------
 // Outputs are resized to the input's size (binary operations: both inputs must have the same
@@ -144,6 +150,8 @@ Report matrix_to_rotvec(const std::vector<RotationMatrix<double>>& R, std::vecto
                         const Options& = {});
 Report multiply(const std::vector<UnitQuaternion<double>>& a, const std::vector<UnitQuaternion<double>>& b,
                 std::vector<UnitQuaternion<double>>& out, const Options& = {});
+Report quat_to_mrp(const std::vector<UnitQuaternion<double>>& q, std::vector<Eigen::Vector3d>& p, const Options& = {});
+Report mrp_to_quat(const std::vector<Eigen::Vector3d>& p, std::vector<UnitQuaternion<double>>& q, const Options& = {});
 Report rotate(const std::vector<UnitQuaternion<double>>& q, const std::vector<Eigen::Vector3d>& v,
               std::vector<Eigen::Vector3d>& out, const Options& = {});
 Report slerp(const std::vector<UnitQuaternion<double>>& q0, const std::vector<UnitQuaternion<double>>& q1, double t,

@@ -21,6 +21,7 @@
 
 #include "detail/checks.hpp"
 #include "detail/kernels/norm.hpp"
+#include "detail/kernels/rodrigues.hpp"
 #include "detail/numeric.hpp"
 #include "errors.hpp"
 #include "quaternion.hpp"
@@ -32,8 +33,7 @@ namespace rotkit {
 /// so ‖p‖ = tan(θ/4) <= 1 with θ ∈ [0, π] the rotation angle. No cancellation (1 + w >= 1).
 template <typename T>
 Eigen::Matrix<T, 3, 1> mrp_from_quaternion(const UnitQuaternion<T>& q_AB) {
-  const UnitQuaternion<T> q = q_AB.canonical();
-  return q.vec() / (T(1) + q.w());
+  return detail::compute<T>([](const auto& q) { return detail::quat_to_mrp(q); }, q_AB.coeffs_wxyz());
 }
 
 /// The MRP of a rotation matrix (‖p‖ <= 1), through its canonical quaternion.
@@ -51,9 +51,7 @@ Eigen::Matrix<T, 3, 1> mrp_shadow(const Eigen::Matrix<T, 3, 1>& p) {
   const T n = detail::norm3(p[0], p[1], p[2]);
   if (detail::value_of(n) == 0)
     throw invalid_input(who, "the MRP is zero (the identity); its shadow −p/‖p‖² is at infinity");
-  Eigen::Matrix<T, 3, 1> u = p;
-  detail::normalize3(u[0], u[1], u[2]);
-  return -u / n;  // −(p/‖p‖)/‖p‖: no overflow of ‖p‖² for huge or tiny p
+  return detail::mrp_shadow_of<T>(p, n);
 }
 
 /// The rotation of any finite MRP p (‖p‖ > 1 included: it is first replaced by its shadow, the
@@ -63,18 +61,8 @@ Eigen::Matrix<T, 3, 1> mrp_shadow(const Eigen::Matrix<T, 3, 1>& p) {
 template <typename T>
 UnitQuaternion<T> mrp_to_quaternion(const Eigen::Matrix<T, 3, 1>& p) {
   detail::require_finite_vector(p, "mrp_to_quaternion", "the MRP");
-  Eigen::Matrix<T, 3, 1> s = p;
-  const T n = detail::norm3(p[0], p[1], p[2]);
-  if (detail::value_of(n) > 1) {
-    if (!detail::is_finite(n)) return UnitQuaternion<T>();  // ‖p‖ → ∞: θ = 4 atan‖p‖ → 2π
-    detail::normalize3(s[0], s[1], s[2]);
-    s = -s / n;
-  }
-  const T s2 = s.squaredNorm();
-  const T d = T(1) + s2;
-  return UnitQuaternion<T>::normalized(
-             Quaternion<T>::from_wxyz((T(1) - s2) / d, T(2) * s[0] / d, T(2) * s[1] / d, T(2) * s[2] / d))
-      .canonical();
+  const Eigen::Matrix<T, 4, 1> q = detail::compute<T>([](const auto& v) { return detail::mrp_to_quat(v); }, p);
+  return UnitQuaternion<T>::make_unchecked(Quaternion<T>::from_wxyz(q[0], q[1], q[2], q[3]));
 }
 
 /// The rotation matrix of any finite MRP (mrp_to_quaternion's rotation).

@@ -263,7 +263,7 @@ class Rotation:
         if p.ndim not in (1, 2) or p.shape[-1] != 3:
             raise ValueError(f"Expected `mrp` to have shape (3,) or (N, 3), got {p.shape}")
         rows = _rows(p, 3)
-        res = _rotkit.mrp_to_quat(rows, False)
+        res = _rotkit.mrp_to_quat(rows, _ORDER, threads(), False)
         if res[3]:
             first = res[5]
             raise _core.NonFiniteInput(f"mrp[{first}]: a component is NaN or Inf; finite values are required")
@@ -271,7 +271,7 @@ class Rotation:
 
     def as_mrp(self):
         """The modified Rodrigues parameters, ‖p‖ <= 1 (of the canonical quaternion): (3,) or (N, 3)."""
-        res = _rotkit.quat_to_mrp(self._quat, False)
+        res = _rotkit.quat_to_mrp(self._quat, _ORDER, False, threads(), False)
         p = check(res, self._quat, "quat-xyzw", "quat")
         return p[0] if self._single else p
 

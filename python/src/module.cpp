@@ -933,40 +933,26 @@ PYBIND11_MODULE(_rotkit, m) {
       "n Haar-uniform rotations of UniformRotationSampler(seed) (random.hpp), xyzw, canonical.");
   m.def(
       "quat_to_mrp",
-      [](const Arr& q, bool want_status) {
-        return unary(q, 4, 3, "q", 1, false, want_status, false,
-                     [](const double* a, double* b, std::size_t n, const Options& o) {
-                       return element_loop(n, o, [&](std::size_t i) {
-                         rotkit::UnitQuaternion<double> u;
-                         const Status s = read_unit_xyzw(a + 4 * i, u);
-                         if (s != Status::ok) {
-                           fill_nan(b + 3 * i, 3);
-                           return s;
-                         }
-                         const Eigen::Vector3d p = rotkit::mrp_from_quaternion(u);
-                         for (int k = 0; k < 3; ++k) b[3 * i + k] = p[k];
-                         return s;
-                       });
+      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(q, 4, 3, "q", threads, normalize, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::quat_to_mrp(a, ord, b, n, o);
                      });
       },
-      py::arg("q"), py::arg("want_status"), "mrp_from_quaternion (rodrigues.hpp) per element: ‖p‖ <= 1.");
+      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"),
+      "batch::quat_to_mrp: the MRP of the canonical quaternion, ‖p‖ <= 1.");
   m.def(
       "mrp_to_quat",
-      [](const Arr& p, bool want_status) {
-        return unary(p, 3, 4, "p", 1, false, want_status, false,
-                     [](const double* a, double* b, std::size_t n, const Options& o) {
-                       return element_loop(n, o, [&](std::size_t i) {
-                         if (!finite(a + 3 * i, 3)) {
-                           fill_nan(b + 4 * i, 4);
-                           return Status::non_finite;
-                         }
-                         const Eigen::Vector3d v(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
-                         write_quat(b + 4 * i, QuatOrder::xyzw, rotkit::mrp_to_quaternion(v));
-                         return Status::ok;
-                       });
+      [](const Arr& p, const std::string& order, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(p, 3, 4, "p", threads, false, want_status, false,
+                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
+                       return rotkit::batch::mrp_to_quat(a, b, ord, n, o);
                      });
       },
-      py::arg("p"), py::arg("want_status"), "mrp_to_quaternion (rodrigues.hpp) per element, canonical (w >= 0).");
+      py::arg("p"), py::arg("order"), py::arg("threads"), py::arg("want_status"),
+      "batch::mrp_to_quat: the canonical quaternion of any finite MRP (‖p‖ > 1 through its shadow).");
 
   m.def(
       "so3",

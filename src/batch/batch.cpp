@@ -196,6 +196,17 @@ Report slerp(const double* q0, const double* q1, QuatOrder order, double t, doub
   return run("slerp", j, o, {q0, q1, out});
 }
 
+Report quat_to_mrp(const double* q, QuatOrder order, double* p, std::size_t n, const Options& o) {
+  Job j = job(Op::quat_to_mrp, q, nullptr, p, n);
+  j.order = order;
+  return run("quat_to_mrp", j, o, {q, p});
+}
+Report mrp_to_quat(const double* p, double* q, QuatOrder order, std::size_t n, const Options& o) {
+  Job j = job(Op::mrp_to_quat, p, nullptr, q, n);
+  j.order = order;
+  return run("mrp_to_quat", j, o, {p, q});
+}
+
 // ---- containers ----------------------------------------------------------------------------
 // Each overload flattens its inputs, runs the array function and wraps the outputs; a refused
 // element (possible only for inputs that are plain vectors) becomes the identity.
@@ -270,6 +281,12 @@ constexpr QuatOrder wxyz = QuatOrder::wxyz;
 
 }  // namespace
 
+Report quat_to_mrp(const std::vector<Quat>& q, std::vector<Vec>& p, const Options& o) {
+  return unary(q, p, [&](const double* a, double* r, std::size_t n) { return quat_to_mrp(a, wxyz, r, n, o); });
+}
+Report mrp_to_quat(const std::vector<Vec>& p, std::vector<Quat>& q, const Options& o) {
+  return unary(p, q, [&](const double* a, double* r, std::size_t n) { return mrp_to_quat(a, r, wxyz, n, o); });
+}
 Report quat_to_matrix(const std::vector<Quat>& q, std::vector<Mat>& R, const Options& o) {
   return unary(q, R, [&](const double* a, double* r, std::size_t n) { return quat_to_matrix(a, wxyz, r, n, o); });
 }

@@ -132,6 +132,12 @@ ConversionStatus run_element(const Job& j, std::size_t i, double* out, bool& loc
             (s = read_quat(b, j.order, j.normalize, q1)) == ConversionStatus::ok)
           write_quat(out, j.order, UnitQuaternion<double>::slerp(q, q1, j.t));
         break;
+      case Op::quat_to_mrp:
+        if ((s = read_quat(a, j.order, j.normalize, q)) == ConversionStatus::ok) write_vec(out, mrp_from_quaternion(q));
+        break;
+      case Op::mrp_to_quat:
+        if ((s = read_vec(a, v)) == ConversionStatus::ok) write_quat(out, j.order, mrp_to_quaternion(v));
+        break;
     }
   } catch (const invalid_input&) {
     // What remains after the checks above: a rotation vector (or slerp's t times the angle)

@@ -25,16 +25,19 @@ enum class Op : std::uint8_t {
   multiply,
   rotate,
   slerp,
+  quat_to_mrp,
+  mrp_to_quat,
 };
 
 /// What an operation reads and writes per element.
-enum class Kind : std::uint8_t { none, quat, matrix, angles, rotvec, point };
+enum class Kind : std::uint8_t { none, quat, matrix, angles, rotvec, point, mrp };
 
 constexpr Kind in_kind(Op op, int which) {
   switch (op) {
     case Op::quat_to_matrix:
     case Op::quat_to_euler:
-    case Op::quat_to_rotvec: return which == 0 ? Kind::quat : Kind::none;
+    case Op::quat_to_rotvec:
+    case Op::quat_to_mrp: return which == 0 ? Kind::quat : Kind::none;
     case Op::matrix_to_quat:
     case Op::matrix_to_euler:
     case Op::matrix_to_rotvec: return which == 0 ? Kind::matrix : Kind::none;
@@ -45,6 +48,7 @@ constexpr Kind in_kind(Op op, int which) {
     case Op::multiply:
     case Op::slerp: return Kind::quat;
     case Op::rotate: return which == 0 ? Kind::quat : Kind::point;
+    case Op::mrp_to_quat: return which == 0 ? Kind::mrp : Kind::none;
   }
   return Kind::none;
 }
@@ -58,12 +62,14 @@ constexpr Kind out_kind(Op op) {
     case Op::euler_to_quat:
     case Op::rotvec_to_quat:
     case Op::multiply:
-    case Op::slerp: return Kind::quat;
+    case Op::slerp:
+    case Op::mrp_to_quat: return Kind::quat;
     case Op::matrix_to_euler:
     case Op::quat_to_euler: return Kind::angles;
     case Op::quat_to_rotvec:
     case Op::matrix_to_rotvec: return Kind::rotvec;
     case Op::rotate: return Kind::point;
+    case Op::quat_to_mrp: return Kind::mrp;
   }
   return Kind::none;
 }

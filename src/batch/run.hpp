@@ -34,7 +34,7 @@ constexpr Pad<K> pad_of(Kind k) {
 
 /// A mask as one bool per lane (one store, then plain reads).
 template <typename L>
-void mask_bools(const typename lane_ops<L>::mask& m, bool (&b)[lane_ops<L>::width]) {
+ROTKIT_KERNEL_INLINE void mask_bools(const typename lane_ops<L>::mask& m, bool (&b)[lane_ops<L>::width]) {
   if constexpr (lane_ops<L>::width == 1) {
     b[0] = m;
   } else {
@@ -45,7 +45,7 @@ void mask_bools(const typename lane_ops<L>::mask& m, bool (&b)[lane_ops<L>::widt
 }
 
 template <typename L>
-typename lane_ops<L>::mask is_finite(const L& x) {
+ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask is_finite(const L& x) {
   return (x - x) == L(0);
 }
 
@@ -57,7 +57,7 @@ typename lane_ops<L>::mask is_finite(const L& x) {
 /// normalizing, of squared norm well inside the normal range (then normalized by the kernel of
 /// UnitQuaternion::normalized).
 template <typename L>
-typename lane_ops<L>::mask read_quat_lanes(const Job& j, const L (&raw)[4], Vec4<L>& q) {
+ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask read_quat_lanes(const Job& j, const L (&raw)[4], Vec4<L>& q) {
   using O = lane_ops<L>;
   const bool wf = j.order == QuatOrder::wxyz;
   q = wf ? Vec4<L>(raw[0], raw[1], raw[2], raw[3]) : Vec4<L>(raw[3], raw[0], raw[1], raw[2]);
@@ -77,7 +77,7 @@ typename lane_ops<L>::mask read_quat_lanes(const Job& j, const L (&raw)[4], Vec4
 
 /// A row-major matrix: finite, max|MᵀM − I| <= half orthonormality_tolerance, det > 0.
 template <typename L>
-typename lane_ops<L>::mask read_matrix_lanes(const L (&m)[9], Mat3<L>& M) {
+ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask read_matrix_lanes(const L (&m)[9], Mat3<L>& M) {
   using O = lane_ops<L>;
   auto ok = is_finite(m[0]);
   for (int k = 1; k < 9; ++k) ok = O::land(ok, is_finite(m[k]));
@@ -98,7 +98,7 @@ typename lane_ops<L>::mask read_matrix_lanes(const L (&m)[9], Mat3<L>& M) {
 /// Euler angles: finite and |angle| <= 1e9 (beyond, the C library's exact argument reduction
 /// of the element path is used).
 template <typename L>
-typename lane_ops<L>::mask read_angles_lanes(const L (&a)[3], Vec3<L>& v) {
+ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask read_angles_lanes(const L (&a)[3], Vec3<L>& v) {
   using O = lane_ops<L>;
   v = Vec3<L>(a[0], a[1], a[2]);
   auto ok = O::land(O::abs(a[0]) <= L(1e9), O::abs(a[1]) <= L(1e9));
@@ -108,7 +108,7 @@ typename lane_ops<L>::mask read_angles_lanes(const L (&a)[3], Vec3<L>& v) {
 /// A rotation vector: finite, length <= 1024 (the kernels' single-length range) and squared
 /// length normal (or exactly zero), so no rescaling is needed.
 template <typename L>
-typename lane_ops<L>::mask read_rotvec_lanes(const L (&a)[3], Vec3<L>& r) {
+ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask read_rotvec_lanes(const L (&a)[3], Vec3<L>& r) {
   using O = lane_ops<L>;
   r = Vec3<L>(a[0], a[1], a[2]);
   const L n2 = a[0] * a[0] + a[1] * a[1] + a[2] * a[2];
@@ -118,14 +118,14 @@ typename lane_ops<L>::mask read_rotvec_lanes(const L (&a)[3], Vec3<L>& r) {
 
 /// A point to rotate: finite and below 1e150 in magnitude (no overflow in the products).
 template <typename L>
-typename lane_ops<L>::mask read_point_lanes(const L (&a)[3], Vec3<L>& v) {
+ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask read_point_lanes(const L (&a)[3], Vec3<L>& v) {
   using O = lane_ops<L>;
   v = Vec3<L>(a[0], a[1], a[2]);
   return O::land(O::land(O::abs(a[0]) <= L(1e150), O::abs(a[1]) <= L(1e150)), O::abs(a[2]) <= L(1e150));
 }
 
 template <typename L>
-void write_quat_lanes(const Job& j, const Vec4<L>& q, L (&out)[4]) {
+ROTKIT_KERNEL_INLINE void write_quat_lanes(const Job& j, const Vec4<L>& q, L (&out)[4]) {
   if (j.order == QuatOrder::wxyz) {
     for (int k = 0; k < 4; ++k) out[k] = q[k];
   } else {
@@ -154,7 +154,8 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
   const bool zero_first = j.policy == GimbalLockPolicy::zero_first;
   const double lock_tol = gimbal_lock_tolerance<double>();
 
-  if constexpr (op == Op::quat_to_matrix || op == Op::quat_to_euler || op == Op::quat_to_rotvec) {
+  if constexpr (op == Op::quat_to_matrix || op == Op::quat_to_euler || op == Op::quat_to_rotvec ||
+                op == Op::quat_to_mrp) {
     Vec4<L> q;
     ok = read_quat_lanes<L>(j, a, q);
     q = Vec4<L>(O::select(ok, q[0], L(1)), O::select(ok, q[1], L(0)), O::select(ok, q[2], L(0)),
@@ -167,9 +168,12 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
       const auto e = detail::euler_from_quat<L>(q, ax, zero_first, lock_tol);
       for (int k = 0; k < 3; ++k) out[k] = e.angles[k];
       lock = e.gimbal_lock;
-    } else {
+    } else if constexpr (op == Op::quat_to_rotvec) {
       const Vec3<L> r = detail::quat_to_rotvec<L>(q).r;
       for (int k = 0; k < 3; ++k) out[k] = r[k];
+    } else {
+      const Vec3<L> p = detail::quat_to_mrp<L>(q);
+      for (int k = 0; k < 3; ++k) out[k] = p[k];
     }
   } else if constexpr (op == Op::matrix_to_quat || op == Op::matrix_to_euler || op == Op::matrix_to_rotvec) {
     Mat3<L> M;
@@ -208,6 +212,12 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
       for (int rr = 0; rr < 3; ++rr)
         for (int c = 0; c < 3; ++c) out[3 * rr + c] = R(rr, c);
     }
+  } else if constexpr (op == Op::mrp_to_quat) {
+    // Any finite MRP is in the kernel's range (it scales and takes the shadow itself).
+    Vec3<L> p(a[0], a[1], a[2]);
+    ok = O::land(O::land(is_finite(a[0]), is_finite(a[1])), is_finite(a[2]));
+    for (int k = 0; k < 3; ++k) p[k] = O::select(ok, p[k], L(0));
+    write_quat_lanes<L>(j, detail::mrp_to_quat<L>(p).q, out);
   } else if constexpr (op == Op::multiply || op == Op::slerp) {
     Vec4<L> p, q;
     ok = O::land(read_quat_lanes<L>(j, a, p), read_quat_lanes<L>(j, b, q));
@@ -294,6 +304,8 @@ void run_range(const Job& j, std::size_t begin, std::size_t end, Counts& counts)
     case Op::multiply: return run_op<L, Op::multiply>(j, begin, end, counts);
     case Op::rotate: return run_op<L, Op::rotate>(j, begin, end, counts);
     case Op::slerp: return run_op<L, Op::slerp>(j, begin, end, counts);
+    case Op::quat_to_mrp: return run_op<L, Op::quat_to_mrp>(j, begin, end, counts);
+    case Op::mrp_to_quat: return run_op<L, Op::mrp_to_quat>(j, begin, end, counts);
   }
 }
 

@@ -85,7 +85,7 @@ struct Pad {
 /// Elements 0 .. m − 1 at p (m <= W), component c of each, as one lane per component. Lanes
 /// beyond m hold `pad` (a valid input: the identity or zero).
 template <typename L, int K>
-void load_lanes(const double* p, int m, const Pad<K>& pad, L (&v)[K]) {
+ROTKIT_KERNEL_INLINE void load_lanes(const double* p, int m, const Pad<K>& pad, L (&v)[K]) {
   constexpr int W = lane_ops<L>::width;
   if constexpr (W == 1) {
     (void)m, (void)pad;
@@ -158,7 +158,7 @@ void load_lanes(const double* p, int m, const Pad<K>& pad, L (&v)[K]) {
 
 /// The inverse of load_lanes for the first m elements.
 template <typename L, int K>
-void store_lanes(double* p, int m, const L (&v)[K]) {
+ROTKIT_KERNEL_INLINE void store_lanes(double* p, int m, const L (&v)[K]) {
   constexpr int W = lane_ops<L>::width;
   if constexpr (W == 1) {
     (void)m;

@@ -73,7 +73,7 @@ bool scalar_tier() { return std::strcmp(batch::simd_level(), "scalar") == 0; }
 
 // ---- what an element is, and one call's parameters ------------------------------------------
 
-enum class Kind { none, quat, matrix, angles, rotvec, point };
+enum class Kind { none, quat, matrix, angles, rotvec, point, mrp };
 constexpr int width(Kind k) { return k == Kind::quat ? 4 : k == Kind::matrix ? 9 : k == Kind::none ? 0 : 3; }
 
 /// Everything of a call besides the arrays (each operation reads the fields it takes).
@@ -215,6 +215,12 @@ const Op kOps[] = {
     {"slerp", Kind::quat, Kind::quat, Kind::quat,
      [](In a, In b, Out o, std::size_t n, P p, BO opt) { return batch::slerp(a, b, p.order, p.t, o, n, opt); },
      [](In a, In b, P p, Outcome& r) { put(UnitQuaterniond::slerp(quat_in(a, p), quat_in(b, p), p.t), p, r.out); }},
+    {"quat_to_mrp", Kind::quat, Kind::none, Kind::mrp,
+     [](In a, In, Out o, std::size_t n, P p, BO opt) { return batch::quat_to_mrp(a, p.order, o, n, opt); },
+     [](In a, In, P p, Outcome& r) { put(mrp_from_quaternion(quat_in(a, p)), r.out); }},
+    {"mrp_to_quat", Kind::mrp, Kind::none, Kind::quat,
+     [](In a, In, Out o, std::size_t n, P p, BO opt) { return batch::mrp_to_quat(a, o, p.order, n, opt); },
+     [](In a, In, P p, Outcome& r) { put(mrp_to_quaternion(vec_in(a)), p, r.out); }},
 };
 constexpr int kOpCount = static_cast<int>(sizeof kOps / sizeof kOps[0]);
 
@@ -471,6 +477,7 @@ class Gen {
         }
         case Kind::rotvec: out.push_back(vec(rng_.unit_vector() * rng_.uniform(0, 7), "random")); break;
         case Kind::point: out.push_back(vec({rng_.uniform(-10, 10), rng_.uniform(-10, 10), rng_.uniform(-10, 10)}, "random")); break;
+        case Kind::mrp: out.push_back(vec(rng_.unit_vector() * rng_.uniform(0, 3), "random")); break;  // shadows too
         case Kind::none: break;
       }
     }
@@ -485,6 +492,7 @@ class Gen {
       case Kind::angles: hard_angles(h); break;
       case Kind::rotvec: hard_rotvecs(h); break;
       case Kind::point: hard_points(h); break;
+      case Kind::mrp: hard_mrps(h); break;
       case Kind::none: break;
     }
     // NaN and Inf in every storage position of a valid element.
@@ -694,6 +702,23 @@ class Gen {
     h.push_back(vec({0, -DBL_MAX, 0}, "(0, −DBL_MAX, 0)"));
     h.push_back(vec({1e308, 1e308, 0}, "(1e308, 1e308, 0): the length overflows", overflow));
     h.push_back(vec({DBL_MAX, DBL_MAX, DBL_MAX}, "(DBL_MAX, DBL_MAX, DBL_MAX)", overflow));
+  }
+
+  /// MRPs at and around ‖p‖ = 1 (θ = π, where p and its shadow meet), zero, tiny and huge ones
+  /// (the shadow of 1e308 components is ~1e-308), and along the axes.
+  void hard_mrps(std::vector<Elem>& h) {
+    h.push_back(vec({0, 0, 0}, "zero"));
+    h.push_back(vec({-0.0, 0, -0.0}, "(−0, 0, −0)"));
+    for (int k = -2; k <= 2; ++k) {
+      h.push_back(vec({ulp_steps(1, k), 0, 0}, "(1 " + std::to_string(k) + " ulp, 0, 0)"));
+      h.push_back(vec(axis() * ulp_steps(1, k), "|p| = 1 " + std::to_string(k) + " ulp"));
+    }
+    h.push_back(vec({0, 0, -1}, "(0, 0, −1): π about −z"));
+    for (double a : {1e-8, 1e-160, 1e-300, 1e8, 1e160, 1e300})
+      h.push_back(vec(axis() * a, "|p| = " + ref::shortest(a)));
+    h.push_back(vec({5e-324, 0, -1e-310}, "subnormal components"));
+    h.push_back(vec({1e308, -1e308, 1e308}, "(1e308, −1e308, 1e308): ‖p‖ overflows"));
+    h.push_back(vec({DBL_MAX, DBL_MAX, DBL_MAX}, "(DBL_MAX, DBL_MAX, DBL_MAX)"));
   }
 
   void hard_points(std::vector<Elem>& h) {
@@ -1119,6 +1144,7 @@ std::vector<double> container_input(const Containers& c, Kind k, int which) {
     case Kind::angles: return flat(c.angles);
     case Kind::rotvec: return flat(c.rotvecs);
     case Kind::point: return flat(c.points);
+    case Kind::mrp: return flat(c.rotvecs);
     case Kind::none: break;
   }
   return {};
@@ -1158,6 +1184,8 @@ const struct {
     {"multiply", [](CP c, P, BO o, VecOut out) { return into<UnitQuaterniond>(out, [&](Quats& x) { return batch::multiply(c.q, c.q2, x, o); }); }},
     {"rotate", [](CP c, P, BO o, VecOut out) { return into<Vector3d>(out, [&](Vecs& x) { return batch::rotate(c.q, c.points, x, o); }); }},
     {"slerp", [](CP c, P p, BO o, VecOut out) { return into<UnitQuaterniond>(out, [&](Quats& x) { return batch::slerp(c.q, c.q2, p.t, x, o); }); }},
+    {"quat_to_mrp", [](CP c, P, BO o, VecOut out) { return into<Vector3d>(out, [&](Vecs& x) { return batch::quat_to_mrp(c.q, x, o); }); }},
+    {"mrp_to_quat", [](CP c, P, BO o, VecOut out) { return into<UnitQuaterniond>(out, [&](Quats& x) { return batch::mrp_to_quat(c.rotvecs, x, o); }); }},
 };
 
 // The container overloads give the array functions' results (wxyz, row-major) on the same
@@ -1194,7 +1222,7 @@ TEST(BatchContainers, AgreeWithTheArrayFunctions) {
                         << (st_want[i] ? " (refused)" : "");
       }
       // Refused elements occur exactly where a plain vector input is bad (and, for slerp, t = 1e300).
-      const bool can_refuse = op.a == Kind::angles || op.a == Kind::rotvec || op.b == Kind::point ||
+      const bool can_refuse = op.a == Kind::angles || op.a == Kind::rotvec || op.a == Kind::mrp || op.b == Kind::point ||
                               (op.uses_t() && p.t > 1);
       EXPECT_EQ(r_want.invalid > 0, can_refuse) << what;
       if (op.uses_policy()) {
@@ -1253,6 +1281,14 @@ TEST(BatchClosedForms, FixedCases) {
       {"rotate", zyx, {h, 0, 0, h}, {1, 2, 3}, {-2, 1, 3}, 0},
       {"slerp", Params{QuatOrder::wxyz, sequences::ZYX, GimbalLockPolicy::zero_first, false, 0.5}, {1, 0, 0, 0},
        {h, 0, 0, h}, {std::cos(pi / 8), 0, 0, std::sin(pi / 8)}, 0},
+      // §5: p = n tan(θ/4) of the canonical q; q = (1 − ‖p‖², 2p)/(1 + ‖p‖²), ‖p‖ > 1 by its shadow.
+      {"quat_to_mrp", zyx, {h, 0, 0, h}, {}, {0, 0, std::tan(pi / 8)}, 0},
+      {"quat_to_mrp", zyx_xyzw, {0, -h, 0, -h}, {}, {0, std::tan(pi / 8), 0}, 0},  // −q: the canonical q's MRP
+      {"quat_to_mrp", zyx, {0, 0, 0, 1}, {}, {0, 0, 1}, 0},
+      {"mrp_to_quat", zyx, {0, 0, 1}, {}, {0, 0, 0, 1}, 0},
+      {"mrp_to_quat", zyx, {0.5, 0, 0}, {}, {0.6, 0.8, 0, 0}, 0},
+      {"mrp_to_quat", zyx, {3, 0, 0}, {}, {0.8, -0.6, 0, 0}, 0},  // shadow (−1/3, 0, 0)
+      {"mrp_to_quat", zyx_xyzw, {0, 0.5, 0}, {}, {0, 0.8, 0, 0.6}, 0},
   };
   for (const Case& c : cases) {
     const Op& op = op_named(c.op);
@@ -1302,6 +1338,8 @@ void expect_canonical_outputs(const char* name) {
         ok = q[0] > 0 || (q[0] == 0 && (q[1] > 0 || (q[1] == 0 && (q[2] > 0 || (q[2] == 0 && q[3] >= 0)))));
       } else if (op.out == Kind::rotvec) {
         ok = vec_in(o).norm() <= pi;
+      } else if (op.out == Kind::mrp) {
+        ok = vec_in(o).norm() <= 1 + 2 * eps;  // ‖p‖ = tan(θ/4) <= 1, to rounding (§5)
       } else {
         const double lo = seq.is_proper_euler() ? 0 : -pi / 2, hi = seq.is_proper_euler() ? pi : pi / 2;
         ok = o[0] > -pi && o[0] <= pi && o[2] > -pi && o[2] <= pi && o[1] >= lo && o[1] <= hi;
@@ -1315,7 +1353,8 @@ void expect_canonical_outputs(const char* name) {
 }
 
 TEST(BatchContract, ConversionOutputsAreCanonical) {
-  for (const char* name : {"matrix_to_quat", "quat_to_rotvec", "matrix_to_rotvec", "matrix_to_euler", "quat_to_euler"})
+  for (const char* name : {"matrix_to_quat", "quat_to_rotvec", "matrix_to_rotvec", "matrix_to_euler", "quat_to_euler",
+                           "quat_to_mrp", "mrp_to_quat"})
     expect_canonical_outputs(name);
 }
 

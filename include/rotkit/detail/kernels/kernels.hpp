@@ -15,6 +15,7 @@
 //                         atan2 to ~2^-60 rad (atan2_compensated, for the Euler extractions)
 //   axis.hpp ............ rotation about a coordinate axis (matrix and quaternion)
 //   quaternion.hpp ...... Hamilton product, canonical sign, rotate, angle, exp/log, q <-> R
+//   rodrigues.hpp ....... modified Rodrigues parameters <-> q
 //   rotation_vector.hpp . exp/log of SO(3): rotation vector and axis-angle <-> q and R
 //   euler.hpp ........... Euler angles: to R and q, extraction from R and q, lock ending
 //   euler_rates.hpp ..... E(Θ), Ė, E⁻¹ with status
@@ -49,6 +50,7 @@
 #include "polar.hpp"
 #include "precision.hpp"
 #include "quaternion.hpp"
+#include "rodrigues.hpp"
 #include "rotation_vector.hpp"
 #include "slerp.hpp"
 #include "so3.hpp"
