@@ -10,6 +10,7 @@
 //   matrices     n × 9, each R_AB row-major (R[9i + 3r + c] = R_i(r, c))
 //   angles       n × 3 radians, in the sequence's written order (CONVENTIONS §2)
 //   vectors      n × 3 (rotation vectors in radians and MRPs, CONVENTIONS §5; points for `rotate`)
+//   rotation angles  n radians, one per element (quat_to_angle)
 //
 // Validation is the scalar API's: an element is refused when the scalar constructor would
 // throw (a NaN or Inf value; a quaternion whose norm is off 1 by more than
@@ -120,6 +121,9 @@ Report quat_to_mrp(const double* q, QuatOrder order, double* p, std::size_t n, c
 /// The canonical unit quaternion of any finite MRP (‖p‖ > 1: through its shadow; rodrigues.hpp:
 /// mrp_to_quaternion).
 Report mrp_to_quat(const double* p, double* q, QuatOrder order, std::size_t n, const Options& = {});
+/// The rotation angle θ ∈ [0, π] (radians, one per element) of q, as UnitQuaternion::angle():
+/// the length of quat_to_rotvec's vector.
+Report quat_to_angle(const double* q, QuatOrder order, double* angle, std::size_t n, const Options& = {});
 
 // ---- the same operations on containers of rotkit types -----------------------------------
 // Outputs are resized to the input's size (binary operations: both inputs must have the same

@@ -282,9 +282,9 @@ class UnitQuaternion {
     return from_coeffs(detail::compute_plain<T>([](const auto& q) { return detail::quat_canonical(q); }, q_.coeffs_wxyz()));
   }
 
-  /// Rotation angle in [0, π] radians: 2 atan2(‖v‖, |w|).
+  /// Rotation angle in [0, π] radians: 2 atan2(‖v‖, |w|), the length of to_rotation_vector().
   T angle() const {
-    return detail::compute_plain<T>([](const auto& q) { return detail::quat_angle(q); }, q_.coeffs_wxyz());
+    return detail::compute<T>([](const auto& q) { return detail::quat_to_angle(q); }, q_.coeffs_wxyz());
   }
   /// Angular distance to `other` in [0, π] radians (q and −q are at distance 0).
   T angle_to(const UnitQuaternion& other) const { return (inverse() * other).angle(); }

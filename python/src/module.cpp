@@ -686,25 +686,7 @@ PYBIND11_MODULE(_rotkit, m) {
         const QuatOrder ord = parse_order(order);
         return unary(q, 4, 1, "q", threads, normalize, want_status, false,
                      [ord](const double* a, double* b, std::size_t n, const Options& o) {
-                       // The length of the batch engine's log (SIMD), so every angle is the one
-                       // as_rotvec reports; refused elements are NaN there already. In blocks,
-                       // so the rotation vectors stay in cache (a temporary of 24 bytes per
-                       // element would cost more page faults than the log itself). With
-                       // threads, one block: the engine splits it across them.
-                       const std::size_t block = o.threads == 1 ? std::min<std::size_t>(n, 1024) : n;
-                       std::vector<double> buffer(3 * block);
-                       double* r = buffer.data();
-                       Report rep;
-                       for (std::size_t start = 0; start < n; start += block) {
-                         const std::size_t m = std::min(block, n - start);
-                         Options ob = o;
-                         if (o.status) ob.status = o.status + start;
-                         const Report part = rotkit::batch::quat_to_rotvec(a + 4 * start, ord, r, m, ob);
-                         if (part.invalid && !rep.invalid) rep.first_invalid = start + part.first_invalid;
-                         rep.invalid += part.invalid;
-                         for (std::size_t i = 0; i < m; ++i) b[start + i] = rotkit::detail::norm3(r[3 * i], r[3 * i + 1], r[3 * i + 2]);
-                       }
-                       return rep;
+                       return rotkit::batch::quat_to_angle(a, ord, b, n, o);
                      });
       },
       py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"),

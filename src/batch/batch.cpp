@@ -206,6 +206,11 @@ Report mrp_to_quat(const double* p, double* q, QuatOrder order, std::size_t n, c
   j.order = order;
   return run("mrp_to_quat", j, o, {p, q});
 }
+Report quat_to_angle(const double* q, QuatOrder order, double* angle, std::size_t n, const Options& o) {
+  Job j = job(Op::quat_to_angle, q, nullptr, angle, n);
+  j.order = order;
+  return run("quat_to_angle", j, o, {q, angle});
+}
 
 // ---- containers ----------------------------------------------------------------------------
 // Each overload flattens its inputs, runs the array function and wraps the outputs; a refused

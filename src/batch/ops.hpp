@@ -27,17 +27,19 @@ enum class Op : std::uint8_t {
   slerp,
   quat_to_mrp,
   mrp_to_quat,
+  quat_to_angle,
 };
 
 /// What an operation reads and writes per element.
-enum class Kind : std::uint8_t { none, quat, matrix, angles, rotvec, point, mrp };
+enum class Kind : std::uint8_t { none, quat, matrix, angles, rotvec, point, mrp, angle };
 
 constexpr Kind in_kind(Op op, int which) {
   switch (op) {
     case Op::quat_to_matrix:
     case Op::quat_to_euler:
     case Op::quat_to_rotvec:
-    case Op::quat_to_mrp: return which == 0 ? Kind::quat : Kind::none;
+    case Op::quat_to_mrp:
+    case Op::quat_to_angle: return which == 0 ? Kind::quat : Kind::none;
     case Op::matrix_to_quat:
     case Op::matrix_to_euler:
     case Op::matrix_to_rotvec: return which == 0 ? Kind::matrix : Kind::none;
@@ -70,12 +72,13 @@ constexpr Kind out_kind(Op op) {
     case Op::matrix_to_rotvec: return Kind::rotvec;
     case Op::rotate: return Kind::point;
     case Op::quat_to_mrp: return Kind::mrp;
+    case Op::quat_to_angle: return Kind::angle;
   }
   return Kind::none;
 }
 
 constexpr int width_of(Kind k) {
-  return k == Kind::quat ? 4 : k == Kind::matrix ? 9 : k == Kind::none ? 0 : 3;
+  return k == Kind::quat ? 4 : k == Kind::matrix ? 9 : k == Kind::none ? 0 : k == Kind::angle ? 1 : 3;
 }
 constexpr int in_width(Op op, int which) { return width_of(in_kind(op, which)); }
 constexpr int out_width(Op op) { return width_of(out_kind(op)); }

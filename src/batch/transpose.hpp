@@ -149,6 +149,12 @@ ROTKIT_KERNEL_INLINE void load_lanes(const double* p, int m, const Pad<K>& pad, 
       }
     }
 #endif
+    if constexpr (K == 1) {  // one component: the elements are the lane already
+      if (m == W) {
+        v[0] = L::load_unaligned(p);
+        return;
+      }
+    }
     alignas(64) double buf[K][W];
     for (int e = 0; e < W; ++e)
       for (int c = 0; c < K; ++c) buf[c][e] = e < m ? p[e * K + c] : pad.v[c];
@@ -215,6 +221,12 @@ ROTKIT_KERNEL_INLINE void store_lanes(double* p, int m, const L (&v)[K]) {
       }
     }
 #endif
+    if constexpr (K == 1) {
+      if (m == W) {
+        v[0].store_unaligned(p);
+        return;
+      }
+    }
     alignas(64) double buf[K][W];
     for (int c = 0; c < K; ++c) v[c].store_aligned(buf[c]);
     for (int e = 0; e < m; ++e)

@@ -73,8 +73,10 @@ bool scalar_tier() { return std::strcmp(batch::simd_level(), "scalar") == 0; }
 
 // ---- what an element is, and one call's parameters ------------------------------------------
 
-enum class Kind { none, quat, matrix, angles, rotvec, point, mrp };
-constexpr int width(Kind k) { return k == Kind::quat ? 4 : k == Kind::matrix ? 9 : k == Kind::none ? 0 : 3; }
+enum class Kind { none, quat, matrix, angles, rotvec, point, mrp, angle };
+constexpr int width(Kind k) {
+  return k == Kind::quat ? 4 : k == Kind::matrix ? 9 : k == Kind::none ? 0 : k == Kind::angle ? 1 : 3;
+}
 
 /// Everything of a call besides the arrays (each operation reads the fields it takes).
 struct Params {
@@ -221,6 +223,9 @@ const Op kOps[] = {
     {"mrp_to_quat", Kind::mrp, Kind::none, Kind::quat,
      [](In a, In, Out o, std::size_t n, P p, BO opt) { return batch::mrp_to_quat(a, o, p.order, n, opt); },
      [](In a, In, P p, Outcome& r) { put(mrp_to_quaternion(vec_in(a)), p, r.out); }},
+    {"quat_to_angle", Kind::quat, Kind::none, Kind::angle,
+     [](In a, In, Out o, std::size_t n, P p, BO opt) { return batch::quat_to_angle(a, p.order, o, n, opt); },
+     [](In a, In, P p, Outcome& r) { r.out[0] = quat_in(a, p).angle(); }},
 };
 constexpr int kOpCount = static_cast<int>(sizeof kOps / sizeof kOps[0]);
 
@@ -478,6 +483,7 @@ class Gen {
         case Kind::rotvec: out.push_back(vec(rng_.unit_vector() * rng_.uniform(0, 7), "random")); break;
         case Kind::point: out.push_back(vec({rng_.uniform(-10, 10), rng_.uniform(-10, 10), rng_.uniform(-10, 10)}, "random")); break;
         case Kind::mrp: out.push_back(vec(rng_.unit_vector() * rng_.uniform(0, 3), "random")); break;  // shadows too
+        case Kind::angle:  // outputs only
         case Kind::none: break;
       }
     }
@@ -493,6 +499,7 @@ class Gen {
       case Kind::rotvec: hard_rotvecs(h); break;
       case Kind::point: hard_points(h); break;
       case Kind::mrp: hard_mrps(h); break;
+      case Kind::angle:
       case Kind::none: break;
     }
     // NaN and Inf in every storage position of a valid element.
@@ -1145,6 +1152,7 @@ std::vector<double> container_input(const Containers& c, Kind k, int which) {
     case Kind::rotvec: return flat(c.rotvecs);
     case Kind::point: return flat(c.points);
     case Kind::mrp: return flat(c.rotvecs);
+    case Kind::angle:
     case Kind::none: break;
   }
   return {};
@@ -1289,6 +1297,10 @@ TEST(BatchClosedForms, FixedCases) {
       {"mrp_to_quat", zyx, {0.5, 0, 0}, {}, {0.6, 0.8, 0, 0}, 0},
       {"mrp_to_quat", zyx, {3, 0, 0}, {}, {0.8, -0.6, 0, 0}, 0},  // shadow (−1/3, 0, 0)
       {"mrp_to_quat", zyx_xyzw, {0, 0.5, 0}, {}, {0, 0.8, 0, 0.6}, 0},
+      {"quat_to_angle", zyx, {h, 0, 0, -h}, {}, {pi / 2}, 0},  // θ = 2 atan2(‖v‖, |w|) (§4)
+      {"quat_to_angle", zyx, {-0.6, 0.8, 0, 0}, {}, {2 * std::atan2(0.8, 0.6)}, 0},
+      {"quat_to_angle", zyx_xyzw, {0, 0, 1, 0}, {}, {pi}, 0},
+      {"quat_to_angle", zyx, {1, 0, 0, 0}, {}, {0}, 0},
   };
   for (const Case& c : cases) {
     const Op& op = op_named(c.op);
@@ -1338,6 +1350,8 @@ void expect_canonical_outputs(const char* name) {
         ok = q[0] > 0 || (q[0] == 0 && (q[1] > 0 || (q[1] == 0 && (q[2] > 0 || (q[2] == 0 && q[3] >= 0)))));
       } else if (op.out == Kind::rotvec) {
         ok = vec_in(o).norm() <= pi;
+      } else if (op.out == Kind::angle) {
+        ok = o[0] >= 0 && o[0] <= pi;  // §5: θ ∈ [0, π]
       } else if (op.out == Kind::mrp) {
         ok = vec_in(o).norm() <= 1 + 2 * eps;  // ‖p‖ = tan(θ/4) <= 1, to rounding (§5)
       } else {
@@ -1354,7 +1368,7 @@ void expect_canonical_outputs(const char* name) {
 
 TEST(BatchContract, ConversionOutputsAreCanonical) {
   for (const char* name : {"matrix_to_quat", "quat_to_rotvec", "matrix_to_rotvec", "matrix_to_euler", "quat_to_euler",
-                           "quat_to_mrp", "mrp_to_quat"})
+                           "quat_to_mrp", "mrp_to_quat", "quat_to_angle"})
     expect_canonical_outputs(name);
 }
 

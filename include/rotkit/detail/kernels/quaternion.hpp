@@ -73,14 +73,6 @@ auto quat_mul_needs_scalar(const Vec4<L>& a) {
   return no_lane<L>();
 }
 
-/// Rotation angle of a unit quaternion in [0, π]: 2 atan2(‖v‖, |w|).
-template <typename T>
-T quat_angle(const Vec4<T>& q) {
-  using std::abs;
-  using std::atan2;
-  return T(2) * atan2(norm3(q[1], q[2], q[3]), abs(q[0]));
-}
-
 /// exp(q) = e^w (cos‖v‖ + sin‖v‖ v/‖v‖) of a general quaternion; sin(a)/a by its series
 /// below a = 1e-4, so tiny vector parts stay exact.
 template <typename T>

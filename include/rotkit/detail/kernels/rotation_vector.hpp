@@ -227,6 +227,21 @@ ROTKIT_KERNEL_INLINE RotationVector<T> quat_to_rotvec(const Vec4<T>& q_in) {
   return {rotvec_from_log(quat_log_parts(w, v), w, v)};
 }
 
+/// The rotation angle θ = 2 atan2(‖v‖, |w|) ∈ [0, π] of a quaternion (any finite non-zero
+/// scale): 2φ of quat_log_parts (φ double-length, one atan2 per regime), rounded once and
+/// kept <= pi_hi, so it is the length of quat_to_rotvec's vector to within its rounding.
+/// Only |w| and ‖v‖ enter, so no canonical sign is needed. Lane-generic, branch-free.
+template <typename T>
+ROTKIT_KERNEL_INLINE T quat_to_angle(const Vec4<T>& q) {
+  using O = lane_ops<T>;
+  using R = lane_real_t<T>;
+  const T f = norm_scale(O::fmax(O::abs(q[0]), max_abs3(q[1], q[2], q[3])));
+  const DD<T> w{O::abs(q[0]) * f, T(0)};
+  const DD<T> v[3] = {{q[1] * f, T(0)}, {q[2] * f, T(0)}, {q[3] * f, T(0)}};
+  const DD<T> phi = quat_log_parts(w, v).phi;
+  return O::fmin(T(T(2) * phi.hi + T(2) * phi.lo), T(pi_hi<R>()));
+}
+
 /// quat_to_rotvec has no input that needs the scalar path.
 template <typename L>
 auto quat_to_rotvec_needs_scalar(const Vec4<L>& q) {
