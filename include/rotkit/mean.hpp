@@ -43,6 +43,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -73,15 +74,12 @@ struct ChordalMean {
 };
 
 namespace detail {
-/// Normalized weights ŵ_i = w_i / max w (in [0, 1], no overflow of the sum), or all 1 for an
-/// empty list. @throws invalid_input (size mismatch, negative, all zero), non_finite_input.
+/// The checks of mean_weights on n raw weights (nullptr: equal weights); returns max w (1 for
+/// equal weights). @throws invalid_input (no rotations, negative, all zero), non_finite_input.
 template <typename T>
-std::vector<T> mean_weights(std::size_t n, const std::vector<T>& weights, const char* who) {
+T max_mean_weight(std::size_t n, const T* weights, const char* who) {
   if (n == 0) throw invalid_input(who, "got no rotations; the mean of an empty set is not defined");
-  if (weights.empty()) return std::vector<T>(n, T(1));
-  if (weights.size() != n)
-    throw invalid_input(who, "got " + std::to_string(n) + " rotations and " + std::to_string(weights.size()) +
-                                 " weights; give one weight per rotation (or none for equal weights)");
+  if (!weights) return T(1);
   T wmax = T(0);
   for (std::size_t i = 0; i < n; ++i) {
     if (!is_finite(weights[i]))
@@ -94,10 +92,58 @@ std::vector<T> mean_weights(std::size_t n, const std::vector<T>& weights, const 
   }
   if (value_of(wmax) == 0)
     throw invalid_input(who, "all " + std::to_string(n) + " weights are zero; at least one must be positive");
-  std::vector<T> w(n);
-  for (std::size_t i = 0; i < n; ++i) w[i] = weights[i] / wmax;
+  return wmax;
+}
+
+/// The raw weights of a weight list: nullptr for an empty one (equal weights).
+/// @throws invalid_input for a size other than n.
+template <typename T>
+const T* weights_of(std::size_t n, const std::vector<T>& weights, const char* who) {
+  if (weights.empty()) return nullptr;
+  if (weights.size() != n)
+    throw invalid_input(who, "got " + std::to_string(n) + " rotations and " + std::to_string(weights.size()) +
+                                 " weights; give one weight per rotation (or none for equal weights)");
+  return weights.data();
+}
+
+/// Normalized weights ŵ_i = w_i / max w (in [0, 1], no overflow of the sum), or all 1 for an
+/// empty list. @throws as max_mean_weight and weights_of.
+template <typename T>
+std::vector<T> mean_weights(std::size_t n, const std::vector<T>& weights, const char* who) {
+  const T* raw = weights_of(n, weights, who);
+  const T wmax = max_mean_weight(n, raw, who);
+  std::vector<T> w(n, T(1));
+  if (raw)
+    for (std::size_t i = 0; i < n; ++i) w[i] = raw[i] / wmax;
   return w;
 }
+
+/// Σ ŵ_i c_r c_c over the n rotations, for the 10 entries r <= c of the upper triangle (row
+/// by row), summed in input order, and Σ ŵ_i in wsum. The products c_r c_c are symmetric
+/// exactly, so these are the entries of Σ ŵ_i c_i c_iᵀ bit for bit. Unweighted (ŵ = 1), the
+/// products by 1 are exact and left out. The ten sums are plain locals so that they stay in
+/// registers.
+template <bool Weighted, typename T, typename Coeffs>
+std::array<T, 10> outer_product_sums(std::size_t n, const Coeffs& coeffs, const T* weights, const T& wmax, T& wsum) {
+  T s00(0), s01(0), s02(0), s03(0), s11(0), s12(0), s13(0), s22(0), s23(0), s33(0), sw(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Matrix<T, 4, 1> c = coeffs(i);
+    const T w = Weighted ? T(weights[i] / wmax) : T(1);
+    const auto term = [&w](const T& a, const T& b) { return Weighted ? T((a * b) * w) : T(a * b); };
+    s00 += term(c[0], c[0]), s01 += term(c[0], c[1]), s02 += term(c[0], c[2]), s03 += term(c[0], c[3]);
+    s11 += term(c[1], c[1]), s12 += term(c[1], c[2]), s13 += term(c[1], c[3]);
+    s22 += term(c[2], c[2]), s23 += term(c[2], c[3]), s33 += term(c[3], c[3]);
+    if constexpr (Weighted) sw += w;
+  }
+  wsum = Weighted ? sw : T(static_cast<real_t<T>>(n));
+  return {s00, s01, s02, s03, s11, s12, s13, s22, s23, s33};
+}
+
+/// chordal_mean of n rotations given by `coeffs(i)` (q_i as (w, x, y, z), unit) and n raw
+/// weights (nullptr: equal), read in place: the Python module's arrays go through here
+/// without a copy. The body of chordal_mean.
+template <typename T, typename Coeffs>
+ChordalMean<T> chordal_mean_of(std::size_t n, Coeffs coeffs, const T* weights, real_t<T> uniqueness_tolerance);
 }  // namespace detail
 
 /// Default relative eigenvalue gap at or below which chordal_mean reports the mean as not
@@ -122,16 +168,23 @@ detail::real_t<T> mean_uniqueness_tolerance() {
 template <typename T>
 ChordalMean<T> chordal_mean(const std::vector<UnitQuaternion<T>>& q, const std::vector<T>& weights = {},
                             detail::real_t<T> uniqueness_tolerance = mean_uniqueness_tolerance<T>()) {
-  const std::vector<T> w = detail::mean_weights(q.size(), weights, "chordal_mean");
+  return detail::chordal_mean_of(
+      q.size(), [&q](std::size_t i) { return q[i].coeffs_wxyz(); },
+      detail::weights_of(q.size(), weights, "chordal_mean"), uniqueness_tolerance);
+}
+
+template <typename T, typename Coeffs>
+ChordalMean<T> detail::chordal_mean_of(std::size_t n, Coeffs coeffs, const T* weights,
+                                       real_t<T> uniqueness_tolerance) {
+  const T wmax = max_mean_weight(n, weights, "chordal_mean");
   using Matrix4 = Eigen::Matrix<T, 4, 4>;
   using Vector4 = Eigen::Matrix<T, 4, 1>;
-  Matrix4 M = Matrix4::Zero();
   T wsum = T(0);
-  for (std::size_t i = 0; i < q.size(); ++i) {
-    const Vector4 c = q[i].coeffs_wxyz();
-    M += (c * c.transpose()) * w[i];
-    wsum += w[i];
-  }
+  const std::array<T, 10> m = weights ? outer_product_sums<true>(n, coeffs, weights, wmax, wsum)
+                                      : outer_product_sums<false>(n, coeffs, weights, wmax, wsum);
+  Matrix4 M;
+  for (int r = 0, k = 0; r < 4; ++r)
+    for (int col = r; col < 4; ++col, ++k) M(r, col) = M(col, r) = m[k];
   M /= wsum;
   using R = detail::real_t<T>;
   if constexpr (std::is_same_v<T, R>) {

@@ -427,7 +427,7 @@ class Rotation:
             raise TypeError("Single rotation has no len().")
         n = self._quat.shape[0]
         if weights is None:
-            w = np.ones(n)
+            w = np.empty(0)  # equal weights (the C++ side then skips the products by 1)
         else:
             w = np.asarray(weights, dtype=np.float64)
             if w.ndim != 1:

@@ -249,7 +249,7 @@ def mean(q, weights=None, order="wxyz"):
         q = np.ascontiguousarray(np.roll(q, -1, axis=1))
     elif order != "xyzw":
         raise _core.InvalidInput(f'order must be "wxyz" or "xyzw", got {order!r}')
-    w = np.ones(q.shape[0]) if weights is None else np.ascontiguousarray(weights, dtype=np.float64)
+    w = np.empty(0) if weights is None else np.ascontiguousarray(weights, dtype=np.float64)
     m, unique, gap = _rotkit.chordal_mean(q, w)
     m = m[0]
     return MeanResult(np.roll(m, 1) if order == "wxyz" else m, bool(unique), float(gap))

@@ -865,12 +865,28 @@ PYBIND11_MODULE(_rotkit, m) {
   m.def(
       "chordal_mean",
       [](const Arr& q, const Arr& weights) {
-        const auto qs = quats_of(q, "rotations");
-        const std::vector<double> w = doubles_of(weights);
+        // The numpy rows and weights in place (each row checked as quats_of does).
+        const std::size_t n = count(q, 4, "rotations");
+        const std::size_t nw = static_cast<std::size_t>(weights.size());
+        if (nw != n && nw != 0)
+          throw rotkit::invalid_input("chordal_mean: got " + std::to_string(n) + " rotations and " +
+                                      std::to_string(nw) + " weights; give one weight per rotation");
+        const double* rows = q.data();
+        const auto coeffs = [rows](std::size_t i) {
+          const double* p = rows + 4 * i;
+          // The batch engine's conservative clear (|‖q‖² − 1| <= the tolerance: a unit quaternion
+          // for the scalar API too; false for NaN/Inf), else the full check with its message.
+          const double n2 = (p[3] * p[3] + p[0] * p[0]) + (p[1] * p[1] + p[2] * p[2]);
+          if (std::fabs(n2 - 1) <= rotkit::unit_norm_tolerance<double>()) return Eigen::Vector4d(p[3], p[0], p[1], p[2]);
+          rotkit::UnitQuaternion<double> u;
+          check_unit_row(p, i, "rotations", u);
+          return u.coeffs_wxyz();
+        };
         rotkit::ChordalMean<double> r;
         {
           py::gil_scoped_release nogil;
-          r = rotkit::chordal_mean(qs, w);
+          r = rotkit::detail::chordal_mean_of(n, coeffs, nw ? weights.data() : nullptr,
+                                              rotkit::mean_uniqueness_tolerance<double>());
         }
         return py::make_tuple(quats_out({r.q_mean}), r.unique, r.relative_gap);
       },
