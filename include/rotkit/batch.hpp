@@ -45,6 +45,7 @@
 #include "conversion.hpp"
 #include "euler.hpp"
 #include "quaternion.hpp"
+#include "random.hpp"
 #include "rotation_matrix.hpp"
 
 namespace rotkit::batch {
@@ -124,6 +125,13 @@ Report mrp_to_quat(const double* p, double* q, QuatOrder order, std::size_t n, c
 /// The rotation angle θ ∈ [0, π] (radians, one per element) of q, as UnitQuaternion::angle():
 /// the length of quat_to_rotvec's vector.
 Report quat_to_angle(const double* q, QuatOrder order, double* angle, std::size_t n, const Options& = {});
+/// The next n rotations of `sampler`'s stream (random.hpp), canonical unit quaternions: the
+/// same 3n uniform numbers and the same kernel as n calls of sampler.quaternion(), so the same
+/// rotations up to the SIMD sine and cosine's rounding (bit for bit on the scalar tier). Only
+/// Options::threads is used (the stream itself is drawn on the calling thread); nothing is
+/// refused.
+void random_quaternions(UniformRotationSampler& sampler, double* q, QuatOrder order, std::size_t n,
+                        const Options& = {});
 
 // ---- the same operations on containers of rotkit types -----------------------------------
 // Outputs are resized to the input's size (binary operations: both inputs must have the same

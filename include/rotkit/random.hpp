@@ -47,14 +47,8 @@ class UniformRotationSampler {
   /// The next rotation as a canonical unit quaternion q_AB (w >= 0). Uses three uniforms.
   UnitQuaterniond quaternion() {
     const double u1 = uniform(), u2 = uniform(), u3 = uniform();
-    constexpr double two_pi = 6.283185307179586476925286766559;
-    const double r1 = std::sqrt(1 - u1), r2 = std::sqrt(u1);
-    const double a = two_pi * u2, b = two_pi * u3;
-    // Normalized (a no-op to ~1 ulp): the invariant holds whatever the libm's rounding. The
-    // kernels of UnitQuaternion::normalized and canonical() directly: the components are
-    // finite and the norm is ~1 by construction, so normalized's checks would only cost.
-    const Eigen::Vector4d q = detail::quat_canonical(detail::quat_normalized<double>(
-        Eigen::Vector4d(r1 * std::sin(a), r1 * std::cos(a), r2 * std::sin(b), r2 * std::cos(b))));
+    // Unit and canonical by construction (the kernel normalizes), so no check is needed.
+    const Eigen::Vector4d q = detail::shoemake_quat<double>(Eigen::Vector3d(u1, u2, u3));
     return UnitQuaterniond::make_unchecked(Quaterniond::from_wxyz(q[0], q[1], q[2], q[3]));
   }
   /// The next rotation as a matrix R_AB (the matrix of quaternion()).

@@ -304,7 +304,7 @@ class Rotation:
         n = 1 if num is None else int(num)
         if n < 0:
             raise ValueError("negative dimensions are not allowed")
-        return cls._from_rows(_rotkit.random_quats(n, seed), num is None)
+        return cls._from_rows(_rotkit.random_quats(n, seed, threads()), num is None)
 
     @classmethod
     def align_vectors(cls, a, b, weights=None, return_sensitivity=False):

@@ -257,8 +257,9 @@ def mean(q, weights=None, order="wxyz"):
 
 def random_quaternions(n, seed, order="wxyz"):
     """n Haar-uniform unit quaternions (canonical, w >= 0) of UniformRotationSampler(seed)
-    (random.hpp): the same numbers on every platform, and as the C++ API gives them."""
-    q = _rotkit.random_quats(int(n), int(seed))
+    (batch::random_quaternions): the C++ sampler's stream, to within the SIMD sine and cosine's
+    rounding (a few ulp; bit for bit on the scalar tier)."""
+    q = _rotkit.random_quats(int(n), int(seed), _core.threads())
     return np.ascontiguousarray(np.roll(q, 1, axis=1)) if order == "wxyz" else q
 
 

@@ -917,18 +917,20 @@ PYBIND11_MODULE(_rotkit, m) {
       "align_vectors (alignment.hpp): (q_AB (1, 4) xyzw, rssd, sensitivity (3, 3)).");
   m.def(
       "random_quats",
-      [](std::size_t n, std::uint64_t seed) {
-        auto out = empty_out(n, 4);  // written in place: the same stream as quaternions(n)
+      [](std::size_t n, std::uint64_t seed, unsigned threads) {
+        auto out = empty_out(n, 4);  // written in place: the stream of UniformRotationSampler(seed)
         double* p = out.mutable_data();
         {
           py::gil_scoped_release nogil;
           rotkit::UniformRotationSampler sampler(seed);
-          for (std::size_t i = 0; i < n; ++i) write_quat(p + 4 * i, QuatOrder::xyzw, sampler.quaternion());
+          Options o;
+          o.threads = threads;
+          rotkit::batch::random_quaternions(sampler, p, QuatOrder::xyzw, n, o);
         }
         return out;
       },
-      py::arg("n"), py::arg("seed"),
-      "n Haar-uniform rotations of UniformRotationSampler(seed) (random.hpp), xyzw, canonical.");
+      py::arg("n"), py::arg("seed"), py::arg("threads"),
+      "n Haar-uniform rotations of UniformRotationSampler(seed) (batch::random_quaternions), xyzw, canonical.");
   m.def(
       "quat_to_mrp",
       [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {

@@ -211,6 +211,22 @@ Report quat_to_angle(const double* q, QuatOrder order, double* angle, std::size_
   j.order = order;
   return run("quat_to_angle", j, o, {q, angle});
 }
+void random_quaternions(UniformRotationSampler& sampler, double* q, QuatOrder order, std::size_t n,
+                        const Options& o) {
+  require_arrays("random_quaternions", n, {q});
+  // The uniforms in blocks (the stream is sequential), each block's quaternions on the lanes.
+  constexpr std::size_t block = 4096;
+  std::vector<double> u(3 * std::min(n, block));
+  Options ob = o;
+  ob.status = nullptr, ob.gimbal_lock = nullptr, ob.normalize = false;
+  for (std::size_t start = 0; start < n; start += block) {
+    const std::size_t m = std::min(block, n - start);
+    for (std::size_t k = 0; k < 3 * m; ++k) u[k] = sampler.uniform();
+    Job j = job(Op::uniform_to_quat, u.data(), nullptr, q + 4 * start, m);
+    j.order = order;
+    run("random_quaternions", j, ob, {u.data(), q});
+  }
+}
 
 // ---- containers ----------------------------------------------------------------------------
 // Each overload flattens its inputs, runs the array function and wraps the outputs; a refused

@@ -138,6 +138,11 @@ ConversionStatus run_element(const Job& j, std::size_t i, double* out, bool& loc
       case Op::quat_to_angle:
         if ((s = read_quat(a, j.order, j.normalize, q)) == ConversionStatus::ok) out[0] = q.angle();
         break;
+      case Op::uniform_to_quat: {  // not reached: the lanes clear every element
+        const Eigen::Vector4d c = detail::shoemake_quat<double>(V3(a[0], a[1], a[2]));
+        write_quat(out, j.order, UnitQuaternion<double>::make_unchecked(Quaterniond::from_wxyz(c[0], c[1], c[2], c[3])));
+        break;
+      }
       case Op::mrp_to_quat:
         if ((s = read_vec(a, v)) == ConversionStatus::ok) write_quat(out, j.order, mrp_to_quaternion(v));
         break;

@@ -28,10 +28,11 @@ enum class Op : std::uint8_t {
   quat_to_mrp,
   mrp_to_quat,
   quat_to_angle,
+  uniform_to_quat,
 };
 
 /// What an operation reads and writes per element.
-enum class Kind : std::uint8_t { none, quat, matrix, angles, rotvec, point, mrp, angle };
+enum class Kind : std::uint8_t { none, quat, matrix, angles, rotvec, point, mrp, angle, uniform };
 
 constexpr Kind in_kind(Op op, int which) {
   switch (op) {
@@ -51,6 +52,7 @@ constexpr Kind in_kind(Op op, int which) {
     case Op::slerp: return Kind::quat;
     case Op::rotate: return which == 0 ? Kind::quat : Kind::point;
     case Op::mrp_to_quat: return which == 0 ? Kind::mrp : Kind::none;
+    case Op::uniform_to_quat: return which == 0 ? Kind::uniform : Kind::none;
   }
   return Kind::none;
 }
@@ -65,7 +67,8 @@ constexpr Kind out_kind(Op op) {
     case Op::rotvec_to_quat:
     case Op::multiply:
     case Op::slerp:
-    case Op::mrp_to_quat: return Kind::quat;
+    case Op::mrp_to_quat:
+    case Op::uniform_to_quat: return Kind::quat;
     case Op::matrix_to_euler:
     case Op::quat_to_euler: return Kind::angles;
     case Op::quat_to_rotvec:

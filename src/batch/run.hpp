@@ -220,6 +220,9 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
     ok = O::land(O::land(is_finite(a[0]), is_finite(a[1])), is_finite(a[2]));
     for (int k = 0; k < 3; ++k) p[k] = O::select(ok, p[k], L(0));
     write_quat_lanes<L>(j, detail::mrp_to_quat<L>(p).q, out);
+  } else if constexpr (op == Op::uniform_to_quat) {
+    ok = O::lnot(detail::no_lane<L>());  // three numbers in [0, 1): always in range
+    write_quat_lanes<L>(j, detail::shoemake_quat<L>(Vec3<L>(a[0], a[1], a[2])), out);
   } else if constexpr (op == Op::multiply || op == Op::slerp) {
     Vec4<L> p, q;
     ok = O::land(read_quat_lanes<L>(j, a, p), read_quat_lanes<L>(j, b, q));
@@ -309,6 +312,7 @@ void run_range(const Job& j, std::size_t begin, std::size_t end, Counts& counts)
     case Op::quat_to_mrp: return run_op<L, Op::quat_to_mrp>(j, begin, end, counts);
     case Op::mrp_to_quat: return run_op<L, Op::mrp_to_quat>(j, begin, end, counts);
     case Op::quat_to_angle: return run_op<L, Op::quat_to_angle>(j, begin, end, counts);
+    case Op::uniform_to_quat: return run_op<L, Op::uniform_to_quat>(j, begin, end, counts);
   }
 }
 

@@ -1252,6 +1252,45 @@ TEST(BatchContainers, AgreeWithTheArrayFunctions) {
       }
 }
 
+// batch::random_quaternions continues the sampler's stream exactly as n calls of
+// UniformRotationSampler::quaternion() do (random.hpp: the same uniforms, the same kernel):
+// bit for bit on the scalar tier, within the SIMD tiers' bound (their SLEEF sin/cos) on the
+// others; unit, canonical (§4), in the asked order, for block boundaries ± 1 and lane tails.
+TEST(BatchRandom, ContinuesTheSamplersStream) {
+  double worst_ulp = 0, worst_rad = 0;
+  for (const QuatOrder order : {QuatOrder::wxyz, QuatOrder::xyzw})
+    for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{9}, std::size_t{4095},
+                                std::size_t{4096}, std::size_t{4097}, std::size_t{10001}}) {
+      UniformRotationSampler batch_sampler(77 + n), one_by_one(77 + n);
+      (void)batch_sampler.uniform(), (void)one_by_one.uniform();  // from the middle of a stream
+      std::vector<double> q(4 * n, nan);
+      batch::random_quaternions(batch_sampler, q.data(), order, n);
+      const Params p{order};
+      for (std::size_t i = 0; i < n; ++i) {
+        double want[4];
+        put(one_by_one.quaternion(), p, want);
+        const Gap g = gap(Kind::quat, p, want, &q[4 * i]);
+        worst_ulp = std::fmax(worst_ulp, g.ulp), worst_rad = std::fmax(worst_rad, g.rad);
+        if (scalar_tier()) {
+          ASSERT_TRUE(g.identical) << "n = " << n << " element " << i << ": " << show(&q[4 * i], 4) << " vs "
+                                   << show(want, 4);
+        } else {
+          ASSERT_TRUE(g.within) << "n = " << n << " element " << i << ": " << show(&q[4 * i], 4) << " vs "
+                                << show(want, 4);
+        }
+        const Vector4d c = as_wxyz(&q[4 * i], order);
+        ASSERT_GE(c[0], 0) << "not canonical";
+        ASSERT_NEAR(c.norm(), 1, 2 * eps);
+      }
+      EXPECT_EQ(batch_sampler.uniform(), one_by_one.uniform()) << "n = " << n << ": the streams went apart";
+    }
+  std::printf("[ batch    ] simd_level=%s random_quaternions: largest deviation from the sampler %g ulp, %.3g rad\n",
+              batch::simd_level(), worst_ulp, worst_rad);
+  // A null array with n > 0 is refused before any draw.
+  UniformRotationSampler s(1);
+  EXPECT_THROW(batch::random_quaternions(s, nullptr, QuatOrder::wxyz, 3), invalid_input);
+}
+
 // A few results in closed form (CONVENTIONS §1, §2, §4, §5), through the array functions.
 TEST(BatchClosedForms, FixedCases) {
   const double h = std::sqrt(0.5), a = std::atan2(0.8, 0.6);

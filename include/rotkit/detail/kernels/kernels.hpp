@@ -15,6 +15,7 @@
 //                         atan2 to ~2^-60 rad (atan2_compensated, for the Euler extractions)
 //   axis.hpp ............ rotation about a coordinate axis (matrix and quaternion)
 //   quaternion.hpp ...... Hamilton product, canonical sign, rotate, angle, exp/log, q <-> R
+//   random.hpp .......... Shoemake's uniform numbers -> uniform q
 //   rodrigues.hpp ....... modified Rodrigues parameters <-> q
 //   rotation_vector.hpp . exp/log of SO(3): rotation vector and axis-angle <-> q and R
 //   euler.hpp ........... Euler angles: to R and q, extraction from R and q, lock ending
@@ -50,6 +51,7 @@
 #include "polar.hpp"
 #include "precision.hpp"
 #include "quaternion.hpp"
+#include "random.hpp"
 #include "rodrigues.hpp"
 #include "rotation_vector.hpp"
 #include "slerp.hpp"
