@@ -289,13 +289,18 @@ class Rotation:
     @classmethod
     def random(cls, num=None, random_state=None):
         """Uniformly distributed rotations (Haar measure; UniformRotationSampler, random.hpp):
-        single if num is None. `random_state` (None, an int seed, a numpy Generator or
-        RandomState) draws the sampler's 64-bit seed, so the same state gives the same rotations;
-        they are not the numbers scipy draws for that state (docs/python.md)."""
-        rs = random_state
-        if rs is None or isinstance(rs, (int, np.integer)):
-            rs = np.random.RandomState(rs) if rs is not None else np.random.mtrand._rand
-        if isinstance(rs, np.random.Generator):
+        single if num is None. `random_state`: an int in [0, 2**32) is the sampler's seed; None
+        (numpy's global state), a numpy Generator or RandomState draws the sampler's 64-bit seed.
+        So the same state gives the same rotations; they are not the numbers scipy draws for that
+        state (docs/python.md)."""
+        rs = np.random.mtrand._rand if random_state is None else random_state
+        if isinstance(rs, (int, np.integer)):
+            # An int is the sampler's seed itself (a RandomState made from it would cost more
+            # than drawing a small batch), in numpy's range for seeds, with its message.
+            if not 0 <= int(rs) < 2 ** 32:
+                raise ValueError("Seed must be between 0 and 2**32 - 1")
+            seed = int(rs)
+        elif isinstance(rs, np.random.Generator):
             seed = int(rs.integers(0, 2 ** 63, dtype=np.int64))
         elif isinstance(rs, np.random.RandomState):
             seed = int(rs.randint(0, 2 ** 63 - 1, dtype=np.int64))
