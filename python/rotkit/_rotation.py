@@ -147,7 +147,17 @@ class Rotation:
         """From quaternions (x, y, z, w), scalar last; each is divided by its norm.
         quat: (4,) or (N, 4). Raises InvalidQuaternion (a ValueError) for a zero quaternion and
         NonFiniteInput for NaN or Inf."""
-        return cls(quat, normalize=True)
+        # The constructor's path written out: for a single rotation, Python's call layers are
+        # most of the cost (the engine takes any shape of 4k values, so no reshape either).
+        q = np.asarray(quat, dtype=np.float64)
+        if q.ndim not in (1, 2) or q.shape[-1] != 4:
+            raise ValueError(f"Expected `quat` to have shape (4,) or (N x 4), got {q.shape}.")
+        res = _rotkit.normalize_quat(q, False)
+        if res[3]:
+            _core.raise_first_invalid(res, q, "quat-xyzw", "quat", normalize=True)
+        r = object.__new__(cls)
+        r._quat, r._single = res[0], q.ndim == 1
+        return r
 
     def as_quat(self):
         """The quaternions (x, y, z, w), scalar last, of unit norm: (4,) or (N, 4). The sign is
@@ -172,8 +182,9 @@ class Rotation:
     def as_matrix(self):
         """The rotation matrices, (3, 3) or (N, 3, 3)."""
         res = _rotkit.quat_to_matrix(self._quat, _ORDER, False, threads(), False)
-        R = check(res, self._quat, "quat-xyzw", "quat").reshape(-1, 3, 3)
-        return R[0] if self._single else R
+        if res[3]:  # (the stored quaternions are valid unless made with normalize=False)
+            _core.raise_first_invalid(res, self._quat, "quat-xyzw", "quat")
+        return res[0].reshape(3, 3) if self._single else res[0].reshape(-1, 3, 3)
 
     # ---- rotation vectors ------------------------------------------------------------------
     @classmethod
@@ -192,7 +203,9 @@ class Rotation:
     def as_rotvec(self, degrees=False):
         """The rotation vectors, of length <= π (or 180 if `degrees`): (3,) or (N, 3)."""
         res = _rotkit.quat_to_rotvec(self._quat, _ORDER, False, threads(), False)
-        v = check(res, self._quat, "quat-xyzw", "quat")
+        if res[3]:
+            _core.raise_first_invalid(res, self._quat, "quat-xyzw", "quat")
+        v = res[0]
         if degrees:
             v = np.rad2deg(v)
         return v[0] if self._single else v
@@ -272,8 +285,9 @@ class Rotation:
     def as_mrp(self):
         """The modified Rodrigues parameters, ‖p‖ <= 1 (of the canonical quaternion): (3,) or (N, 3)."""
         res = _rotkit.quat_to_mrp(self._quat, _ORDER, False, threads(), False)
-        p = check(res, self._quat, "quat-xyzw", "quat")
-        return p[0] if self._single else p
+        if res[3]:
+            _core.raise_first_invalid(res, self._quat, "quat-xyzw", "quat")
+        return res[0][0] if self._single else res[0]
 
     # ---- construction of special rotations -------------------------------------------------
     @classmethod
@@ -421,8 +435,9 @@ class Rotation:
     def magnitude(self):
         """The rotation angles in [0, π] (radians): a float for a single rotation, else (N,)."""
         res = _rotkit.magnitude(self._quat, _ORDER, False, threads(), False)
-        m = check(res, self._quat, "quat-xyzw", "quat").reshape(-1)
-        return float(m[0]) if self._single else m
+        if res[3]:
+            _core.raise_first_invalid(res, self._quat, "quat-xyzw", "quat")
+        return res[0].item(0) if self._single else res[0].reshape(-1)
 
     def mean(self, weights=None):
         """The weighted chordal L2 mean (a single rotation): the top eigenvector of

@@ -98,6 +98,19 @@ struct Call {
   }
 };
 
+/// Releases the GIL for its scope when the call has at least 64 elements of work: for a few
+/// elements, dropping and re-taking the GIL costs more than the work itself (single rotations
+/// are the common call from Python), and no other thread could make use of it meanwhile.
+class ReleaseGil {
+ public:
+  explicit ReleaseGil(std::size_t n) {
+    if (n >= 64) release_.emplace();
+  }
+
+ private:
+  std::optional<py::gil_scoped_release> release_;
+};
+
 /// A unary batch operation: `in` of width win -> out of width wout.
 template <typename F>
 py::tuple unary(const Arr& in, py::ssize_t win, py::ssize_t wout, const char* what, unsigned threads, bool normalize,
@@ -109,7 +122,7 @@ py::tuple unary(const Arr& in, py::ssize_t win, py::ssize_t wout, const char* wh
   double* pout = out.mutable_data();
   Report r;
   {
-    py::gil_scoped_release nogil;
+    const ReleaseGil nogil(n);
     r = f(pin, pout, n, c.o);
   }
   return c.result(out, r);
@@ -509,7 +522,7 @@ PYBIND11_MODULE(_rotkit, m) {
         double* po = out.mutable_data();
         Report r;
         {
-          py::gil_scoped_release nogil;
+          const ReleaseGil nogil(n);
           r = rotkit::batch::multiply(pa, pb, ord, po, n, c.o);
         }
         return c.result(out, r);
@@ -529,7 +542,7 @@ PYBIND11_MODULE(_rotkit, m) {
         double* po = out.mutable_data();
         Report r;
         {
-          py::gil_scoped_release nogil;
+          const ReleaseGil nogil(n);
           r = rotkit::batch::rotate(pq, ord, pv, po, n, c.o);
         }
         return c.result(out, r);
@@ -550,7 +563,7 @@ PYBIND11_MODULE(_rotkit, m) {
         double* po = out.mutable_data();
         Report r;
         {
-          py::gil_scoped_release nogil;
+          const ReleaseGil nogil(n);
           r = rotkit::batch::slerp(pa, pb, ord, t, po, n, c.o);
         }
         return c.result(out, r);
@@ -612,7 +625,7 @@ PYBIND11_MODULE(_rotkit, m) {
         double* po = out.mutable_data();
         Report r;
         {
-          py::gil_scoped_release nogil;
+          const ReleaseGil nogil(n);
           r = element_loop(n, c.o, [&](std::size_t i) {
             rotkit::UnitQuaternion<double> a, b;
             Status s = read_quat(pa + 4 * i, ord, normalize, a);
@@ -651,7 +664,7 @@ PYBIND11_MODULE(_rotkit, m) {
         o.threads = threads;
         Report r1;
         {
-          py::gil_scoped_release nogil;
+          const ReleaseGil nogil(n);
           // In blocks that stay in cache: the keys' quaternions are gathered into the output,
           // which the product then overwrites in place (multiply allows out == a).
           constexpr std::size_t block = 4096;
@@ -748,7 +761,7 @@ PYBIND11_MODULE(_rotkit, m) {
         double *pa = angles.mutable_data(), *pb = alternate.mutable_data();
         Report r;
         {
-          py::gil_scoped_release nogil;
+          const ReleaseGil nogil(n);
           r = element_loop(n, c.o, [&](std::size_t i) {
             Status st = Status::ok;
             rotkit::EulerSolution<double> sol;
@@ -812,7 +825,7 @@ PYBIND11_MODULE(_rotkit, m) {
         double* po = out.mutable_data();
         Report r;
         {
-          py::gil_scoped_release nogil;
+          const ReleaseGil nogil(n);
           r = element_loop(n, c.o, [&](std::size_t i) {
             double* o = po + 3 * i;
             if (!finite(pa + 3 * i, 3) || !finite(pv + 3 * i, 3)) {

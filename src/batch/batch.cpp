@@ -80,34 +80,35 @@ Report run(const char* who, Job j, const Options& o, std::initializer_list<const
   j.gimbal_lock = o.gimbal_lock;
   const RangeFn fn = tier().fn;
   const unsigned nt = thread_count(o.threads, j.n);
-  std::vector<Counts> counts(nt);
-  if (nt <= 1) {
-    fn(j, 0, j.n, counts[0]);
-  } else {
-    // Contiguous chunks, boundaries on multiples of 64 elements (whole lanes, whole cache lines
-    // of the status arrays), the last one on the calling thread.
-    const std::size_t chunk = (j.n / nt + 63) / 64 * 64;
-    std::vector<std::thread> pool;
-    std::vector<std::exception_ptr> errors(nt);
-    for (unsigned t = 0; t < nt; ++t) {
-      const std::size_t b = std::min(j.n, t * chunk), e = t + 1 == nt ? j.n : std::min(j.n, (t + 1) * chunk);
-      auto work = [&, t, b, e] {
-        try {
-          fn(j, b, e, counts[t]);
-        } catch (...) {
-          errors[t] = std::current_exception();
-        }
-      };
-      if (t + 1 == nt) {
-        work();
-      } else {
-        pool.emplace_back(work);
-      }
-    }
-    for (auto& th : pool) th.join();
-    for (auto& err : errors)
-      if (err) std::rethrow_exception(err);
+  if (nt <= 1) {  // no allocation: small calls are mostly this path's cost
+    Counts c;
+    fn(j, 0, j.n, c);
+    return {c.invalid, c.gimbal_lock, c.first_invalid};
   }
+  std::vector<Counts> counts(nt);
+  // Contiguous chunks, boundaries on multiples of 64 elements (whole lanes, whole cache lines
+  // of the status arrays), the last one on the calling thread.
+  const std::size_t chunk = (j.n / nt + 63) / 64 * 64;
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> errors(nt);
+  for (unsigned t = 0; t < nt; ++t) {
+    const std::size_t b = std::min(j.n, t * chunk), e = t + 1 == nt ? j.n : std::min(j.n, (t + 1) * chunk);
+    auto work = [&, t, b, e] {
+      try {
+        fn(j, b, e, counts[t]);
+      } catch (...) {
+        errors[t] = std::current_exception();
+      }
+    };
+    if (t + 1 == nt) {
+      work();
+    } else {
+      pool.emplace_back(work);
+    }
+  }
+  for (auto& th : pool) th.join();
+  for (auto& err : errors)
+    if (err) std::rethrow_exception(err);
   Counts total;
   for (const Counts& c : counts) total.add(c);
   return {total.invalid, total.gimbal_lock, total.first_invalid};
