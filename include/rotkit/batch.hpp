@@ -125,6 +125,9 @@ Report mrp_to_quat(const double* p, double* q, QuatOrder order, std::size_t n, c
 /// The rotation angle θ ∈ [0, π] (radians, one per element) of q, as UnitQuaternion::angle():
 /// the length of quat_to_rotvec's vector.
 Report quat_to_angle(const double* q, QuatOrder order, double* angle, std::size_t n, const Options& = {});
+/// q / ‖q‖, as UnitQuaternion::normalized (the same kernel), in the same order; Options::normalize
+/// is implied. Zero quaternions (status 8) and NaN/Inf (4) are refused.
+Report normalize_quat(const double* q, QuatOrder order, double* out, std::size_t n, const Options& = {});
 /// The next n rotations of `sampler`'s stream (random.hpp), canonical unit quaternions: the
 /// same 3n uniform numbers and the same kernel as n calls of sampler.quaternion(), so the same
 /// rotations up to the SIMD sine and cosine's rounding (bit for bit on the scalar tier). Only

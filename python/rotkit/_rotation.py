@@ -76,7 +76,7 @@ class Rotation:
         self._single = quat.ndim == 1
         rows = quat.reshape(-1, 4)
         if normalize:
-            res = _rotkit.normalize_quat(rows, False)
+            res = _rotkit.normalize_quat(rows, threads(), False)
             self._quat = check(res, rows, "quat-xyzw", "quat", normalize=True)
         else:
             self._quat = np.array(rows, order="C", copy=True) if copy else np.ascontiguousarray(rows)
@@ -152,7 +152,7 @@ class Rotation:
         q = np.asarray(quat, dtype=np.float64)
         if q.ndim not in (1, 2) or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (4,) or (N x 4), got {q.shape}.")
-        res = _rotkit.normalize_quat(q, False)
+        res = _rotkit.normalize_quat(q, threads(), False)
         if res[3]:
             _core.raise_first_invalid(res, q, "quat-xyzw", "quat", normalize=True)
         r = object.__new__(cls)

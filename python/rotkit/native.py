@@ -150,7 +150,7 @@ def normalize_quat(q):
     """q / ‖q‖ per element (scaled: exact for huge and tiny norms); zero and non-finite
     quaternions are refused (status)."""
     q = _rows(q, 4)
-    return _result(_rotkit.normalize_quat(q, True), (-1, 4))
+    return _result(_rotkit.normalize_quat(q, _core.threads(), True), (-1, 4))
 
 
 # ---- Euler angles with every policy, the flags and the alternate solution -----------------

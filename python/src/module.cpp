@@ -574,44 +574,16 @@ PYBIND11_MODULE(_rotkit, m) {
   // ---- loops over the scalar API (operations the batch engine does not have) ---------------
   m.def(
       "normalize_quat",
-      [](const Arr& q, bool want_status) {
+      [](const Arr& q, unsigned threads, bool want_status) {
         // xyzw in and out (the Python layer's order).
-        return unary(q, 4, 4, "q", 1, true, want_status, false,
+        return unary(q, 4, 4, "q", threads, true, want_status, false,
                      [](const double* a, double* b, std::size_t n, const Options& o) {
-                       return element_loop(n, o, [&](std::size_t i) {
-                         // UnitQuaternion::normalized's checks and kernel (quat_normalized, exact
-                         // in range), without building the objects and exceptions around them.
-                         const double* p = a + 4 * i;
-                         double* out = b + 4 * i;
-                         // In the range where neither the squares nor their sum under- or
-                         // overflow, the kernel's power-of-two scaling changes no rounding: the
-                         // same result, without computing the scale.
-                         // Summed as the kernel sums w x y z: (w² + x²) + (y² + z²).
-                         const double s2 = (p[3] * p[3] + p[0] * p[0]) + (p[1] * p[1] + p[2] * p[2]);
-                         if (s2 >= 0x1p-900 && s2 <= 0x1p900) {
-                           const double norm = std::sqrt(s2);
-                           for (int k = 0; k < 4; ++k) out[k] = p[k] / norm;
-                           return Status::ok;
-                         }
-                         if (!finite(p, 4)) {
-                           fill_nan(out, 4);
-                           return Status::non_finite;
-                         }
-                         if (p[0] == 0 && p[1] == 0 && p[2] == 0 && p[3] == 0) {
-                           fill_nan(out, 4);
-                           return Status::zero_quaternion;
-                         }
-                         const Eigen::Vector4d c(p[3], p[0], p[1], p[2]);  // w x y z
-                         const Eigen::Vector4d u = rotkit::detail::compute_plain<double>(
-                             [](const auto& x) { return rotkit::detail::quat_normalized(x); }, c);
-                         for (int k = 0; k < 4; ++k) out[k] = u[(k + 1) % 4];
-                         return Status::ok;
-                       });
+                       return rotkit::batch::normalize_quat(a, QuatOrder::xyzw, b, n, o);
                      });
       },
-      py::arg("q"), py::arg("want_status"),
-      "q / ‖q‖ per element for xyzw quaternions (UnitQuaternion::normalized(from_xyzw(...)) bit for bit; "
-      "scaled, so huge and tiny norms are exact); zero and non-finite quaternions are refused.");
+      py::arg("q"), py::arg("threads"), py::arg("want_status"),
+      "batch::normalize_quat for xyzw quaternions: q / ‖q‖ as UnitQuaternion::normalized (scaled, so huge "
+      "and tiny norms are exact); zero and non-finite quaternions are refused.");
   m.def(
       "slerp_at",
       [](const Arr& q0, const Arr& q1, const Arr& t, const std::string& order, bool normalize, bool want_status) {

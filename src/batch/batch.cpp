@@ -212,6 +212,13 @@ Report quat_to_angle(const double* q, QuatOrder order, double* angle, std::size_
   j.order = order;
   return run("quat_to_angle", j, o, {q, angle});
 }
+Report normalize_quat(const double* q, QuatOrder order, double* out, std::size_t n, const Options& o) {
+  Options on = o;
+  on.normalize = true;
+  Job j = job(Op::normalize_quat, q, nullptr, out, n);
+  j.order = order;
+  return run("normalize_quat", j, on, {q, out});
+}
 void random_quaternions(UniformRotationSampler& sampler, double* q, QuatOrder order, std::size_t n,
                         const Options& o) {
   require_arrays("random_quaternions", n, {q});

@@ -175,6 +175,8 @@ struct Op {
   bool uses_seq() const { return a == Kind::angles || out == Kind::angles; }
   bool uses_policy() const { return out == Kind::angles; }
   bool uses_t() const { return std::strcmp(name, "slerp") == 0; }
+  /// Normalizes its quaternions whatever Options::normalize says (batch::normalize_quat).
+  bool always_normalizes() const { return std::strcmp(name, "normalize_quat") == 0; }
 };
 
 const Op kOps[] = {
@@ -223,6 +225,9 @@ const Op kOps[] = {
     {"mrp_to_quat", Kind::mrp, Kind::none, Kind::quat,
      [](In a, In, Out o, std::size_t n, P p, BO opt) { return batch::mrp_to_quat(a, o, p.order, n, opt); },
      [](In a, In, P p, Outcome& r) { put(mrp_to_quaternion(vec_in(a)), p, r.out); }},
+    {"normalize_quat", Kind::quat, Kind::none, Kind::quat,  // always_normalizes()
+     [](In a, In, Out o, std::size_t n, P p, BO opt) { return batch::normalize_quat(a, p.order, o, n, opt); },
+     [](In a, In, P p, Outcome& r) { put(quat_in(a, p), p, r.out); }},
     {"quat_to_angle", Kind::quat, Kind::none, Kind::angle,
      [](In a, In, Out o, std::size_t n, P p, BO opt) { return batch::quat_to_angle(a, p.order, o, n, opt); },
      [](In a, In, P p, Outcome& r) { r.out[0] = quat_in(a, p).angle(); }},
@@ -248,7 +253,9 @@ std::vector<Params> params_for(const Op& op) {
   const std::vector<GimbalLockPolicy> policies =
       op.uses_policy() ? std::vector<GimbalLockPolicy>{GimbalLockPolicy::zero_first, GimbalLockPolicy::zero_third}
                        : std::vector<GimbalLockPolicy>{GimbalLockPolicy::zero_first};
-  const std::vector<bool> normalizes = op.uses_normalize() ? std::vector<bool>{false, true} : std::vector<bool>{false};
+  const std::vector<bool> normalizes = op.always_normalizes() ? std::vector<bool>{true}
+                                       : op.uses_normalize()   ? std::vector<bool>{false, true}
+                                                               : std::vector<bool>{false};
   // slerp: inside [0, 1], its ends, extrapolation, t·angle beyond the lanes' range (1e10) and
   // beyond the rotation-vector length limit (1e300: refused unless the angle is 0).
   const std::vector<double> ts = op.uses_t() ? std::vector<double>{0.3, 0, 1, -0.75, 2.5, 1e10, 1e300}
@@ -965,7 +972,8 @@ TEST_P(BatchOp, AgreesWithTheScalarApiPerElement) {
   std::set<int> reasons{0};
   for (Kind k : {op().a, op().b}) {
     if (k != Kind::none) reasons.insert(code(Status::non_finite));
-    if (k == Kind::quat) reasons.insert({code(Status::zero_quaternion), code(Status::non_unit_quaternion)});
+    if (k == Kind::quat) reasons.insert(code(Status::zero_quaternion));
+    if (k == Kind::quat && !op().always_normalizes()) reasons.insert(code(Status::non_unit_quaternion));
     if (k == Kind::matrix) reasons.insert({code(Status::not_a_rotation), code(Status::reflection)});
     if (k == Kind::rotvec) reasons.insert(code(Status::overflow));
   }
@@ -995,7 +1003,7 @@ TEST_P(BatchOp, TailsAndLanePositions) {
 // found in whichever thread's part it lies.
 TEST_P(BatchOp, ThreadsGiveIdenticalResults) {
   Summary sum;
-  const Params p{QuatOrder::xyzw, sequences::YXY, GimbalLockPolicy::zero_third};
+  const Params p{QuatOrder::xyzw, sequences::YXY, GimbalLockPolicy::zero_third, op().always_normalizes()};
   const std::size_t n = 2 * 16384 + 1003;
   const Inputs small = make_inputs(op(), p, seed_of(op(), 555));
   const Inputs big = small.slice(op(), 0, n, false);
