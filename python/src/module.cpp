@@ -128,6 +128,35 @@ py::tuple unary(const Arr& in, py::ssize_t win, py::ssize_t wout, const char* wh
   return c.result(out, r);
 }
 
+/// A batch function from quaternions in either order to `wout` values per element, and one to
+/// quaternions from `win` values per element (batch.hpp's two argument orders).
+using FromQuatFn = Report (*)(const double*, QuatOrder, double*, std::size_t, const Options&);
+using ToQuatFn = Report (*)(const double*, double*, QuatOrder, std::size_t, const Options&);
+
+/// Binds f as name(q, order, normalize, threads, want_status) -> the result tuple.
+void def_from_quat(py::module_& m, const char* name, py::ssize_t wout, FromQuatFn f, const char* doc) {
+  m.def(
+      name,
+      [f, wout](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(q, 4, wout, "q", threads, normalize, want_status, false,
+                     [f, ord](const double* a, double* b, std::size_t n, const Options& o) { return f(a, ord, b, n, o); });
+      },
+      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"), doc);
+}
+
+/// Binds f as name(<in_name>, order, threads, want_status) -> the result tuple.
+void def_to_quat(py::module_& m, const char* name, py::ssize_t win, const char* in_name, ToQuatFn f, const char* doc) {
+  m.def(
+      name,
+      [f, win, in_name](const Arr& x, const std::string& order, unsigned threads, bool want_status) {
+        const QuatOrder ord = parse_order(order);
+        return unary(x, win, 4, in_name, threads, false, want_status, false,
+                     [f, ord](const double* a, double* b, std::size_t n, const Options& o) { return f(a, b, ord, n, o); });
+      },
+      py::arg(in_name), py::arg("order"), py::arg("threads"), py::arg("want_status"), doc);
+}
+
 /// A per-element loop over the scalar API, for operations the batch engine does not have:
 /// body(i) returns the element's status; refused elements are counted like the engine does.
 template <typename F>
@@ -400,26 +429,8 @@ PYBIND11_MODULE(_rotkit, m) {
       "(\"quat-xyzw\", \"matrix\", \"rotvec\", \"euler-ZYX\", ...).");
 
   // ---- the batch engine -------------------------------------------------------------------
-  m.def(
-      "quat_to_matrix",
-      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
-        const QuatOrder ord = parse_order(order);
-        return unary(q, 4, 9, "q", threads, normalize, want_status, false,
-                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
-                       return rotkit::batch::quat_to_matrix(a, ord, b, n, o);
-                     });
-      },
-      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
-  m.def(
-      "matrix_to_quat",
-      [](const Arr& R, const std::string& order, unsigned threads, bool want_status) {
-        const QuatOrder ord = parse_order(order);
-        return unary(R, 9, 4, "R", threads, false, want_status, false,
-                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
-                       return rotkit::batch::matrix_to_quat(a, b, ord, n, o);
-                     });
-      },
-      py::arg("R"), py::arg("order"), py::arg("threads"), py::arg("want_status"));
+  def_from_quat(m, "quat_to_matrix", 9, &rotkit::batch::quat_to_matrix, "batch::quat_to_matrix.");
+  def_to_quat(m, "matrix_to_quat", 9, "R", &rotkit::batch::matrix_to_quat, "batch::matrix_to_quat.");
   m.def(
       "euler_to_matrix",
       [](const std::string& seq, const Arr& angles, unsigned threads, bool want_status) {
@@ -470,26 +481,8 @@ PYBIND11_MODULE(_rotkit, m) {
       },
       py::arg("q"), py::arg("order"), py::arg("seq"), py::arg("policy"), py::arg("normalize"), py::arg("threads"),
       py::arg("want_status"), py::arg("want_lock"));
-  m.def(
-      "rotvec_to_quat",
-      [](const Arr& r, const std::string& order, unsigned threads, bool want_status) {
-        const QuatOrder ord = parse_order(order);
-        return unary(r, 3, 4, "r", threads, false, want_status, false,
-                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
-                       return rotkit::batch::rotvec_to_quat(a, b, ord, n, o);
-                     });
-      },
-      py::arg("r"), py::arg("order"), py::arg("threads"), py::arg("want_status"));
-  m.def(
-      "quat_to_rotvec",
-      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
-        const QuatOrder ord = parse_order(order);
-        return unary(q, 4, 3, "q", threads, normalize, want_status, false,
-                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
-                       return rotkit::batch::quat_to_rotvec(a, ord, b, n, o);
-                     });
-      },
-      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
+  def_to_quat(m, "rotvec_to_quat", 3, "r", &rotkit::batch::rotvec_to_quat, "batch::rotvec_to_quat.");
+  def_from_quat(m, "quat_to_rotvec", 3, &rotkit::batch::quat_to_rotvec, "batch::quat_to_rotvec.");
   m.def(
       "rotvec_to_matrix",
       [](const Arr& r, unsigned threads, bool want_status) {
@@ -665,17 +658,7 @@ PYBIND11_MODULE(_rotkit, m) {
       },
       py::arg("key_times"), py::arg("key_q"), py::arg("key_r"), py::arg("t"), py::arg("threads"),
       "Slerp between keys at many times (see the comment); t within [times[0], times[m-1]].");
-  m.def(
-      "magnitude",
-      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
-        const QuatOrder ord = parse_order(order);
-        return unary(q, 4, 1, "q", threads, normalize, want_status, false,
-                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
-                       return rotkit::batch::quat_to_angle(a, ord, b, n, o);
-                     });
-      },
-      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"),
-      "The rotation angle in [0, π] of each quaternion: the length of its rotation vector.");
+  def_from_quat(m, "magnitude", 1, &rotkit::batch::quat_to_angle, "The rotation angle in [0, π] of each quaternion (batch::quat_to_angle): the length of its rotation vector.");
   m.def(
       "nearest_rotation",
       [](const Arr& M, bool want_status) {
@@ -916,29 +899,8 @@ PYBIND11_MODULE(_rotkit, m) {
       },
       py::arg("n"), py::arg("seed"), py::arg("threads"),
       "n Haar-uniform rotations of UniformRotationSampler(seed) (batch::random_quaternions), xyzw, canonical.");
-  m.def(
-      "quat_to_mrp",
-      [](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
-        const QuatOrder ord = parse_order(order);
-        return unary(q, 4, 3, "q", threads, normalize, want_status, false,
-                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
-                       return rotkit::batch::quat_to_mrp(a, ord, b, n, o);
-                     });
-      },
-      py::arg("q"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"),
-      "batch::quat_to_mrp: the MRP of the canonical quaternion, ‖p‖ <= 1.");
-  m.def(
-      "mrp_to_quat",
-      [](const Arr& p, const std::string& order, unsigned threads, bool want_status) {
-        const QuatOrder ord = parse_order(order);
-        return unary(p, 3, 4, "p", threads, false, want_status, false,
-                     [ord](const double* a, double* b, std::size_t n, const Options& o) {
-                       return rotkit::batch::mrp_to_quat(a, b, ord, n, o);
-                     });
-      },
-      py::arg("p"), py::arg("order"), py::arg("threads"), py::arg("want_status"),
-      "batch::mrp_to_quat: the canonical quaternion of any finite MRP (‖p‖ > 1 through its shadow).");
-
+  def_from_quat(m, "quat_to_mrp", 3, &rotkit::batch::quat_to_mrp, "batch::quat_to_mrp: the MRP of the canonical quaternion, ‖p‖ <= 1.");
+  def_to_quat(m, "mrp_to_quat", 3, "p", &rotkit::batch::mrp_to_quat, "batch::mrp_to_quat: the canonical quaternion of any finite MRP (‖p‖ > 1 through its shadow).");
   m.def(
       "so3",
       [](const std::string& name, const Arr& a, const Arr& b, const std::string& order, bool normalize,

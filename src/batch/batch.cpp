@@ -114,9 +114,10 @@ Report run(const char* who, Job j, const Options& o, std::initializer_list<const
   return {total.invalid, total.gimbal_lock, total.first_invalid};
 }
 
-Job job(Op op, const double* a, const double* b, double* out, std::size_t n) {
+Job job(Op op, const double* a, const double* b, double* out, std::size_t n, QuatOrder order = QuatOrder::wxyz) {
   Job j;
   j.op = op;
+  j.order = order;
   j.a = a;
   j.b = b;
   j.out = out;
@@ -129,14 +130,10 @@ Job job(Op op, const double* a, const double* b, double* out, std::size_t n) {
 const char* simd_level() { return tier().name; }
 
 Report quat_to_matrix(const double* q, QuatOrder order, double* R, std::size_t n, const Options& o) {
-  Job j = job(Op::quat_to_matrix, q, nullptr, R, n);
-  j.order = order;
-  return run("quat_to_matrix", j, o, {q, R});
+  return run("quat_to_matrix", job(Op::quat_to_matrix, q, nullptr, R, n, order), o, {q, R});
 }
 Report matrix_to_quat(const double* R, double* q, QuatOrder order, std::size_t n, const Options& o) {
-  Job j = job(Op::matrix_to_quat, R, nullptr, q, n);
-  j.order = order;
-  return run("matrix_to_quat", j, o, {R, q});
+  return run("matrix_to_quat", job(Op::matrix_to_quat, R, nullptr, q, n, order), o, {R, q});
 }
 Report euler_to_matrix(const EulerSequence& seq, const double* angles, double* R, std::size_t n, const Options& o) {
   Job j = job(Op::euler_to_matrix, angles, nullptr, R, n);
@@ -145,9 +142,8 @@ Report euler_to_matrix(const EulerSequence& seq, const double* angles, double* R
 }
 Report euler_to_quat(const EulerSequence& seq, const double* angles, double* q, QuatOrder order, std::size_t n,
                      const Options& o) {
-  Job j = job(Op::euler_to_quat, angles, nullptr, q, n);
+  Job j = job(Op::euler_to_quat, angles, nullptr, q, n, order);
   engine::set_sequence(j, seq);
-  j.order = order;
   return run("euler_to_quat", j, o, {angles, q});
 }
 Report matrix_to_euler(const double* R, const EulerSequence& seq, double* angles, std::size_t n, const Options& o) {
@@ -157,20 +153,15 @@ Report matrix_to_euler(const double* R, const EulerSequence& seq, double* angles
 }
 Report quat_to_euler(const double* q, QuatOrder order, const EulerSequence& seq, double* angles, std::size_t n,
                      const Options& o) {
-  Job j = job(Op::quat_to_euler, q, nullptr, angles, n);
+  Job j = job(Op::quat_to_euler, q, nullptr, angles, n, order);
   engine::set_sequence(j, seq);
-  j.order = order;
   return run("quat_to_euler", j, o, {q, angles});
 }
 Report rotvec_to_quat(const double* r, double* q, QuatOrder order, std::size_t n, const Options& o) {
-  Job j = job(Op::rotvec_to_quat, r, nullptr, q, n);
-  j.order = order;
-  return run("rotvec_to_quat", j, o, {r, q});
+  return run("rotvec_to_quat", job(Op::rotvec_to_quat, r, nullptr, q, n, order), o, {r, q});
 }
 Report quat_to_rotvec(const double* q, QuatOrder order, double* r, std::size_t n, const Options& o) {
-  Job j = job(Op::quat_to_rotvec, q, nullptr, r, n);
-  j.order = order;
-  return run("quat_to_rotvec", j, o, {q, r});
+  return run("quat_to_rotvec", job(Op::quat_to_rotvec, q, nullptr, r, n, order), o, {q, r});
 }
 Report rotvec_to_matrix(const double* r, double* R, std::size_t n, const Options& o) {
   return run("rotvec_to_matrix", job(Op::rotvec_to_matrix, r, nullptr, R, n), o, {r, R});
@@ -179,45 +170,32 @@ Report matrix_to_rotvec(const double* R, double* r, std::size_t n, const Options
   return run("matrix_to_rotvec", job(Op::matrix_to_rotvec, R, nullptr, r, n), o, {R, r});
 }
 Report multiply(const double* a, const double* b, QuatOrder order, double* out, std::size_t n, const Options& o) {
-  Job j = job(Op::multiply, a, b, out, n);
-  j.order = order;
-  return run("multiply", j, o, {a, b, out});
+  return run("multiply", job(Op::multiply, a, b, out, n, order), o, {a, b, out});
 }
 Report rotate(const double* q, QuatOrder order, const double* v, double* out, std::size_t n, const Options& o) {
-  Job j = job(Op::rotate, q, v, out, n);
-  j.order = order;
-  return run("rotate", j, o, {q, v, out});
+  return run("rotate", job(Op::rotate, q, v, out, n, order), o, {q, v, out});
 }
 Report slerp(const double* q0, const double* q1, QuatOrder order, double t, double* out, std::size_t n,
              const Options& o) {
   if (!std::isfinite(t)) refuse("slerp", "t = " + detail::shortest(t) + " is not finite; a finite t is required");
-  Job j = job(Op::slerp, q0, q1, out, n);
-  j.order = order;
+  Job j = job(Op::slerp, q0, q1, out, n, order);
   j.t = t;
   return run("slerp", j, o, {q0, q1, out});
 }
 
 Report quat_to_mrp(const double* q, QuatOrder order, double* p, std::size_t n, const Options& o) {
-  Job j = job(Op::quat_to_mrp, q, nullptr, p, n);
-  j.order = order;
-  return run("quat_to_mrp", j, o, {q, p});
+  return run("quat_to_mrp", job(Op::quat_to_mrp, q, nullptr, p, n, order), o, {q, p});
 }
 Report mrp_to_quat(const double* p, double* q, QuatOrder order, std::size_t n, const Options& o) {
-  Job j = job(Op::mrp_to_quat, p, nullptr, q, n);
-  j.order = order;
-  return run("mrp_to_quat", j, o, {p, q});
+  return run("mrp_to_quat", job(Op::mrp_to_quat, p, nullptr, q, n, order), o, {p, q});
 }
 Report quat_to_angle(const double* q, QuatOrder order, double* angle, std::size_t n, const Options& o) {
-  Job j = job(Op::quat_to_angle, q, nullptr, angle, n);
-  j.order = order;
-  return run("quat_to_angle", j, o, {q, angle});
+  return run("quat_to_angle", job(Op::quat_to_angle, q, nullptr, angle, n, order), o, {q, angle});
 }
 Report normalize_quat(const double* q, QuatOrder order, double* out, std::size_t n, const Options& o) {
   Options on = o;
   on.normalize = true;
-  Job j = job(Op::normalize_quat, q, nullptr, out, n);
-  j.order = order;
-  return run("normalize_quat", j, on, {q, out});
+  return run("normalize_quat", job(Op::normalize_quat, q, nullptr, out, n, order), on, {q, out});
 }
 void random_quaternions(UniformRotationSampler& sampler, double* q, QuatOrder order, std::size_t n,
                         const Options& o) {
@@ -230,9 +208,7 @@ void random_quaternions(UniformRotationSampler& sampler, double* q, QuatOrder or
   for (std::size_t start = 0; start < n; start += block) {
     const std::size_t m = std::min(block, n - start);
     for (std::size_t k = 0; k < 3 * m; ++k) u[k] = sampler.uniform();
-    Job j = job(Op::uniform_to_quat, u.data(), nullptr, q + 4 * start, m);
-    j.order = order;
-    run("random_quaternions", j, ob, {u.data(), q});
+    run("random_quaternions", job(Op::uniform_to_quat, u.data(), nullptr, q + 4 * start, m, order), ob, {u.data(), q});
   }
 }
 
