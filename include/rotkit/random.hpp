@@ -20,6 +20,8 @@
 // bit-identical on every platform; the quaternion then depends on std::sin, std::cos and
 // std::sqrt (sqrt is correctly rounded everywhere; sin and cos of glibc are correctly rounded in
 // practice, other libms may differ by an ulp), so rotations agree across platforms to ~1 ulp.
+// batch::random_quaternions (batch.hpp) continues a sampler's stream on SIMD lanes with the same
+// uniforms and kernel (detail/kernels/random.hpp), SLEEF's sine and cosine there: within 3 ulp.
 #pragma once
 
 #include <cmath>
