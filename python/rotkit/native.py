@@ -12,7 +12,7 @@ The raw functions (quat_to_matrix, ..., slerp) never raise for bad elements: the
 BatchResult whose `out` holds NaN for each refused element, `status` its reason (a code of
 STATUS_NAMES) and `invalid` / `first_invalid` the count and the first index. Inputs are
 C-contiguous float64 arrays used in place (anything else is converted once); the GIL is
-released during the work; rotkit.set_threads(n) chooses the threads.
+released during the work (from 64 elements on); rotkit.set_threads(n) chooses the threads.
 """
 from collections import namedtuple
 
