@@ -185,7 +185,8 @@ void fill_nan(double* p, int k) {
 
 /// One quaternion read as the batch engine reads it (finite; non-zero; unit within tolerance
 /// unless `normalize`).
-Status read_quat(const double* p, QuatOrder order, bool normalize, rotkit::UnitQuaternion<double>& q) {
+__attribute__((noinline)) Status read_quat(const double* p, QuatOrder order, bool normalize,
+                                          rotkit::UnitQuaternion<double>& q) {
   if (!finite(p, 4)) return Status::non_finite;
   const rotkit::Quaterniond raw = order == QuatOrder::wxyz ? rotkit::Quaterniond::from_wxyz(p[0], p[1], p[2], p[3])
                                                            : rotkit::Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]);
@@ -197,12 +198,19 @@ Status read_quat(const double* p, QuatOrder order, bool normalize, rotkit::UnitQ
   return Status::ok;
 }
 
-/// read_quat(xyzw, normalize = false) without its objects and exceptions on the valid path:
-/// finite and |‖q‖ − 1| <= unit_norm_tolerance (the checked constructor's test) -> the
-/// quaternion as given; anything else goes through read_quat for its status.
-Status read_unit_xyzw(const double* p, rotkit::UnitQuaternion<double>& q) {
+/// The batch engine's conservative clear of an xyzw quaternion: |‖q‖² − 1| <=
+/// unit_norm_tolerance, so |‖q‖ − 1| is within the checked constructor's tolerance (false for
+/// NaN/Inf). What it does not clear is decided exactly by read_quat.
+inline bool clears_unit_xyzw(const double* p) {
   const double s2 = (p[3] * p[3] + p[0] * p[0]) + (p[1] * p[1] + p[2] * p[2]);
-  if (std::isfinite(s2) && std::fabs(std::sqrt(s2) - 1) <= rotkit::unit_norm_tolerance<double>()) {
+  return std::fabs(s2 - 1) <= rotkit::unit_norm_tolerance<double>();
+}
+
+/// read_quat(xyzw, normalize = false) without its objects and exceptions on the valid path:
+/// a quaternion clears_unit_xyzw clears is taken as given; anything else goes through
+/// read_quat, which gives the status.
+inline Status read_unit_xyzw(const double* p, rotkit::UnitQuaternion<double>& q) {
+  if (clears_unit_xyzw(p)) {
     q = rotkit::UnitQuaternion<double>::make_unchecked(rotkit::Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]));
     return Status::ok;
   }
@@ -215,15 +223,19 @@ void write_quat(double* p, QuatOrder order, const rotkit::UnitQuaternion<double>
 }
 
 
-/// Row i (xyzw) as a unit quaternion, checked as the batch engine checks it.
-/// @throws invalid_quaternion / non_finite_input naming the element.
-void check_unit_row(const double* p, std::size_t i, const char* what, rotkit::UnitQuaternion<double>& q) {
-  const Status s = read_unit_xyzw(p, q);
+/// The exception for row i refused with status s (out of line: the messages are built only here).
+[[noreturn]] __attribute__((noinline)) void refuse_row(Status s, std::size_t i, const char* what) {
   if (s == Status::non_finite)
     throw rotkit::non_finite_input(std::string(what) + "[" + std::to_string(i) + "] has a NaN or Inf component");
-  if (s != Status::ok)
-    throw rotkit::invalid_quaternion(std::string(what) + "[" + std::to_string(i) + "] is not a unit quaternion (" +
-                                     rotkit::to_string(s) + ")");
+  throw rotkit::invalid_quaternion(std::string(what) + "[" + std::to_string(i) + "] is not a unit quaternion (" +
+                                   rotkit::to_string(s) + ")");
+}
+
+/// Row i (xyzw) as a unit quaternion, checked as the batch engine checks it.
+/// @throws invalid_quaternion / non_finite_input naming the element.
+inline void check_unit_row(const double* p, std::size_t i, const char* what, rotkit::UnitQuaternion<double>& q) {
+  const Status s = read_unit_xyzw(p, q);
+  if (s != Status::ok) refuse_row(s, i, what);
 }
 
 /// (n, 4) xyzw quaternions as the library's type, each through check_unit_row.
@@ -842,10 +854,7 @@ PYBIND11_MODULE(_rotkit, m) {
         const double* rows = q.data();
         const auto coeffs = [rows](std::size_t i) {
           const double* p = rows + 4 * i;
-          // The batch engine's conservative clear (|‖q‖² − 1| <= the tolerance: a unit quaternion
-          // for the scalar API too; false for NaN/Inf), else the full check with its message.
-          const double n2 = (p[3] * p[3] + p[0] * p[0]) + (p[1] * p[1] + p[2] * p[2]);
-          if (std::fabs(n2 - 1) <= rotkit::unit_norm_tolerance<double>()) return Eigen::Vector4d(p[3], p[0], p[1], p[2]);
+          if (clears_unit_xyzw(p)) return Eigen::Vector4d(p[3], p[0], p[1], p[2]);  // no object on the hot path
           rotkit::UnitQuaternion<double> u;
           check_unit_row(p, i, "rotations", u);
           return u.coeffs_wxyz();
