@@ -9,12 +9,14 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   # Debian's interpreter (it has numpy, scipy, pytest, dask), not whichever python3 is first on PATH.
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
-find_package(Python3 COMPONENTS Interpreter Development.Module)
+# NumPy: rotation_base.cpp makes its results with numpy's C API (the headers come with
+# python3-numpy).
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
 if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
 if(NOT Python3_FOUND OR NOT pybind11_FOUND)
-  message(STATUS "rotkit: the Python module is not built (needs python3-dev and pybind11-dev)")
+  message(STATUS "rotkit: the Python module is not built (needs python3-dev, python3-numpy and pybind11-dev)")
   return()
 endif()
 message(STATUS "rotkit: the Python module is built for ${Python3_EXECUTABLE} (${Python3_VERSION})")
@@ -22,8 +24,9 @@ message(STATUS "rotkit: the Python module is built for ${Python3_EXECUTABLE} (${
 set(ROTKIT_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotkit)
 # NO_EXTRAS: no link-time optimization (its serial LTRANS link costs CI a minute; the work is in
 # the batch engine, which is compiled and optimized on its own).
-pybind11_add_module(_rotkit MODULE NO_EXTRAS src/module.cpp)
+pybind11_add_module(_rotkit MODULE NO_EXTRAS src/module.cpp src/rotation_base.cpp)
 target_link_libraries(_rotkit PRIVATE rotkit::rotkit rotkit_dev_flags)
+target_include_directories(_rotkit SYSTEM PRIVATE ${Python3_NumPy_INCLUDE_DIRS})
 set_target_properties(_rotkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ROTKIT_PYTHON_PACKAGE_DIR})
 # pybind11 headers are not ours: no -Werror on their warnings.
 get_target_property(ROTKIT_PYBIND11_INCLUDES pybind11::headers INTERFACE_INCLUDE_DIRECTORIES)

@@ -34,13 +34,14 @@ def inputs(n, seed=0):
         "quat": q,
         "matrix": s.as_matrix(),
         "rotvec": s.as_rotvec(),
+        "mrp": s.as_mrp(),
         "euler": s.as_euler("ZYX"),
         "vectors": rng.normal(size=(n, 3)),
         "other": rng.normal(size=(n, 4)),
         "times": np.sort(rng.uniform(0, 9, size=n)),
     }
     if n == 1:  # single rotations, as scipy users write them
-        for k in ("quat", "matrix", "rotvec", "euler", "vectors", "other"):
+        for k in ("quat", "matrix", "rotvec", "mrp", "euler", "vectors", "other"):
             d[k] = d[k][0]
         d["times"] = 4.5
     return d
@@ -76,7 +77,7 @@ def cases(mod, Slerp, Spline, d):
         ("magnitude", lambda: r.magnitude()),
         ("Slerp __call__", lambda: sl(d["times"])),
         ("as_mrp", lambda: r.as_mrp()),
-        ("from_mrp", lambda: R.from_mrp(d["rotvec"] / 4)),
+        ("from_mrp", lambda: R.from_mrp(d["mrp"])),
         ("mean", lambda: many.mean()),
         ("random", lambda: R.random(None if r.single else len(r), 1)),
         ("align_vectors", lambda: R.align_vectors(a, b)),

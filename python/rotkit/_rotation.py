@@ -59,15 +59,22 @@ def _parse_euler_sequence(seq, allow_short):
     return seq, 3
 
 
-class Rotation:
+class Rotation(_rotkit.RotationBase):
     """Rotation in 3 dimensions (scipy.spatial.transform.Rotation's API, scipy 1.10).
 
     Create it with the from_... methods (from_quat, from_matrix, from_rotvec, from_euler,
     from_mrp), identity, random, align_vectors or concatenate; not with the constructor,
     which, as scipy's, takes quaternions (x, y, z, w) and is kept for compatibility.
+
+    The storage (_quat, _single) and the methods most often called on one rotation (from_quat,
+    as_quat, from_matrix, as_matrix, from_rotvec, as_rotvec, from_euler, apply, *, inv,
+    magnitude, from_mrp, as_mrp) are in the C base RotationBase (python/src/rotation_base.cpp):
+    for a single rotation they run there without a Python frame, on the same batch functions;
+    anything else goes to the general path here, the method of the same name with a leading
+    underscore.
     """
 
-    __slots__ = ("_quat", "_single")
+    __slots__ = ()
 
     def __init__(self, quat, normalize=True, copy=True):
         quat = np.asarray(quat, dtype=np.float64)
@@ -143,10 +150,8 @@ class Rotation:
 
     # ---- quaternions -----------------------------------------------------------------------
     @classmethod
-    def from_quat(cls, quat):
-        """From quaternions (x, y, z, w), scalar last; each is divided by its norm.
-        quat: (4,) or (N, 4). Raises InvalidQuaternion (a ValueError) for a zero quaternion and
-        NonFiniteInput for NaN or Inf."""
+    def _from_quat(cls, quat):
+        """General path of from_quat (rotation_base.cpp has its fast path and documentation)."""
         # The constructor's path written out: for a single rotation, Python's call layers are
         # most of the cost (the engine takes any shape of 4k values, so no reshape either).
         q = np.asarray(quat, dtype=np.float64)
@@ -159,19 +164,15 @@ class Rotation:
         r._quat, r._single = res[0], q.ndim == 1
         return r
 
-    def as_quat(self):
-        """The quaternions (x, y, z, w), scalar last, of unit norm: (4,) or (N, 4). The sign is
-        the one stored (q and -q are the same rotation)."""
+    def _as_quat(self):
+        """General path of as_quat (rotation_base.cpp has its fast path and documentation)."""
         q = self._quat.copy()
         return q[0] if self._single else q
 
     # ---- matrices --------------------------------------------------------------------------
     @classmethod
-    def from_matrix(cls, matrix):
-        """From rotation matrices, (3, 3) or (N, 3, 3). Unlike scipy, a matrix that is not a
-        rotation within 128 eps (max|MᵀM − I|, det M > 0) is refused with NotARotation (a
-        ValueError) instead of being silently replaced: repair it explicitly with
-        rotkit.native.nearest_rotation."""
+    def _from_matrix(cls, matrix):
+        """General path of from_matrix (rotation_base.cpp has its fast path and documentation)."""
         m = np.asarray(matrix, dtype=np.float64)
         if m.ndim not in (2, 3) or m.shape[-2:] != (3, 3):
             raise ValueError(f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
@@ -179,8 +180,8 @@ class Rotation:
         res = _rotkit.matrix_to_quat(rows, _ORDER, threads(), False)
         return cls._from_rows(check(res, rows, "matrix", "matrix"), m.ndim == 2)
 
-    def as_matrix(self):
-        """The rotation matrices, (3, 3) or (N, 3, 3)."""
+    def _as_matrix(self):
+        """General path of as_matrix (rotation_base.cpp has its fast path and documentation)."""
         res = _rotkit.quat_to_matrix(self._quat, _ORDER, False, threads(), False)
         if res[3]:  # (the stored quaternions are valid unless made with normalize=False)
             _core.raise_first_invalid(res, self._quat, "quat-xyzw", "quat")
@@ -188,9 +189,8 @@ class Rotation:
 
     # ---- rotation vectors ------------------------------------------------------------------
     @classmethod
-    def from_rotvec(cls, rotvec, degrees=False):
-        """From rotation vectors (angle × unit axis; radians, or degrees if `degrees`): (3,) or
-        (N, 3)."""
+    def _from_rotvec(cls, rotvec, degrees=False):
+        """General path of from_rotvec (rotation_base.cpp has its fast path and documentation)."""
         v = np.asarray(rotvec, dtype=np.float64)
         if v.ndim not in (1, 2) or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (3,) or (N, 3), got {v.shape}")
@@ -200,8 +200,8 @@ class Rotation:
         res = _rotkit.rotvec_to_quat(rows, _ORDER, threads(), False)
         return cls._from_rows(check(res, rows, "rotvec", "rotvec"), v.ndim == 1)
 
-    def as_rotvec(self, degrees=False):
-        """The rotation vectors, of length <= π (or 180 if `degrees`): (3,) or (N, 3)."""
+    def _as_rotvec(self, degrees=False):
+        """General path of as_rotvec (rotation_base.cpp has its fast path and documentation)."""
         res = _rotkit.quat_to_rotvec(self._quat, _ORDER, False, threads(), False)
         if res[3]:
             _core.raise_first_invalid(res, self._quat, "quat-xyzw", "quat")
@@ -212,11 +212,8 @@ class Rotation:
 
     # ---- Euler angles ----------------------------------------------------------------------
     @classmethod
-    def from_euler(cls, seq, angles, degrees=False):
-        """From Euler angles: `seq` has 1 to 3 axis letters, upper case intrinsic, lower case
-        extrinsic (CONVENTIONS §2); angles in radians (degrees if `degrees`), shaped as scipy
-        takes them: a float or (N,) for one axis, (n_axes,) or (N, n_axes) otherwise.
-        A malformed `seq` raises InvalidEulerSequence (a ValueError) with the library's message."""
+    def _from_euler(cls, seq, angles, degrees=False):
+        """General path of from_euler (rotation_base.cpp has its fast path and documentation)."""
         full, num = _parse_euler_sequence(seq, allow_short=True)
         a = np.asarray(angles, dtype=np.float64)
         single = False
@@ -269,9 +266,8 @@ class Rotation:
 
     # ---- modified Rodrigues parameters (rodrigues.hpp) ---------------------------------------
     @classmethod
-    def from_mrp(cls, mrp):
-        """From modified Rodrigues parameters p = n tan(θ/4), (3,) or (N, 3); any finite p (‖p‖ > 1
-        is the shadow set of the same rotation). The quaternion is canonical (w >= 0)."""
+    def _from_mrp(cls, mrp):
+        """General path of from_mrp (rotation_base.cpp has its fast path and documentation)."""
         p = np.asarray(mrp, dtype=np.float64)
         if p.ndim not in (1, 2) or p.shape[-1] != 3:
             raise ValueError(f"Expected `mrp` to have shape (3,) or (N, 3), got {p.shape}")
@@ -282,8 +278,8 @@ class Rotation:
             raise _core.NonFiniteInput(f"mrp[{first}]: a component is NaN or Inf; finite values are required")
         return cls._from_rows(res[0], p.ndim == 1)
 
-    def as_mrp(self):
-        """The modified Rodrigues parameters, ‖p‖ <= 1 (of the canonical quaternion): (3,) or (N, 3)."""
+    def _as_mrp(self):
+        """General path of as_mrp (rotation_base.cpp has its fast path and documentation)."""
         res = _rotkit.quat_to_mrp(self._quat, _ORDER, False, threads(), False)
         if res[3]:
             _core.raise_first_invalid(res, self._quat, "quat-xyzw", "quat")
@@ -377,9 +373,10 @@ class Rotation:
         return cls._from_rows(create_group(group, axis), False)
 
     # ---- operations ------------------------------------------------------------------------
-    def __mul__(self, other):
-        """The composition self ∘ other (apply other first): R = R_self R_other. Either side
-        may be a single rotation (or a stack of one); else the lengths must be equal."""
+    def _mul(self, other):
+        """The general path of * (R = R_self R_other: apply other first; either side may be a
+        single rotation or a stack of one, else the lengths must be equal). The fast path for
+        two single rotations is RotationBase's nb_multiply (rotation_base.cpp)."""
         if not isinstance(other, Rotation):
             return NotImplemented
         a, b = self._quat, other._quat
@@ -396,14 +393,12 @@ class Rotation:
         q = check(res, a, "quat-xyzw", "quat")
         return self._from_rows(q, self._single and other._single)
 
-    def inv(self):
-        """The inverse rotations: (x, y, z, −w), the conjugate's negative, as scipy returns it."""
+    def _inv(self):
+        """General path of inv (rotation_base.cpp has its fast path and documentation)."""
         return self._from_rows(self._quat * _NEGATE_W, self._single)
 
-    def apply(self, vectors, inverse=False):
-        """Rotates vectors, (3,) or (P, 3): v' = R v (R⁻¹ v if `inverse`). A single rotation
-        applies to every vector, a single vector is rotated by every rotation; else the
-        numbers must be equal. Returns (3,) only for a single rotation and a single vector."""
+    def _apply(self, vectors, inverse=False):
+        """General path of apply (rotation_base.cpp has its fast path and documentation)."""
         v = np.asarray(vectors, dtype=np.float64)
         if v.ndim not in (1, 2) or v.shape[-1] != 3:
             raise ValueError(f"Expected input of shape (3,) or (P, 3), got {v.shape}.")
@@ -432,8 +427,8 @@ class Rotation:
             return out[0]
         return out
 
-    def magnitude(self):
-        """The rotation angles in [0, π] (radians): a float for a single rotation, else (N,)."""
+    def _magnitude(self):
+        """General path of magnitude (rotation_base.cpp has its fast path and documentation)."""
         res = _rotkit.magnitude(self._quat, _ORDER, False, threads(), False)
         if res[3]:
             _core.raise_first_invalid(res, self._quat, "quat-xyzw", "quat")

@@ -32,6 +32,7 @@
 #include <thread>
 #include <vector>
 
+#include "rotation_base.hpp"
 #include "rotkit/batch.hpp"
 #include "rotkit/rotkit.hpp"
 
@@ -993,4 +994,7 @@ PYBIND11_MODULE(_rotkit, m) {
   m.attr("gimbal_lock_tolerance") = rotkit::gimbal_lock_tolerance<double>();
   m.attr("orthonormality_tolerance") = rotkit::orthonormality_tolerance<double>();
   m.attr("unit_norm_tolerance") = rotkit::unit_norm_tolerance<double>();
+
+  // rotkit.Rotation's C base (its storage and single-rotation fast paths): raw C API, see there.
+  if (rotkit_python::add_rotation_base(m.ptr()) != 0) throw py::error_already_set();
 }

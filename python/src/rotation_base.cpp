@@ -1,0 +1,484 @@
+// rotkit._rotkit.RotationBase: the C base class of rotkit.Rotation. It holds the quaternions
+// and runs, without a Python frame, the methods most often called on one rotation.
+//
+// Why the CPython C API here, not pybind11: for a single rotation the call *is* the cost.
+// scipy's Rotation is a Cython class (as_quat ~0.8 µs, magnitude ~0.35 µs on this machine's
+// cores); a pybind11 call with a numpy argument and result costs ~0.45 µs before any work and
+// a Python method frame adds ~0.05 µs, while a method of a C type that reads its own fields
+// and makes its result with numpy's C API costs ~0.06–0.2 µs (docs/python.md has the numbers).
+//
+// Only the fast path lives here: one rotation, arguments as scipy users write them (a 1-D
+// float64 array or a list/tuple of numbers; for matrices a (3, 3) array or nested lists). It
+// calls the same batch function (rotkit/batch.hpp) as the general path, on one element, so
+// the results are the same bits. Everything else (stacks, other argument types, shapes or
+// keywords, and every refused element, so that errors and their messages come from one place)
+// goes unchanged to the general path: the Python method of the same name with a leading
+// underscore (rotkit/_rotation.py), which also holds the methods' documentation of behaviour.
+//
+// Conventions: docs/CONVENTIONS.md §5a (scipy's scalar-last quaternions in the Python layer).
+
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <structmember.h>
+#define NPY_NO_DEPRECATED_API NPY_1_7_API_VERSION
+#include <numpy/arrayobject.h>
+
+#include <cstddef>
+#include <cstring>
+#include <exception>
+#include <string_view>
+
+#include "rotation_base.hpp"
+#include "rotkit/batch.hpp"
+#include "rotkit/euler.hpp"
+
+namespace {
+
+using rotkit::batch::QuatOrder;
+using rotkit::batch::Report;
+constexpr QuatOrder xyzw = QuatOrder::xyzw;
+
+// numpy's own formulas for deg2rad and rad2deg (x·(π/180), x·(180/π)), so the fast path
+// rounds degrees exactly as the general path's np.deg2rad / np.rad2deg do.
+constexpr double pi = 3.14159265358979323846;
+constexpr double rad_per_deg = pi / 180.0;
+constexpr double deg_per_rad = 180.0 / pi;
+
+struct RotationBase {
+  PyObject_HEAD
+  PyObject* quat;  // (N, 4) C-contiguous float64 numpy array of unit quaternions (x, y, z, w)
+  char single;     // a single rotation (N == 1) rather than a stack
+};
+
+RotationBase* base(PyObject* self) { return reinterpret_cast<RotationBase*>(self); }
+
+PyTypeObject* base_type = nullptr;
+
+/// The general paths' names, interned once.
+struct GeneralPaths {
+  PyObject *from_quat, *as_quat, *from_matrix, *as_matrix, *from_rotvec, *as_rotvec, *from_euler, *apply, *mul,
+      *inv, *magnitude, *from_mrp, *as_mrp;
+} general_paths;
+
+/// self.<name>(*args, **kwargs) with the arguments exactly as received (vectorcall layout).
+PyObject* general(PyObject* name, PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  const Py_ssize_t nkw = kwnames ? PyTuple_GET_SIZE(kwnames) : 0;
+  PyObject* stack[8];
+  if (1 + nargs + nkw > 8) {  // more arguments than any method takes: let the general path say so
+    PyObject* method = PyObject_GetAttr(self, name);
+    if (!method) return nullptr;
+    PyObject* result = PyObject_Vectorcall(method, args, static_cast<std::size_t>(nargs), kwnames);
+    Py_DECREF(method);
+    return result;
+  }
+  stack[0] = self;
+  for (Py_ssize_t i = 0; i < nargs + nkw; ++i) stack[1 + i] = args[i];
+  return PyObject_VectorcallMethod(name, stack, static_cast<std::size_t>(1 + nargs), kwnames);
+}
+
+PyObject* general0(PyObject* name, PyObject* self) { return general(name, self, nullptr, 0, nullptr); }
+PyObject* general1(PyObject* name, PyObject* self, PyObject* arg) { return general(name, self, &arg, 1, nullptr); }
+
+/// Binds vectorcall arguments to the parameters `names` (positional or by keyword); unbound
+/// ones stay nullptr. false for anything else (too many, unknown or repeated keywords): the
+/// general path then raises Python's TypeError for it.
+template <std::size_t K>
+bool bind(PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames, const char* const (&names)[K],
+          PyObject* (&out)[K]) {
+  for (auto& o : out) o = nullptr;
+  if (nargs > static_cast<Py_ssize_t>(K)) return false;
+  for (Py_ssize_t i = 0; i < nargs; ++i) out[i] = args[i];
+  const Py_ssize_t nkw = kwnames ? PyTuple_GET_SIZE(kwnames) : 0;
+  for (Py_ssize_t j = 0; j < nkw; ++j) {
+    PyObject* key = PyTuple_GET_ITEM(kwnames, j);
+    std::size_t k = 0;
+    while (k < K && PyUnicode_CompareWithASCIIString(key, names[k]) != 0) ++k;
+    if (k == K || out[k]) return false;
+    out[k] = args[nargs + j];
+  }
+  return true;
+}
+
+/// The truth value of an optional flag (absent: false). false with `ok` cleared when it has
+/// none (a numpy array, say): the general path raises numpy's error for it.
+bool flag(PyObject* o, bool& ok) {
+  if (!o) return false;
+  const int t = PyObject_IsTrue(o);
+  if (t < 0) {
+    PyErr_Clear();
+    ok = false;
+  }
+  return t > 0;
+}
+
+/// A Python float or int (bool included) as np.asarray(..., float64) converts it.
+bool number(PyObject* o, double& x) {
+  if (PyFloat_Check(o)) {
+    x = PyFloat_AS_DOUBLE(o);
+    return true;
+  }
+  if (PyLong_Check(o)) {
+    x = PyLong_AsDouble(o);
+    if (x == -1.0 && PyErr_Occurred()) {
+      PyErr_Clear();
+      return false;
+    }
+    return true;
+  }
+  return false;
+}
+
+/// `cols` numbers from a list or tuple of exactly that length.
+bool read_sequence(PyObject* o, Py_ssize_t cols, double* out) {
+  if (!PyList_Check(o) && !PyTuple_Check(o)) return false;
+  PyObject** items = PySequence_Fast_ITEMS(o);
+  if (PySequence_Fast_GET_SIZE(o) != cols) return false;
+  for (Py_ssize_t c = 0; c < cols; ++c)
+    if (!number(items[c], out[c])) return false;
+  return true;
+}
+
+/// An input of exactly the fixed shape (cols,) (rows == 0) or (rows, cols), given as a float64
+/// numpy array (any strides) or as (nested) lists/tuples of numbers, read into `out` row by
+/// row. false, with no error set, for any other form: the general path then converts it.
+bool read_fixed(PyObject* o, Py_ssize_t rows, Py_ssize_t cols, double* out) {
+  if (PyArray_Check(o)) {
+    auto* a = reinterpret_cast<PyArrayObject*>(o);
+    const int ndim = rows == 0 ? 1 : 2;
+    if (PyArray_TYPE(a) != NPY_DOUBLE || !PyArray_ISNOTSWAPPED(a) || !PyArray_ISALIGNED(a) ||
+        PyArray_NDIM(a) != ndim || PyArray_DIM(a, ndim - 1) != cols || (rows != 0 && PyArray_DIM(a, 0) != rows))
+      return false;
+    const char* p = static_cast<const char*>(PyArray_DATA(a));
+    const npy_intp sc = PyArray_STRIDE(a, ndim - 1), sr = rows == 0 ? 0 : PyArray_STRIDE(a, 0);
+    for (Py_ssize_t r = 0; r < (rows == 0 ? 1 : rows); ++r)
+      for (Py_ssize_t c = 0; c < cols; ++c) std::memcpy(out + r * cols + c, p + r * sr + c * sc, sizeof(double));
+    return true;
+  }
+  if (rows == 0) return read_sequence(o, cols, out);
+  if ((!PyList_Check(o) && !PyTuple_Check(o)) || PySequence_Fast_GET_SIZE(o) != rows) return false;
+  PyObject** items = PySequence_Fast_ITEMS(o);
+  for (Py_ssize_t r = 0; r < rows; ++r)
+    if (!read_sequence(items[r], cols, out + r * cols)) return false;
+  return true;
+}
+
+/// The stored quaternion of a single rotation, nullptr when the fast path does not apply.
+const double* single_quat(PyObject* self) {
+  const RotationBase* r = base(self);
+  if (!r->single || !r->quat || !PyArray_Check(r->quat)) return nullptr;
+  auto* a = reinterpret_cast<PyArrayObject*>(r->quat);
+  if (PyArray_TYPE(a) != NPY_DOUBLE || PyArray_SIZE(a) != 4 || !PyArray_IS_C_CONTIGUOUS(a) ||
+      !PyArray_ISALIGNED(a) || !PyArray_ISNOTSWAPPED(a))
+    return nullptr;
+  return static_cast<const double*>(PyArray_DATA(a));
+}
+
+/// A new float64 array of shape (d0,) (d1 == 0) or (d0, d1).
+PyObject* new_array(npy_intp d0, npy_intp d1 = 0) {
+  npy_intp dims[2] = {d0, d1};
+  return PyArray_SimpleNew(d1 == 0 ? 1 : 2, dims, NPY_DOUBLE);
+}
+
+double* data(PyObject* array) { return static_cast<double*>(PyArray_DATA(reinterpret_cast<PyArrayObject*>(array))); }
+
+/// A new single rotation of type `cls` owning `quat`, a (1, 4) array (stolen), or nullptr.
+PyObject* wrap(PyTypeObject* cls, PyObject* quat) {
+  if (!quat) return nullptr;
+  PyObject* r = cls->tp_alloc(cls, 0);
+  if (!r) {
+    Py_DECREF(quat);
+    return nullptr;
+  }
+  base(r)->quat = quat;
+  base(r)->single = 1;
+  return r;
+}
+
+/// An output array of shape (d0,) or (d0, d1) filled by f(out) -> Report, or nullptr with no
+/// error set when the batch function refused the element (the general path then raises).
+template <typename F>
+PyObject* compute(npy_intp d0, npy_intp d1, F f, bool& refused) {
+  PyObject* out = new_array(d0, d1);
+  if (!out) return nullptr;
+  if (f(data(out)).invalid != 0) {
+    Py_DECREF(out);
+    refused = true;
+    return nullptr;
+  }
+  return out;
+}
+
+// ---- the methods --------------------------------------------------------------------------
+// Each: the fast path when it applies, else (or when the element is refused) the general path.
+
+PyObject* from_quat(PyObject* cls, PyObject* quat) {
+  double q[4];
+  bool refused = false;
+  if (read_fixed(quat, 0, 4, q)) {
+    PyObject* out = compute(1, 4, [&](double* o) { return rotkit::batch::normalize_quat(q, xyzw, o, 1); }, refused);
+    if (out || !refused) return wrap(reinterpret_cast<PyTypeObject*>(cls), out);
+  }
+  return general1(general_paths.from_quat, cls, quat);
+}
+
+PyObject* as_quat(PyObject* self, PyObject*) {
+  const double* q = single_quat(self);
+  if (!q) return general0(general_paths.as_quat, self);
+  PyObject* out = new_array(4);
+  if (out) std::memcpy(data(out), q, 4 * sizeof(double));
+  return out;
+}
+
+PyObject* from_matrix(PyObject* cls, PyObject* matrix) {
+  double m[9];
+  bool refused = false;
+  if (read_fixed(matrix, 3, 3, m)) {
+    PyObject* out = compute(1, 4, [&](double* o) { return rotkit::batch::matrix_to_quat(m, o, xyzw, 1); }, refused);
+    if (out || !refused) return wrap(reinterpret_cast<PyTypeObject*>(cls), out);
+  }
+  return general1(general_paths.from_matrix, cls, matrix);
+}
+
+PyObject* as_matrix(PyObject* self, PyObject*) {
+  bool refused = false;
+  if (const double* q = single_quat(self)) {
+    PyObject* out = compute(3, 3, [&](double* o) { return rotkit::batch::quat_to_matrix(q, xyzw, o, 1); }, refused);
+    if (out || !refused) return out;
+  }
+  return general0(general_paths.as_matrix, self);
+}
+
+constexpr const char* rotvec_params[] = {"rotvec", "degrees"};
+
+PyObject* from_rotvec(PyObject* cls, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  PyObject* a[2];
+  double v[3];
+  bool ok = bind(args, PyVectorcall_NARGS(nargs), kwnames, rotvec_params, a) && a[0] && read_fixed(a[0], 0, 3, v);
+  const bool degrees = ok && flag(a[1], ok);
+  if (ok) {
+    if (degrees)
+      for (double& x : v) x *= rad_per_deg;
+    bool refused = false;
+    PyObject* out = compute(1, 4, [&](double* o) { return rotkit::batch::rotvec_to_quat(v, o, xyzw, 1); }, refused);
+    if (out || !refused) return wrap(reinterpret_cast<PyTypeObject*>(cls), out);
+  }
+  return general(general_paths.from_rotvec, cls, args, PyVectorcall_NARGS(nargs), kwnames);
+}
+
+constexpr const char* degrees_params[] = {"degrees"};
+
+PyObject* as_rotvec(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  PyObject* a[1];
+  const double* q = single_quat(self);
+  bool ok = q && bind(args, PyVectorcall_NARGS(nargs), kwnames, degrees_params, a);
+  const bool degrees = ok && flag(a[0], ok);
+  if (ok) {
+    bool refused = false;
+    PyObject* out = compute(3, 0, [&](double* o) { return rotkit::batch::quat_to_rotvec(q, xyzw, o, 1); }, refused);
+    if (out && degrees)
+      for (int k = 0; k < 3; ++k) data(out)[k] *= deg_per_rad;
+    if (out || !refused) return out;
+  }
+  return general(general_paths.as_rotvec, self, args, PyVectorcall_NARGS(nargs), kwnames);
+}
+
+constexpr const char* euler_params[] = {"seq", "angles", "degrees"};
+
+/// The Euler sequence of a 3-letter str, or false (malformed ones go to the general path,
+/// which raises the library's message for them).
+bool euler_sequence(PyObject* seq, rotkit::EulerSequence& s) {
+  if (!seq || !PyUnicode_Check(seq) || PyUnicode_GET_LENGTH(seq) != 3) return false;
+  Py_ssize_t size = 0;
+  const char* text = PyUnicode_AsUTF8AndSize(seq, &size);
+  if (!text) {
+    PyErr_Clear();
+    return false;
+  }
+  try {
+    s = rotkit::EulerSequence(std::string_view(text, static_cast<std::size_t>(size)));
+  } catch (const std::exception&) {
+    return false;
+  }
+  return true;
+}
+
+PyObject* from_euler(PyObject* cls, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  PyObject* a[3];
+  double angles[3];
+  rotkit::EulerSequence s("ZYX");
+  bool ok = bind(args, PyVectorcall_NARGS(nargs), kwnames, euler_params, a) && euler_sequence(a[0], s) && a[1] &&
+            read_fixed(a[1], 0, 3, angles);
+  const bool degrees = ok && flag(a[2], ok);
+  if (ok) {
+    if (degrees)
+      for (double& x : angles) x *= rad_per_deg;
+    bool refused = false;
+    PyObject* out =
+        compute(1, 4, [&](double* o) { return rotkit::batch::euler_to_quat(s, angles, o, xyzw, 1); }, refused);
+    if (out || !refused) return wrap(reinterpret_cast<PyTypeObject*>(cls), out);
+  }
+  return general(general_paths.from_euler, cls, args, PyVectorcall_NARGS(nargs), kwnames);
+}
+
+constexpr const char* apply_params[] = {"vectors", "inverse"};
+
+PyObject* apply(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  PyObject* a[2];
+  double v[3];
+  const double* stored = single_quat(self);
+  bool ok = stored && bind(args, PyVectorcall_NARGS(nargs), kwnames, apply_params, a) && a[0] &&
+            read_fixed(a[0], 0, 3, v);
+  const bool inverse = ok && flag(a[1], ok);
+  if (ok) {
+    // The inverse as the general path forms it: (x, y, z, w)·(1, 1, 1, −1).
+    const double q[4] = {stored[0] * 1.0, stored[1] * 1.0, stored[2] * 1.0, inverse ? stored[3] * -1.0 : stored[3]};
+    bool refused = false;
+    PyObject* out = compute(3, 0, [&](double* o) { return rotkit::batch::rotate(q, xyzw, v, o, 1); }, refused);
+    if (out || !refused) return out;
+  }
+  return general(general_paths.apply, self, args, PyVectorcall_NARGS(nargs), kwnames);
+}
+
+PyObject* multiply(PyObject* lhs, PyObject* rhs) {
+  if (!PyObject_TypeCheck(lhs, base_type) || !PyObject_TypeCheck(rhs, base_type)) Py_RETURN_NOTIMPLEMENTED;
+  const double* a = single_quat(lhs);
+  const double* b = a ? single_quat(rhs) : nullptr;
+  bool refused = false;
+  if (b) {
+    PyObject* out = compute(1, 4, [&](double* o) { return rotkit::batch::multiply(a, b, xyzw, o, 1); }, refused);
+    if (out || !refused) return wrap(Py_TYPE(lhs), out);
+  }
+  return general1(general_paths.mul, lhs, rhs);
+}
+
+PyObject* inv(PyObject* self, PyObject*) {
+  const double* q = single_quat(self);
+  if (!q) return general0(general_paths.inv, self);
+  PyObject* out = new_array(1, 4);
+  if (out) {
+    double* o = data(out);
+    for (int k = 0; k < 3; ++k) o[k] = q[k] * 1.0;
+    o[3] = q[3] * -1.0;  // (x, y, z, w)·(1, 1, 1, −1), as the general path forms the inverse
+  }
+  return wrap(Py_TYPE(self), out);
+}
+
+PyObject* magnitude(PyObject* self, PyObject*) {
+  if (const double* q = single_quat(self)) {
+    double angle = 0;
+    if (rotkit::batch::quat_to_angle(q, xyzw, &angle, 1).invalid == 0) return PyFloat_FromDouble(angle);
+  }
+  return general0(general_paths.magnitude, self);
+}
+
+PyObject* from_mrp(PyObject* cls, PyObject* mrp) {
+  double p[3];
+  bool refused = false;
+  if (read_fixed(mrp, 0, 3, p)) {
+    PyObject* out = compute(1, 4, [&](double* o) { return rotkit::batch::mrp_to_quat(p, o, xyzw, 1); }, refused);
+    if (out || !refused) return wrap(reinterpret_cast<PyTypeObject*>(cls), out);
+  }
+  return general1(general_paths.from_mrp, cls, mrp);
+}
+
+PyObject* as_mrp(PyObject* self, PyObject*) {
+  bool refused = false;
+  if (const double* q = single_quat(self)) {
+    PyObject* out = compute(3, 0, [&](double* o) { return rotkit::batch::quat_to_mrp(q, xyzw, o, 1); }, refused);
+    if (out || !refused) return out;
+  }
+  return general0(general_paths.as_mrp, self);
+}
+
+void dealloc(PyObject* self) {
+  PyTypeObject* type = Py_TYPE(self);
+  Py_CLEAR(base(self)->quat);
+  type->tp_free(self);
+  Py_DECREF(type);  // instances of heap types own a reference to their type
+}
+
+template <typename F>
+PyCFunction c_function(F f) {
+  // PyMethodDef stores every calling convention as a PyCFunction; the flags say which it is.
+  return reinterpret_cast<PyCFunction>(reinterpret_cast<void (*)()>(f));
+}
+
+constexpr int class_o = METH_O | METH_CLASS;
+constexpr int class_fast = METH_FASTCALL | METH_KEYWORDS | METH_CLASS;
+constexpr int fast = METH_FASTCALL | METH_KEYWORDS;
+
+PyMethodDef methods[] = {
+    {"from_quat", c_function(from_quat), class_o,
+     "from_quat($type, quat)\n--\n\nFrom quaternions (x, y, z, w), scalar last, each divided by its norm: (4,) or (N, 4).\n"
+     "Raises InvalidQuaternion (a ValueError) for a zero quaternion and NonFiniteInput for NaN or Inf."},
+    {"as_quat", c_function(as_quat), METH_NOARGS,
+     "as_quat($self)\n--\n\nThe quaternions (x, y, z, w), scalar last, of unit norm: (4,) or (N, 4). The sign is the one "
+     "stored (q and -q are the same rotation)."},
+    {"from_matrix", c_function(from_matrix), class_o,
+     "from_matrix($type, matrix)\n--\n\nFrom rotation matrices, (3, 3) or (N, 3, 3). Unlike scipy, a matrix that is not a "
+     "rotation within 128 eps (max|M^T M - I|, det M > 0) is refused with NotARotation (a ValueError) instead of "
+     "being silently replaced: repair it explicitly with rotkit.native.nearest_rotation."},
+    {"as_matrix", c_function(as_matrix), METH_NOARGS, "as_matrix($self)\n--\n\nThe rotation matrices, (3, 3) or (N, 3, 3)."},
+    {"from_rotvec", c_function(from_rotvec), class_fast,
+     "from_rotvec($type, rotvec, degrees=False)\n--\n\nFrom rotation vectors (angle x unit axis; radians, or degrees if "
+     "`degrees`): (3,) or (N, 3)."},
+    {"as_rotvec", c_function(as_rotvec), fast,
+     "as_rotvec($self, degrees=False)\n--\n\nThe rotation vectors, of length <= pi (or 180 if `degrees`): (3,) or (N, 3)."},
+    {"from_euler", c_function(from_euler), class_fast,
+     "from_euler($type, seq, angles, degrees=False)\n--\n\nFrom Euler angles: `seq` has 1 to 3 axis letters, upper case "
+     "intrinsic, lower case extrinsic (CONVENTIONS §2); angles in radians (degrees if `degrees`), shaped as scipy "
+     "takes them: a float or (N,) for one axis, (n_axes,) or (N, n_axes) otherwise. A malformed `seq` raises "
+     "InvalidEulerSequence (a ValueError) with the library's message."},
+    {"apply", c_function(apply), fast,
+     "apply($self, vectors, inverse=False)\n--\n\nRotates vectors, (3,) or (P, 3): v' = R v (R^-1 v if `inverse`). A single "
+     "rotation applies to every vector, a single vector is rotated by every rotation; else the numbers must be "
+     "equal. Returns (3,) only for a single rotation and a single vector."},
+    {"inv", c_function(inv), METH_NOARGS,
+     "inv($self)\n--\n\nThe inverse rotations: (x, y, z, -w), the conjugate's negative, as scipy returns it."},
+    {"magnitude", c_function(magnitude), METH_NOARGS,
+     "magnitude($self)\n--\n\nThe rotation angles in [0, pi] (radians): a float for a single rotation, else (N,)."},
+    {"from_mrp", c_function(from_mrp), class_o,
+     "from_mrp($type, mrp)\n--\n\nFrom modified Rodrigues parameters p = n tan(theta/4), (3,) or (N, 3); any finite p "
+     "(|p| > 1 is the shadow set of the same rotation). The quaternion is canonical (w >= 0)."},
+    {"as_mrp", c_function(as_mrp), METH_NOARGS,
+     "as_mrp($self)\n--\n\nThe modified Rodrigues parameters, |p| <= 1 (of the canonical quaternion): (3,) or (N, 3)."},
+    {nullptr, nullptr, 0, nullptr}};
+
+PyMemberDef members[] = {
+    {"_quat", T_OBJECT_EX, offsetof(RotationBase, quat), 0,
+     "(N, 4) C-contiguous float64 array of unit quaternions (x, y, z, w)"},
+    {"_single", T_BOOL, offsetof(RotationBase, single), 0, "whether this is a single rotation"},
+    {nullptr, 0, 0, 0, nullptr}};
+
+PyType_Slot slots[] = {{Py_tp_dealloc, reinterpret_cast<void*>(dealloc)},
+                       {Py_tp_methods, methods},
+                       {Py_tp_members, members},
+                       {Py_nb_multiply, reinterpret_cast<void*>(multiply)},
+                       {Py_tp_doc, const_cast<char*>("The C base of rotkit.Rotation: its storage and fast paths.")},
+                       {0, nullptr}};
+
+PyType_Spec spec = {"rotkit._rotkit.RotationBase", sizeof(RotationBase), 0, Py_TPFLAGS_DEFAULT | Py_TPFLAGS_BASETYPE,
+                    slots};
+
+int intern(PyObject*& name, const char* text) {
+  name = PyUnicode_InternFromString(text);
+  return name ? 0 : -1;
+}
+
+}  // namespace
+
+int rotkit_python::add_rotation_base(PyObject* module) {
+  import_array1(-1);
+  GeneralPaths& g = general_paths;
+  if (intern(g.from_quat, "_from_quat") || intern(g.as_quat, "_as_quat") || intern(g.from_matrix, "_from_matrix") ||
+      intern(g.as_matrix, "_as_matrix") || intern(g.from_rotvec, "_from_rotvec") ||
+      intern(g.as_rotvec, "_as_rotvec") || intern(g.from_euler, "_from_euler") || intern(g.apply, "_apply") ||
+      intern(g.mul, "_mul") || intern(g.inv, "_inv") || intern(g.magnitude, "_magnitude") ||
+      intern(g.from_mrp, "_from_mrp") || intern(g.as_mrp, "_as_mrp"))
+    return -1;
+  PyObject* type = PyType_FromSpec(&spec);
+  if (!type) return -1;
+  base_type = reinterpret_cast<PyTypeObject*>(type);
+  Py_INCREF(type);  // one reference for base_type, one given to the module
+  return PyModule_AddObject(module, "RotationBase", type);
+}
