@@ -11,6 +11,7 @@ in docs/python.md.
 A Rotation holds an (N, 4) C-contiguous float64 array of unit quaternions, scalar last, and
 a flag for a single rotation; every method hands that array to the batch engine as it is.
 """
+import math
 import warnings
 
 import numpy as np
@@ -543,15 +544,21 @@ class Slerp:
         if compute_times.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
         single = compute_times.ndim == 0
-        t = np.atleast_1d(compute_times)
-        if not np.all(np.isfinite(t)):
+        t = compute_times.reshape(-1)
+        if single:  # one time: Python's float tests cost a tenth of numpy's reductions
+            x = float(compute_times)
+            finite, inside = math.isfinite(x), self.times[0] <= x <= self.times[-1]
+        else:
+            finite = bool(np.all(np.isfinite(t)))
+            inside = not t.size or (t.min() >= self.times[0] and t.max() <= self.times[-1])
+        if not finite:
             raise _core.NonFiniteInput("Slerp: an interpolation time is NaN or Inf; finite times are required")
-        if t.size and (t.min() < self.times[0] or t.max() > self.times[-1]):
+        if not inside:
             raise ValueError("Interpolation times must be within the range "
                              f"[{self.times[0]}, {self.times[-1]}], both inclusive.")
         # The interval of each time: a key time ends the interval before it (alpha = 1), as in
         # scipy, so the sign of the quaternion returned at a key is scipy's too.
-        res = _rotkit.slerp_keys(self.times, self.rotations._quat, self._rotvecs, np.ascontiguousarray(t), threads())
+        res = _rotkit.slerp_keys(self.times, self.rotations._quat, self._rotvecs, t, threads())
         out = check(res, self.rotations._quat, "quat-xyzw", "quat")
         return Rotation._from_rows(out, single)
 

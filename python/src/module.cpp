@@ -646,7 +646,8 @@ PYBIND11_MODULE(_rotkit, m) {
           // In blocks that stay in cache: the keys' quaternions are gathered into the output,
           // which the product then overwrites in place (multiply allows out == a).
           constexpr std::size_t block = 4096;
-          std::vector<double> r(3 * block), e(4 * block);
+          const std::size_t nbuf = std::min(block, n);  // one time: no 160 kB buffers (mmap'd per call)
+          std::vector<double> r(3 * nbuf), e(4 * nbuf);
           for (std::size_t b0 = 0; b0 < n; b0 += block) {
             const std::size_t nb = std::min(block, n - b0);
             for (std::size_t j = 0; j < nb; ++j) {

@@ -227,3 +227,24 @@ def test_no_reference_leaks():
                 pass
         gc.collect()
         assert (sys.getrefcount(v), sys.getrefcount(q), sys.getrefcount(r)) == before
+
+
+def test_slerp_at_one_time_is_the_stacks_bits():
+    """Slerp.__call__ checks a single time with Python's float tests instead of numpy's
+    reductions: the same rotations, bit for bit, and the same refusals."""
+    times = [0, 0.5, 1.25, 2, 3.5, 4]
+    s = rotkit.Slerp(times, R.from_quat(random_quats(6, seed=12)))
+    t = np.concatenate([np.linspace(0, 4, 33), times])
+    stack = s(t).as_quat()
+    for i, x in enumerate(t):
+        for form in (x, float(x), np.array(x)):
+            one = s(form)
+            assert one.single
+            same_bits(one.as_quat(), stack[i])
+    same_bits(s(2).as_quat(), stack[list(t).index(2.0)])
+    for bad in (np.nan, np.inf, -np.inf, np.array(np.nan)):
+        with pytest.raises(rotkit.NonFiniteInput, match="interpolation time is NaN or Inf"):
+            s(bad)
+    for outside in (-1e-300, 4 + 1e-15, 1e300):
+        with pytest.raises(ValueError, match=r"within the range \[0.0, 4.0\]"):
+            s(outside)
