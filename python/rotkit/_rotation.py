@@ -27,6 +27,11 @@ _LOCK_WARNING = ("Gimbal lock detected. Setting third angle to zero since it is 
                  "determine all angles.")
 
 
+def _quat_format(scalar_first):
+    """The conversion engine's name of the quaternion order given to from_quat."""
+    return "quat-wxyz" if scalar_first else "quat-xyzw"
+
+
 def _rows(x, width):
     """x as an (n, width) view without copying when it is C-contiguous float64 already."""
     return np.ascontiguousarray(x, dtype=np.float64).reshape(-1, width)
@@ -77,17 +82,22 @@ class Rotation(_rotkit.RotationBase):
 
     __slots__ = ()
 
-    def __init__(self, quat, normalize=True, copy=True):
+    def __init__(self, quat, normalize=True, copy=True, *, scalar_first=False):
         quat = np.asarray(quat, dtype=np.float64)
         if quat.ndim not in (1, 2) or quat.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (4,) or (N x 4), got {quat.shape}.")
         self._single = quat.ndim == 1
-        rows = quat.reshape(-1, 4)
+        given = rows = quat.reshape(-1, 4)
+        if scalar_first:
+            rows = np.roll(rows, -1, axis=1)  # (w, x, y, z) -> (x, y, z, w), a new array
         if normalize:
             res = _rotkit.normalize_quat(rows, threads(), False)
-            self._quat = check(res, rows, "quat-xyzw", "quat", normalize=True)
+            if res[3]:
+                _core.raise_first_invalid(res, given, _quat_format(scalar_first), "quat", normalize=True)
+            self._quat = res[0]
         else:
-            self._quat = np.array(rows, order="C", copy=True) if copy else np.ascontiguousarray(rows)
+            self._quat = rows if scalar_first else (
+                np.array(rows, order="C", copy=True) if copy else np.ascontiguousarray(rows))
 
     @classmethod
     def _from_rows(cls, q, single):
@@ -151,23 +161,29 @@ class Rotation(_rotkit.RotationBase):
 
     # ---- quaternions -----------------------------------------------------------------------
     @classmethod
-    def _from_quat(cls, quat):
+    def _from_quat(cls, quat, *, scalar_first=False):
         """General path of from_quat (rotation_base.cpp has its fast path and documentation)."""
-        # The constructor's path written out: for a single rotation, Python's call layers are
-        # most of the cost (the engine takes any shape of 4k values, so no reshape either).
-        q = np.asarray(quat, dtype=np.float64)
+        given = q = np.asarray(quat, dtype=np.float64)
         if q.ndim not in (1, 2) or q.shape[-1] != 4:
             raise ValueError(f"Expected `quat` to have shape (4,) or (N x 4), got {q.shape}.")
-        res = _rotkit.normalize_quat(q, threads(), False)
+        if scalar_first:
+            q = np.roll(q, -1, axis=-1)  # (w, x, y, z) -> (x, y, z, w)
+        res = _rotkit.normalize_quat(q, threads(), False)  # (any shape of 4k values: no reshape)
         if res[3]:
-            _core.raise_first_invalid(res, q, "quat-xyzw", "quat", normalize=True)
-        r = object.__new__(cls)
-        r._quat, r._single = res[0], q.ndim == 1
-        return r
+            _core.raise_first_invalid(res, given, _quat_format(scalar_first), "quat", normalize=True)
+        return cls._from_rows(res[0], q.ndim == 1)
 
-    def _as_quat(self):
+    def _as_quat(self, canonical=False, *, scalar_first=False):
         """General path of as_quat (rotation_base.cpp has its fast path and documentation)."""
         q = self._quat.copy()
+        if canonical:
+            # CONVENTIONS §4 (and scipy >= 1.11): w > 0, or where w = 0 the first non-zero of
+            # (x, y, z) positive.
+            x, y, z, w = q.T
+            first = np.where(x != 0, x, np.where(y != 0, y, z))
+            q[(w < 0) | ((w == 0) & (first < 0))] *= -1
+        if scalar_first:
+            q = np.roll(q, 1, axis=1)  # (x, y, z, w) -> (w, x, y, z)
         return q[0] if self._single else q
 
     # ---- matrices --------------------------------------------------------------------------
@@ -397,6 +413,34 @@ class Rotation(_rotkit.RotationBase):
     def _inv(self):
         """General path of inv (rotation_base.cpp has its fast path and documentation)."""
         return self._from_rows(self._quat * _NEGATE_W, self._single)
+
+    def __pow__(self, n, modulus=None):
+        """self composed with itself n times (scipy >= 1.11): for any real n, the rotation about
+        the same axis by n times the angle of the rotation vector (|angle| <= π, the principal
+        root for fractional n), Rotation.from_rotvec(n * self.as_rotvec()); n = 0 gives the
+        identity, 1 a copy and -1 the inverse exactly."""
+        if modulus is not None:
+            raise NotImplementedError("modulus not supported")
+        n = float(n)
+        if n == 0:
+            return type(self).identity(None if self._single else len(self))
+        if n == 1:
+            return self.__copy__()
+        if n == -1:
+            return self.inv()
+        return type(self).from_rotvec(n * self.as_rotvec())  # (3,) or (N, 3): single or stack kept
+
+    def approx_equal(self, other, atol=None, degrees=False):
+        """Whether `other` is within `atol` of this rotation (scipy >= 1.11): the angle of
+        other * self⁻¹ (magnitude) below atol, radians (degrees if `degrees`), 1e-8 rad if not
+        given. A bool for single rotations, else (N,) bools; the lengths broadcast as in *."""
+        if atol is None:
+            if degrees:
+                warnings.warn("atol must be set to use the degrees flag, defaulting to 1e-8 radians.", stacklevel=2)
+            atol = 1e-8
+        elif degrees:
+            atol = np.deg2rad(atol)
+        return (other * self.inv()).magnitude() < atol
 
     def _apply(self, vectors, inverse=False):
         """General path of apply (rotation_base.cpp has its fast path and documentation)."""

@@ -211,19 +211,22 @@ PyObject* compute(npy_intp d0, npy_intp d1, F f, bool& refused) {
 // ---- the methods --------------------------------------------------------------------------
 // Each: the fast path when it applies, else (or when the element is refused) the general path.
 
-PyObject* from_quat(PyObject* cls, PyObject* quat) {
+// from_quat(quat) and as_quat() as scipy 1.10 has them; scipy >= 1.11's keywords (scalar_first,
+// canonical) take the general path.
+PyObject* from_quat(PyObject* cls, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
   double q[4];
   bool refused = false;
-  if (read_fixed(quat, 0, 4, q)) {
+  if (PyVectorcall_NARGS(nargs) == 1 && !kwnames && read_fixed(args[0], 0, 4, q)) {
     PyObject* out = compute(1, 4, [&](double* o) { return rotkit::batch::normalize_quat(q, xyzw, o, 1); }, refused);
     if (out || !refused) return wrap(reinterpret_cast<PyTypeObject*>(cls), out);
   }
-  return general1(general_paths.from_quat, cls, quat);
+  return general(general_paths.from_quat, cls, args, PyVectorcall_NARGS(nargs), kwnames);
 }
 
-PyObject* as_quat(PyObject* self, PyObject*) {
+PyObject* as_quat(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
   const double* q = single_quat(self);
-  if (!q) return general0(general_paths.as_quat, self);
+  if (!q || PyVectorcall_NARGS(nargs) != 0 || kwnames)
+    return general(general_paths.as_quat, self, args, PyVectorcall_NARGS(nargs), kwnames);
   PyObject* out = new_array(4);
   if (out) std::memcpy(data(out), q, 4 * sizeof(double));
   return out;
@@ -408,12 +411,15 @@ constexpr int class_fast = METH_FASTCALL | METH_KEYWORDS | METH_CLASS;
 constexpr int fast = METH_FASTCALL | METH_KEYWORDS;
 
 PyMethodDef methods[] = {
-    {"from_quat", c_function(from_quat), class_o,
-     "from_quat($type, quat)\n--\n\nFrom quaternions (x, y, z, w), scalar last, each divided by its norm: (4,) or (N, 4).\n"
-     "Raises InvalidQuaternion (a ValueError) for a zero quaternion and NonFiniteInput for NaN or Inf."},
-    {"as_quat", c_function(as_quat), METH_NOARGS,
-     "as_quat($self)\n--\n\nThe quaternions (x, y, z, w), scalar last, of unit norm: (4,) or (N, 4). The sign is the one "
-     "stored (q and -q are the same rotation)."},
+    {"from_quat", c_function(from_quat), class_fast,
+     "from_quat($type, quat, *, scalar_first=False)\n--\n\nFrom quaternions (x, y, z, w), scalar last (w, x, y, z if "
+     "`scalar_first`, as in scipy >= 1.14), each divided by its norm: (4,) or (N, 4).\nRaises InvalidQuaternion (a "
+     "ValueError) for a zero quaternion and NonFiniteInput for NaN or Inf."},
+    {"as_quat", c_function(as_quat), fast,
+     "as_quat($self, canonical=False, *, scalar_first=False)\n--\n\nThe quaternions (x, y, z, w), scalar last ((w, x, "
+     "y, z) if `scalar_first`), of unit norm: (4,) or (N, 4). The sign is the one stored (q and -q are the same "
+     "rotation), or with `canonical` w > 0, and where w = 0 the first non-zero of x, y, z positive (CONVENTIONS §4; "
+     "scipy >= 1.11)."},
     {"from_matrix", c_function(from_matrix), class_o,
      "from_matrix($type, matrix)\n--\n\nFrom rotation matrices, (3, 3) or (N, 3, 3). Unlike scipy, a matrix that is not a "
      "rotation within 128 eps (max|M^T M - I|, det M > 0) is refused with NotARotation (a ValueError) instead of "
