@@ -65,6 +65,39 @@ def _parse_euler_sequence(seq, allow_short):
     return seq, 3
 
 
+def _davenport_order(order):
+    """True for intrinsic (moving axes), False for extrinsic (fixed axes), as scipy spells them."""
+    if order in ("i", "intrinsic"):
+        return True
+    if order in ("e", "extrinsic"):
+        return False
+    raise ValueError(f"order should be 'e'/'extrinsic' or 'i'/'intrinsic', got {order!r}")
+
+
+def _angles_rows(angles, num):
+    """(rows (N, num) of float64 angles, single) from angles shaped as scipy's from_euler and
+    from_davenport take them for `num` axes: a float or (N,) for one axis, (num,) or (N, num)
+    otherwise."""
+    a = np.asarray(angles, dtype=np.float64)
+    if num == 1:
+        if a.ndim == 0:
+            return a.reshape(1, 1), True
+        if a.ndim == 1:
+            return a[:, None], False
+        if a.ndim == 2 and a.shape[-1] != 1:
+            raise ValueError(f"Expected `angles` parameter to have shape (N, 1), got {a.shape}.")
+        if a.ndim > 2:
+            raise ValueError("Expected float, 1D array, or 2D array for parameter `angles` corresponding "
+                             f"to `seq`, got shape {a.shape}.")
+        return a, False
+    if a.ndim not in (1, 2) or a.shape[-1] != num:
+        raise ValueError("Expected `angles` to be at most 2-dimensional with width equal to number of "
+                         f"axes specified, got {a.shape} for shape")
+    if a.ndim == 1:
+        return a[None, :], True
+    return a, False
+
+
 class Rotation(_rotkit.RotationBase):
     """Rotation in 3 dimensions (scipy.spatial.transform.Rotation's API, scipy 1.10).
 
@@ -232,26 +265,7 @@ class Rotation(_rotkit.RotationBase):
     def _from_euler(cls, seq, angles, degrees=False):
         """General path of from_euler (rotation_base.cpp has its fast path and documentation)."""
         full, num = _parse_euler_sequence(seq, allow_short=True)
-        a = np.asarray(angles, dtype=np.float64)
-        single = False
-        if num == 1:
-            if a.ndim == 0:
-                a = a.reshape(1, 1)
-                single = True
-            elif a.ndim == 1:
-                a = a[:, None]
-            elif a.ndim == 2 and a.shape[-1] != 1:
-                raise ValueError(f"Expected `angles` parameter to have shape (N, 1), got {a.shape}.")
-            elif a.ndim > 2:
-                raise ValueError("Expected float, 1D array, or 2D array for parameter `angles` corresponding "
-                                 f"to `seq`, got shape {a.shape}.")
-        else:
-            if a.ndim not in (1, 2) or a.shape[-1] != num:
-                raise ValueError("Expected `angles` to be at most 2-dimensional with width equal to number of "
-                                 f"axes specified, got {a.shape} for shape")
-            if a.ndim == 1:
-                a = a[None, :]
-                single = True
+        a, single = _angles_rows(angles, num)
         if degrees:
             a = np.deg2rad(a)
         if num < 3:
@@ -274,6 +288,62 @@ class Rotation(_rotkit.RotationBase):
             raise _core.InvalidEulerSequence(f"Expected 3 axes, got {seq}.")
         _parse_euler_sequence(seq, allow_short=False)
         res = _rotkit.quat_to_euler(self._quat, _ORDER, seq, "zero_third", False, threads(), False, False)
+        a = check(res, self._quat, "quat-xyzw", "quat")
+        if res[4]:
+            warnings.warn(_LOCK_WARNING, UserWarning, stacklevel=2)
+        if degrees:
+            a = np.rad2deg(a)
+        return a[0] if self._single else a
+
+    # ---- Davenport angles (davenport.hpp; scipy >= 1.11) -------------------------------------
+    @classmethod
+    def from_davenport(cls, axes, order, angles, degrees=False):
+        """From Davenport angles (scipy >= 1.11): rotations about 1 to 3 unit axes (rows of
+        `axes`, (3,) or (n, 3)), the second perpendicular to the first and third (within 128
+        eps; CONVENTIONS §5), `order` 'e'/'extrinsic' (fixed axes) or 'i'/'intrinsic' (moving
+        axes); angles in radians (degrees if `degrees`) shaped as from_euler takes them. Unlike
+        scipy, axes that are not unit within 128 eps are refused (normalize them first)."""
+        intrinsic = _davenport_order(order)
+        ax = np.asarray(axes, dtype=np.float64)
+        if ax.ndim == 1:
+            ax = ax[None, :]
+        if ax.ndim != 2 or ax.shape[-1] != 3 or not 1 <= ax.shape[0] <= 3:
+            raise ValueError(f"Expected axes of shape (3,) or (n, 3) with 1 <= n <= 3, got {np.shape(axes)}.")
+        num = ax.shape[0]
+        a, single = _angles_rows(angles, num)
+        if degrees:
+            a = np.deg2rad(a)
+        if num < 3:
+            # The missing rotations have angle 0 about axes that keep the sequence valid: after
+            # (n1) or (n1, n2) come (n2', n1) with n2' perpendicular to n1 (an angle of 0 about
+            # any axis is the identity).
+            if num == 1:
+                n1 = ax[0]
+                helper = np.eye(3)[int(np.argmin(np.abs(n1)))]
+                n2 = np.cross(n1, helper)
+                ax = np.stack([n1, n2 / np.linalg.norm(n2), n1])
+            else:
+                ax = np.stack([ax[0], ax[1], ax[0]])
+            padded = np.zeros((a.shape[0], 3))
+            padded[:, :num] = a
+            a = padded
+        rows = _rows(a, 3)
+        res = _rotkit.davenport_to_quat(np.ascontiguousarray(ax), intrinsic, rows, _ORDER, False)
+        if res[3]:
+            raise _core.NonFiniteInput(f"angles[{res[5]}]: an angle is NaN or Inf; finite angles are required")
+        return cls._from_rows(res[0], single)
+
+    def as_davenport(self, axes, order, degrees=False):
+        """Davenport angles (scipy >= 1.11) about the three axes (rows of `axes`, (3, 3)), radians
+        (degrees if `degrees`): (3,) or (N, 3), in davenport.hpp's canonical ranges (Euler's for
+        coordinate axes). At gimbal lock the third angle is set to 0 with a UserWarning (scipy's
+        policy; rotkit.native.quat_to_davenport offers the others and the flags)."""
+        intrinsic = _davenport_order(order)
+        ax = np.asarray(axes, dtype=np.float64)
+        if ax.shape != (3, 3):
+            raise ValueError(f"Expected `axes` to be of shape (3, 3), got {ax.shape}.")
+        res = _rotkit.quat_to_davenport(self._quat, _ORDER, np.ascontiguousarray(ax), intrinsic, "zero_third", False,
+                                        False, False)
         a = check(res, self._quat, "quat-xyzw", "quat")
         if res[4]:
             warnings.warn(_LOCK_WARNING, UserWarning, stacklevel=2)

@@ -100,6 +100,23 @@ def quat_to_euler(q, seq, order="wxyz", policy="zero_first", normalize=False):
                    (-1, 3))
 
 
+def davenport_to_quat(axes, angles, intrinsic=True, order="wxyz"):
+    """q of Davenport angles (n, 3) (radians) about the three unit axes, rows of `axes` (3, 3),
+    the second perpendicular to the others (davenport.hpp, CONVENTIONS §5): intrinsic q_n1(α) ⊗
+    q_n2(β) ⊗ q_n3(γ), extrinsic the reverse product."""
+    ax = np.ascontiguousarray(np.asarray(axes, dtype=np.float64))
+    return _result(_rotkit.davenport_to_quat(ax, bool(intrinsic), _rows(angles, 3), order, True), (-1, 4))
+
+
+def quat_to_davenport(q, axes, intrinsic=True, order="wxyz", policy="zero_first", normalize=False):
+    """Davenport angles (n, 3) of (n, 4) quaternions about the axes (rows of `axes`, (3, 3)),
+    in davenport.hpp's canonical ranges (Euler's for coordinate axes); at gimbal lock the
+    policy's solution, flagged in gimbal_lock."""
+    ax = np.ascontiguousarray(np.asarray(axes, dtype=np.float64))
+    return _result(_rotkit.quat_to_davenport(_rows(q, 4), order, ax, bool(intrinsic), _policy(policy), normalize,
+                                             True, True), (-1, 3))
+
+
 def rotvec_to_quat(r, order="wxyz"):
     """exp: (n, 3) rotation vectors (radians) -> (cos(θ/2), sin(θ/2) n)."""
     r = _rows(r, 3)

@@ -350,6 +350,17 @@ Status lie_status(const std::exception_ptr& e) {
   }
 }
 
+/// Davenport axes from a (3, 3) array (row k is axis k), checked by the library (unit, finite,
+/// the second perpendicular to the others). @throws its invalid_input / non_finite_input.
+rotkit::DavenportAxes<double> davenport_axes(const Arr& axes, bool intrinsic) {
+  if (axes.size() != 9)
+    throw rotkit::invalid_input("Davenport angles need 3 axes of 3 components each (shape (3, 3)), got " +
+                                std::to_string(axes.size()) + " values");
+  const double* p = axes.data();
+  return rotkit::DavenportAxes<double>(Eigen::Vector3d(p[0], p[1], p[2]), Eigen::Vector3d(p[3], p[4], p[5]),
+                                       Eigen::Vector3d(p[6], p[7], p[8]), intrinsic);
+}
+
 /// RotationSpline<double> on xyzw arrays, for the Python RotationSpline.
 class Spline {
  public:
@@ -673,6 +684,58 @@ PYBIND11_MODULE(_rotkit, m) {
       py::arg("key_times"), py::arg("key_q"), py::arg("key_r"), py::arg("t"), py::arg("threads"),
       "Slerp between keys at many times (see the comment); t within [times[0], times[m-1]].");
   def_from_quat(m, "magnitude", 1, &rotkit::batch::quat_to_angle, "The rotation angle in [0, π] of each quaternion (batch::quat_to_angle): the length of its rotation vector.");
+  m.def(
+      "davenport_to_quat",
+      [](const Arr& axes, bool intrinsic, const Arr& angles, const std::string& order, bool want_status) {
+        const rotkit::DavenportAxes<double> ax = davenport_axes(axes, intrinsic);
+        const QuatOrder ord = parse_order(order);
+        return unary(angles, 3, 4, "angles", 1, false, want_status, false,
+                     [&](const double* a, double* b, std::size_t n, const Options& o) {
+                       return element_loop(n, o, [&](std::size_t i) {
+                         const double* e = a + 3 * i;
+                         if (!finite(e, 3)) {
+                           fill_nan(b + 4 * i, 4);
+                           return Status::non_finite;
+                         }
+                         write_quat(b + 4 * i, ord, rotkit::davenport_to_quaternion(ax, Eigen::Vector3d(e[0], e[1], e[2])));
+                         return Status::ok;
+                       });
+                     });
+      },
+      py::arg("axes"), py::arg("intrinsic"), py::arg("angles"), py::arg("order"), py::arg("want_status"),
+      "davenport_to_quaternion per element (davenport.hpp): axes (3, 3), one per row; angles (n, 3) radians.");
+  m.def(
+      "quat_to_davenport",
+      [](const Arr& q, const std::string& order, const Arr& axes, bool intrinsic, const std::string& policy,
+         bool normalize, bool want_status, bool want_lock) {
+        const rotkit::DavenportAxes<double> ax = davenport_axes(axes, intrinsic);
+        const QuatOrder ord = parse_order(order);
+        const auto pol = parse_policy(policy);
+        std::size_t locked = 0;
+        py::tuple res = unary(q, 4, 3, "q", 1, normalize, want_status, want_lock,
+                              [&](const double* a, double* b, std::size_t n, const Options& o) {
+                                return element_loop(n, o, [&](std::size_t i) {
+                                  rotkit::UnitQuaternion<double> uq;
+                                  const Status s = read_quat(a + 4 * i, ord, o.normalize, uq);
+                                  bool lock = false;
+                                  if (s == Status::ok) {
+                                    const auto sol = rotkit::davenport_from_quaternion(uq, ax, pol);
+                                    for (int k = 0; k < 3; ++k) b[3 * i + k] = sol.angles[k];
+                                    lock = sol.gimbal_lock;
+                                    locked += lock ? 1 : 0;
+                                  } else {
+                                    fill_nan(b + 3 * i, 3);
+                                  }
+                                  if (o.gimbal_lock) o.gimbal_lock[i] = lock ? 1 : 0;
+                                  return s;
+                                });
+                              });
+        return py::make_tuple(res[0], res[1], res[2], res[3], locked, res[5]);  // with the lock count
+      },
+      py::arg("q"), py::arg("order"), py::arg("axes"), py::arg("intrinsic"), py::arg("policy"), py::arg("normalize"),
+      py::arg("want_status"), py::arg("want_lock"),
+      "davenport_from_quaternion per element (davenport.hpp): angles (n, 3) radians in its canonical ranges; at "
+      "gimbal lock the policy's solution, flagged.");
   m.def(
       "nearest_rotation",
       [](const Arr& M, bool want_status) {
