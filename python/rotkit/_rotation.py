@@ -106,8 +106,8 @@ class Rotation(_rotkit.RotationBase):
     which, as scipy's, takes quaternions (x, y, z, w) and is kept for compatibility.
 
     The storage (_quat, _single) and the methods most often called on one rotation (from_quat,
-    as_quat, from_matrix, as_matrix, from_rotvec, as_rotvec, from_euler, apply, *, inv,
-    magnitude, from_mrp, as_mrp) are in the C base RotationBase (python/src/rotation_base.cpp):
+    as_quat, from_matrix, as_matrix, from_rotvec, as_rotvec, from_euler, as_euler, apply, *,
+    inv, magnitude, from_mrp, as_mrp) are in the C base RotationBase (python/src/rotation_base.cpp):
     for a single rotation they run there without a Python frame, on the same batch functions;
     anything else goes to the general path here, the method of the same name with a leading
     underscore.
@@ -276,14 +276,9 @@ class Rotation(_rotkit.RotationBase):
         res = _rotkit.euler_to_quat(full, rows, _ORDER, threads(), False)
         return cls._from_rows(check(res, rows, "euler-" + full, "angles"), single)
 
-    def as_euler(self, seq, degrees=False):
-        """Euler angles in sequence `seq` (three letters), radians (degrees if `degrees`):
-        (3,) or (N, 3); first and third in (−π, π], middle in [−π/2, π/2] (Tait–Bryan) or
-        [0, π] (proper Euler). At gimbal lock the third angle is set to 0 and a UserWarning
-        is issued (scipy's policy; rotkit.native.as_euler offers the others and the flags).
-        Gimbal lock is where the middle angle is within 1 eps of its singular value (scipy
-        1.10: 1e-7, which costs it up to ~1e-7 rad); closer to it than that the outer angles
-        are not separable in double precision."""
+    def _as_euler(self, seq, degrees=False):
+        """General path of as_euler (rotation_base.cpp has its fast path and documentation);
+        every gimbal lock comes here, so the warning is issued in one place."""
         if not isinstance(seq, str) or len(seq) != 3:
             raise _core.InvalidEulerSequence(f"Expected 3 axes, got {seq}.")
         _parse_euler_sequence(seq, allow_short=False)

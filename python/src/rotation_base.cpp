@@ -56,8 +56,8 @@ PyTypeObject* base_type = nullptr;
 
 /// The general paths' names, interned once.
 struct GeneralPaths {
-  PyObject *from_quat, *as_quat, *from_matrix, *as_matrix, *from_rotvec, *as_rotvec, *from_euler, *apply, *mul,
-      *inv, *magnitude, *from_mrp, *as_mrp;
+  PyObject *from_quat, *as_quat, *from_matrix, *as_matrix, *from_rotvec, *as_rotvec, *from_euler, *as_euler, *apply,
+      *mul, *inv, *magnitude, *from_mrp, *as_mrp;
 } general_paths;
 
 /// self.<name>(*args, **kwargs) with the arguments exactly as received (vectorcall layout).
@@ -323,6 +323,30 @@ PyObject* from_euler(PyObject* cls, PyObject* const* args, Py_ssize_t nargs, PyO
   return general(general_paths.from_euler, cls, args, PyVectorcall_NARGS(nargs), kwnames);
 }
 
+constexpr const char* as_euler_params[] = {"seq", "degrees"};
+
+PyObject* as_euler(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
+  PyObject* a[2];
+  rotkit::EulerSequence s("ZYX");
+  const double* q = single_quat(self);
+  bool ok = q && bind(args, PyVectorcall_NARGS(nargs), kwnames, as_euler_params, a) && euler_sequence(a[0], s);
+  const bool degrees = ok && flag(a[1], ok);
+  if (ok) {
+    rotkit::batch::Options o;
+    o.policy = rotkit::GimbalLockPolicy::zero_third;  // scipy's
+    PyObject* out = new_array(3);
+    if (!out) return nullptr;
+    const Report r = rotkit::batch::quat_to_euler(q, xyzw, s, data(out), 1, o);
+    if (r.invalid == 0 && r.gimbal_lock == 0) {  // at the lock the general path warns
+      if (degrees)
+        for (int k = 0; k < 3; ++k) data(out)[k] *= deg_per_rad;
+      return out;
+    }
+    Py_DECREF(out);
+  }
+  return general(general_paths.as_euler, self, args, PyVectorcall_NARGS(nargs), kwnames);
+}
+
 constexpr const char* apply_params[] = {"vectors", "inverse"};
 
 PyObject* apply(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
@@ -435,6 +459,13 @@ PyMethodDef methods[] = {
      "intrinsic, lower case extrinsic (CONVENTIONS §2); angles in radians (degrees if `degrees`), shaped as scipy "
      "takes them: a float or (N,) for one axis, (n_axes,) or (N, n_axes) otherwise. A malformed `seq` raises "
      "InvalidEulerSequence (a ValueError) with the library's message."},
+    {"as_euler", c_function(as_euler), fast,
+     "as_euler($self, seq, degrees=False)\n--\n\nEuler angles in sequence `seq` (three letters), radians (degrees if "
+     "`degrees`): (3,) or (N, 3); first and third in (-pi, pi], middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] "
+     "(proper Euler). At gimbal lock the third angle is set to 0 and a UserWarning is issued (scipy's policy; "
+     "rotkit.native.quat_to_euler offers the others and the flags). Gimbal lock is where the middle angle is within "
+     "1 eps of its singular value (scipy 1.10: 1e-7, which costs it up to ~1e-7 rad); closer to it than that the "
+     "outer angles are not separable in double precision."},
     {"apply", c_function(apply), fast,
      "apply($self, vectors, inverse=False)\n--\n\nRotates vectors, (3,) or (P, 3): v' = R v (R^-1 v if `inverse`). A single "
      "rotation applies to every vector, a single vector is rotated by every rotation; else the numbers must be "
@@ -478,7 +509,8 @@ int rotkit_python::add_rotation_base(PyObject* module) {
   GeneralPaths& g = general_paths;
   if (intern(g.from_quat, "_from_quat") || intern(g.as_quat, "_as_quat") || intern(g.from_matrix, "_from_matrix") ||
       intern(g.as_matrix, "_as_matrix") || intern(g.from_rotvec, "_from_rotvec") ||
-      intern(g.as_rotvec, "_as_rotvec") || intern(g.from_euler, "_from_euler") || intern(g.apply, "_apply") ||
+      intern(g.as_rotvec, "_as_rotvec") || intern(g.from_euler, "_from_euler") || intern(g.as_euler, "_as_euler") ||
+      intern(g.apply, "_apply") ||
       intern(g.mul, "_mul") || intern(g.inv, "_inv") || intern(g.magnitude, "_magnitude") ||
       intern(g.from_mrp, "_from_mrp") || intern(g.as_mrp, "_as_mrp"))
     return -1;

@@ -7,6 +7,7 @@ Both paths run the same batch function (CONVENTIONS §5a: scalar-last quaternion
 nothing here is a tolerance: results are compared bit for bit (0.0 and -0.0 differ)."""
 import gc
 import sys
+import warnings
 
 import numpy as np
 import pytest
@@ -248,3 +249,34 @@ def test_slerp_at_one_time_is_the_stacks_bits():
     for outside in (-1e-300, 4 + 1e-15, 1e300):
         with pytest.raises(ValueError, match=r"within the range \[0.0, 4.0\]"):
             s(outside)
+
+
+@pytest.mark.parametrize("degrees", [False, True])
+def test_as_euler_of_one_rotation_is_the_stacks_bits(degrees):
+    from conftest import SEQUENCES
+    stack = R.from_quat(QUATS)
+    for seq in SEQUENCES:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # the hard quaternions include locked ones
+            whole = stack.as_euler(seq, degrees)
+            for i, q in enumerate(singles(QUATS)):
+                r = R.from_quat(q)
+                same_bits(r.as_euler(seq, degrees), whole[i])
+                same_bits(r.as_euler(seq=seq, degrees=degrees), whole[i])
+
+
+def test_as_euler_lock_warning_and_refusals_of_one_rotation():
+    locked = R.from_euler("ZYX", [0.4, np.pi / 2, 0.1])
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        a = locked.as_euler("ZYX")
+    assert a[2] == 0 and len(w) == 1 and issubclass(w[0].category, UserWarning)
+    assert w[0].filename == __file__  # attributed to the caller, as scipy's is
+    r = R.from_quat([0.1, 0.2, 0.3, 0.9])
+    for seq in ("ZZX", "xyzx", "XY", "xYz", 3):
+        with pytest.raises(ValueError) as fast_error:
+            r.as_euler(seq)
+        with pytest.raises(ValueError) as general_error:
+            r._as_euler(seq)
+        assert type(fast_error.value) is type(general_error.value)
+        assert str(fast_error.value) == str(general_error.value)
