@@ -282,10 +282,16 @@ class Rotation(_rotkit.RotationBase):
         if not isinstance(seq, str) or len(seq) != 3:
             raise _core.InvalidEulerSequence(f"Expected 3 axes, got {seq}.")
         _parse_euler_sequence(seq, allow_short=False)
-        res = _rotkit.quat_to_euler(self._quat, _ORDER, seq, "zero_third", False, threads(), False, False)
+        return self._angles_of(_rotkit.quat_to_euler(self._quat, _ORDER, seq, "zero_third", False, threads(), False,
+                                                     False), degrees)
+
+    def _angles_of(self, res, degrees):
+        """Euler or Davenport angles from the engine's result (policy zero_third): raises for a
+        refused quaternion, warns at gimbal lock (attributed to the caller of as_euler /
+        as_davenport: as_euler's C method has no frame), then degrees and the single shape."""
         a = check(res, self._quat, "quat-xyzw", "quat")
         if res[4]:
-            warnings.warn(_LOCK_WARNING, UserWarning, stacklevel=2)
+            warnings.warn(_LOCK_WARNING, UserWarning, stacklevel=3)
         if degrees:
             a = np.rad2deg(a)
         return a[0] if self._single else a
@@ -337,14 +343,8 @@ class Rotation(_rotkit.RotationBase):
         ax = np.asarray(axes, dtype=np.float64)
         if ax.shape != (3, 3):
             raise ValueError(f"Expected `axes` to be of shape (3, 3), got {ax.shape}.")
-        res = _rotkit.quat_to_davenport(self._quat, _ORDER, np.ascontiguousarray(ax), intrinsic, "zero_third", False,
-                                        False, False)
-        a = check(res, self._quat, "quat-xyzw", "quat")
-        if res[4]:
-            warnings.warn(_LOCK_WARNING, UserWarning, stacklevel=2)
-        if degrees:
-            a = np.rad2deg(a)
-        return a[0] if self._single else a
+        return self._angles_of(_rotkit.quat_to_davenport(self._quat, _ORDER, np.ascontiguousarray(ax), intrinsic,
+                                                         "zero_third", False, False, False), degrees)
 
     # ---- modified Rodrigues parameters (rodrigues.hpp) ---------------------------------------
     @classmethod

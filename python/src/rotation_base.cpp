@@ -211,6 +211,30 @@ PyObject* compute(npy_intp d0, npy_intp d1, F f, bool& refused) {
 // ---- the methods --------------------------------------------------------------------------
 // Each: the fast path when it applies, else (or when the element is refused) the general path.
 
+/// cls.<name>(arg) for an argument of shape (cols,) or (rows, cols) turned into a quaternion by
+/// f(values, out) -> Report.
+template <typename F>
+PyObject* construct(PyObject* cls, PyObject* arg, Py_ssize_t rows, Py_ssize_t cols, PyObject* name, F f) {
+  double values[9];
+  bool refused = false;
+  if (read_fixed(arg, rows, cols, values)) {
+    PyObject* out = compute(1, 4, [&](double* o) { return f(values, o); }, refused);
+    if (out || !refused) return wrap(reinterpret_cast<PyTypeObject*>(cls), out);
+  }
+  return general1(name, cls, arg);
+}
+
+/// self.<name>() as an array of shape (d0,) or (d0, d1) computed by f(q, out) -> Report.
+template <typename F>
+PyObject* convert(PyObject* self, npy_intp d0, npy_intp d1, PyObject* name, F f) {
+  bool refused = false;
+  if (const double* q = single_quat(self)) {
+    PyObject* out = compute(d0, d1, [&](double* o) { return f(q, o); }, refused);
+    if (out || !refused) return out;
+  }
+  return general0(name, self);
+}
+
 // from_quat(quat) and as_quat() as scipy 1.10 has them; scipy >= 1.11's keywords (scalar_first,
 // canonical) take the general path.
 PyObject* from_quat(PyObject* cls, PyObject* const* args, Py_ssize_t nargs, PyObject* kwnames) {
@@ -233,22 +257,13 @@ PyObject* as_quat(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyObj
 }
 
 PyObject* from_matrix(PyObject* cls, PyObject* matrix) {
-  double m[9];
-  bool refused = false;
-  if (read_fixed(matrix, 3, 3, m)) {
-    PyObject* out = compute(1, 4, [&](double* o) { return rotkit::batch::matrix_to_quat(m, o, xyzw, 1); }, refused);
-    if (out || !refused) return wrap(reinterpret_cast<PyTypeObject*>(cls), out);
-  }
-  return general1(general_paths.from_matrix, cls, matrix);
+  return construct(cls, matrix, 3, 3, general_paths.from_matrix,
+                   [](const double* m, double* o) { return rotkit::batch::matrix_to_quat(m, o, xyzw, 1); });
 }
 
 PyObject* as_matrix(PyObject* self, PyObject*) {
-  bool refused = false;
-  if (const double* q = single_quat(self)) {
-    PyObject* out = compute(3, 3, [&](double* o) { return rotkit::batch::quat_to_matrix(q, xyzw, o, 1); }, refused);
-    if (out || !refused) return out;
-  }
-  return general0(general_paths.as_matrix, self);
+  return convert(self, 3, 3, general_paths.as_matrix,
+                 [](const double* q, double* o) { return rotkit::batch::quat_to_matrix(q, xyzw, o, 1); });
 }
 
 constexpr const char* rotvec_params[] = {"rotvec", "degrees"};
@@ -399,22 +414,13 @@ PyObject* magnitude(PyObject* self, PyObject*) {
 }
 
 PyObject* from_mrp(PyObject* cls, PyObject* mrp) {
-  double p[3];
-  bool refused = false;
-  if (read_fixed(mrp, 0, 3, p)) {
-    PyObject* out = compute(1, 4, [&](double* o) { return rotkit::batch::mrp_to_quat(p, o, xyzw, 1); }, refused);
-    if (out || !refused) return wrap(reinterpret_cast<PyTypeObject*>(cls), out);
-  }
-  return general1(general_paths.from_mrp, cls, mrp);
+  return construct(cls, mrp, 0, 3, general_paths.from_mrp,
+                   [](const double* p, double* o) { return rotkit::batch::mrp_to_quat(p, o, xyzw, 1); });
 }
 
 PyObject* as_mrp(PyObject* self, PyObject*) {
-  bool refused = false;
-  if (const double* q = single_quat(self)) {
-    PyObject* out = compute(3, 0, [&](double* o) { return rotkit::batch::quat_to_mrp(q, xyzw, o, 1); }, refused);
-    if (out || !refused) return out;
-  }
-  return general0(general_paths.as_mrp, self);
+  return convert(self, 3, 0, general_paths.as_mrp,
+                 [](const double* q, double* o) { return rotkit::batch::quat_to_mrp(q, xyzw, o, 1); });
 }
 
 void dealloc(PyObject* self) {

@@ -272,6 +272,12 @@ def test_as_euler_lock_warning_and_refusals_of_one_rotation():
         a = locked.as_euler("ZYX")
     assert a[2] == 0 and len(w) == 1 and issubclass(w[0].category, UserWarning)
     assert w[0].filename == __file__  # attributed to the caller, as scipy's is
+    stack = R.from_quat(np.stack([locked.as_quat()] * 2))
+    for call in (lambda: stack.as_euler("ZYX"), lambda: locked.as_davenport(np.eye(3)[[2, 1, 0]], "i")):
+        with warnings.catch_warnings(record=True) as w:
+            warnings.simplefilter("always")
+            call()
+        assert len(w) == 1 and w[0].filename == __file__
     r = R.from_quat([0.1, 0.2, 0.3, 0.9])
     for seq in ("ZZX", "xyzx", "XY", "xYz", 3):
         with pytest.raises(ValueError) as fast_error:
