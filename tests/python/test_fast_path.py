@@ -195,9 +195,18 @@ def test_subclasses_and_odd_storage():
     class Attitude(R):
         __slots__ = ()
 
-    a = Attitude.from_quat([0, 0, 1, 1])
-    assert type(a) is Attitude and type(a.inv()) is Attitude and type(a * a) is Attitude
-    assert type(Attitude.from_euler("ZYX", [1, 2, 3])) is Attitude
+    class Tagged(R):  # with an instance __dict__ (and so garbage collection)
+        pass
+
+    for cls in (Attitude, Tagged):
+        a = cls.from_quat([0, 0, 1, 1])
+        assert type(a) is cls and type(a.inv()) is cls and type(a * a) is cls
+        assert type(cls.from_euler("ZYX", [1, 2, 3])) is cls
+    t = Tagged.from_quat([0, 0, 1, 1])
+    t.label = "mount"
+    t.me = t  # a cycle through the instance dict, collected by the GC
+    del t
+    gc.collect()
     # Storage the fast path does not recognize goes to the general path (no crash).
     r = R.from_quat([0, 0, 1, 1])
     r._quat = np.zeros((1, 4), dtype=np.float32) + np.float32([0, 0, 0, 1])
