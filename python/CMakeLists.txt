@@ -19,6 +19,22 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
   message(STATUS "rotkit: the Python module is not built (needs python3-dev, python3-numpy and pybind11-dev)")
   return()
 endif()
+# Under the sanitizers (the asan preset, clang) the module and the batch engine it links are
+# instrumented, and the interpreter is not: the module links the shared sanitizer runtime
+# (-shared-libsan), which the python test preloads into /usr/bin/python3. GCC's sanitized builds
+# skip the module.
+if(ROTKIT_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(STATUS "rotkit: the Python module is not built in a sanitizer build with ${CMAKE_CXX_COMPILER_ID} (clang only)")
+    return()
+  endif()
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-${CMAKE_SYSTEM_PROCESSOR}.so
+                  OUTPUT_VARIABLE ROTKIT_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT EXISTS "${ROTKIT_ASAN_RUNTIME}")
+    message(STATUS "rotkit: the Python module is not built in this sanitizer build (no shared ASan runtime found)")
+    return()
+  endif()
+endif()
 message(STATUS "rotkit: the Python module is built for ${Python3_EXECUTABLE} (${Python3_VERSION})")
 
 set(ROTKIT_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotkit)
@@ -27,6 +43,9 @@ set(ROTKIT_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotkit)
 pybind11_add_module(_rotkit MODULE NO_EXTRAS src/module.cpp src/rotation_base.cpp)
 target_link_libraries(_rotkit PRIVATE rotkit::rotkit rotkit_dev_flags)
 target_include_directories(_rotkit SYSTEM PRIVATE ${Python3_NumPy_INCLUDE_DIRS})
+if(ROTKIT_SANITIZE)
+  target_link_options(_rotkit PRIVATE -shared-libsan)
+endif()
 set_target_properties(_rotkit PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ROTKIT_PYTHON_PACKAGE_DIR})
 # pybind11 headers are not ours: no -Werror on their warnings.
 get_target_property(ROTKIT_PYBIND11_INCLUDES pybind11::headers INTERFACE_INCLUDE_DIRECTORIES)
@@ -45,8 +64,20 @@ add_dependencies(_rotkit rotkit_python_files)
 if(ROTKIT_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/python)
   # The pytest suite (against scipy 1.10 on the same inputs) and the Dask test, with the
   # module from this build tree. -p no:cacheprovider: nothing written into the source tree.
-  add_test(NAME python
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
-  set_tests_properties(python PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
+  if(ROTKIT_SANITIZE)
+    # The suite without the Dask test (its worker processes add minutes under ASan and test no C
+    # code of ours beyond the rest); leaks are not checked (the interpreter's own allocations
+    # outlive it by design); --capture=sys, so a sanitizer's report (written to fd 2) is shown.
+    add_test(NAME python
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider --capture=sys
+                     --ignore=${PROJECT_SOURCE_DIR}/tests/python/test_dask.py ${PROJECT_SOURCE_DIR}/tests/python)
+    set_tests_properties(python PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;LD_PRELOAD=${ROTKIT_ASAN_RUNTIME};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
+      TIMEOUT 300)
+  else()
+    add_test(NAME python
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+    set_tests_properties(python PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1" TIMEOUT 300)
+  endif()
 endif()
