@@ -75,27 +75,32 @@ def _davenport_order(order):
 
 
 def _angles_rows(angles, num):
-    """(rows (N, num) of float64 angles, single) from angles shaped as scipy's from_euler and
-    from_davenport take them for `num` axes: a float or (N,) for one axis, (num,) or (N, num)
-    otherwise."""
+    """(rows (N, 3) of float64 angles, single) from angles shaped as scipy's from_euler and
+    from_davenport take them for `num` axes (a float or (N,) for one axis, (num,) or (N, num)
+    otherwise), with zero angles for the axes beyond `num`."""
     a = np.asarray(angles, dtype=np.float64)
+    single = False
     if num == 1:
         if a.ndim == 0:
-            return a.reshape(1, 1), True
-        if a.ndim == 1:
-            return a[:, None], False
-        if a.ndim == 2 and a.shape[-1] != 1:
+            a, single = a.reshape(1, 1), True
+        elif a.ndim == 1:
+            a = a[:, None]
+        elif a.ndim == 2 and a.shape[-1] != 1:
             raise ValueError(f"Expected `angles` parameter to have shape (N, 1), got {a.shape}.")
-        if a.ndim > 2:
+        elif a.ndim > 2:
             raise ValueError("Expected float, 1D array, or 2D array for parameter `angles` corresponding "
                              f"to `seq`, got shape {a.shape}.")
-        return a, False
-    if a.ndim not in (1, 2) or a.shape[-1] != num:
-        raise ValueError("Expected `angles` to be at most 2-dimensional with width equal to number of "
-                         f"axes specified, got {a.shape} for shape")
-    if a.ndim == 1:
-        return a[None, :], True
-    return a, False
+    else:
+        if a.ndim not in (1, 2) or a.shape[-1] != num:
+            raise ValueError("Expected `angles` to be at most 2-dimensional with width equal to number of "
+                             f"axes specified, got {a.shape} for shape")
+        if a.ndim == 1:
+            a, single = a[None, :], True
+    if num < 3:
+        padded = np.zeros((a.shape[0], 3))
+        padded[:, :num] = a
+        a = padded
+    return a, single
 
 
 class Rotation(_rotkit.RotationBase):
@@ -268,10 +273,6 @@ class Rotation(_rotkit.RotationBase):
         a, single = _angles_rows(angles, num)
         if degrees:
             a = np.deg2rad(a)
-        if num < 3:
-            padded = np.zeros((a.shape[0], 3))
-            padded[:, :num] = a
-            a = padded
         rows = _rows(a, 3)
         res = _rotkit.euler_to_quat(full, rows, _ORDER, threads(), False)
         return cls._from_rows(check(res, rows, "euler-" + full, "angles"), single)
@@ -325,9 +326,6 @@ class Rotation(_rotkit.RotationBase):
                 ax = np.stack([n1, n2 / np.linalg.norm(n2), n1])
             else:
                 ax = np.stack([ax[0], ax[1], ax[0]])
-            padded = np.zeros((a.shape[0], 3))
-            padded[:, :num] = a
-            a = padded
         rows = _rows(a, 3)
         res = _rotkit.davenport_to_quat(np.ascontiguousarray(ax), intrinsic, rows, _ORDER, False)
         if res[3]:

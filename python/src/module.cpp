@@ -683,7 +683,6 @@ PYBIND11_MODULE(_rotkit, m) {
       },
       py::arg("key_times"), py::arg("key_q"), py::arg("key_r"), py::arg("t"), py::arg("threads"),
       "Slerp between keys at many times (see the comment); t within [times[0], times[m-1]].");
-  def_from_quat(m, "magnitude", 1, &rotkit::batch::quat_to_angle, "The rotation angle in [0, π] of each quaternion (batch::quat_to_angle): the length of its rotation vector.");
   m.def(
       "davenport_to_quat",
       [](const Arr& axes, bool intrinsic, const Arr& angles, const std::string& order, bool want_status) {
@@ -973,6 +972,9 @@ PYBIND11_MODULE(_rotkit, m) {
       },
       py::arg("n"), py::arg("seed"), py::arg("threads"),
       "n Haar-uniform rotations of UniformRotationSampler(seed) (batch::random_quaternions), xyzw, canonical.");
+  def_from_quat(m, "magnitude", 1, &rotkit::batch::quat_to_angle,
+                "The rotation angle in [0, π] of each quaternion (batch::quat_to_angle): the length of its "
+                "rotation vector.");
   def_from_quat(m, "quat_to_mrp", 3, &rotkit::batch::quat_to_mrp, "batch::quat_to_mrp: the MRP of the canonical quaternion, ‖p‖ <= 1.");
   def_to_quat(m, "mrp_to_quat", 3, "p", &rotkit::batch::mrp_to_quat, "batch::mrp_to_quat: the canonical quaternion of any finite MRP (‖p‖ > 1 through its shadow).");
   m.def(
