@@ -41,6 +41,11 @@ option(ROTKIT_SANITIZE "Build our targets with AddressSanitizer and UndefinedBeh
 # Warnings are errors in our own code (never exported to users).
 add_library(rotkit_dev_flags INTERFACE)
 target_compile_options(rotkit_dev_flags INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64")
+  # g++'s notes that GCC 10.1 changed how aarch64 passes some structs: about ABI compatibility
+  # with objects built by GCC < 10, which a build from source does not mix in.
+  target_compile_options(rotkit_dev_flags INTERFACE -Wno-psabi)
+endif()
 # The kernels' error analyses are of the expressions as written: no contraction of a·b + c into
 # an FMA behind their back (g++ and clang contract by default wherever FMA exists), so the
 # batch engine's tiers and the scalar API round identically and the tests see what users of a
@@ -53,6 +58,7 @@ if(ROTKIT_SANITIZE)
 endif()
 
 add_subdirectory(src/batch)
+include(cmake/binary128.cmake)  # the tests' and the accuracy report's binary128 references
 target_link_libraries(rotkit INTERFACE rotkit_batch)
 
 if(ROTKIT_BUILD_TESTS)

@@ -25,7 +25,7 @@ foreach(i RANGE 0 ${_last} 2)
   target_link_libraries(example_${name} PRIVATE rotkit::rotkit rotkit_dev_flags)
   if(ROTKIT_BUILD_TESTS)
     add_test(NAME example_${name}
-             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:example_${name}> "-DKEY=\\[ok\\] [^\n]*${key}"
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:example_${name}> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" "-DKEY=\\[ok\\] [^\n]*${key}"
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_example.cmake)
   endif()
 endforeach()

@@ -1,6 +1,7 @@
 # Runs one example (EXE) and requires: exit code 0, the summary line "all N checks passed", no
 # "[FAILED]" line, and the key claim KEY (a regex) reported as "[ok]".
-execute_process(COMMAND ${EXE} OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
+# EMULATOR: a cross build's emulator (CMAKE_CROSSCOMPILING_EMULATOR), empty otherwise.
+execute_process(COMMAND ${EMULATOR} ${EXE} OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc)
 message("${out}${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${EXE} exited with ${rc}")

@@ -29,9 +29,13 @@ fi
 for arg in "$@"; do
   if [ "$arg" = "--png" ]; then packages+=(librsvg2-bin); fi
 done
+# Installed for this machine's architecture (or for all): an arm64 copy from the cross build's
+# multiarch packages (scripts/install-cross-deps.sh) does not count.
+arch=$(dpkg --print-architecture)
 missing=()
 for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  dpkg-query -W -f='${Status} ${Architecture}\n' "$p" 2>/dev/null |
+    grep -qE "^install ok installed ($arch|all)$" || missing+=("$p:$arch")
 done
 if ((${#missing[@]})); then
   SUDO=""

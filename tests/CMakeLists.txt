@@ -6,14 +6,24 @@ file(GLOB ROTKIT_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit
 add_executable(rotkit_tests ${ROTKIT_UNIT_SOURCES})
 target_link_libraries(rotkit_tests PRIVATE rotkit::rotkit rotkit_dev_flags
                       GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
-                      quadmath)  # binary128 references (test_bad_input_magnitudes.cpp)
+                      rotkit_binary128)  # binary128 references (test_bad_input_magnitudes.cpp)
+if(NOT ROTKIT_HAVE_BINARY128)
+  message(FATAL_ERROR "the unit tests need a binary128 type: a binary128 long double or g++'s __float128 with libquadmath")
+endif()
 target_include_directories(rotkit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME unit COMMAND rotkit_tests --gtest_brief=1 --gtest_filter=-Batch*)
 set_tests_properties(unit PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261212 max_success=200")
 # The batch engine chooses its instruction set once per process, capped by ROTKIT_SIMD, so its
 # tests (unit/test_batch.cpp, named Batch*) run once per cap; a cap the machine lacks runs the
 # best tier below it (each run prints its simd_level()).
-foreach(level scalar sse2 avx2 avx512)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64|ARM64")
+  set(ROTKIT_SIMD_LEVELS scalar neon)
+elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(ROTKIT_SIMD_LEVELS scalar sse2 avx2 avx512)
+else()
+  set(ROTKIT_SIMD_LEVELS scalar)
+endif()
+foreach(level IN LISTS ROTKIT_SIMD_LEVELS)
   add_test(NAME batch_simd_${level} COMMAND rotkit_tests --gtest_brief=1 --gtest_filter=Batch*)
   set_tests_properties(batch_simd_${level} PROPERTIES ENVIRONMENT "ROTKIT_SIMD=${level}")
 endforeach()
@@ -44,6 +54,11 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   add_executable(rotkit_cli_render_tests ${CMAKE_CURRENT_SOURCE_DIR}/cli_unit/test_plot_render.cpp)
   target_link_libraries(rotkit_cli_render_tests PRIVATE rotkit_cli_lib rotkit_dev_flags GTest::gtest GTest::gtest_main)
   add_test(NAME cli_plot_render COMMAND rotkit_cli_render_tests --gtest_brief=1)
+  # A cross build's CLI runs under its emulator (tests/cli/harness.py reads ROTKIT_EMULATOR).
+  if(CMAKE_CROSSCOMPILING_EMULATOR)
+    list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " _emulator)
+    set_tests_properties(cli cli_rates cli_bad_input cli_batch cli_draw PROPERTIES ENVIRONMENT "ROTKIT_EMULATOR=${_emulator}")
+  endif()
 endif()
 
 # The batch engine's ISA tiers share no inline/template symbol with other objects (see the script).
@@ -73,8 +88,16 @@ add_test(NAME readme_api_tour
 # A separate executable: the Ceres headers are heavy, and rotkit_tests stays free of them.
 # Not in the sanitizer build: it costs ~2 CPU minutes to compile, and the kernels it runs on
 # jets are the ones rotkit_tests already runs under ASan + UBSan (CI's 30-minute budget).
+# Ceres is optional: where it cannot be installed (Debian's libceres-dev:arm64 cannot sit beside
+# the amd64 one, so the aarch64 cross build has none) the test is reported as skipped.
 if(NOT ROTKIT_SANITIZE)
-  find_package(Ceres REQUIRED)  # libceres-dev (scripts/install-deps.sh)
+  find_package(Ceres QUIET)  # libceres-dev (scripts/install-deps.sh)
+endif()
+if(NOT ROTKIT_SANITIZE AND NOT Ceres_FOUND)
+  message(STATUS "rotkit_jet_tests: Ceres not found; the autodiff (ceres::Jet) tests are skipped")
+  add_test(NAME jet COMMAND ${CMAKE_COMMAND} -E echo "SKIPPED: Ceres (libceres-dev) not found for this target")
+  set_tests_properties(jet PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED")
+elseif(NOT ROTKIT_SANITIZE)
   file(GLOB ROTKIT_JET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/jet/*.cpp)
   add_executable(rotkit_jet_tests ${ROTKIT_JET_SOURCES})
   target_link_libraries(rotkit_jet_tests PRIVATE rotkit::rotkit rotkit_dev_flags Ceres::ceres GTest::gmock GTest::gtest

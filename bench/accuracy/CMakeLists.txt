@@ -1,21 +1,14 @@
-# rotkit_accuracy: the accuracy report of issue 4 (docs/accuracy.md). It needs g++'s
-# __float128 and libquadmath for its reference; peers are used when found, so the build works
-# with any subset of them installed.
-include(CheckCXXSourceCompiles)
-set(CMAKE_REQUIRED_LIBRARIES quadmath)
-check_cxx_source_compiles([=[
-#include <quadmath.h>
-int main() { __extension__ __float128 x = 2; return sqrtq(x) > 1 ? 0 : 1; }
-]=] ROTKIT_HAVE_QUADMATH)
-unset(CMAKE_REQUIRED_LIBRARIES)
-if(NOT ROTKIT_HAVE_QUADMATH)
-  message(STATUS "rotkit_accuracy: no __float128/libquadmath with this compiler; the accuracy report is not built")
+# rotkit_accuracy: the accuracy report (docs/accuracy.md). Its oracle needs a binary128 type
+# (tests/binary128.hpp: long double on aarch64, __float128 with libquadmath on x86-64); peers
+# are used when found, so the build works with any subset of them installed.
+if(NOT ROTKIT_HAVE_BINARY128)  # cmake/binary128.cmake
+  message(STATUS "rotkit_accuracy: no binary128 type on this target (neither a binary128 long double nor __float128 with libquadmath); the accuracy report is not built")
   return()
 endif()
 
 add_executable(rotkit_accuracy main.cpp reference.cpp rotkit_lib.cpp rotkit_batch_lib.cpp peers_cpp.cpp)
 find_package(Threads REQUIRED)
-target_link_libraries(rotkit_accuracy PRIVATE rotkit::rotkit rotkit_dev_flags quadmath Threads::Threads)
+target_link_libraries(rotkit_accuracy PRIVATE rotkit::rotkit rotkit_dev_flags rotkit_binary128 Threads::Threads)
 # g++ 12 -O2 reports a false "may be used uninitialized" inside Eigen's JacobiSVD (used by
 # RotationMatrix::nearest) for the singular values it has just computed; silenced for this
 # one translation unit only.

@@ -1,21 +1,20 @@
-// rotkit accuracy report: the extended-precision reference (binary128 through libquadmath).
+// rotkit accuracy report: the extended-precision reference (binary128: tests/binary128.hpp).
 //
 // Everything here is written from the textbook formulas of docs/CONVENTIONS.md and shares no
-// code with rotkit: the reference must not reuse the code under test. __float128 carries a
+// code with rotkit: the reference must not reuse the code under test. binary128 carries a
 // 113-bit significand (eps = 1.9e-34), so its own rounding is ~10^18 times below the double
 // errors being measured; near the gimbal lock the outer angles lose 1/d of that, still far
 // below the targets for every d >= 1e-16 used here.
 #pragma once
 
-#include <quadmath.h>
+#include "binary128.hpp"
 
 #include <array>
 #include <cstdint>
 
 namespace rotkit_accuracy {
 
-// __float128 is a GNU extension; __extension__ keeps -Wpedantic quiet about it here only.
-__extension__ typedef __float128 quad;
+using quad = binary128;
 
 using Q3 = std::array<quad, 3>;
 using Q4 = std::array<quad, 4>;       // (w, x, y, z)

@@ -27,6 +27,6 @@ rotkit_link_peers(rotkit_speed ROTKIT_SPEED)
 # and that the scripts still read it, not the speed.
 set(ROTKIT_SPEED_PYTHON /usr/bin/python3 CACHE FILEPATH "Python for scipy_bench.py and make_table.py")
 add_test(NAME bench_speed_smoke
-         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:rotkit_speed> -DPYTHON=${ROTKIT_SPEED_PYTHON}
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:rotkit_speed> "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}" -DPYTHON=${ROTKIT_SPEED_PYTHON}
                  -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke.cmake)

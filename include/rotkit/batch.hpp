@@ -172,9 +172,9 @@ Report rotate(const std::vector<UnitQuaternion<double>>& q, const std::vector<Ei
 Report slerp(const std::vector<UnitQuaternion<double>>& q0, const std::vector<UnitQuaternion<double>>& q1, double t,
              std::vector<UnitQuaternion<double>>& out, const Options& = {});
 
-/// The instruction set the engine runs on in this process ("avx512", "avx2", "sse2" or
-/// "scalar"); the environment variable ROTKIT_SIMD=avx512|avx2|sse2|scalar caps it (for tests
-/// and benchmarks).
+/// The instruction set the engine runs on in this process ("avx512", "avx2", "sse2", "neon"
+/// or "scalar"); the environment variable ROTKIT_SIMD caps it (for tests and benchmarks):
+/// avx512|avx2|sse2|scalar on x86-64, neon|scalar on aarch64.
 const char* simd_level();
 
 }  // namespace rotkit::batch

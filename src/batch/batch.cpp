@@ -26,19 +26,25 @@ struct Tier {
   RangeFn fn;
 };
 
-/// The best tier this machine and build have, capped by ROTKIT_SIMD (avx512|avx2|sse2|scalar).
+/// The best tier this machine and build have, capped by ROTKIT_SIMD (x86-64:
+/// avx512|avx2|sse2|scalar; aarch64: neon|scalar). Each tier is taken only when the CPU has
+/// every extension its translation unit is compiled with (CMakeLists.txt).
 Tier choose_tier() {
   const char* cap = std::getenv("ROTKIT_SIMD");
   const std::string c = cap ? cap : "avx512";
-  const int rank = c == "scalar" ? 0 : c == "sse2" ? 1 : c == "avx2" ? 2 : 3;
+  const int rank = c == "scalar" ? 0 : c == "sse2" ? 1 : c == "avx2" || c == "neon" ? 2 : 3;
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_cpu_init();
-  if (rank >= 3 && __builtin_cpu_supports("avx512f"))
+  if (rank >= 3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+      __builtin_cpu_supports("fma"))
     if (RangeFn f = engine::range_fn_avx512()) return {"avx512", f};
   if (rank >= 2 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
     if (RangeFn f = engine::range_fn_avx2()) return {"avx2", f};
   if (rank >= 1)
     if (RangeFn f = engine::range_fn_sse2()) return {"sse2", f};
+#elif defined(__aarch64__)
+  if (rank >= 1)  // AdvSIMD is part of every aarch64 CPU
+    if (RangeFn f = engine::range_fn_neon()) return {"neon", f};
 #else
   (void)rank;
 #endif

@@ -71,5 +71,6 @@ RangeFn range_fn_scalar();
 RangeFn range_fn_sse2();
 RangeFn range_fn_avx2();
 RangeFn range_fn_avx512();
+RangeFn range_fn_neon();
 
 }  // namespace rotkit::batch::engine

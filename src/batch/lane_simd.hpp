@@ -55,6 +55,7 @@ struct sleef_fns<xsimd::fma3<xsimd::avx2>> {
   static constexpr bool fused = true;
 };
 #endif
+#if defined(__SSE2__)
 template <>
 struct sleef_fns<xsimd::sse2> {
   using reg = __m128d;
@@ -64,6 +65,22 @@ struct sleef_fns<xsimd::sse2> {
   static reg atan2(reg y, reg x) { return Sleef_atan2d2_u10sse2(y, x); }
   static constexpr bool fused = false;
 };
+#endif
+#if defined(__aarch64__)
+template <>
+struct sleef_fns<xsimd::neon64> {
+  using reg = float64x2_t;
+  static reg sin(reg x) { return Sleef_finz_sind2_u10advsimd(x); }
+  static reg cos(reg x) { return Sleef_finz_cosd2_u10advsimd(x); }
+  static Sleef_float64x2_t_2 sincos(reg x) { return Sleef_finz_sincosd2_u10advsimd(x); }
+  static reg atan2(reg y, reg x) { return Sleef_finz_atan2d2_u10advsimd(y, x); }
+  // vfmaq_f64(c, a, b) = c + a·b with one rounding (xsimd's fma on neon64 is the same
+  // instruction; written out so that both fused operations are visibly the hardware's).
+  static reg fma(reg a, reg b, reg c) { return vfmaq_f64(c, a, b); }
+  static reg fms(reg a, reg b, reg c) { return vfmaq_f64(vnegq_f64(c), a, b); }
+  static constexpr bool fused = true;
+};
+#endif
 
 template <typename A>
 struct lane_ops<xsimd::batch<double, A>> {

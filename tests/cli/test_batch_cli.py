@@ -25,7 +25,7 @@ import tempfile
 
 from closed_forms import Rx, Rz, euler_matrix, flat, max_diff
 
-from harness import ROTKIT, check, failures, finish, run
+from harness import ROTKIT_CMD, check, failures, finish, run
 
 TMP = tempfile.mkdtemp(prefix="rotkit-batch-test-")
 
@@ -400,7 +400,7 @@ check(rc == 3 and "empty" in err and out == "", f"an empty input with a header e
 def stderr_through_pty(args, stdin_text):
     """Runs rotkit with stderr on a pseudo-terminal; returns (exit code, stdout, what the terminal got)."""
     master, slave = pty.openpty()
-    p = subprocess.Popen([ROTKIT, *args], stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=slave)
+    p = subprocess.Popen([*ROTKIT_CMD, *args], stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=slave)
     os.close(slave)
     out, _ = p.communicate(stdin_text.encode(), timeout=60)
     got = b""

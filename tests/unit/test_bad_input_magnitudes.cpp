@@ -5,20 +5,8 @@
 // sequence, both frames, magnitudes from 1e3 to the largest double.
 //
 // The references are independent of rotkit: long double closed forms (reference.hpp) and,
-// for lengths of long rotation vectors, binary128 through libquadmath.
+// for lengths of long rotation vectors, binary128 (binary128.hpp).
 #include <gtest/gtest.h>
-#if __has_include(<quadmath.h>)
-#include <quadmath.h>
-#else
-// clang finds no quadmath.h (it is in g++'s private include directory) but compiles __float128
-// and links libquadmath, so the sanitizer build (clang) declares the functions used here.
-extern "C" {
-__extension__ __float128 sqrtq(__float128);
-__extension__ __float128 fabsq(__float128);
-__extension__ __float128 fmodq(__float128, __float128);
-__extension__ __float128 acosq(__float128);
-}
-#endif
 
 #include <cmath>
 #include <limits>
@@ -32,6 +20,7 @@ __extension__ __float128 acosq(__float128);
 #include <rotkit/quaternion.hpp>
 #include <rotkit/rotation_matrix.hpp>
 
+#include "binary128.hpp"
 #include "reference.hpp"
 
 namespace {
@@ -48,7 +37,7 @@ using V3 = Eigen::Vector3d;
 using M3 = Eigen::Matrix3d;
 constexpr double dmax = std::numeric_limits<double>::max();
 
-__extension__ typedef __float128 f128;
+using f128 = binary128;
 
 // ---------------------------------------------------------------------------------------
 // 1. Results that overflow are refused (CONVENTIONS §3: the rate maps never return Inf/NaN).

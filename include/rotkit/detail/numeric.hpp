@@ -71,21 +71,26 @@ struct wider<double> {
 template <typename T>
 using wide_t = typename wider<T>::type;
 
-// pi = pi_hi + pi_lo. The tail is exact to well below the head's last bit for every type
-// (long double gets its own tail: 64-bit significand on x86).
+// pi = pi_hi + pi_lo. The tail is exact to well below the head's last bit for every type.
+// Each format has its own tail, written out: one computed as literal − pi_hi in long double
+// would be 0 wherever long double is no wider than R (binary64 long double: MSVC, Apple arm64,
+// -mlong-double-64; binary128's own tail on aarch64 Linux).
 template <typename R>
 constexpr R pi_hi() {
   return static_cast<R>(3.14159265358979323846264338327950288L);
 }
 template <typename R>
 constexpr R pi_lo() {
-  if constexpr (std::is_same_v<R, long double> && std::numeric_limits<long double>::digits == 64) {
-    return -5.01655761266833202345e-20L;
-  } else if constexpr (std::is_same_v<R, long double>) {
-    return 0.0L;
+  constexpr int digits = std::numeric_limits<R>::digits;
+  static_assert(digits == 24 || digits == 53 || digits == 64 || digits == 113, "pi_lo: a format without its tail");
+  if constexpr (digits == 24) {
+    return static_cast<R>(-8.74227800037248566167204971158028306e-8L);
+  } else if constexpr (digits == 53) {
+    return static_cast<R>(1.22464679914735317722606593227500106e-16L);
+  } else if constexpr (digits == 64) {
+    return static_cast<R>(-5.01655761266833202355732708033075701e-20L);
   } else {
-    return static_cast<R>(3.14159265358979323846264338327950288L -
-                          static_cast<long double>(pi_hi<R>()));
+    return static_cast<R>(8.67181013012378102479704402604335197e-35L);
   }
 }
 

@@ -146,6 +146,16 @@ template <typename L>
 Compensated<L> atan2_compensated(const Compensated<L>& y, const Compensated<L>& x) {
   using O = lane_ops<L>;
   using R = lane_real_t<L>;
+  if constexpr (std::numeric_limits<R>::digits > 64) {
+    // binary128 (long double on aarch64 Linux; no SIMD lanes): the double-double anchors and π
+    // below would cap the result at ~2^-106 and the series would need twice the terms, while
+    // the library's atan2 of this format is within 1 ulp (2^-112 relative). The low part is 0;
+    // the conventions at y = ±0 are the method's (+π for x < 0, +0 for x = ±0).
+    const L a = O::atan2(y.hi + y.lo, x.hi + x.lo);
+    const auto on_axis = y.hi == L(0), left = x.hi < L(0);
+    return {O::select(on_axis, O::select(left, L(pi_hi<R>()), L(0)), a),
+            O::select(O::land(on_axis, left), L(pi_lo<R>()), L(0))};
+  }
   const auto neg_y = y.hi < L(0), neg_x = x.hi < L(0);
   const L sign_y = blend<L>(neg_y, L(-1), L(1)), sign_x = blend<L>(neg_x, L(-1), L(1));
   const L ay_hi = sign_y * y.hi, ay_lo = sign_y * y.lo, ax_hi = sign_x * x.hi, ax_lo = sign_x * x.lo;

@@ -1,6 +1,7 @@
 // rotkit kernels: degree <-> radian scaling, rounded (nearly) once without a wider type.
 #pragma once
 
+#include <limits>
 #include <type_traits>
 
 #include "../numeric.hpp"
@@ -10,32 +11,38 @@
 namespace rotkit::detail {
 
 // π/180 and 180/π as double-length constants k = hi + lo (|lo| <= ulp(hi)/2; from a
-// 300-bit evaluation). For long double the head is the long double constant and the tail 0
-// (a long double product rounded to long double is the old behaviour there); float computes
-// in double (work_t<float>).
+// 300-bit evaluation), one pair per format of R: binary64, x87's 64-bit long double and
+// binary128 long double (aarch64 Linux), so that 90° gives the correctly rounded π/2 in each.
+// float computes in double (work_t<float>).
 template <typename R>
 constexpr R rad_per_deg_hi() {
-  if constexpr (std::is_same_v<R, long double>) {
-    return 3.14159265358979323846264338327950288L / 180;
-  } else {
-    return static_cast<R>(0x1.1df46a2529d39p-6);
-  }
+  constexpr int digits = std::numeric_limits<R>::digits;
+  static_assert(digits == 53 || digits == 64 || digits == 113, "rad_per_deg: a format without its constant");
+  if constexpr (digits == 53) return static_cast<R>(0x1.1df46a2529d39p-6);
+  else if constexpr (digits == 64) return static_cast<R>(0x1.1df46a2529d3915cp-6L);
+  else return static_cast<R>(0x1.1df46a2529d3915c1d8becdd290cp-6L);
 }
 template <typename R>
 constexpr R rad_per_deg_lo() {
-  return std::is_same_v<R, long double> ? R(0) : static_cast<R>(0x1.5c1d8becdd291p-62);
+  constexpr int digits = std::numeric_limits<R>::digits;
+  if constexpr (digits == 53) return static_cast<R>(0x1.5c1d8becdd291p-62);
+  else if constexpr (digits == 64) return static_cast<R>(0x1.d8becdd290b89b2p-74L);
+  else return static_cast<R>(-0x1.d937fa428857f250ca38d7eab25ap-120L);
 }
 template <typename R>
 constexpr R deg_per_rad_hi() {
-  if constexpr (std::is_same_v<R, long double>) {
-    return 180 / 3.14159265358979323846264338327950288L;
-  } else {
-    return static_cast<R>(0x1.ca5dc1a63c1f8p+5);
-  }
+  constexpr int digits = std::numeric_limits<R>::digits;
+  static_assert(digits == 53 || digits == 64 || digits == 113, "deg_per_rad: a format without its constant");
+  if constexpr (digits == 53) return static_cast<R>(0x1.ca5dc1a63c1f8p+5);
+  else if constexpr (digits == 64) return static_cast<R>(0x1.ca5dc1a63c1f7b86p+5L);
+  else return static_cast<R>(0x1.ca5dc1a63c1f7b86152ea6fe81a5p+5L);
 }
 template <typename R>
 constexpr R deg_per_rad_lo() {
-  return std::is_same_v<R, long double> ? R(0) : static_cast<R>(-0x1.1e7ab456405f9p-49);
+  constexpr int digits = std::numeric_limits<R>::digits;
+  if constexpr (digits == 53) return static_cast<R>(-0x1.1e7ab456405f9p-49);
+  else if constexpr (digits == 64) return static_cast<R>(0x1.52ea6fe81a4afae6p-63L);
+  else return static_cast<R>(-0x1.41465beaed041a07e91992ec5eb2p-109L);
 }
 
 /// x·(k_hi + k_lo): x·k_hi exactly (TwoProd) plus x·k_lo, rounded once. The result is the
