@@ -72,6 +72,7 @@ if(NOT ROTKIT_SANITIZE)
            COMMAND ${CMAKE_COMMAND} -DROTKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer-work
                    -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   "-DTOOLCHAIN=${CMAKE_TOOLCHAIN_FILE}" "-DEMULATOR=${CMAKE_CROSSCOMPILING_EMULATOR}"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 endif()
 add_subdirectory(compile_fail)

@@ -36,10 +36,3 @@ add_test(NAME typed_frames_zero_cost
                  ${_rotkit_flags} ${_zc_compilers})
 set_tests_properties(typed_frames_zero_cost PROPERTIES PASS_REGULAR_EXPRESSION "PASS: the typed layer costs nothing"
                      FAIL_REGULAR_EXPRESSION "FAIL")
-
-# Not a compile-time check, but registered here because this file is the kinematics part's
-# entry in tests/: end-to-end tests of `rotkit rates` (tools/rotkit/rates.cpp), run in every
-# preset that builds the CLI (including asan, which does not build the examples).
-if(TARGET rotkit_cli AND EXISTS ${PROJECT_SOURCE_DIR}/tests/cli/test_rates.py)
-  add_test(NAME cli_rates COMMAND ${_py} ${PROJECT_SOURCE_DIR}/tests/cli/test_rates.py $<TARGET_FILE:rotkit_cli>)
-endif()

@@ -1,6 +1,11 @@
 # Installs rotkit into a fresh prefix, builds tests/consumer against it with find_package,
-# then again with add_subdirectory, and runs both programs.
+# then again with add_subdirectory, and runs both programs. A cross build passes its
+# TOOLCHAIN file (every configure gets it) and its EMULATOR (the programs run under it).
 file(REMOVE_RECURSE ${WORK_DIR})
+set(target -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER})
+if(TOOLCHAIN)
+  set(target -DCMAKE_TOOLCHAIN_FILE=${TOOLCHAIN})
+endif()
 set(prefix ${WORK_DIR}/prefix)
 function(run)
   execute_process(COMMAND ${ARGV} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -9,7 +14,7 @@ function(run)
   endif()
   set(last_output "${out}" PARENT_SCOPE)
 endfunction()
-run(${CMAKE_COMMAND} -S ${ROTKIT_SOURCE_DIR} -B ${WORK_DIR}/rotkit-build -DCMAKE_INSTALL_PREFIX=${prefix}
+run(${CMAKE_COMMAND} -S ${ROTKIT_SOURCE_DIR} -B ${WORK_DIR}/rotkit-build ${target} -DCMAKE_INSTALL_PREFIX=${prefix}
     -DROTKIT_BUILD_TOOLS=OFF -DROTKIT_BUILD_TESTS=OFF -DROTKIT_BUILD_EXAMPLES=OFF -DROTKIT_BUILD_BENCH=OFF
     -DROTKIT_BUILD_PYTHON=OFF)
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/rotkit-build --parallel 2)  # the batch engine is compiled
@@ -21,9 +26,9 @@ foreach(mode installed subdirectory)
     set(extra -DROTKIT_SOURCE_TREE=${ROTKIT_SOURCE_DIR})
   endif()
   run(${CMAKE_COMMAND} -S ${ROTKIT_SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/${mode}
-      -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} ${extra})
+      ${target} ${extra})
   run(${CMAKE_COMMAND} --build ${WORK_DIR}/${mode} --parallel 2)
-  run(${WORK_DIR}/${mode}/app)
+  run(${EMULATOR} ${WORK_DIR}/${mode}/app)
   if(NOT last_output STREQUAL "0.3 0.2 0.1\n0.3 0.2 0.1\n")
     message(FATAL_ERROR "consumer (${mode}) printed '${last_output}', expected '0.3 0.2 0.1' twice (scalar API, batch engine)")
   endif()

@@ -15,7 +15,8 @@
 // the Report must match exactly on every tier.
 //
 // The tier is chosen once per process (ROTKIT_SIMD caps it), so tests/CMakeLists.txt runs
-// these tests (the ones named Batch*) once per cap: batch_simd_scalar, _sse2, _avx2, _avx512.
+// these tests (the ones named Batch*) once per cap: batch_simd_scalar, _sse2, _avx2, _avx512
+// (x86-64), batch_simd_scalar, _neon (aarch64).
 // Each run prints its simd_level() and the largest deviation it measured per operation.
 //
 // Tests named KnownFailure* are reported mismatches between batch.hpp and what the engine (and
@@ -1482,10 +1483,19 @@ TEST(BatchHarness, TheToleranceRuleCanFail) {
   EXPECT_EQ(ulps(-0.0, 0.0), 0);
 }
 
-// The tier runs at most at the ROTKIT_SIMD cap (and is one of the four names); printed and recorded.
+// The tier runs at most at the ROTKIT_SIMD cap (and is one of this architecture's tier names);
+// printed and recorded.
 TEST(BatchSimd, LevelRespectsTheCap) {
-  const auto rank = [](const std::string& s) {
-    return s == "scalar" ? 0 : s == "sse2" ? 1 : s == "avx2" ? 2 : s == "avx512" ? 3 : -1;
+#if defined(__aarch64__)
+  const std::vector<std::string> levels = {"scalar", "neon"};
+#elif defined(__x86_64__)
+  const std::vector<std::string> levels = {"scalar", "sse2", "avx2", "avx512"};
+#else
+  const std::vector<std::string> levels = {"scalar"};
+#endif
+  const auto rank = [&](const std::string& s) {
+    const auto it = std::find(levels.begin(), levels.end(), s);
+    return it == levels.end() ? -1 : static_cast<int>(it - levels.begin());
   };
   const std::string level = batch::simd_level();
   const char* cap = std::getenv("ROTKIT_SIMD");
