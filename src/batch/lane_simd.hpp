@@ -21,6 +21,20 @@
 
 #include "rotkit/detail/kernels/lane.hpp"
 
+#if defined(__AVX512F__)
+namespace xsimd::kernel {
+/// −x for AVX-512 lanes of doubles as a sign flip (IEEE negation, as the other instruction
+/// sets do it): xsimd 8.1 computes it as 0 − x, which turns −(+0) into +0, so zeros would
+/// leave the AVX-512 tier with another sign than on every other tier. An explicit
+/// specialization of xsimd's kernel, declared before any use of the operator.
+template <>
+inline batch<double, avx512f> neg<avx512f, double>(batch<double, avx512f> const& self, requires_arch<avx512f>) noexcept {
+  return _mm512_castsi512_pd(
+      _mm512_xor_si512(_mm512_castpd_si512(self), _mm512_set1_epi64(static_cast<long long>(0x8000000000000000ull))));
+}
+}  // namespace xsimd::kernel
+#endif
+
 namespace rotkit::detail {
 
 /// SLEEF's functions for one instruction set (the translation unit's -m flags decide which exist).
