@@ -38,6 +38,14 @@ inline batch<double, avx512f> neg<avx512f, double>(batch<double, avx512f> const&
 namespace rotkit::detail {
 
 /// SLEEF's functions for one instruction set (the translation unit's -m flags decide which exist).
+///
+/// Always SLEEF's *deterministic* families (docs/accuracy.md, "The same bits on every machine"):
+/// `finz` (FMA used, the same bits on every instruction set that has FMA: AVX2, AVX-512, NEON)
+/// on the FMA tiers, `cinz` (no FMA, the same bits on every instruction set without it) on
+/// SSE2. SLEEF's plain names may pick another algorithm per instruction set or library version.
+/// `fused` says whether fma/fms are one fused instruction; it must be true on every FMA tier
+/// (two_prod relies on it for speed, lane_ops::fma is fused there) and false where it is not.
+/// A tier for another instruction set adds a specialization of this shape beside these.
 template <typename A>
 struct sleef_fns;
 
@@ -45,10 +53,10 @@ struct sleef_fns;
 template <>
 struct sleef_fns<xsimd::avx512f> {
   using reg = __m512d;
-  static reg sin(reg x) { return Sleef_sind8_u10avx512f(x); }
-  static reg cos(reg x) { return Sleef_cosd8_u10avx512f(x); }
-  static Sleef___m512d_2 sincos(reg x) { return Sleef_sincosd8_u10avx512f(x); }
-  static reg atan2(reg y, reg x) { return Sleef_atan2d8_u10avx512f(y, x); }
+  static reg sin(reg x) { return Sleef_finz_sind8_u10avx512f(x); }
+  static reg cos(reg x) { return Sleef_finz_cosd8_u10avx512f(x); }
+  static Sleef___m512d_2 sincos(reg x) { return Sleef_finz_sincosd8_u10avx512f(x); }
+  static reg atan2(reg y, reg x) { return Sleef_finz_atan2d8_u10avx512f(y, x); }
   // xsimd 8.1 has no fused fma/fms for avx512f (it falls back to x·y ± z, which would make
   // two_prod's error term 0): the intrinsics directly.
   static reg fma(reg a, reg b, reg c) { return _mm512_fmadd_pd(a, b, c); }
@@ -60,10 +68,10 @@ struct sleef_fns<xsimd::avx512f> {
 template <>
 struct sleef_fns<xsimd::fma3<xsimd::avx2>> {
   using reg = __m256d;
-  static reg sin(reg x) { return Sleef_sind4_u10avx2(x); }
-  static reg cos(reg x) { return Sleef_cosd4_u10avx2(x); }
-  static Sleef___m256d_2 sincos(reg x) { return Sleef_sincosd4_u10avx2(x); }
-  static reg atan2(reg y, reg x) { return Sleef_atan2d4_u10avx2(y, x); }
+  static reg sin(reg x) { return Sleef_finz_sind4_u10avx2(x); }
+  static reg cos(reg x) { return Sleef_finz_cosd4_u10avx2(x); }
+  static Sleef___m256d_2 sincos(reg x) { return Sleef_finz_sincosd4_u10avx2(x); }
+  static reg atan2(reg y, reg x) { return Sleef_finz_atan2d4_u10avx2(y, x); }
   static reg fma(reg a, reg b, reg c) { return _mm256_fmadd_pd(a, b, c); }
   static reg fms(reg a, reg b, reg c) { return _mm256_fmsub_pd(a, b, c); }
   static constexpr bool fused = true;
@@ -72,10 +80,10 @@ struct sleef_fns<xsimd::fma3<xsimd::avx2>> {
 template <>
 struct sleef_fns<xsimd::sse2> {
   using reg = __m128d;
-  static reg sin(reg x) { return Sleef_sind2_u10sse2(x); }
-  static reg cos(reg x) { return Sleef_cosd2_u10sse2(x); }
-  static Sleef___m128d_2 sincos(reg x) { return Sleef_sincosd2_u10sse2(x); }
-  static reg atan2(reg y, reg x) { return Sleef_atan2d2_u10sse2(y, x); }
+  static reg sin(reg x) { return Sleef_cinz_sind2_u10sse2(x); }
+  static reg cos(reg x) { return Sleef_cinz_cosd2_u10sse2(x); }
+  static Sleef___m128d_2 sincos(reg x) { return Sleef_cinz_sincosd2_u10sse2(x); }
+  static reg atan2(reg y, reg x) { return Sleef_cinz_atan2d2_u10sse2(y, x); }
   static constexpr bool fused = false;
 };
 
