@@ -194,14 +194,18 @@ Compensated<L> atan2_compensated(const Compensated<L>& y, const Compensated<L>& 
   // atan(u) − u = u³ P(u²), P the Taylor series −1/3 + s/5 − s²/7 + ... (more terms for a
   // wider R: the truncation must stay below R's precision).
   // Evaluated by Estrin's scheme (pairs, then pairs of pairs in s², ...): a short dependency
-  // chain for the scalar path, the same operation count for SIMD lanes.
+  // chain for the scalar path, the same operation count for SIMD lanes. Products and sums as
+  // written, not lane_ops::fma: fused on some lanes and not on others, it would round the tail
+  // differently per tier, and the tail decides the last bit (and at ±π the sign) of the
+  // angle, so every lane type (scalar, SSE2, AVX2, AVX-512, NEON) must get the same bits here.
   constexpr bool wide = std::numeric_limits<R>::digits > 53;
   const auto coef = [](int t) { return L(R(t % 2 ? 1 : -1) / R(2 * t + 3)); };
-  const auto pair = [&](int t, const L& x) { return O::fma(coef(t + 1), x, coef(t)); };
+  const auto mad = [](const L& a, const L& b, const L& c) { return a * b + c; };
+  const auto pair = [&](int t, const L& x) { return mad(coef(t + 1), x, coef(t)); };
   const L s = u_hi * u_hi, s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
-  const L p0 = O::fma(pair(2, s), s2, pair(0, s)), p4 = O::fma(pair(6, s), s2, pair(4, s));
-  const L p8 = wide ? O::fma(pair(10, s), s2, pair(8, s)) : pair(8, s);
-  const L tail = u_hi * s * O::fma(p8, s8, O::fma(p4, s4, p0));
+  const L p0 = mad(pair(2, s), s2, pair(0, s)), p4 = mad(pair(6, s), s2, pair(4, s));
+  const L p8 = wide ? mad(pair(10, s), s2, pair(8, s)) : pair(8, s);
+  const L tail = u_hi * s * mad(p8, s8, mad(p4, s4, p0));
 
   // θ' = atan c + atan u, then the octant: θ = sign(y) (K ± θ').
   L t_hi, t_lo;
