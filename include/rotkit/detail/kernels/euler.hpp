@@ -322,22 +322,41 @@ EulerResult<L> euler_from_matrix(const Mat3<L>& M, const IntrinsicAxes& ax, bool
   const L e(ax.eps);
   const auto r = [&M](int row, int col) { return M(row, col); };
 
-  Compensated<L> lock_measure, beta_c, alpha_c;
+  Compensated<L> lock_measure, beta_c, alpha_c, rho;
+  L alpha_y, alpha_x;  // α = atan2(alpha_y, alpha_x), ρ = √(alpha_y² + alpha_x²)
   if (ax.proper) {
     lock_measure = hypot_c<L>(r(i, j), r(i, k));  // sin β
     beta_c = atan2_compensated<L>(lock_measure, Compensated<L>{r(i, i), L(0)});
-    alpha_c = atan2_compensated<L>(r(j, i), -e * r(k, i));
+    alpha_y = r(j, i), alpha_x = -e * r(k, i);
+    rho = hypot_c<L>(r(j, i), r(k, i));
   } else {
     lock_measure = hypot_c<L>(r(j, k), r(k, k));  // cos β
     beta_c = atan2_compensated<L>(Compensated<L>{e * r(i, k), L(0)}, lock_measure);
-    alpha_c = atan2_compensated<L>(-e * r(j, k), r(k, k));
+    alpha_y = -e * r(j, k), alpha_x = r(k, k);
+    rho = lock_measure;  // the same squares
   }
+  alpha_c = atan2_compensated<L>(alpha_y, alpha_x);
   const L beta = rounded(beta_c) + L(0);
   const auto lock = lock_measure.hi <= L(lock_tol);
-  // At the lock α = 0 and γ comes from the residual with it (sincos(0) = (0, 1) exactly).
-  const L alpha = O::select(lock, L(0), canonical_pi(rounded(alpha_c)));
-  L sa, ca;
-  O::sincos(alpha, sa, ca);
+  // At the lock α = 0 and γ comes from the residual with it (sin 0 = 0, cos 0 = 1).
+  const L alpha_r = rounded(alpha_c);
+  const L alpha = O::select(lock, L(0), canonical_pi(alpha_r));
+  // sin α and cos α of the rounded α without a library sine: (alpha_y, alpha_x)/ρ is the
+  // direction of the exact atan2, and the rounded α differs from it by δ = α − (hi + lo)
+  // (minus 2π where canonical_pi turned −π into +π), |δ| <= ~ulp(π)/2, so
+  // sin α = s0 + c0 δ and cos α = c0 − s0 δ to ~2^-100 (the δ² terms), with s0, c0 the
+  // quotients by ρ = ρ.hi + ρ.lo corrected to first order. + − × ÷ √ only: the same bits on
+  // every lane type, so γ's atan2 arguments — and the sign of its y near ±π, the wrap of γ —
+  // are the same on every tier (a library sincos differs by an ulp between glibc and SLEEF).
+  using R = lane_real_t<L>;
+  const auto wrapped = alpha_r <= L(-pi_hi<R>());  // canonical_pi made it +pi_hi
+  const L base = O::select(wrapped, L(-pi_hi<R>()), alpha);
+  const L delta = ((base - alpha_c.hi) - alpha_c.lo) - O::select(wrapped, L(2 * pi_lo<R>()), L(0));
+  const auto degenerate = O::lor(lock, rho.hi == L(0));
+  const L inv_rho = L(1) / O::select(degenerate, L(1), rho.hi);
+  const L s0 = alpha_y * inv_rho, c0 = alpha_x * inv_rho, rel = rho.lo * inv_rho;
+  const L sa = O::select(degenerate, L(0), s0 + (c0 * delta - s0 * rel));
+  const L ca = O::select(degenerate, L(1), c0 - (s0 * delta + c0 * rel));
   // γ from row j of R_i(α)ᵀ R (docs/derivations.md).
   const Compensated<L> gamma_c =
       ax.proper ? atan2_compensated<L>(-e * ca * r(j, k) - sa * r(k, k), ca * r(j, j) + e * sa * r(k, j))
