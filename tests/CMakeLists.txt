@@ -82,3 +82,6 @@ if(NOT ROTKIT_SANITIZE)
   target_include_directories(rotkit_jet_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME jet COMMAND rotkit_jet_tests --gtest_brief=1)
 endif()
+
+# The same bits on every SIMD tier (tests/tiers/: the digest of every batch operation per tier).
+add_subdirectory(tiers)
