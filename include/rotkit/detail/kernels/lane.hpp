@@ -12,16 +12,25 @@
 //   land, lor, lnot       mask logic
 //   sqrt, abs, sin, cos, sincos, atan2, fmin, fmax
 //   two_prod(a, b, p, e)  p + e = a·b exactly (FMA where the lane has it, else Dekker's split):
-//                         the only way a kernel may rely on an exact product
-//   fma(a, b, c)          a·b + c, fused where the hardware has it: a speed hint, never relied
-//                         on for exactness (SSE2 lanes and jets do not fuse)
+//                         the only way a kernel may rely on an exact product. Both ways give
+//                         the same bits wherever the error is representable (the batch engine
+//                         sends inputs with values below 2^-480 down its element path for that)
+//   fma(a, b, c)          a·b + c: one fused rounding on the FMA tiers of the batch engine (AVX2,
+//                         AVX-512, NEON) and on scalar builds with FMA, two roundings on SSE2
+//                         lanes, portable scalar builds and jets. So it rounds differently per
+//                         tier: a kernel whose bits must not depend on the tier (all of them,
+//                         today; docs/accuracy.md, "The same bits on every machine") writes
+//                         a * b + c instead. Kept for kernels that may trade that for speed.
 //
 // The error analyses in the kernels are of the expressions as written. rotkit's own targets are
 // built with -ffp-contract=off (g++ and clang otherwise fuse a·b + c into an FMA wherever the
-// instruction set has one), so every tier rounds as the scalar API of a portable build does.
+// instruction set has one), so every tier rounds as the scalar API of a portable build does,
+// except in sin/cos/atan2 (the C library on the scalar tier, SLEEF's deterministic families on
+// the SIMD tiers: src/batch/lane_simd.hpp).
 //
 // The batch specialization lives in src/batch/lane_simd.hpp (xsimd for the arithmetic, SLEEF's
-// 1-ulp functions for sin/cos/atan2); the library's header-only core needs only this file.
+// deterministic 1-ulp functions for sin/cos/atan2); the library's header-only core needs only
+// this file.
 #pragma once
 
 #include <cmath>
