@@ -16,6 +16,11 @@ target_include_directories(rotkit INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(rotkit INTERFACE cxx_std_17)
 target_link_libraries(rotkit INTERFACE Eigen3::Eigen)
+# The kernels' error analyses, and the same bits as the batch engine, hold for the expressions
+# as written: no contraction of a·b + c into an FMA in the users' translation units either
+# (g++ contracts by default wherever the target has FMA, i.e. always on aarch64 and with
+# -march=native on x86-64; clang within expressions). Exact products are explicit (two_prod).
+target_compile_options(rotkit INTERFACE $<$<COMPILE_LANG_AND_ID:CXX,GNU,Clang,AppleClang>:-ffp-contract=off>)
 
 install(TARGETS rotkit EXPORT rotkitTargets)
 install(DIRECTORY include/rotkit DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

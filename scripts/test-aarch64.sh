@@ -10,3 +10,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-cross-deps.sh
 cmake --workflow --preset aarch64
+if [ -d build/release/tests/tiers/tier-digests ]; then
+  bash scripts/compare-tier-digests.sh build/release/tests/tiers/tier-digests build/aarch64/tests/tiers/tier-digests
+fi

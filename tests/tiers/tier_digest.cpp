@@ -27,6 +27,7 @@
 // inputs, reflections and non-rotations (statuses). Each operation runs twice: on n elements,
 // n a multiple of 8 (the widest lane), and on an odd count starting at element 1 (tails, and
 // other neighbours in each lane group).
+#include <algorithm>
 #include <array>
 #include <cinttypes>
 #include <cmath>
@@ -57,6 +58,10 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 
 // ---- a deterministic generator: splitmix64, + − × ÷ √ only ---------------------------------
 
+/// splitmix64. Every draw is its own statement (or an element of a braced list, which C++
+/// sequences): the order in which a function's arguments are evaluated is unspecified, and g++
+/// evaluates them right to left on x86-64 and left to right on aarch64, which would give the
+/// two machines different inputs.
 struct Rng {
   std::uint64_t s;
   std::uint64_t next() {
@@ -176,10 +181,16 @@ std::vector<double> euler_inputs(const EulerSequence& seq, Rng& g) {
   const bool proper = seq.axis(0) == seq.axis(2);
   std::vector<double> a;
   const auto add = [&](double x, double y, double z) { a.insert(a.end(), {x, y, z}); };
-  for (int i = 0; i < 1200; ++i) add(pi_hi * g.sym(), proper ? pi_hi * g.u01() : pi_hi / 2 * g.sym(), pi_hi * g.sym());
+  for (int i = 0; i < 1200; ++i) {
+    const double x = pi_hi * g.sym(), y = proper ? pi_hi * g.u01() : pi_hi / 2 * g.sym(), z = pi_hi * g.sym();
+    add(x, y, z);
+  }
   const std::vector<double> mids = lock_middles(proper), outs = wrap_outers();
   for (double b : mids)
-    for (int r = 0; r < 8; ++r) add(pi_hi * g.sym(), b, pi_hi * g.sym());
+    for (int r = 0; r < 8; ++r) {
+      const double x = pi_hi * g.sym(), z = pi_hi * g.sym();
+      add(x, b, z);
+    }
   for (double b : mids)
     for (double o : outs) add(o, b, outs[static_cast<std::size_t>(g.below(static_cast<int>(outs.size())))]);
   for (double o : outs)
@@ -195,7 +206,10 @@ std::vector<double> euler_inputs_deg(const EulerSequence& seq, Rng& g) {
   const bool proper = seq.axis(0) == seq.axis(2);
   std::vector<double> d;
   const auto add = [&](double x, double y, double z) { d.insert(d.end(), {x, y, z}); };
-  for (int i = 0; i < 1000; ++i) add(180 * g.sym(), proper ? 180 * g.u01() : 90 * g.sym(), 180 * g.sym());
+  for (int i = 0; i < 1000; ++i) {
+    const double x = 180 * g.sym(), y = proper ? 180 * g.u01() : 90 * g.sym(), z = 180 * g.sym();
+    add(x, y, z);
+  }
   std::vector<double> mids;
   for (int k = 1; k <= 14; ++k) {
     const double e = pow10(-k);
@@ -212,7 +226,10 @@ std::vector<double> euler_inputs_deg(const EulerSequence& seq, Rng& g) {
   }
   const std::vector<double> outs{180.0, -180.0, 540.0, -540.0, 180 - 1e-13, -180 + 1e-13, 0.0, -0.0, 90.0, 360.0};
   for (double b : mids)
-    for (int r = 0; r < 6; ++r) add(180 * g.sym(), b, 180 * g.sym());
+    for (int r = 0; r < 6; ++r) {
+      const double x = 180 * g.sym(), z = 180 * g.sym();
+      add(x, b, z);
+    }
   for (double b : mids)
     for (double o : outs) add(o, b, outs[static_cast<std::size_t>(g.below(static_cast<int>(outs.size())))]);
   for (double o : outs)
@@ -266,7 +283,10 @@ std::vector<double> quat_inputs(Rng& g, const EulerSequence* seq, bool invalid =
     const bool proper = seq->axis(0) == seq->axis(2);
     const std::vector<double> outs = wrap_outers();
     for (double b : lock_middles(proper)) {
-      for (int r = 0; r < 6; ++r) add(euler_quat(*seq, pi_hi * g.sym(), b, pi_hi * g.sym()));
+      for (int r = 0; r < 6; ++r) {
+        const double x = pi_hi * g.sym(), z = pi_hi * g.sym();
+        add(euler_quat(*seq, x, b, z));
+      }
       for (double o : outs) add(euler_quat(*seq, o, b, outs[static_cast<std::size_t>(g.below(10))]));
     }
     for (double o : outs)
@@ -283,7 +303,8 @@ std::vector<double> quat_inputs(Rng& g, const EulerSequence* seq, bool invalid =
 std::vector<double> nonunit_quat_inputs(Rng& g) {
   std::vector<double> q = quat_inputs(g, nullptr, false);
   for (std::size_t i = 0; i < q.size() / 4; ++i) {
-    const double s = pow10(g.below(301) - 150) * (1 + g.u01());
+    const int e = g.below(301) - 150;
+    const double s = pow10(e) * (1 + g.u01());
     for (int k = 0; k < 4; ++k) q[4 * i + static_cast<std::size_t>(k)] *= s;
   }
   for (double x : {0.0, nan, inf, 1e-300, 1e300})
@@ -317,7 +338,11 @@ std::vector<double> rotvec_inputs(Rng& g) {
   const auto add = [&](const std::array<double, 3>& n, double len) {
     r.insert(r.end(), {len * n[0], len * n[1], len * n[2]});
   };
-  for (int i = 0; i < 1500; ++i) add(random_dir(g), pi_hi * std::cbrt(g.u01()));
+  for (int i = 0; i < 1500; ++i) {  // uniform in the ball: |r| ~ π·max of three uniforms (= π·cbrt(u), no libm)
+    const std::array<double, 3> n = random_dir(g);
+    const double u1 = g.u01(), u2 = g.u01(), u3 = g.u01();
+    add(n, pi_hi * std::max(u1, std::max(u2, u3)));
+  }
   for (int k = 1; k <= 15; ++k)
     for (int s = 0; s < 4; ++s) add(random_dir(g), s < 2 ? pi_hi - pow10(-k) : pi_hi + pow10(-k));
   for (int s = 0; s < 8; ++s) add(random_dir(g), pi_hi);

@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -34,8 +35,12 @@ using Vec4 = Eigen::Matrix<ld, 4, 1>;  // (w, x, y, z)
 
 /// Machine epsilon of double, 2^-52: every bound in the tests is a small multiple of it.
 constexpr double eps = 0x1p-52;
-/// π to long double precision.
+/// π to long double precision, and what that rounding left out (π = pi + pi_tail to far below
+/// pi's last bit), per long double format: x87's 64-bit significand, binary128, binary64.
 constexpr ld pi = 3.14159265358979323846264338327950288L;
+constexpr ld pi_tail = std::numeric_limits<ld>::digits == 64    ? -5.01655761266833202355732708033075701e-20L
+                       : std::numeric_limits<ld>::digits == 113 ? 8.67181013012378102479704402604335197e-35L
+                                                                : 1.22464679914735317722606593227500106e-16L;
 /// π rounded to double (what `M_PI` is), and the double nearest π/2.
 constexpr double pi_d = 3.14159265358979323846;
 constexpr double half_pi_d = pi_d / 2;
@@ -143,9 +148,11 @@ inline Vec4 euler_quat(const std::string& s, const Eigen::Vector3d& angles) {
 
 /// The singular value of the middle angle nearest β: ±π/2 (Tait–Bryan), 0 or π (proper).
 inline ld lock_distance(const std::string& s, double beta) {
+  // The distances are down to 1e-15 and must be right to eps of themselves: π's tail counts
+  // (pi − |b| is exact there, Sterbenz).
   const ld b = std::remainder(static_cast<ld>(beta), 2 * pi);
-  if (parse(s).proper()) return std::fmin(std::fabs(b), pi - std::fabs(b));
-  return std::fabs(pi / 2 - std::fabs(b));
+  if (parse(s).proper()) return std::fmin(std::fabs(b), (pi - std::fabs(b)) + pi_tail);
+  return std::fabs((pi / 2 - std::fabs(b)) + pi_tail / 2);
 }
 
 // ---------------------------------------------------------------------------------------

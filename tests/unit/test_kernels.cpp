@@ -2,7 +2,10 @@
 // mechanism (detail::compute / compute_plain) that the public types call them through.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "rotkit/rotkit.hpp"
@@ -87,6 +90,51 @@ TEST(Kernels, CompensatedAtan2IsWithinHalfAnUlp) {
             EXPECT_LE(std::fabs(static_cast<long double>(got) - exact), half_ulp + 0x1p-60L) << y << " " << x;
           }
     }
+}
+
+// The portable TwoProd (Dekker's split, where the target has no FMA: x86-64's baseline) is bit
+// for bit the FMA a·b − p (aarch64 and the FMA tiers) in every range, signed zeros included:
+// the same element-path bits on every machine (docs/accuracy.md, "The same bits on every
+// machine"). Factors of random sign and significand over the whole exponent range, weighted to
+// the products whose error is subnormal or whose product underflows.
+TEST(Kernels, DekkerErrorIsTheFmaBitForBit) {
+  using O = d::lane_ops<double>;
+  ref::Rng rng(20261222);
+  const auto factor = [&](int lo, int hi) {
+    const double m = 1 + rng.uniform(0, 1);  // [1, 2)
+    const int e = lo + static_cast<int>(rng.uniform(0, 1) * (hi - lo + 1));
+    return (rng.uniform(0, 1) < 0.5 ? -1 : 1) * std::ldexp(m, std::min(e, 1023));
+  };
+  const auto bits = [](double x) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  int checked = 0, subnormal_errors = 0, zero_products = 0;
+  for (int i = 0; i < 400000; ++i) {
+    double a, b;
+    switch (i % 4) {
+      case 0: a = factor(-1074, 1023), b = factor(-1074, 1023); break;  // anything
+      case 1: a = factor(-600, -400), b = factor(-600, -400); break;    // products near 2^-1000
+      case 2: a = factor(-1074, -1000), b = factor(-60, 60); break;     // a subnormal factor
+      default: a = factor(-1100, -900), b = factor(-200, 0); break;     // products far below
+    }
+    if (i % 97 == 0) b = std::nextafter(0.0, rng.uniform(0, 1) < 0.5 ? -1.0 : 1.0);
+    const double p = a * b;
+    if (!std::isfinite(p)) continue;
+    const double fma = std::fma(a, b, -p), dekker = O::dekker_error(a, b, p);
+    ++checked;
+    subnormal_errors += fma != 0 && std::fabs(fma) < std::numeric_limits<double>::min();
+    zero_products += p == 0;
+    ASSERT_EQ(bits(dekker), bits(fma)) << std::hexfloat << "a = " << a << ", b = " << b << ", p = " << p
+                                       << ": Dekker " << dekker << ", FMA " << fma;
+  }
+  EXPECT_GT(checked, 300000);
+  EXPECT_GT(subnormal_errors, 1000);  // the ranges above were really exercised
+  EXPECT_GT(zero_products, 1000);
+  for (const double z : {0.0, -0.0})
+    for (const double x : {1.0, -1.0, 0x1p-1074, -0x1p-1074, 0.0, -0.0})
+      EXPECT_EQ(bits(O::dekker_error(z, x, z * x)), bits(std::fma(z, x, -(z * x)))) << z << " " << x;
 }
 
 TEST(Kernels, AxisRotationsAgreeBetweenMatrixAndQuaternion) {

@@ -95,20 +95,45 @@ struct lane_ops {
     }
   }
   /// Dekker's product error (Veltkamp split into halves), inline where std::fma without the
-  /// instruction is a library call. A factor beyond 2^995 would overflow the split (NaN for
-  /// 1e308): it is split scaled by 2^-53 and the error scaled back, exact since a·b is then
-  /// at least 2^-132 in magnitude, so the scaled error is normal.
+  /// instruction is a library call: bit for bit what the FMA a·b − p gives, in every range, so
+  /// that a build without FMA (x86-64's portable baseline) computes what one with it (aarch64,
+  /// the FMA tiers) computes.
+  /// - A factor beyond 2^995 would overflow the split (NaN for 1e308): it is split scaled by
+  ///   2^-53 and the error scaled back, exact since a·b is then at least 2^-132 in magnitude,
+  ///   so the scaled error is normal.
+  /// - Below |p| = 2^(emin + digits + 1) (2^-967 for double) the error, or the split's partial
+  ///   products, fall below the normal range and would lose bits: the smaller factor is scaled
+  ///   up by 2^K (K = (emax − 1)/2; it cannot overflow, being below 2^-483), the scaled product's
+  ///   error taken exactly, and scaled back, which rounds once, as the FMA rounds a·b − p. With
+  ///   ps = fl(a_s·b), ps − p·2^K is exact (p·2^K lies within a factor 2 of ps, or p = 0), so
+  ///   (ps − p·2^K) + es is a·b − p scaled, rounded once more only where the result is below
+  ///   half the smallest subnormal and so scales back to the same signed zero. A product below
+  ///   even the scaled range (|ps| < 2^-967) has p = 0 and the FMA's error is a·b rounded to 0,
+  ///   with its sign.
   static L dekker_error(const L& a, const L& b, const L& p) {
-    constexpr L split = L((1ull << ((std::numeric_limits<L>::digits + 1) / 2)) + 1);
-    const L big(0x1p995), down(0x1p-53), up(0x1p53);
+    using lim = std::numeric_limits<L>;
+    constexpr L split = L((1ull << ((lim::digits + 1) / 2)) + 1);
+    constexpr int K = (lim::max_exponent - 1) / 2;
+    const L tiny = std::ldexp(L(1), lim::min_exponent + lim::digits + 1);
+    if (abs(p) < tiny) {
+      if (a == 0 || b == 0 || !std::isfinite(a) || !std::isfinite(b)) return a * b - p;  // exact (0) or NaN, as an FMA
+      const L up = std::ldexp(L(1), K), down = std::ldexp(L(1), -K);
+      const bool a_smaller = abs(a) <= abs(b);
+      const L as = a_smaller ? a * up : a, bs = a_smaller ? b : b * up;
+      const L ps = as * bs;
+      if (abs(ps) < tiny) return L(0) * a * b;
+      return ((ps - p * up) + split_error(as, bs, ps, split)) * down;
+    }
+    const L big(0x1p995), big_down(0x1p-53), big_up(0x1p53);
     const bool big_a = abs(a) > big, big_b = abs(b) > big;
-    const L as = big_a ? a * down : a, bs = big_b ? b * down : b;
-    const L ps = as * bs;
-    const L ca = split * as, cb = split * bs;
-    const L ah = ca - (ca - as), al = as - ah, bh = cb - (cb - bs), bl = bs - bh;
-    const L es = ((ah * bh - ps) + ah * bl + al * bh) + al * bl;
-    (void)p;
-    return es * (big_a ? up : L(1)) * (big_b ? up : L(1));
+    const L as = big_a ? a * big_down : a, bs = big_b ? b * big_down : b;
+    return split_error(as, bs, as * bs, split) * (big_a ? big_up : L(1)) * (big_b ? big_up : L(1));
+  }
+  /// a·b − ps exactly, for ps = fl(a·b) and no partial product outside the normal range.
+  static L split_error(const L& a, const L& b, const L& ps, const L& split) {
+    const L ca = split * a, cb = split * b;
+    const L ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
+    return ((ah * bh - ps) + ah * bl + al * bh) + al * bl;
   }
   static L fma(const L& a, const L& b, const L& c) {
     if constexpr (std::is_floating_point_v<L>) {
