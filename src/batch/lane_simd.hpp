@@ -110,6 +110,8 @@ struct lane_ops<xsimd::batch<double, A>> {
   using mask = xsimd::batch_bool<double, A>;
   using fns = sleef_fns<A>;
   static constexpr int width = static_cast<int>(L::size);
+  // One fused instruction, or Dekker's split without the scalar one's handling of tiny products.
+  static constexpr bool two_prod_is_fma = fns::fused;
 
   static L select(const mask& m, const L& a, const L& b) { return xsimd::select(m, a, b); }
   static bool any(const mask& m) { return xsimd::any(m); }

@@ -49,12 +49,14 @@ ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask is_finite(const L& x) {
   return (x - x) == L(0);
 }
 
-/// Zero, or at least 2^-480 in magnitude. The lanes' two_prod is one FMA on some tiers and
-/// Dekker's split on others; both are exact, and so the same bits, while the product's error
-/// is representable — which needs factors whose last bits lie above 2^-537 (a product of two
-/// such has its error on the 2^-1074 grid). Quaternions and matrices with a smaller non-zero
-/// value (1e-300, subnormals) take the element path, the same portable code on every tier,
-/// so their answers do not depend on whether the tier fuses.
+/// Zero, or at least 2^-480 in magnitude. The lanes' two_prod is one FMA on the FMA tiers, and
+/// the scalar one (lane_ops<double>) returns the FMA's bits in every range; Dekker's split on
+/// SSE2 lanes has them only while the product's error is representable — which needs factors
+/// whose last bits lie above 2^-537 (a product of two such has its error on the 2^-1074
+/// grid). So on lanes whose two_prod is not the FMA's (two_prod_is_fma false), quaternions and
+/// matrices with a smaller non-zero value (1e-300, subnormals) take the element path, whose
+/// answers are the FMA tiers'. Everywhere else the test is skipped: it costs the memory-bound
+/// operations up to a fifth of their time.
 template <typename L>
 ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask not_tiny(const L& x) {
   return lane_ops<L>::lor(x == L(0), lane_ops<L>::abs(x) >= L(0x1p-480));
@@ -64,7 +66,7 @@ ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask not_tiny(const L& x) {
 // Conservative on purpose: everything else takes the element path, which decides exactly.
 
 /// A quaternion in the job's order, returned as (w, x, y, z): finite, no tiny component
-/// (not_tiny, after normalizing) and, unless normalizing,
+/// (not_tiny, after normalizing, on lanes that need it) and, unless normalizing,
 /// of squared norm within unit_norm_tolerance of 1 (|‖q‖ − 1| <= half the tolerance);
 /// normalizing, of squared norm well inside the normal range (then normalized by the kernel of
 /// UnitQuaternion::normalized).
@@ -84,16 +86,22 @@ ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask read_quat_lanes(const Job& j, co
   } else {
     ok = O::land(ok, O::abs(n2 - L(1)) <= L(unit_norm_tolerance<double>()));
   }
-  return O::land(ok, O::land(O::land(not_tiny(q[0]), not_tiny(q[1])), O::land(not_tiny(q[2]), not_tiny(q[3]))));
+  if constexpr (!O::two_prod_is_fma) {
+    ok = O::land(ok, O::land(O::land(not_tiny(q[0]), not_tiny(q[1])), O::land(not_tiny(q[2]), not_tiny(q[3]))));
+  }
+  return ok;
 }
 
-/// A row-major matrix: finite, no tiny entry (not_tiny), max|MᵀM − I| <= half
+/// A row-major matrix: finite, no tiny entry (not_tiny, on lanes that need it), max|MᵀM − I| <= half
 /// orthonormality_tolerance, det > 0.
 template <typename L>
 ROTKIT_KERNEL_INLINE typename lane_ops<L>::mask read_matrix_lanes(const L (&m)[9], Mat3<L>& M) {
   using O = lane_ops<L>;
-  auto ok = O::land(is_finite(m[0]), not_tiny(m[0]));
-  for (int k = 1; k < 9; ++k) ok = O::land(ok, O::land(is_finite(m[k]), not_tiny(m[k])));
+  auto ok = is_finite(m[0]);
+  for (int k = 1; k < 9; ++k) ok = O::land(ok, is_finite(m[k]));
+  if constexpr (!O::two_prod_is_fma) {
+    for (int k = 0; k < 9; ++k) ok = O::land(ok, not_tiny(m[k]));
+  }
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) M(r, c) = m[3 * r + c];
   L defect(0);

@@ -13,8 +13,10 @@
 //   sqrt, abs, sin, cos, sincos, atan2, fmin, fmax
 //   two_prod(a, b, p, e)  p + e = a·b exactly (FMA where the lane has it, else Dekker's split):
 //                         the only way a kernel may rely on an exact product. Both ways give
-//                         the same bits wherever the error is representable (the batch engine
-//                         sends inputs with values below 2^-480 down its element path for that)
+//                         the same bits wherever the error is representable; the scalar split
+//                         (dekker_error) also where it is not, so two_prod_is_fma is true for
+//                         it; SSE2's lane split is not (the batch engine sends inputs with
+//                         values below 2^-480 down its element path there)
 //   fma(a, b, c)          a·b + c: one fused rounding on the FMA tiers of the batch engine (AVX2,
 //                         AVX-512, NEON) and on scalar builds with FMA, two roundings on SSE2
 //                         lanes, portable scalar builds and jets. So it rounds differently per
@@ -47,6 +49,7 @@ template <typename L, typename Enable = void>
 struct lane_ops {
   using mask = bool;
   static constexpr int width = 1;
+  static constexpr bool two_prod_is_fma = true;  // std::fma, or dekker_error: the FMA's bits
 
   static L select(mask m, const L& a, const L& b) { return m ? a : b; }
   static bool any(mask m) { return m; }
