@@ -2,20 +2,21 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 
+if(NOT ROTKIT_HAVE_BINARY128)  # cmake/binary128.cmake
+  message(FATAL_ERROR "the unit tests need a binary128 type: a binary128 long double or g++'s __float128 with libquadmath")
+endif()
 file(GLOB ROTKIT_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(rotkit_tests ${ROTKIT_UNIT_SOURCES})
 target_link_libraries(rotkit_tests PRIVATE rotkit::rotkit rotkit_dev_flags
                       GTest::gtest GTest::gtest_main rapidcheck rapidcheck_gtest
                       rotkit_binary128)  # binary128 references (test_bad_input_magnitudes.cpp)
-if(NOT ROTKIT_HAVE_BINARY128)
-  message(FATAL_ERROR "the unit tests need a binary128 type: a binary128 long double or g++'s __float128 with libquadmath")
-endif()
 target_include_directories(rotkit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME unit COMMAND rotkit_tests --gtest_brief=1 --gtest_filter=-Batch*)
 set_tests_properties(unit PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261212 max_success=200")
 # The batch engine chooses its instruction set once per process, capped by ROTKIT_SIMD, so its
 # tests (unit/test_batch.cpp, named Batch*) run once per cap; a cap the machine lacks runs the
-# best tier below it (each run prints its simd_level()).
+# best tier below it (each run prints its simd_level()). The caps of this architecture's tiers
+# (tests/tiers/ uses the same list):
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64|ARM64")
   set(ROTKIT_SIMD_LEVELS scalar neon)
 elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")

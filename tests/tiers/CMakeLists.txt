@@ -4,14 +4,7 @@
 add_executable(rotkit_tier_digest tier_digest.cpp)
 target_link_libraries(rotkit_tier_digest PRIVATE rotkit::rotkit rotkit_dev_flags)
 
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
-  set(ROTKIT_DEFAULT_TIER_CAPS "scalar;sse2;avx2;avx512")
-elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "aarch64|arm64|ARM64")
-  set(ROTKIT_DEFAULT_TIER_CAPS "scalar;neon")
-else()
-  set(ROTKIT_DEFAULT_TIER_CAPS "scalar")
-endif()
-set(ROTKIT_TIER_CAPS "${ROTKIT_DEFAULT_TIER_CAPS}" CACHE STRING
+set(ROTKIT_TIER_CAPS "${ROTKIT_SIMD_LEVELS}" CACHE STRING
     "ROTKIT_SIMD caps the batch_tiers test runs rotkit_tier_digest under (a cap the machine lacks runs the best tier below it)")
 set(ROTKIT_FMA_TIERS "avx2;avx512;neon" CACHE STRING
     "Tiers (simd_level() names) whose lane FMA is fused: their outputs must be identical bit for bit")
