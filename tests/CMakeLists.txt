@@ -28,6 +28,12 @@ foreach(level IN LISTS ROTKIT_SIMD_LEVELS)
   add_test(NAME batch_simd_${level} COMMAND rotkit_tests --gtest_brief=1 --gtest_filter=Batch*)
   set_tests_properties(batch_simd_${level} PROPERTIES ENVIRONMENT "ROTKIT_SIMD=${level}")
 endforeach()
+# A cap that is no tier ("sse", a typo) is reported on stderr, naming the accepted values, and
+# ignored; the engine still runs (LevelRespectsTheCap passes, its tier the uncapped best).
+add_test(NAME batch_simd_unknown_cap COMMAND rotkit_tests --gtest_brief=1 --gtest_filter=BatchSimd.LevelRespectsTheCap)
+set_tests_properties(batch_simd_unknown_cap PROPERTIES ENVIRONMENT "ROTKIT_SIMD=sse"
+  PASS_REGULAR_EXPRESSION "ROTKIT_SIMD='sse' is not a tier \\(avx512, avx2, sse2, neon or scalar\\); ignored.*ROTKIT_SIMD=sse simd_level=[a-z0-9]+\n"
+  FAIL_REGULAR_EXPRESSION "FAILED")
 
 # Heap allocations on the valid-input paths (a separate executable: it replaces operator new).
 # Not under the sanitizers, which own the allocator.

@@ -174,7 +174,8 @@ Report slerp(const std::vector<UnitQuaternion<double>>& q0, const std::vector<Un
 
 /// The instruction set the engine runs on in this process ("avx512", "avx2", "sse2", "neon"
 /// or "scalar"); the environment variable ROTKIT_SIMD caps it (for tests and benchmarks):
-/// avx512|avx2|sse2|scalar on x86-64, neon|scalar on aarch64.
+/// avx512|avx2|sse2|scalar on x86-64, neon|scalar on aarch64. Another value is reported once on
+/// stderr and ignored.
 const char* simd_level();
 
 }  // namespace rotkit::batch

@@ -3,6 +3,7 @@
 #include "rotkit/batch.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -26,13 +27,29 @@ struct Tier {
   RangeFn fn;
 };
 
+/// The cap's rank: scalar 0, sse2 1, avx2 and neon 2, avx512 (or no cap) 3. Any other value is
+/// reported once on stderr, naming the accepted ones, and ignored (no cap): a misspelt cap must
+/// not pass for a cap silently.
+int cap_rank(const char* cap) {
+  if (!cap) return 3;
+  const std::string c = cap;
+  if (c == "scalar") return 0;
+  if (c == "sse2") return 1;
+  if (c == "avx2" || c == "neon") return 2;
+  if (c == "avx512") return 3;
+  std::fprintf(stderr,
+               "rotkit: ROTKIT_SIMD='%s' is not a tier (avx512, avx2, sse2, neon or scalar); "
+               "ignored: the batch engine runs its best tier\n",
+               cap);
+  return 3;
+}
+
 /// The best tier this machine and build have, capped by ROTKIT_SIMD (x86-64:
-/// avx512|avx2|sse2|scalar; aarch64: neon|scalar). Each tier is taken only when the CPU has
-/// every extension its translation unit is compiled with (CMakeLists.txt).
+/// avx512|avx2|sse2|scalar; aarch64: neon|scalar; a cap of the other architecture counts by its
+/// width: sse2/avx2/avx512 mean neon on aarch64, neon means avx2 on x86-64). Each tier is taken
+/// only when the CPU has every extension its translation unit is compiled with (CMakeLists.txt).
 Tier choose_tier() {
-  const char* cap = std::getenv("ROTKIT_SIMD");
-  const std::string c = cap ? cap : "avx512";
-  const int rank = c == "scalar" ? 0 : c == "sse2" ? 1 : c == "avx2" || c == "neon" ? 2 : 3;
+  const int rank = cap_rank(std::getenv("ROTKIT_SIMD"));
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_cpu_init();
   if (rank >= 3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
