@@ -8,7 +8,7 @@
 # operation (input and both outputs in hex); the digests and dumps stay in WORK_DIR.
 #
 #   cmake -DDIGEST=<exe> -DCAPS=scalar|sse2|avx2|avx512 -DFMA_TIERS=avx2|avx512|neon
-#         [-DEMULATOR=qemu-aarch64|-L|/usr/aarch64-linux-gnu] -DWORK_DIR=<dir> -P compare.cmake
+#         [-DEMULATOR=qemu-aarch64-static (a list, |-separated)] -DWORK_DIR=<dir> -P compare.cmake
 cmake_minimum_required(VERSION 3.16)  # IN_LIST in script mode
 foreach(v DIGEST CAPS FMA_TIERS WORK_DIR)
   if(NOT DEFINED ${v})
