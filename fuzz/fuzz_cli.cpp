@@ -198,6 +198,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   fuzz::require(std::fabs(qn - 1) <= 128 * eps, "CLI printed a non-unit quaternion", ctx);
   fuzz::require(q[0] >= 0, "CLI printed a non-canonical quaternion (w < 0)", ctx);
   const Eigen::Matrix<ld, 4, 1> ql(q[0], q[1], q[2], q[3]);
-  fuzz::require(fuzz::mdist(fuzz::matrix_of(ql), R) <= 64 * eps, "CLI matrix and quaternion disagree", ctx);
+  // `--to matrix` prints the accepted input itself, which may be off orthonormal by up to the
+  // tolerance; the quaternion is that of a nearby rotation. For R = Q(I + E), E symmetric,
+  // max|RᵀR − I| = d gives ‖E‖_F <= 1.5 d, and the quaternion's own error adds about as much
+  // again, so the two may differ by a few d on top of their rounding (found by this harness:
+  // a diagonal 1 + 64 eps with d = 128 eps, 1.5e-14 apart).
+  const ld tol = 64 * eps + 4 * fuzz::orthonormality_defect(R);
+  fuzz::require(fuzz::mdist(fuzz::matrix_of(ql), R) <= tol, "CLI matrix and quaternion disagree", ctx);
   return 0;
 }
