@@ -249,7 +249,7 @@ struct Job {
                (f.size() == 1 && delimiter != '\t' && t.text[i].find('\t') != std::string_view::npos
                     ? "; for tab-separated input pass --delimiter tab"
                     : "");
-      const std::string field(f[col]);
+      const std::string field = csv::escaped(f[col]);
       if (code == static_cast<std::uint8_t>(csv::RowStatus::too_large))
         return label + ": '" + field + "' is too large: it exceeds the largest double (1.7976931348623157e308)";
       return label + ": '" + field + "' is not a number (expected a decimal such as 0.5, -2 or 1e-3)";
@@ -263,7 +263,7 @@ struct Job {
     for (std::size_t j = 0; j < k; ++j) {
       const std::size_t c = extractor.value_columns()[j];
       cols += (j ? ", " : "") + std::to_string(c + 1);
-      if (header.present && c < header.names.size()) names += (j ? ", " : "") + header.names[c];
+      if (header.present && c < header.names.size()) names += (j ? ", " : "") + csv::escaped(header.names[c]);
     }
     return cols + (names.empty() ? "" : " (" + names + ")") + ": " + m.text;
   }
@@ -459,7 +459,11 @@ const char* const batch_footer = R"(Input: CSV (or TSV with --delimiter tab) fro
   be quoted ("a,b"); numbers are read exactly (correctly rounded), with spaces around them allowed.
   --columns picks the input values by header name or 1-based number, in the format's value
   order (default: the first columns); --keep passes columns through byte for byte, before
-  the outputs, in the order given.
+  the outputs, in the order given. A row without a selected column is missing_column; a
+  number no line can reach (lines are at most 256 MiB, so at most 268435457 fields) is a
+  usage error. A UTF-8 byte order mark at the start of the input is skipped, with or
+  without a header. Messages show a field's control bytes and bytes that are not UTF-8 as
+  \xNN, and invisible characters (U+FEFF, zero-width, bidirectional) as \u{XXXX}.
 
 Formats (--from takes one; --to a comma-separated list, or all) exactly as in 'rotkit convert'
   (its --help has the details):

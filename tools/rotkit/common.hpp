@@ -43,14 +43,17 @@ enum exit_code : int {
   exit_io = 4,        ///< reading the input or writing the output failed part-way (batch: disk full, ...)
 };
 
-/// An error that ends the run with `code()`; what() is the message without the
-/// "rotkit: error: " prefix (run adds it).
+/// An error that ends the run with `code()`; message() is the message without the
+/// "rotkit: error: " prefix (run adds it). run() prints message(), a std::string, whole:
+/// what() is a C string, which a NUL byte would cut short.
 class cli_error : public std::runtime_error {
  public:
-  cli_error(int code, const std::string& message) : std::runtime_error(message), code_(code) {}
+  cli_error(int code, const std::string& message) : std::runtime_error(message), message_(message), code_(code) {}
   int code() const { return code_; }
+  const std::string& message() const noexcept { return message_; }
 
  private:
+  std::string message_;
   int code_;
 };
 

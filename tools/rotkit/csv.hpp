@@ -8,8 +8,11 @@
 //   - fields are separated by one delimiter character (',' by default; tab for TSV). A field
 //     that starts with '"' is quoted: it ends at the next '"' not doubled (RFC 4180), so it
 //     may hold the delimiter and "" for a quote, but not a line end.
-//   - an optional first line of column names (the header); a UTF-8 byte order mark before it
-//     is dropped.
+//   - an optional first line of column names (the header); a UTF-8 byte order mark at the
+//     start of the input is dropped, with or without a header.
+//   - a line is at most max_line_bytes (256 MiB) long, so it has at most max_fields fields;
+//     a column number beyond that is refused when it is given (resolve_columns), and the
+//     memory a row takes is bounded by its selected columns, whatever their numbers.
 //   - a number field is a decimal as read_number (common.hpp) reads it, exactly rounded,
 //     optionally quoted and with spaces or tabs around it; "nan" and "inf" read as NaN / Inf
 //     (a rotation front end refuses them as such).
@@ -54,10 +57,24 @@ enum class RowStatus : std::uint8_t {
 /// code that is not a RowStatus.
 const char* row_status_name(std::uint8_t code);
 
-/// Splits `line` (no line end) into at most `max_fields` raw fields (quote-aware, see the file
+/// The longest line read (without its line end): a longer one is refused as not CSV.
+inline constexpr std::size_t max_line_bytes = std::size_t(256) << 20;
+/// The most fields a line can have (every byte a delimiter): the largest column number accepted.
+inline constexpr std::size_t max_fields = max_line_bytes + 1;
+
+/// `text` (a field, a header name, a file name, an argument) as it is quoted in messages:
+/// printable ASCII and well-formed UTF-8 as they are; control bytes, DEL and bytes that are not
+/// UTF-8 as \xNN; invisible or direction-changing characters (C1 controls, zero-width
+/// spaces and joiners, bidirectional marks and overrides, the byte order mark U+FEFF) as
+/// \u{XXXX}; a backslash as \\. So a NUL or a line end cannot cut or garble a message, and
+/// nothing in it is invisible. Text longer than `max_bytes` is shown by its first bytes (whole
+/// characters) and "... (N bytes)".
+std::string escaped(std::string_view text, std::size_t max_bytes = 80);
+
+/// Splits `line` (no line end) into at most `capacity` raw fields (quote-aware, see the file
 /// comment); the rest of the line is not looked at. @return the number of fields stored
 /// (1 for an empty line: one empty field).
-std::size_t split_fields(std::string_view line, char delimiter, std::string_view* fields, std::size_t max_fields);
+std::size_t split_fields(std::string_view line, char delimiter, std::string_view* fields, std::size_t capacity);
 /// Every field of `line`.
 std::vector<std::string_view> split_all(std::string_view line, char delimiter);
 /// A raw field's text: quotes removed and "" read as " (header names).
@@ -78,8 +95,9 @@ struct Header {
 /// column indices: a token is a header name (exact match) or else a 1-based index.
 /// `flag` names the option in messages.
 /// @throws cli_error exit_usage for an empty token, a name not in the header (or any name
-///   without a header), a name that is in the header twice (give its index), index 0, or an
-///   index beyond the header's columns.
+///   without a header), a name that is in the header twice (give its index), index 0, an
+///   index beyond the header's columns, or (without a header) beyond max_fields: no line can
+///   have that column. A smaller index that a row lacks is that row's missing_column.
 std::vector<std::size_t> resolve_columns(const std::vector<std::string>& tokens, const Header& header,
                                          const std::string& flag);
 /// "column 3 (qy)" with a header, "column 3" without.
@@ -110,12 +128,14 @@ class LineBlockReader {
   /// by the rest of its last line).
   LineBlockReader(std::FILE* in, std::size_t block_bytes) : in_(in), block_bytes_(block_bytes) {}
 
-  /// The first line, without its line end and without a UTF-8 byte order mark (for the
-  /// header). @return false if the input is empty. Call before next().
+  /// The first line, without its line end (for the header). @return false if the input is
+  /// empty. Call before next().
+  /// @throws cli_error exit_io for a read error, exit_invalid for a line longer than max_line_bytes.
   bool read_first_line(std::string& line);
   /// The next block of whole lines, each ending in '\n' (a last line without one is given
   /// one). @return false at the end of the input (block empty).
-  /// @throws cli_error exit_io for a read error, exit_invalid for a line longer than 256 MiB.
+  /// @throws cli_error exit_io for a read error, exit_invalid for a line longer than max_line_bytes.
+  /// Either call drops a UTF-8 byte order mark (EF BB BF) at the start of the input.
   /// Blocks are handed out as read; the caller counts their lines.
   bool next(std::string& block);
   /// Bytes consumed from the stream so far.
@@ -123,10 +143,12 @@ class LineBlockReader {
 
  private:
   std::size_t fill(std::string& buf, std::size_t want);
+  void drop_bom(std::string& buf);
   std::FILE* in_;
   std::size_t block_bytes_;
   std::string carry_;  // bytes read after the last complete line
   bool eof_ = false;
+  bool at_start_ = true;  // nothing handed out yet: a byte order mark may lead the input
   std::uint64_t bytes_ = 0;
 };
 
@@ -159,7 +181,11 @@ class RowExtractor {
  private:
   Dialect dialect_;
   std::vector<std::size_t> values_, kept_;
-  std::size_t fields_needed_ = 0;
+  // The selected columns once each, ascending, and where each selection is among them: a line
+  // is split up to its last selected column only and keeps those fields only, so a row costs
+  // memory for its selections, not for the number of the largest one.
+  std::vector<std::size_t> wanted_;
+  std::vector<std::size_t> slot_;  // values, then kept: the index into wanted_
 };
 
 /// Appends `x` in shortest round-trip form (std::to_chars; -0 as 0, NaN as nan).

@@ -495,7 +495,7 @@ void run_plot(const PlotOptions& o, const Context& ctx) {
           ++bad;
           if (mode == OnError::fail)
             throw invalid_input_error("line " + std::to_string(line) + ", --time " +
-                                      csv::column_label(time_col[0], header) + ": '" + std::string(table.kept[i]) +
+                                      csv::column_label(time_col[0], header) + ": '" + csv::escaped(table.kept[i]) +
                                       "' is not a finite number");
           continue;
         }

@@ -98,7 +98,7 @@ int run(const std::vector<std::string>& in, std::ostream& out, std::ostream& err
       return exit_usage;
     }
   } catch (const cli_error& e) {
-    err << "rotkit: error: " << e.what() << "\n";
+    err << "rotkit: error: " << e.message() << "\n";
     return e.code();
   } catch (const rotkit::invalid_input& e) {
     err << "rotkit: error: " << library_message(e) << "\n";
