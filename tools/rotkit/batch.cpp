@@ -225,7 +225,15 @@ struct Block {
   std::size_t first_bad = SIZE_MAX;   // --on-error fail: the first refused row (text ends before it)
   std::vector<std::size_t> bad_rows;  // --on-error nan / skip: the refused rows
   std::string first_message;          // the first refused row's reason (without the line number)
+  // Per output: the rows written without a value in it (an optional output, undefined at the
+  // row's rotation), the first few of them and why the first has none.
+  std::vector<std::uint64_t> undefined_count;
+  std::vector<std::vector<std::size_t>> undefined_rows;
+  std::vector<std::string> undefined_message;
 };
+
+/// How many line numbers a note lists.
+constexpr std::size_t lines_listed = 10;
 
 struct Job {
   const BatchOptions& options;
@@ -281,6 +289,11 @@ struct Job {
     b.first_message.clear();
     const std::size_t nk = extractor.kept_columns().size();
     const auto& outs = converter.outputs();
+    b.undefined_count.assign(outs.size(), 0);
+    b.undefined_rows.resize(outs.size());
+    b.undefined_message.resize(outs.size());
+    for (std::size_t j = 0; j < outs.size(); ++j) b.undefined_rows[j].clear(), b.undefined_message[j].clear();
+    const std::size_t k = extractor.value_columns().size();
     std::string& o = b.text;
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint8_t s = status[i];
@@ -300,21 +313,32 @@ struct Job {
         o += t.kept[i * nk + j];
         o += delimiter;
       }
+      std::string undefined;  // "gibbs": the outputs without a value in this row, '+' between them
       for (std::size_t j = 0; j < outs.size(); ++j) {
         const std::size_t c = static_cast<std::size_t>(outs[j].value_count());
         const double* v = &b.outputs.values[j][i * c];
+        const bool none = !b.outputs.undefined[j].empty() && b.outputs.undefined[j][i];
         for (std::size_t m = 0; m < c; ++m) {
-          csv::append_number(o, v[m]);
+          csv::append_number(o, v[m]);  // NaN where the row or the output has no value
           o += delimiter;
         }
         if (!b.outputs.lock[j].empty()) {
-          o += s != 0 ? "nan" : b.outputs.lock[j][i] ? "1" : "0";
+          o += s != 0 || none ? "nan" : b.outputs.lock[j][i] ? "1" : "0";
           o += delimiter;
+        }
+        if (none) {
+          undefined += (undefined.empty() ? "" : "+") + outs[j].name();
+          if (b.undefined_count[j]++ == 0) b.undefined_message[j] = converter.undefined_message(&t.values[i * k], j);
+          if (b.undefined_rows[j].size() < lines_listed) b.undefined_rows[j].push_back(i);
         }
       }
       if (mode == OnError::nan) {
         const char* name = csv::row_status_name(s);
-        o += name ? name : to_string(static_cast<ConversionStatus>(s));
+        if (s == 0 && !undefined.empty()) {
+          o += std::string(to_string(ConversionStatus::singular)) + ":" + undefined;  // e.g. singular:gibbs
+        } else {
+          o += name ? name : to_string(static_cast<ConversionStatus>(s));
+        }
         o += '\n';
       } else {
         o.back() = '\n';
@@ -331,7 +355,11 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   const Representation in = parse_format(o.from, "--from");
   const std::vector<Representation> outs = parse_outputs(o.to);
   const ConversionOptions options{o.deg, o.normalize, o.project, gimbal_policy(o.gimbal_policy)};
-  const RowConverter converter(in, outs, options);  // usage error if --normalize / --project do not apply
+  // As in 'rotkit convert': a format that 'all' brings in is written where the rotation has a
+  // value in it (gibbs: not at 180°); one named in --to is required of every row.
+  std::vector<bool> optional;
+  for (const Representation& f : outs) optional.push_back(!named_explicitly(o.to, f));
+  const RowConverter converter(in, outs, options, optional);  // usage error if --normalize / --project do not apply
   const char delimiter = csv::parse_delimiter(o.delimiter);
   const OnError mode = o.on_error == "nan" ? OnError::nan : o.on_error == "skip" ? OnError::skip : OnError::fail;
   if (o.block_bytes < 1) throw usage_error("--block-bytes must be at least 1");
@@ -381,6 +409,9 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   std::vector<std::uint64_t> bad_lines;  // the first few
   std::string first_bad_message;
   std::uint64_t first_bad_line = 0;
+  std::vector<std::uint64_t> undefined_count(outs.size(), 0);  // per output: rows without its value
+  std::vector<std::vector<std::uint64_t>> undefined_lines(outs.size());  // the first few
+  std::vector<std::string> undefined_message(outs.size());
 
   std::vector<std::unique_ptr<Block>> free_blocks;
   // Declared after everything the tasks use: destroyed (each waiting for its task) first.
@@ -403,8 +434,15 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
         first_bad_message = b->first_message;
         first_bad_line = line_base + t.line[i] + 1;
       }
-      if (bad_lines.size() < 10) bad_lines.push_back(line_base + t.line[i] + 1);
+      if (bad_lines.size() < lines_listed) bad_lines.push_back(line_base + t.line[i] + 1);
       ++bad;
+    }
+    for (std::size_t j = 0; j < outs.size(); ++j) {
+      if (b->undefined_count[j] == 0) continue;
+      if (undefined_count[j] == 0) undefined_message[j] = b->undefined_message[j];
+      undefined_count[j] += b->undefined_count[j];
+      for (const std::size_t i : b->undefined_rows[j])
+        if (undefined_lines[j].size() < lines_listed) undefined_lines[j].push_back(line_base + t.line[i] + 1);
     }
     sink.write(b->text);
     rows_in += t.rows;
@@ -437,6 +475,20 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   sink.commit();
   progress.end();
 
+  const auto line_list = [](const std::vector<std::uint64_t>& shown, std::uint64_t count) {
+    std::string s = count == 1 ? "line " : "lines ";
+    for (std::size_t i = 0; i < shown.size(); ++i) s += (i ? ", " : "") + std::to_string(shown[i]);
+    return s + (count > shown.size() ? ", ..." : "");
+  };
+  for (std::size_t j = 0; j < outs.size(); ++j) {
+    if (undefined_count[j] == 0) continue;
+    const std::string name = outs[j].name();
+    ctx.err << "rotkit: note: " << name << " has no value for " << undefined_count[j] << " of " << rows_in
+            << " rows (" << line_list(undefined_lines[j], undefined_count[j]) << "): its columns are nan there"
+            << (mode == OnError::nan ? ", status " + std::string(to_string(ConversionStatus::singular)) + ":" + name : "")
+            << "; the rest of each row is written (naming " << name << " in --to would refuse such rows); the first, line "
+            << undefined_lines[j][0] << ", " << undefined_message[j] << "\n";
+  }
   if (bad > 0) {
     std::string lines;
     for (std::size_t i = 0; i < bad_lines.size(); ++i) lines += (i ? ", " : "") + std::to_string(bad_lines[i]);
@@ -485,6 +537,12 @@ Output: the kept columns, then each --to format's columns, named by the format's
   not_a_rotation, reflection, zero_quaternion, non_unit_quaternion, missing_column,
   not_a_number, ...). Numbers are written in shortest round-trip form: read back, they give
   the same doubles. Without a header in (--no-header) there is none out either.
+  --to all, as in 'rotkit convert': a format with no value at a row's rotation (gibbs at
+  180°, where it is infinite) gets nan in its columns only; the row and every other format
+  are written, in every --on-error mode, a note on stderr counts such rows, and with
+  --on-error nan the status is singular:gibbs (the row is otherwise ok). A format named in
+  --to, alone or in a list (--to gibbs, --to rotvec,gibbs, --to all,gibbs), is required:
+  such a row is refused (status singular) as --on-error says.
 
 Bad rows (too few columns, a field that is not a number, NaN or Inf, a zero or non-unit
   quaternion without --normalize, a matrix that is not a rotation without --project):

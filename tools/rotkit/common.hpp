@@ -247,6 +247,9 @@ Representation parse_format(const std::string& name, const std::string& flag);
 /// The --to list "a,b,..." ('all' = Representation::all()); repeated names once.
 /// @throws cli_error exit_usage.
 std::vector<Representation> parse_outputs(const std::string& to);
+/// Is `f` named in the --to list `to` by itself, not only through 'all'? A format that has no
+/// value at a rotation (gibbs at 180°) is an error when named, and undefined within 'all'.
+bool named_explicitly(const std::string& to, const Representation& f);
 /// The --gimbal-policy text ("zero-first" or "zero-third", checked by CLI11) as the library's policy.
 GimbalLockPolicy gimbal_policy(const std::string& text);
 

@@ -53,10 +53,6 @@ std::vector<Representation> parse_outputs(const std::string& to) {
   return out;
 }
 
-namespace {
-
-/// Is `f` named in --to by itself (not only through 'all')? A representation that is undefined
-/// at the rotation (gibbs at 180°) is an error when named, and printed as undefined within 'all'.
 bool named_explicitly(const std::string& to, const Representation& f) {
   for (const std::string& item : split_commas(to))
     if (item != "all" && Representation::lookup(item).status == Representation::Lookup::found &&
@@ -64,6 +60,8 @@ bool named_explicitly(const std::string& to, const Representation& f) {
       return true;
   return false;
 }
+
+namespace {
 
 struct ConvertOptions {
   std::string from;

@@ -49,8 +49,9 @@ void merge(std::uint8_t* status, const std::vector<std::uint8_t>& s, std::size_t
 }  // namespace
 
 RowConverter::RowConverter(const Representation& in, std::vector<Representation> outs,
-                           const ConversionOptions& options)
-    : in_(in), outs_(std::move(outs)), options_(options) {
+                           const ConversionOptions& options, std::vector<bool> optional)
+    : in_(in), outs_(std::move(outs)), options_(options), optional_(std::move(optional)) {
+  optional_.resize(outs_.size(), false);
   ConversionDiagnostic<double> diag;
   diag.status = check_request(in_, static_cast<std::size_t>(in_.value_count()), options_);
   if (diag.status != ConversionStatus::ok) throw usage_error(conversion_message(in_, diag));
@@ -66,12 +67,18 @@ void RowConverter::convert(const double* in, std::size_t n, std::uint8_t* status
   const std::size_t k = static_cast<std::size_t>(in_.value_count());
   out.values.resize(outs_.size());
   out.lock.resize(outs_.size());
+  out.undefined.resize(outs_.size());
   for (std::size_t j = 0; j < outs_.size(); ++j) {
     out.values[j].assign(n * static_cast<std::size_t>(outs_[j].value_count()), nan_value);
     if (outs_[j].has_euler_solution()) {
       out.lock[j].assign(n, 0);
     } else {
       out.lock[j].clear();
+    }
+    if (optional_[j]) {
+      out.undefined[j].assign(n, 0);
+    } else {
+      out.undefined[j].clear();
     }
   }
   const RepresentationKind ik = in_.kind();
@@ -189,6 +196,9 @@ void RowConverter::convert(const double* in, std::size_t n, std::uint8_t* status
           break;
         default: break;  // not routed to the engine
       }
+      if (optional_[j])
+        for (std::size_t i = 0; i < n; ++i)
+          if (st[i] == static_cast<std::uint8_t>(ConversionStatus::singular)) out.undefined[j][i] = 1, st[i] = 0;
       merge(status, st, n);
     }
   }
@@ -203,6 +213,11 @@ void RowConverter::convert(const double* in, std::size_t n, std::uint8_t* status
       for (std::size_t j = 0; s == ConversionStatus::ok && j < outs_.size(); ++j) {
         if (routes_[j] != Route::element) continue;
         s = try_write_rotation(outs_[j], rot, options_, res);
+        if (s == ConversionStatus::singular && optional_[j]) {
+          out.undefined[j][i] = 1;  // its values stay NaN; the row and the other outputs go on
+          s = ConversionStatus::ok;
+          continue;
+        }
         if (s != ConversionStatus::ok) break;
         const std::size_t c = static_cast<std::size_t>(res.count);
         std::copy(res.values.begin(), res.values.begin() + static_cast<std::ptrdiff_t>(c), out.values[j].begin() + static_cast<std::ptrdiff_t>(i * c));
@@ -220,6 +235,7 @@ void RowConverter::convert(const double* in, std::size_t n, std::uint8_t* status
       std::fill(out.values[j].begin() + static_cast<std::ptrdiff_t>(i * c),
                 out.values[j].begin() + static_cast<std::ptrdiff_t>((i + 1) * c), nan_value);
       if (!out.lock[j].empty()) out.lock[j][i] = 0;
+      if (!out.undefined[j].empty()) out.undefined[j][i] = 0;
     }
   }
 }
@@ -253,12 +269,28 @@ RowMessage RowConverter::message(const double* values) const {
   if (try_read_rotation(in_, values, k, options_, rot, report, &diag) != ConversionStatus::ok)
     return {conversion_message(in_, diag), diag.status == ConversionStatus::non_finite ? diag.value_index : -1};
   RepresentationValues<double> res;
-  for (const Representation& f : outs_)
-    if (try_write_rotation(f, rot, options_, res, &diag) != ConversionStatus::ok)
+  for (std::size_t j = 0; j < outs_.size(); ++j) {
+    const Representation& f = outs_[j];
+    const ConversionStatus s = try_write_rotation(f, rot, options_, res, &diag);
+    if (s != ConversionStatus::ok && !(s == ConversionStatus::singular && optional_[j]))
       return {"as " + f.name() + ": " + conversion_message(f, diag), -1};
+  }
   // Only the batch engine refused the row: its rotation vector in degrees is too long to
   // reduce (as rotation_vector_deg_to_rad refuses it) or a result overflowed.
   return {"the values cannot be converted: the result overflows the largest double", -1};
+}
+
+std::string RowConverter::undefined_message(const double* values, std::size_t j) const {
+  ConvertedRotation<double> rot;
+  ConversionReport<double> report;
+  ConversionDiagnostic<double> diag;
+  RepresentationValues<double> res;
+  const Representation& f = outs_[j];
+  if (try_read_rotation(in_, values, static_cast<std::size_t>(in_.value_count()), options_, rot, report) !=
+          ConversionStatus::ok ||
+      try_write_rotation(f, rot, options_, res, &diag) == ConversionStatus::ok)
+    return "as " + f.name() + ": the rotation has no value in it";  // not reached for a row convert() left undefined
+  return "as " + f.name() + ": " + conversion_message(f, diag);
 }
 
 }  // namespace rotkit::cli

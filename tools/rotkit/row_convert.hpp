@@ -52,6 +52,9 @@ namespace rotkit::cli {
 struct RowOutputs {
   std::vector<std::vector<double>> values;       ///< per output: n × value_count()
   std::vector<std::vector<std::uint8_t>> lock;   ///< per output: n gimbal-lock flags (Euler and rpy; else empty)
+  /// per optional output: n flags, 1 where the row's rotation has no value in it (its values
+  /// NaN, the row's status and other outputs unaffected); empty for the other outputs.
+  std::vector<std::vector<std::uint8_t>> undefined;
 };
 
 /// Why a row was refused, in words (message()).
@@ -62,17 +65,28 @@ struct RowMessage {
 
 class RowConverter {
  public:
+  /// `optional` (empty, or one flag per output): the outputs that are wanted where they exist
+  /// (those that --to asks for only through 'all'): a rotation that has no value in one
+  /// (ConversionStatus::singular: gibbs at 180°) leaves it undefined in that row instead of
+  /// refusing the row. The others are required: such a rotation refuses the row (singular).
   /// @throws cli_error exit_usage if the options do not apply to `in` (check_request).
-  RowConverter(const Representation& in, std::vector<Representation> outs, const ConversionOptions& options);
+  RowConverter(const Representation& in, std::vector<Representation> outs, const ConversionOptions& options,
+               std::vector<bool> optional = {});
 
   /// Converts n rows: `in` holds n × in.value_count() values, in the file's units. `status`
   /// (n entries) is read and written: a row with a non-zero status on entry is not converted
   /// (outputs NaN, status kept); every other row gets 0 or the ConversionStatus of its refusal
-  /// (outputs NaN). Not thread-hostile: one converter may run on several blocks at once.
+  /// (outputs NaN), and, where an optional output has no value, out.undefined set.
+  /// Not thread-hostile: one converter may run on several blocks at once.
   void convert(const double* in, std::size_t n, std::uint8_t* status, RowOutputs& out) const;
 
   /// The message for a row that convert() refused (values as given to convert).
   RowMessage message(const double* values) const;
+  /// Why output j has no value for a row that convert() left undefined there ("as gibbs: the
+  /// rotation angle is π − 0 rad ...", the conversion engine's message).
+  std::string undefined_message(const double* values, std::size_t j) const;
+  /// Is output j optional (see the constructor)?
+  bool optional(std::size_t j) const { return optional_[j]; }
 
   const Representation& input() const { return in_; }
   const std::vector<Representation>& outputs() const { return outs_; }
@@ -84,6 +98,7 @@ class RowConverter {
   std::vector<Representation> outs_;
   ConversionOptions options_;
   std::vector<Route> routes_;
+  std::vector<bool> optional_;  // per output
   bool any_element_ = false;
   bool batch_input_ = false;  // the input is one the batch engine reads (quaternion, matrix, euler, rotvec)
 };
