@@ -178,12 +178,14 @@ cli["convert-nan"] = bytes([2, 3, 0]) + d(NAN, 0, 0)
 cli["convert-subnormal-quat"] = bytes([2, 1, 4]) + d(SUB, 0, 0, 0)
 write("fuzz_cli", cli)
 
-# fuzz_csv: mode byte (delimiter, block size), value and kept column selectors, the file.
+# fuzz_csv: mode byte (delimiter, block size, a far kept column), value and kept column selectors, the file.
 csv = {
     "quat-header": bytes([0x10, 0x1f, 0x05]) + b"t,qx,qy,qz,qw\n0.5,0,0,0,1\n1,0,0,0.7071067811865476,0.7071067811865476\n",
     "quoted-crlf": bytes([0x08, 0x0b, 0x01]) + b'"a,b",1.5\r\n"x""y",-2e-3\r\n\r\n 3 ,"4"\n',
     "tabs-bad": bytes([0x15, 0x0f, 0x06]) + b"1\tnan\t1e999\n\t\tx\n+.5\t-0\t",
     "tiny-blocks": bytes([0x01, 0x1f, 0x0a]) + b"1,2,3,4,5\n6,7\n\n8,9,10,11,12,13\n",
+    # a byte order mark split over blocks of 2 bytes, NUL and non-UTF-8 bytes, a far kept column
+    "bom-nul-far": bytes([0x44, 0x1f, 0x05]) + b"\xef\xbb\xbf0,0\x00,0,1\n\xff,\xc3,\xe2\x80\xae,1\n",
 }
 write("fuzz_csv", csv)
 

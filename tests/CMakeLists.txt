@@ -55,6 +55,10 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   # issue 10: rotkit batch (CSV/TSV streaming conversion)
   add_test(NAME cli_batch
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch_cli.py $<TARGET_FILE:rotkit_cli>)
+  # rotkit batch / plot on hostile files: half turns within --to all, huge column numbers, the
+  # byte order mark, NUL and other bytes in messages
+  add_test(NAME cli_batch_hostile
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch_hostile.py $<TARGET_FILE:rotkit_cli>)
   # issue 10: rotkit draw / rotkit plot, the SVG read back (elements, labels, projected frames, breaks)
   add_test(NAME cli_draw COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_draw_cli.py $<TARGET_FILE:rotkit_cli>)
   # the plot picture as a function of columns in memory (tools/rotkit/plot.hpp)
@@ -64,7 +68,7 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   # A cross build's CLI runs under its emulator (tests/cli/harness.py reads ROTKIT_EMULATOR).
   if(CMAKE_CROSSCOMPILING_EMULATOR)
     list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " _emulator)
-    set_tests_properties(cli cli_rates cli_bad_input cli_batch cli_draw PROPERTIES ENVIRONMENT "ROTKIT_EMULATOR=${_emulator}")
+    set_tests_properties(cli cli_rates cli_bad_input cli_batch cli_batch_hostile cli_draw PROPERTIES ENVIRONMENT "ROTKIT_EMULATOR=${_emulator}")
   endif()
 endif()
 
