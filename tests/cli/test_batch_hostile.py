@@ -196,11 +196,13 @@ unreachable = [str(MAXF + 1), "400000000", str(2 ** 63), str(2 ** 64 - 1), str(2
 
 
 def column_runs(n):
-    """Every flag that takes column numbers, with n in it, on a file without a header."""
+    """Every flag that takes column numbers, with n in it, on a file without a header (batch on
+    two threads: the address-space limit is for the rows, not for a thread and arena per core)."""
     return [
-        ("batch --columns", ["batch", "--from", "quat-xyzw", "--to", "rotvec", "--no-header", "--columns",
-                             f"{n},1,2,3", one_line]),
-        ("batch --keep", ["batch", "--from", "quat-xyzw", "--to", "rotvec", "--no-header", "--keep", f"1,{n}", one_line]),
+        ("batch --columns", ["batch", "--threads", "2", "--from", "quat-xyzw", "--to", "rotvec", "--no-header",
+                             "--columns", f"{n},1,2,3", one_line]),
+        ("batch --keep", ["batch", "--threads", "2", "--from", "quat-xyzw", "--to", "rotvec", "--no-header", "--keep",
+                          f"1,{n}", one_line]),
         ("plot --columns", ["plot", "--from", "quat-xyzw", "--to", "rotvec", "--no-header", "--columns", f"1,2,3,{n}",
                             one_line, "-o", os.path.join(TMP, "p.svg")]),
         ("plot --time", ["plot", "--from", "quat-xyzw", "--to", "rotvec", "--no-header", "--time", n, one_line,
@@ -214,8 +216,8 @@ for n in reachable:
         check(rc == 3 and b"internal error" not in err and f"column {n}".encode() in err and b"missing" in err,
               f"{what} {n}: the row lacks the column (exit 3, missing), in {LIMIT_MB} MB: {rc} {err[-200:]!r}")
     # and as a status, the rest of the file converted
-    rc, out, err = batch("--from", "quat-xyzw", "--to", "rotvec", "--no-header", "--on-error", "nan", "--keep", n,
-                         stdin=b"0,0,0,1\n0,0,1,0\n", limit_mb=LIMIT_MB)
+    rc, out, err = batch("--threads", "2", "--from", "quat-xyzw", "--to", "rotvec", "--no-header", "--on-error", "nan",
+                         "--keep", n, stdin=b"0,0,0,1\n0,0,1,0\n", limit_mb=LIMIT_MB)
     check(rc == 0 and [b[-1] for b in lines_of(out)] == ["missing_column"] * 2,
           f"--keep {n} --on-error nan: status missing_column: {rc} {out!r} {err[-200:]!r}")
 for n in unreachable:
@@ -224,16 +226,15 @@ for n in unreachable:
         check(rc == 2 and f"column {n} cannot exist".encode() in err and str(MAXF).encode() in err and out == b"",
               f"{what} {n}: a usage error naming the largest column (exit 2): {rc} {err[-300:]!r}")
     # with a header, any number beyond its columns is refused as such
-    rc, out, err = batch("--from", "quat-xyzw", "--to", "rotvec", "--columns", f"{n},2,3,4", header_file,
-                         limit_mb=LIMIT_MB)
+    rc, out, err = batch("--threads", "2", "--from", "quat-xyzw", "--to", "rotvec", "--columns", f"{n},2,3,4",
+                         header_file, limit_mb=LIMIT_MB)
     check(rc == 2 and b"does not exist; the header has 5 columns" in err, f"--columns {n} with a header: {err!r}")
 for bad in ("0", "-1", "1.5", "1e3", "+3"):
     rc, out, err = batch("--from", "quat-xyzw", "--to", "rotvec", "--no-header", "--columns", f"{bad},1,2,3", one_line)
     check(rc == 2 and b"internal error" not in err, f"--columns {bad}: a usage error: {rc} {err!r}")
-# The largest reachable column of a real line: a line of MAXF - 1 delimiters... is 256 MiB; a
-# smaller one shows the sparse split keeps the right field.
+# A wide line (200000 fields): far columns, in any order, are the right fields.
 wide = b",".join(str(i).encode() for i in range(1, 200001)) + b"\n"
-rc, out, err = batch("--from", "rotvec", "--to", "rotvec", "--no-header", "--columns", "200000,1,2",
+rc, out, err = batch("--threads", "2", "--from", "rotvec", "--to", "rotvec", "--no-header", "--columns", "200000,1,2",
                      "--keep", "199999,3", "--on-error", "nan", stdin=wide, limit_mb=LIMIT_MB)
 check(rc == 0 and out.startswith(b"199999,3,"), f"columns 200000, 199999 of a wide line: {out[:40]!r} {err[-200:]!r}")
 
