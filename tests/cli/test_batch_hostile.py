@@ -34,7 +34,7 @@ from harness import ROTKIT_CMD, check, finish
 
 TMP = tempfile.mkdtemp(prefix="rotkit-batch-hostile-")
 LIMIT_MB = 500  # address space for the column-number runs (the unfixed tool took 1.5 GB)
-EMULATED = bool(os.environ.get("ROTKIT_EMULATOR"))
+LIMITED = not os.environ.get("ROTKIT_EMULATOR")  # an emulator maps memory of its own
 
 
 def run_bytes(*args, stdin=b"", limit_mb=None):
@@ -43,12 +43,19 @@ def run_bytes(*args, stdin=b"", limit_mb=None):
         if limit_mb is not None:
             resource.setrlimit(resource.RLIMIT_AS, (limit_mb << 20, limit_mb << 20))
     p = subprocess.run([*ROTKIT_CMD, *[a if isinstance(a, bytes) else str(a) for a in args]], input=stdin,
-                       capture_output=True, timeout=120, preexec_fn=limit if limit_mb and not EMULATED else None)
+                       capture_output=True, timeout=120, preexec_fn=limit if limit_mb and LIMITED else None)
     try:
         p.stderr.decode("utf-8")
     except UnicodeDecodeError as e:
         check(False, f"stderr is valid UTF-8 for {args}: {e}: {p.stderr[:200]!r}")
     return p.returncode, p.stdout, p.stderr
+
+
+# A sanitizer build reserves terabytes of shadow memory and cannot start under the limit: the
+# runs go without it then (their exit codes and messages are still checked).
+if LIMITED and run_bytes("--version", limit_mb=LIMIT_MB)[0] != 0:
+    print(f"note: rotkit does not start in {LIMIT_MB} MB of address space (a sanitizer build?); no limit")
+    LIMITED = False
 
 
 def batch(*args, stdin=b"", limit_mb=None):
