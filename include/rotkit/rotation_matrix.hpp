@@ -98,6 +98,49 @@ class RotationMatrix {
   ///   orthogonal matrix is a reflection, not a rotation).
   static RotationMatrix nearest(const Matrix3& M) { return nearest(M, "RotationMatrix::nearest"); }
 
+  /// The rotation that a matrix meant to be one has drifted from: for M whose only defect is
+  /// the rounding accumulated by step-by-step integration or long chains of products
+  /// (orthonormality_tolerance < max|MᵀM − I| <= tol, det M > 0), its nearest rotation
+  /// (the polar factor, as `nearest`); M within orthonormality_tolerance is returned as it is
+  /// (exactly what the checked constructor returns). Unlike `nearest`, which repairs any
+  /// matrix of positive determinant, this refuses what drift cannot produce.
+  /// @param tol the largest defect taken for drift, >= 0 (default drift_tolerance<T>():
+  ///   1e-6 for double; see tolerances.hpp for why).
+  /// @param repair the name of the explicit repair as the caller's users spell it, quoted in
+  ///   the messages (a front end passes its own function's name).
+  /// @throws invalid_input if tol is NaN or negative.
+  /// @throws not_a_rotation for a NaN or Inf entry, for det M < 0 (a reflection: drift never
+  ///   flips handedness), for det M = 0, and for max|MᵀM − I| > tol (no drifted rotation; the
+  ///   message gives the defect, the tolerance and `repair` for a matrix known to approximate
+  ///   a rotation).
+  static RotationMatrix from_drifted(const Matrix3& M, detail::real_t<T> tol = drift_tolerance<T>(),
+                                     const char* repair = "RotationMatrix::nearest") {
+    using detail::fmt;
+    using detail::value_of;
+    const char* who = "RotationMatrix::from_drifted";
+    if (!(tol >= 0))
+      throw invalid_input(who, "the drift tolerance must be a number >= 0, got " + fmt(tol));
+    const RotationDefect<T> d = measure(M);
+    if (d.is_rotation(orthonormality_tolerance<T>())) return RotationMatrix(M, Unchecked{});
+    if (!d.finite)
+      throw not_a_rotation(who, "the matrix has a NaN or Inf entry; it is not a rotation");
+    if (d.determinant_sign < 0)
+      throw not_a_rotation(who, "det = " + fmt(d.determinant) + " < 0 (max|RᵀR − I| = " + fmt(d.orthonormality) +
+                           "): the matrix is (close to) a reflection, not a rotation, and no rounding drift "
+                           "reverses handedness. Check the handedness of its axes (e.g. a flipped axis)");
+    if (d.determinant_sign == 0)
+      throw not_a_rotation(who, "det = 0: the matrix is singular, not a rotation (max|RᵀR − I| = " +
+                           fmt(d.orthonormality) + ")");
+    if (!(value_of(d.orthonormality) <= tol))
+      throw not_a_rotation(who, "the matrix is no rotation, nor a rotation drifted by rounding: max|RᵀR − I| = " +
+                           fmt(d.orthonormality) + " exceeds the drift tolerance " + fmt(tol) + " (det = " +
+                           fmt(d.determinant) + "), while integration or chained products add about one eps "
+                           "per step. Check its entries (a scale, a shear, a wrong sign, values given to few "
+                           "digits); if it is known to approximate a rotation, project it explicitly with " +
+                           std::string(repair));
+    return nearest(M, who);
+  }
+
  private:
   template <class, class, class>
   friend class Rot;  // typed.hpp: Rot::from_matrix checks through checked(M, "Rot::from_matrix")

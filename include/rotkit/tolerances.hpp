@@ -25,6 +25,22 @@ constexpr detail::real_t<T> orthonormality_tolerance() {
   return 128 * detail::eps<T>();
 }
 
+/// Largest max|RᵀR − I| that RotationMatrix::from_drifted (and Python's scipy-compatible
+/// Rotation.from_matrix) treats as drift, i.e. repairs by projection instead of refusing:
+/// 1e-6, but never below 16 × orthonormality_tolerance (float: 2.4e-4).
+///
+/// Why 1e-6 for double: a product of two rotations adds about one eps of defect, so a matrix
+/// integrated step by step drifts by ~eps per step in the worst case (measured: 128 eps
+/// after ~70 steps of 1e-3 rad, ~5e4 eps = 1.1e-11 after an hour at 100 Hz); 1e-6 is 4.5e9
+/// eps, i.e. years of such integration, and 3.6e7 times orthonormality_tolerance. A matrix
+/// that is no rotation (a scale error, a shear, a wrong sign, entries typed to five digits or fewer)
+/// has a defect of 1e-5 and more: the ten decades between the two keep them apart.
+template <typename T>
+constexpr detail::real_t<T> drift_tolerance() {
+  using R = detail::real_t<T>;
+  return R(1e-6) > 16 * orthonormality_tolerance<T>() ? R(1e-6) : 16 * orthonormality_tolerance<T>();
+}
+
 /// Largest |‖q‖ − 1| that UnitQuaternion::from_wxyz / from_xyzw accept: 128 eps.
 template <typename T>
 constexpr detail::real_t<T> unit_norm_tolerance() {

@@ -343,6 +343,12 @@ const std::vector<Row> kRows = {
      [] { (void)RotationMatrixd::nearest(-Matrix3d::Identity()); }},
     {"rotation_matrix.hpp", "RotationMatrix::nearest", "zero", is<not_a_rotation>,
      [] { (void)RotationMatrixd::nearest(Matrix3d::Zero()); }},
+    {"rotation_matrix.hpp", "RotationMatrix::from_drifted", "beyond_drift", is<not_a_rotation>,
+     [] { (void)RotationMatrixd::from_drifted(1.01 * Matrix3d::Identity()); }},
+    {"rotation_matrix.hpp", "RotationMatrix::from_drifted", "reflection", is<not_a_rotation>,
+     [] { (void)RotationMatrixd::from_drifted(-Matrix3d::Identity()); }},
+    {"rotation_matrix.hpp", "RotationMatrix::from_drifted", "nan_tolerance", is<invalid_input>,
+     [] { (void)RotationMatrixd::from_drifted(Matrix3d::Identity(), nan); }},
     {"rotation_matrix.hpp", "RotationMatrix::Rx", "nan", is<non_finite_input>, [] { (void)RotationMatrixd::Rx(nan); }},
     {"rotation_matrix.hpp", "RotationMatrix::Ry", "inf", is<non_finite_input>, [] { (void)RotationMatrixd::Ry(inf); }},
     {"rotation_matrix.hpp", "RotationMatrix::Rz", "inf", is<non_finite_input>, [] { (void)RotationMatrixd::Rz(-inf); }},
@@ -386,6 +392,8 @@ const std::vector<Row> kRows = {
      [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).angular_velocities({nan}); }},
     {"spline.hpp", "RotationSpline::angular_accelerations", "overflow", is<invalid_input>,
      [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).angular_accelerations({1e300}); }},
+    {"spline.hpp", "RotationSpline::segment_cubic", "out_of_range", is<invalid_input>,
+     [] { (void)RotationSplined({0.0, 1.0}, {UnitQuaterniond(), UnitQuaterniond::Rx(1.0)}).segment_cubic(1); }},
 
     // ---- typed.hpp
     {"typed.hpp", "Rot::from_matrix", "reflection", is<not_a_rotation>,
@@ -432,14 +440,15 @@ const std::map<std::string, std::set<std::string>> kThrowingFunctions = {
     {"rotation2d.hpp", {"Rotation2", "Rotation2::from_matrix"}},
     {"rotation_matrix.hpp",
      {"RotationMatrix", "RotationMatrix::from_columns", "RotationMatrix::from_direction_cosines",
-      "RotationMatrix::nearest", "RotationMatrix::Rx", "RotationMatrix::Ry", "RotationMatrix::Rz",
+      "RotationMatrix::nearest", "RotationMatrix::from_drifted", "RotationMatrix::Rx", "RotationMatrix::Ry", "RotationMatrix::Rz",
       "RotationMatrix::from_axis_angle", "RotationMatrix::from_rotation_vector", "RotationMatrix::cast"}},
     {"interpolation.hpp", {"slerp", "nlerp", "principal_power", "squad", "squad_path"}},
     {"mean.hpp", {"chordal_mean", "karcher_mean"}},
     {"spline.hpp",
      {"RotationSpline", "RotationSpline::rotation", "RotationSpline::angular_velocity",
       "RotationSpline::angular_acceleration", "RotationSpline::evaluate", "RotationSpline::rotations",
-      "RotationSpline::angular_velocities", "RotationSpline::angular_accelerations"}},
+      "RotationSpline::angular_velocities", "RotationSpline::angular_accelerations",
+      "RotationSpline::segment_cubic"}},
     {"typed.hpp", {"Rot::from_matrix"}},
 };
 
@@ -497,7 +506,7 @@ TEST(ErrorNamesTable, TableCoversEveryThrowingFunction) {
           << header << ": " << f << " has a row but is not in kThrowingFunctions";
   size_t listed = 0;
   for (const auto& entry : kThrowingFunctions) listed += entry.second.size();
-  EXPECT_EQ(listed, 111u);  // the number of throwing public functions (update with the list)
+  EXPECT_EQ(listed, 113u);  // the number of throwing public functions (update with the list)
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // Every expected value comes from reference.hpp (long double, independent of rotkit).
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <rotkit/rotkit.hpp>
 
 #include "reference.hpp"
@@ -241,6 +242,91 @@ TEST(RotationMatrix, NearestRepairsRoundedInput) {
     // Already a rotation: nearest changes it by rounding only.
     EXPECT_LE(ref::rotation_error(Q.exact, RotationMatrixd::nearest(Q.rounded).matrix()), 4 * eps);
   }
+}
+
+// from_drifted (CONVENTIONS §6): a matrix integrated step by step without re-projection
+// drifts off orthonormality by ~eps per step; that defect is repaired (nearest), anything
+// beyond the drift tolerance, a reflection or a singular matrix is refused.
+TEST(RotationMatrix, FromDriftedRepairsIntegrationDrift) {
+  ref::Rng rng(318);
+  const Eigen::Vector3d w = 1e-3 * rng.unit_vector();  // 1e-3 rad per step
+  const Eigen::Matrix3d step = RotationMatrixd::from_rotation_vector(w).matrix();
+  Eigen::Matrix3d M = ref::random_rotation(rng).rounded;
+  for (int k = 0; k < 20000; ++k) M = M * step;  // the integration, never re-projected
+  const double defect = ref::orthonormality_defect(M);
+  ASSERT_GT(defect, rotkit::orthonormality_tolerance<double>());  // the strict constructor's case
+  EXPECT_THROW(RotationMatrixd{M}, rotkit::not_a_rotation);
+  const RotationMatrixd R = RotationMatrixd::from_drifted(M);
+  EXPECT_EQ(R.matrix(), RotationMatrixd::nearest(M).matrix());
+  EXPECT_LE(ref::orthonormality_defect(R.matrix()), 2 * eps);
+  EXPECT_LE((R.matrix() - M).cwiseAbs().maxCoeff(), 2 * defect);
+  // Within 128 eps: the checked constructor's result, bit for bit (no projection).
+  const Eigen::Matrix3d Q = ref::random_rotation(rng).rounded;
+  EXPECT_EQ(RotationMatrixd::from_drifted(Q).matrix(), Q);
+}
+
+TEST(RotationMatrix, FromDriftedTolerance) {
+  const double tol = rotkit::drift_tolerance<double>();
+  EXPECT_EQ(tol, 1e-6);
+  EXPECT_EQ(rotkit::drift_tolerance<float>(), 16 * rotkit::orthonormality_tolerance<float>());
+  ref::Rng rng(319);
+  for (int n = 0; n < 20; ++n) {
+    const Eigen::Matrix3d Q = ref::random_rotation(rng).rounded;
+    // M = Q (I + S), S symmetric with |S| = s: max|MᵀM − I| ≈ 2s.
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j) S(i, j) = S(j, i) = rng.uniform(-1, 1);
+    S /= S.cwiseAbs().maxCoeff();
+    const Eigen::Matrix3d inside = Q * (Eigen::Matrix3d::Identity() + 0.4 * tol * S);
+    const Eigen::Matrix3d outside = Q * (Eigen::Matrix3d::Identity() + 0.6 * tol * S);
+    ASSERT_LE(ref::orthonormality_defect(inside), tol);
+    ASSERT_GT(ref::orthonormality_defect(outside), tol);
+    EXPECT_LE(ref::rotation_error(Q.cast<ld>(), RotationMatrixd::from_drifted(inside).matrix()), 2 * tol);
+    try {
+      (void)RotationMatrixd::from_drifted(outside, tol, "rotkit.native.nearest_rotation");
+      ADD_FAILURE() << "accepted a defect beyond the drift tolerance";
+    } catch (const rotkit::not_a_rotation& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("RotationMatrix::from_drifted"), std::string::npos) << m;
+      EXPECT_NE(m.find("exceeds the drift tolerance 1e-06"), std::string::npos) << m;
+      EXPECT_NE(m.find("project it explicitly with rotkit.native.nearest_rotation"), std::string::npos) << m;
+    }
+    // A wider tolerance accepts it; a zero one keeps only the checked constructor's matrices.
+    EXPECT_NO_THROW((void)RotationMatrixd::from_drifted(outside, 2 * tol));
+    EXPECT_THROW((void)RotationMatrixd::from_drifted(inside, 0.0), rotkit::not_a_rotation);
+    EXPECT_EQ(RotationMatrixd::from_drifted(Q, 0.0).matrix(), Q);
+    // A drifted reflection is refused as a reflection, however small its defect.
+    const Eigen::Matrix3d F = -inside;
+    try {
+      (void)RotationMatrixd::from_drifted(F);
+      ADD_FAILURE() << "accepted a reflection";
+    } catch (const rotkit::not_a_rotation& e) {
+      EXPECT_NE(std::string(e.what()).find("reflection"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(RotationMatrix, FromDriftedRefusesWhatDriftCannotProduce) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
+  M(1, 2) = nan;
+  EXPECT_THROW((void)RotationMatrixd::from_drifted(M), rotkit::not_a_rotation);
+  EXPECT_THROW((void)RotationMatrixd::from_drifted(Eigen::Matrix3d::Zero()), rotkit::not_a_rotation);
+  EXPECT_THROW((void)RotationMatrixd::from_drifted(Eigen::Matrix3d(Eigen::Vector3d(1, 1, 0).asDiagonal())), rotkit::not_a_rotation);
+  EXPECT_THROW((void)RotationMatrixd::from_drifted(1.001 * Eigen::Matrix3d::Identity()), rotkit::not_a_rotation);
+  EXPECT_THROW((void)RotationMatrixd::from_drifted(Eigen::Matrix3d::Ones()), rotkit::not_a_rotation);
+  EXPECT_THROW((void)RotationMatrixd::from_drifted(Eigen::Matrix3d::Identity(), nan), rotkit::invalid_input);
+  EXPECT_THROW((void)RotationMatrixd::from_drifted(Eigen::Matrix3d::Identity(), -1.0), rotkit::invalid_input);
+  // float: the same contract at its own tolerance.
+  Eigen::Matrix3f Mf = Eigen::Matrix3f::Identity();
+  Mf(0, 1) = 1e-4f;
+  EXPECT_THROW(rotkit::RotationMatrixf{Mf}, rotkit::not_a_rotation);
+  EXPECT_LE((rotkit::RotationMatrixf::from_drifted(Mf).matrix().transpose() *
+                 rotkit::RotationMatrixf::from_drifted(Mf).matrix() -
+             Eigen::Matrix3f::Identity())
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-6f);
 }
 
 // ---------------------------------------------------------------------------------------
