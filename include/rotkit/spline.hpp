@@ -240,6 +240,22 @@ class RotationSpline {
   const std::vector<UnitQuaternion<T>>& keys() const { return keys_; }
   /// The body angular velocity ω_k at each key (rad/s), as solved.
   const std::vector<Vector3>& key_angular_velocities() const { return w_keys_; }
+  /// Segment k's cubic exactly as the spline evaluates it: θ_k(τ) = ((a s + b) s + c) s, with
+  /// s = τ/h, τ = t − t_k and h = t_{k+1} − t_k (θ a rotation vector in rad, q(t) = q_k ⊗ Exp(θ_k)).
+  /// In powers of τ (scipy's PPoly coefficients c[0], c[1], c[2], with c[3] = 0):
+  /// θ_k(τ) = (a/h³) τ³ + (b/h²) τ² + (c/h) τ.
+  struct SegmentCubic {
+    Vector3 a, b, c;
+    T h;
+  };
+  /// The cubic of segment k, 0 <= k < n − 1. @throws invalid_input for k out of range.
+  SegmentCubic segment_cubic(std::size_t k) const {
+    if (k >= seg_.size())
+      throw invalid_input("RotationSpline::segment_cubic", "segment " + std::to_string(k) + " does not exist; the " +
+                                                               std::to_string(seg_.size()) + " segments are 0 to " +
+                                                               std::to_string(seg_.size() - 1));
+    return {seg_[k].a, seg_[k].b, seg_[k].c, h_[k]};
+  }
   /// Iterations the solve took (0 for two keys: no interior key, nothing to solve).
   int iterations() const { return iterations_; }
   /// The last relative change of the solve (<= the tolerance; 0 for two keys).

@@ -165,6 +165,32 @@ TEST(RotationSpline, PassesThroughTheKeys) {
   }
 }
 
+// segment_cubic is the cubic the spline evaluates: q(t) = q_k ⊗ Exp(θ_k(t − t_k)), θ_k(0) = 0,
+// θ_k(h) = Log(q_k* ⊗ q_{k+1}), θ̇_k(0) = ω_k (J_r(0) = I); the coefficients in powers of τ
+// (scipy's PPoly form) give the same rotation.
+TEST(RotationSpline, SegmentCubicIsWhatTheSplineEvaluates) {
+  for (const auto& c : scipy_ref::spline_cases()) {
+    const std::vector<UnitQuaterniond> keys = keys_from_xyzw(c.keys_xyzw);
+    const RotationSplined s(c.times, keys);
+    const std::size_t m = keys.size() - 1;
+    for (std::size_t k = 0; k < m; ++k) {
+      const auto g = s.segment_cubic(k);
+      EXPECT_EQ(g.h, c.times[k + 1] - c.times[k]);
+      const Vector3d r = (keys[k].inverse() * keys[k + 1]).to_rotation_vector();
+      EXPECT_LE((g.a + g.b + g.c - r).norm(), 16 * eps * (1 + r.norm())) << c.name << k;
+      EXPECT_LE((g.c / g.h - s.key_angular_velocities()[k]).norm(),
+                16 * eps * (1 + s.key_angular_velocities()[k].norm())) << c.name << k;
+      for (double f : {0.1, 0.5, 0.9}) {
+        const double tau = f * g.h;
+        const Vector3d theta = g.a / (g.h * g.h * g.h) * tau * tau * tau + g.b / (g.h * g.h) * tau * tau + g.c / g.h * tau;
+        EXPECT_LE((keys[k] * UnitQuaterniond::from_rotation_vector(theta)).angle_to(s.rotation(c.times[k] + tau)),
+                  16 * eps * (1 + theta.norm())) << c.name << k << " " << f;
+      }
+    }
+    EXPECT_THROW((void)s.segment_cubic(m), rotkit::invalid_input);
+  }
+}
+
 TEST(RotationSpline, RatesAreBodyFrameDerivativesOfTheRotation) {
   // w_B = vee(R_ABᵀ Ṙ_AB) (CONVENTIONS §3) by a central difference of the rotation (error
   // ~d²|jerk|/6 + eps/d), and α_B by a central difference of w_B.
