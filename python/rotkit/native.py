@@ -374,3 +374,22 @@ def minus_left(q_Y, q_X, order="wxyz", normalize=False, return_jacobians=False, 
     """Log(q_Y q_X⁻¹): the fixed-frame τ (|τ| <= π) with Exp(τ) q_X = q_Y. With return_jacobians
     also (J_tau_Y = J_r(τ)⁻¹ R(q_X), J_tau_X = −J_r(τ)⁻¹ R(q_X))."""
     return _lie("minus_left", q_Y, 4, q_X, 4, order, normalize, return_jacobians, return_status)
+
+
+# ---- drifted rotation matrices (RotationMatrix::from_drifted, rotation_matrix.hpp) -----------
+DRIFT_TOLERANCE = _rotkit.RotationBase._drift_tolerance()
+
+
+def from_drifted(M, tol=DRIFT_TOLERANCE):
+    """The rotations that matrices integrated or composed step by step have drifted from
+    (RotationMatrix::from_drifted): each matrix M (3, 3) or (n, 3, 3) within 128 eps of a
+    rotation as it is, one whose defect is drift (max|MᵀM − I| <= tol, det > 0; default 1e-6)
+    its nearest rotation; matrix_to_quat and the other raw functions stay strict. Raises
+    NonFiniteInput for NaN/Inf, NotARotation (the library's message) for a reflection, a
+    singular matrix or a defect beyond tol (use nearest_rotation for those known to be close)."""
+    from ._rotation import _drifted_matrices
+    m = np.asarray(M, dtype=np.float64)
+    if m.shape[-2:] != (3, 3) or m.ndim not in (2, 3):
+        raise ValueError(f"Expected `M` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
+    out = _drifted_matrices(_rows(m, 9), tol, "M").reshape(-1, 3, 3)
+    return out[0] if m.ndim == 2 else out

@@ -26,11 +26,16 @@
 #include <cstddef>
 #include <cstring>
 #include <exception>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "rotation_base.hpp"
 #include "rotkit/batch.hpp"
 #include "rotkit/euler.hpp"
+#include "rotkit/rotation_matrix.hpp"
+#include "rotkit/spline.hpp"
+#include "rotkit/tolerances.hpp"
 
 namespace {
 
@@ -423,6 +428,111 @@ PyObject* as_mrp(PyObject* self, PyObject*) {
                  [](const double* q, double* o) { return rotkit::batch::quat_to_mrp(q, xyzw, o, 1); });
 }
 
+/// _from_drifted(rows, tol) -> (matrices, first, message): RotationMatrix::from_drifted of each
+/// row-major matrix of `rows` ((n, 9) C-contiguous float64), into a new (n, 9) array; `first`
+/// is -1, or the index of the first matrix it refuses, with the library's message (without its
+/// function name; the repair it names is rotkit.native.nearest_rotation). The scipy-compatible
+/// from_matrix and rotkit.native.from_drifted call it for the matrices the strict path refused.
+PyObject* from_drifted(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+  if (nargs != 2 || !PyArray_Check(args[0])) {
+    PyErr_SetString(PyExc_TypeError, "_from_drifted(rows, tol) takes an (n, 9) float64 array and a float");
+    return nullptr;
+  }
+  auto* a = reinterpret_cast<PyArrayObject*>(args[0]);
+  if (PyArray_TYPE(a) != NPY_DOUBLE || PyArray_NDIM(a) != 2 || PyArray_DIM(a, 1) != 9 ||
+      !PyArray_IS_C_CONTIGUOUS(a) || !PyArray_ISALIGNED(a) || !PyArray_ISNOTSWAPPED(a)) {
+    PyErr_SetString(PyExc_TypeError, "_from_drifted: rows must be an (n, 9) C-contiguous float64 array");
+    return nullptr;
+  }
+  const double tol = PyFloat_AsDouble(args[1]);
+  if (tol == -1.0 && PyErr_Occurred()) return nullptr;
+  const npy_intp n = PyArray_DIM(a, 0);
+  PyObject* out = new_array(n, 9);
+  if (!out) return nullptr;
+  const double* in = static_cast<const double*>(PyArray_DATA(a));
+  double* o = data(out);
+  Py_ssize_t first = -1;
+  std::string message;
+  for (npy_intp i = 0; i < n && first < 0; ++i) {
+    Eigen::Matrix3d M;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) M(r, c) = in[9 * i + 3 * r + c];
+    try {
+      const auto R = rotkit::RotationMatrix<double>::from_drifted(M, tol, "rotkit.native.nearest_rotation");
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) o[9 * i + 3 * r + c] = R(r, c);
+    } catch (const rotkit::invalid_input& e) {
+      first = static_cast<Py_ssize_t>(i);
+      message = e.message();
+    } catch (const std::exception& e) {  // (std::bad_alloc building a message)
+      Py_DECREF(out);
+      PyErr_SetString(PyExc_MemoryError, e.what());
+      return nullptr;
+    }
+  }
+  return Py_BuildValue("(Nns#)", out, first, message.data(), static_cast<Py_ssize_t>(message.size()));
+}
+
+/// A (rows, cols) float64 C-contiguous, aligned, native-order array, or nullptr with TypeError.
+PyArrayObject* float_rows(PyObject* o, int ndim, npy_intp cols, const char* what) {
+  auto* a = PyArray_Check(o) ? reinterpret_cast<PyArrayObject*>(o) : nullptr;
+  if (!a || PyArray_TYPE(a) != NPY_DOUBLE || PyArray_NDIM(a) != ndim || (ndim == 2 && PyArray_DIM(a, 1) != cols) ||
+      !PyArray_IS_C_CONTIGUOUS(a) || !PyArray_ISALIGNED(a) || !PyArray_ISNOTSWAPPED(a)) {
+    PyErr_Format(PyExc_TypeError, "%s must be a C-contiguous float64 array of %d dimension(s)", what, ndim);
+    return nullptr;
+  }
+  return a;
+}
+
+/// _spline_coefficients(times (n,), keys (n, 4) xyzw) -> (4, n - 1, 3): the coefficients of
+/// RotationSpline<double>'s segment cubics in powers of τ = t − t_k (segment_cubic, spline.hpp),
+/// in scipy's PPoly layout: c[0] τ³ + c[1] τ² + c[2] τ + c[3], c[3] = 0. The keys are those the
+/// Python RotationSpline was built from (already accepted by the same constructor).
+PyObject* spline_coefficients(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
+  if (nargs != 2) {
+    PyErr_SetString(PyExc_TypeError, "_spline_coefficients(times, keys) takes two arrays");
+    return nullptr;
+  }
+  PyArrayObject* ta = float_rows(args[0], 1, 0, "times");
+  PyArrayObject* qa = ta ? float_rows(args[1], 2, 4, "keys") : nullptr;
+  if (!qa) return nullptr;
+  const npy_intp n = PyArray_DIM(ta, 0);
+  if (PyArray_DIM(qa, 0) != n || n < 2) {
+    PyErr_SetString(PyExc_ValueError, "_spline_coefficients: one key per time, at least two");
+    return nullptr;
+  }
+  const double* t = static_cast<const double*>(PyArray_DATA(ta));
+  const double* q = static_cast<const double*>(PyArray_DATA(qa));
+  npy_intp dims[3] = {4, n - 1, 3};
+  PyObject* out = PyArray_SimpleNew(3, dims, NPY_DOUBLE);
+  if (!out) return nullptr;
+  double* c = data(out);
+  const npy_intp m = n - 1;
+  try {
+    std::vector<rotkit::UnitQuaternion<double>> keys;
+    keys.reserve(static_cast<std::size_t>(n));
+    for (npy_intp i = 0; i < n; ++i)
+      keys.push_back(rotkit::UnitQuaternion<double>::from_xyzw(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]));
+    const rotkit::RotationSpline<double> spline(std::vector<double>(t, t + n), keys);
+    for (npy_intp k = 0; k < m; ++k) {
+      const auto g = spline.segment_cubic(static_cast<std::size_t>(k));
+      for (int j = 0; j < 3; ++j) {
+        c[(0 * m + k) * 3 + j] = g.a[j] / (g.h * g.h * g.h);
+        c[(1 * m + k) * 3 + j] = g.b[j] / (g.h * g.h);
+        c[(2 * m + k) * 3 + j] = g.c[j] / g.h;
+        c[(3 * m + k) * 3 + j] = 0.0;
+      }
+    }
+  } catch (const std::exception& e) {
+    Py_DECREF(out);
+    PyErr_SetString(PyExc_ValueError, e.what());
+    return nullptr;
+  }
+  return out;
+}
+
+PyObject* drift_tolerance(PyObject*, PyObject*) { return PyFloat_FromDouble(rotkit::drift_tolerance<double>()); }
+
 void dealloc(PyObject* self) {
   PyTypeObject* type = Py_TYPE(self);
   Py_CLEAR(base(self)->quat);
@@ -451,9 +561,12 @@ PyMethodDef methods[] = {
      "rotation), or with `canonical` w > 0, and where w = 0 the first non-zero of x, y, z positive (CONVENTIONS §4; "
      "scipy >= 1.11)."},
     {"from_matrix", c_function(from_matrix), class_o,
-     "from_matrix($type, matrix)\n--\n\nFrom rotation matrices, (3, 3) or (N, 3, 3). Unlike scipy, a matrix that is not a "
-     "rotation within 128 eps (max|M^T M - I|, det M > 0) is refused with NotARotation (a ValueError) instead of "
-     "being silently replaced: repair it explicitly with rotkit.native.nearest_rotation."},
+     "from_matrix($type, matrix)\n--\n\nFrom rotation matrices, (3, 3) or (N, 3, 3). A matrix drifted off "
+     "orthonormality by rounding (step-by-step integration, long chains of products: max|M^T M - I| <= 1e-6 = "
+     "rotkit.native.DRIFT_TOLERANCE, det M > 0) is taken as its nearest rotation, as scipy orthonormalizes. Unlike "
+     "scipy, anything else that is not a rotation within 128 eps (a larger defect, det M <= 0) is refused with "
+     "NotARotation (a ValueError) instead of being silently replaced: repair it explicitly with "
+     "rotkit.native.nearest_rotation if it is known to approximate a rotation."},
     {"as_matrix", c_function(as_matrix), METH_NOARGS, "as_matrix($self)\n--\n\nThe rotation matrices, (3, 3) or (N, 3, 3)."},
     {"from_rotvec", c_function(from_rotvec), class_fast,
      "from_rotvec($type, rotvec, degrees=False)\n--\n\nFrom rotation vectors (angle x unit axis; radians, or degrees if "
@@ -485,6 +598,14 @@ PyMethodDef methods[] = {
      "(|p| > 1 is the shadow set of the same rotation). The quaternion is canonical (w >= 0)."},
     {"as_mrp", c_function(as_mrp), METH_NOARGS,
      "as_mrp($self)\n--\n\nThe modified Rodrigues parameters, |p| <= 1 (of the canonical quaternion): (3,) or (N, 3)."},
+    {"_from_drifted", c_function(from_drifted), METH_FASTCALL | METH_STATIC,
+     "_from_drifted(rows, tol)\n--\n\nRotationMatrix::from_drifted of each row-major matrix of `rows` ((n, 9) "
+     "float64): (matrices (n, 9), index of the first refused or -1, its message)."},
+    {"_spline_coefficients", c_function(spline_coefficients), METH_FASTCALL | METH_STATIC,
+     "_spline_coefficients(times, keys)\n--\n\nRotationSpline<double>'s segment cubics in powers of t - t_k, in "
+     "scipy's PPoly layout (4, n - 1, 3)."},
+    {"_drift_tolerance", c_function(drift_tolerance), METH_NOARGS | METH_STATIC,
+     "_drift_tolerance()\n--\n\nrotkit::drift_tolerance<double>() (1e-6)."},
     {nullptr, nullptr, 0, nullptr}};
 
 PyMemberDef members[] = {
