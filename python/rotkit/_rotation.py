@@ -12,6 +12,8 @@ A Rotation holds an (N, 4) C-contiguous float64 array of unit quaternions, scala
 a flag for a single rotation; every method hands that array to the batch engine as it is.
 """
 import math
+import numbers
+import operator
 import warnings
 
 import numpy as np
@@ -23,6 +25,9 @@ _ORDER = "xyzw"
 # (x, y, z, w) -> (x, y, z, −w): the inverse rotation as scipy writes it; one broadcast
 # product (an in-place `q[:, 3] *= -1` on the strided column costs ~10x more for one element).
 _NEGATE_W = np.array([1.0, 1.0, 1.0, -1.0])
+# RotationMatrix::from_drifted's default (drift_tolerance<double>(), tolerances.hpp): the largest
+# max|MᵀM − I| from_matrix takes for rounding drift and projects onto the nearest rotation.
+DRIFT_TOLERANCE = _rotkit.RotationBase._drift_tolerance()
 _LOCK_WARNING = ("Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely "
                  "determine all angles.")
 
@@ -103,6 +108,95 @@ def _angles_rows(angles, num):
     return a, single
 
 
+# The most rotations an (n, 4) float64 array can hold in the address space (numpy's limit on
+# its byte size); more are refused before any allocation.
+_MAX_ROTATIONS = np.iinfo(np.intp).max // 32
+
+
+def _count(num, name):
+    """num as a number of rotations, as numpy's size= (and so scipy's random) takes it: an int
+    or numpy integer >= 0; a bool, float, str or sequence raises TypeError."""
+    if isinstance(num, (bool, np.bool_)):
+        raise TypeError(f"{name} must be an integer number of rotations (or None), got the bool {num}")
+    try:
+        n = operator.index(num)
+    except TypeError:
+        raise TypeError(f"{name} must be an integer number of rotations (or None), got {type(num).__name__} "
+                        f"{num!r}") from None
+    if n < 0:
+        raise ValueError(f"negative dimensions are not allowed: {name} = {n} (a number of rotations >= 0)")
+    if n > _MAX_ROTATIONS:
+        raise ValueError(f"Maximum allowed dimension exceeded: {name} = {n} rotations would take more bytes than "
+                         f"the address space holds (at most {_MAX_ROTATIONS})")
+    return n
+
+
+def _raise_refused_operand(res, operands):
+    """Raises for the first element a batch call on several quaternion operands refused, naming
+    the operand that holds the refused quaternion, its index and the library's message (with
+    the measured norm). operands: (label, (n, 4) xyzw array) in the order the call reads them;
+    an operand of one row is broadcast to every element, as in * and apply."""
+    first, invalid = res[5], res[3]
+    more = f" ({invalid} of the elements are refused)" if invalid > 1 else ""
+    for label, q in operands:
+        i = first if q.shape[0] > 1 else 0
+        status, _, message = _rotkit.element_message("quat-xyzw", np.ascontiguousarray(q[i]), False)
+        if status != 0:
+            exc = _core._EXCEPTION_OF_STATUS.get(status, _core.InvalidInput)
+            raise exc(f"quat[{i}] of {label}: {message}{more}")
+    _core.raise_first_invalid(res, operands[0][1], "quat-xyzw", "quat")
+
+
+def _require_unit(q, label):
+    """Raises, naming `label`, for the first quaternion of q ((n, 4) xyzw) that is not of unit
+    norm within the library's tolerance (a Rotation made with normalize=False)."""
+    res = _rotkit.magnitude(q, _ORDER, False, threads(), False)
+    if res[3]:
+        _raise_refused_operand(res, [(label, q)])
+
+
+def _drifted_matrices(rows, tol, what):
+    """RotationMatrix::from_drifted of each row-major matrix of rows ((n, 9) float64) at `tol`: a
+    rotation as it is, a matrix whose defect is drift (within `tol`) its nearest rotation;
+    raises (naming what[index]) NonFiniteInput for NaN/Inf, else NotARotation with the library's
+    message, for the first other one."""
+    t = float(tol)
+    if not t >= 0:
+        raise ValueError(f"tol must be a number >= 0 (the largest max|MᵀM − I| taken for drift), got {tol!r}")
+    rows = np.ascontiguousarray(rows, dtype=np.float64)
+    fixed, bad, message = _rotkit.RotationBase._from_drifted(rows, t)
+    if bad >= 0:
+        if not np.all(np.isfinite(rows[bad])):
+            raise _core.NonFiniteInput(f"{what}[{bad}]: an entry is NaN or Inf; finite values are required")
+        raise _core.NotARotation(f"{what}[{bad}]: {message}")
+    return fixed
+
+
+def _matrix_rows_to_quat(rows):
+    """The quaternions (n, 4) xyzw of the row-major matrices rows ((n, 9)) as scipy's from_matrix
+    takes them: rotations within 128 eps as they are, matrices whose defect is drift (up to
+    DRIFT_TOLERANCE) projected onto their nearest rotation, anything else refused with the
+    library's message for the first such matrix."""
+    res = _rotkit.matrix_to_quat(rows, _ORDER, threads(), True)
+    if not res[3]:
+        return res[0]
+    status = res[1]
+    refused = np.flatnonzero(status != 0)
+    not_orthonormal = refused[status[refused] == 5]  # not_a_rotation: maybe drift
+    other = refused[status[refused] != 5]  # NaN/Inf, reflections: the strict message
+    stop = other[0] if other.size else rows.shape[0]
+    candidates = not_orthonormal[not_orthonormal < stop]
+    fixed, bad, message = _rotkit.RotationBase._from_drifted(np.ascontiguousarray(rows[candidates]),
+                                                             DRIFT_TOLERANCE)
+    if bad >= 0:
+        raise _core.NotARotation(f"matrix[{candidates[bad]}]: {message}")
+    if other.size:
+        _core.raise_first_invalid((None, None, None, refused.size, None, int(other[0])), rows, "matrix", "matrix")
+    repaired = rows.copy()
+    repaired[candidates] = fixed
+    return check(_rotkit.matrix_to_quat(repaired, _ORDER, threads(), False), repaired, "matrix", "matrix")
+
+
 class Rotation(_rotkit.RotationBase):
     """Rotation in 3 dimensions (scipy.spatial.transform.Rotation's API, scipy 1.10).
 
@@ -163,7 +257,16 @@ class Rotation(_rotkit.RotationBase):
         if self._single:
             raise TypeError("Single rotation is not subscriptable.")
         q = self._quat[indexer]
-        return self._from_rows(np.ascontiguousarray(q.reshape(-1, 4)), q.ndim == 1)
+        if q.ndim not in (1, 2):
+            # None, a bool or a 2-D index array add a dimension: scipy refuses them in its
+            # constructor, with this message.
+            raise ValueError(f"Expected `quat` to have shape (4,) or (N x 4), got {q.shape}.")
+        # Every Rotation owns its quaternions (as scipy's): a slice or an integer index is a view
+        # of this one's storage, so it is copied; fancy and boolean indexing copy already.
+        rows = q.reshape(-1, 4)
+        if np.may_share_memory(rows, self._quat):
+            rows = rows.copy()
+        return self._from_rows(np.ascontiguousarray(rows), q.ndim == 1)
 
     def __setitem__(self, indexer, value):
         if self._single:
@@ -176,7 +279,7 @@ class Rotation(_rotkit.RotationBase):
         if self._single:
             raise TypeError("Single rotation is not subscriptable.")
         for i in range(self._quat.shape[0]):
-            yield self._from_rows(self._quat[i:i + 1], True)
+            yield self._from_rows(self._quat[i:i + 1].copy(), True)  # its own copy, as r[i]
 
     def __repr__(self):
         q = self.as_quat()
@@ -227,13 +330,13 @@ class Rotation(_rotkit.RotationBase):
     # ---- matrices --------------------------------------------------------------------------
     @classmethod
     def _from_matrix(cls, matrix):
-        """General path of from_matrix (rotation_base.cpp has its fast path and documentation)."""
+        """General path of from_matrix (rotation_base.cpp has its fast path and documentation):
+        a matrix whose only defect is drift (max|MᵀM − I| <= DRIFT_TOLERANCE, det > 0) is taken
+        as its nearest rotation (RotationMatrix::from_drifted); others are refused."""
         m = np.asarray(matrix, dtype=np.float64)
         if m.ndim not in (2, 3) or m.shape[-2:] != (3, 3):
             raise ValueError(f"Expected `matrix` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
-        rows = _rows(m, 9)
-        res = _rotkit.matrix_to_quat(rows, _ORDER, threads(), False)
-        return cls._from_rows(check(res, rows, "matrix", "matrix"), m.ndim == 2)
+        return cls._from_rows(_matrix_rows_to_quat(_rows(m, 9)), m.ndim == 2)
 
     def _as_matrix(self):
         """General path of as_matrix (rotation_base.cpp has its fast path and documentation)."""
@@ -280,7 +383,9 @@ class Rotation(_rotkit.RotationBase):
     def _as_euler(self, seq, degrees=False):
         """General path of as_euler (rotation_base.cpp has its fast path and documentation);
         every gimbal lock comes here, so the warning is issued in one place."""
-        if not isinstance(seq, str) or len(seq) != 3:
+        if not isinstance(seq, str):  # scipy: TypeError (len() or re of a non-str)
+            raise TypeError(f"seq must be a str of 3 axis letters such as 'ZYX' or 'xyz', got {type(seq).__name__}")
+        if len(seq) != 3:
             raise _core.InvalidEulerSequence(f"Expected 3 axes, got {seq}.")
         _parse_euler_sequence(seq, allow_short=False)
         return self._angles_of(_rotkit.quat_to_euler(self._quat, _ORDER, seq, "zero_third", False, threads(), False,
@@ -396,9 +501,7 @@ class Rotation(_rotkit.RotationBase):
             seed = int(rs.randint(0, 2 ** 63 - 1, dtype=np.int64))
         else:
             raise ValueError(f"{random_state!r} cannot be used to seed a numpy.random.RandomState instance")
-        n = 1 if num is None else int(num)
-        if n < 0:
-            raise ValueError("negative dimensions are not allowed")
+        n = 1 if num is None else _count(num, "num")
         return cls._from_rows(_rotkit.random_quats(n, seed, threads()), num is None)
 
     @classmethod
@@ -470,8 +573,10 @@ class Rotation(_rotkit.RotationBase):
                 raise ValueError("Expected equal number of rotations in both or a single rotation in either "
                                  f"object, got {na} rotations in first and {nb} rotations in second object.")
         res = _rotkit.multiply(a, b, _ORDER, False, threads(), False)
-        q = check(res, a, "quat-xyzw", "quat")
-        return self._from_rows(q, self._single and other._single)
+        if res[3]:  # a quaternion made with normalize=False that is not unit: say whose
+            _raise_refused_operand(res, [("the left operand of *", self._quat),
+                                         ("the right operand of *", other._quat)])
+        return self._from_rows(res[0], self._single and other._single)
 
     def _inv(self):
         """General path of inv (rotation_base.cpp has its fast path and documentation)."""
@@ -484,7 +589,12 @@ class Rotation(_rotkit.RotationBase):
         identity, 1 a copy and -1 the inverse exactly."""
         if modulus is not None:
             raise NotImplementedError("modulus not supported")
+        if not isinstance(n, numbers.Real) and not (isinstance(n, np.ndarray) and n.ndim == 0 and
+                                                    np.issubdtype(n.dtype, np.number)):
+            return NotImplemented  # Python's TypeError, as for a scipy Rotation and a str
         n = float(n)
+        if not math.isfinite(n):
+            raise _core.NonFiniteInput(f"the power n is {n}; a finite power is required")
         if n == 0:
             return type(self).identity(None if self._single else len(self))
         if n == 1:
@@ -573,6 +683,10 @@ class Rotation(_rotkit.RotationBase):
             right = Rotation.identity()
         elif left is None:
             left = Rotation.identity()
+        # The operands' own refusals (normalize=False, not unit), named before their products.
+        _require_unit(self._quat, "the rotations reduced")
+        _require_unit(left._quat, "`left`")
+        _require_unit(right._quat, "`right`")
         L, P, Rn = left._quat.shape[0], self._quat.shape[0], right._quat.shape[0]
         # Every combination l_i * p_j * r_k at once on the batch engine; the largest |w| is the
         # smallest magnitude.
@@ -600,9 +714,10 @@ def _key_times(times, rotations, who, ndim_message, order_message):
         raise TypeError("`rotations` must be a `Rotation` instance.")
     if rotations.single:
         raise ValueError("`rotations` must be a sequence of rotations.")
-    if len(rotations) == 1:
+    if len(rotations) < 2:  # (scipy 1.10 has no empty Rotation: its from_quat refuses one)
         raise ValueError("`rotations` must contain at least 2 rotations.")
-    times = np.asarray(times, dtype=np.float64)
+    _require_unit(rotations._quat, "`rotations`")  # the key made with normalize=False, named
+    times = np.array(times, dtype=np.float64)  # a copy: the caller's array may change later
     if times.ndim != 1:
         raise ValueError(ndim_message.format(times.ndim))
     if times.shape[0] != len(rotations):
@@ -620,52 +735,68 @@ class Slerp:
     between keys i and i+1, the rotation along the shorter arc at the fraction of the time."""
 
     def __init__(self, times, rotations):
-        times = _key_times(times, rotations, "Slerp",
-                           "Expected times to be specified in a 1 dimensional array, got {} dimensions.",
-                           "Times must be in strictly increasing order.")
-        self.times = times
-        self.timedelta = np.diff(times)
+        self._times = _key_times(times, rotations, "Slerp",
+                                 "Expected times to be specified in a 1 dimensional array, got {} dimensions.",
+                                 "Times must be in strictly increasing order.")
         self.rotations = rotations
+        self._set_times(times)
         self._prepare()
+
+    def _set_times(self, times):
+        # scipy 1.10 keeps the key times in the dtype given (int times stay int, and so does
+        # timedelta); a copy here, so that changing the caller's array changes nothing.
+        given = np.asarray(times)
+        keep = np.issubdtype(given.dtype, np.integer) or np.issubdtype(given.dtype, np.floating)
+        self.times = given.copy() if keep else self._times.copy()
+        self.timedelta = np.diff(self.times)
 
     def _prepare(self):
         # The rotation vector from each key to the next, log(q_i⁻¹ q_{i+1}), |r| <= π (the
         # shorter arc), once; each call is then exp(α r) composed onto q_i, as scipy computes it.
-        q = self.rotations._quat
+        # scipy 1.10 exposes them as the attribute `rotvecs` (N − 1, 3). The interpolation reads
+        # private copies of them and of the keys, so assigning to `rotvecs`, or to the Rotation
+        # given as keys, later changes no result.
+        q = self._quat = self.rotations._quat.copy()
         q0_inv = q[:-1] * _NEGATE_W
         d = check(_rotkit.multiply(q0_inv, np.ascontiguousarray(q[1:]), _ORDER, False, threads(), False), q,
                   "quat-xyzw", "quat")
         self._rotvecs = check(_rotkit.quat_to_rotvec(d, _ORDER, False, threads(), False), d, "quat-xyzw", "quat")
+        self.rotvecs = self._rotvecs.copy()
 
     def __getstate__(self):
         return self.times, self.rotations
 
     def __setstate__(self, state):
-        self.times, self.rotations = state
-        self.timedelta = np.diff(self.times)
+        times, self.rotations = state
+        self._times = np.asarray(times, dtype=np.float64)
+        self._set_times(times)
         self._prepare()
 
     def __call__(self, times):
         """The interpolated rotations at `times` (a float: a single rotation; (N,): N)."""
-        compute_times = np.asarray(times, dtype=np.float64)
+        given = np.asarray(times)
+        if given.dtype == object and any(x is None for x in given.reshape(-1)):
+            # np.asarray(None, float) is NaN; scipy 1.10 raises TypeError (it compares the times)
+            raise TypeError("Slerp: an interpolation time is None; times must be numbers")
+        compute_times = np.asarray(given, dtype=np.float64)
         if compute_times.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")
         single = compute_times.ndim == 0
         t = compute_times.reshape(-1)
         if single:  # one time: Python's float tests cost a tenth of numpy's reductions
             x = float(compute_times)
-            finite, inside = math.isfinite(x), self.times[0] <= x <= self.times[-1]
+            finite, inside = math.isfinite(x), self._times[0] <= x <= self._times[-1]
         else:
             finite = bool(np.all(np.isfinite(t)))
-            inside = not t.size or (t.min() >= self.times[0] and t.max() <= self.times[-1])
+            inside = not t.size or (t.min() >= self._times[0] and t.max() <= self._times[-1])
         if not finite:
             raise _core.NonFiniteInput("Slerp: an interpolation time is NaN or Inf; finite times are required")
         if not inside:
             raise ValueError("Interpolation times must be within the range "
-                             f"[{self.times[0]}, {self.times[-1]}], both inclusive.")
+                             f"[{self._times[0]}, {self._times[-1]}], both inclusive.")
         # The interval of each time: a key time ends the interval before it (alpha = 1), as in
         # scipy, so the sign of the quaternion returned at a key is scipy's too.
-        res = _rotkit.slerp_keys(self.times, self.rotations._quat, self._rotvecs, t, threads())
+        res = _rotkit.slerp_keys(self._times, self._quat, self._rotvecs, t, threads())
         out = check(res, self.rotations._quat, "quat-xyzw", "quat")
         return Rotation._from_rows(out, single)
 
@@ -673,7 +804,16 @@ class Slerp:
 class RotationSpline:
     """A C2 spline of rotations through keys at increasing times, with continuous angular
     velocity and acceleration (scipy's RotationSpline; RotationSpline in spline.hpp, whose key
-    rates are solved to rounding, where scipy 1.10 stops at 1e-9)."""
+    rates are solved to rounding, where scipy 1.10 stops at 1e-9).
+
+    Attributes as scipy 1.10's: times, rotations, interpolator (the segment cubics of the
+    rotation vectors as a scipy.interpolate.PPoly, coefficients (4, N − 1, 3)), and the class
+    attributes MAX_ITER and TOL of scipy's stopping rule (rotkit's solve does not use them:
+    it iterates to rounding, at most 100 times, and raises if it does not get there)."""
+
+    # scipy 1.10's iteration cap and tolerance, kept for code that reads them.
+    MAX_ITER = 10
+    TOL = 1e-9
 
     def __init__(self, times, rotations):
         times = _key_times(times, rotations, "RotationSpline", "`times` must be 1-dimensional, got {} dimensions.",
@@ -681,6 +821,21 @@ class RotationSpline:
         self.times = times
         self.rotations = rotations
         self._spline = _rotkit.Spline(np.ascontiguousarray(times), rotations._quat)
+        self._quat = rotations._quat.copy()  # the keys the spline was built from, for interpolator
+        self._interpolator = None
+
+    @property
+    def interpolator(self):
+        """The rotation vectors of the segments as a piecewise cubic in t (scipy 1.10's
+        attribute): on [t_k, t_{k+1}], θ_k(t) = c[0] τ³ + c[1] τ² + c[2] τ (τ = t − t_k, c[3] = 0;
+        coefficients (4, N − 1, 3), rad), the rotation being rotations[k] * Rotation.from_rotvec(θ_k).
+        These are rotkit's own cubics (RotationSpline::segment_cubic, spline.hpp), made on first
+        use; a scipy.interpolate.PPoly, which needs scipy (ImportError without it)."""
+        if self._interpolator is None:
+            from scipy.interpolate import PPoly  # scipy's type, as scipy's attribute is
+            c = _rotkit.RotationBase._spline_coefficients(np.ascontiguousarray(self.times), self._quat)
+            self._interpolator = PPoly(c, self.times)
+        return self._interpolator
 
     def __getstate__(self):
         return self.times, self.rotations
@@ -694,6 +849,7 @@ class RotationSpline:
         end segments are extrapolated, as in scipy."""
         if order not in (0, 1, 2):
             raise ValueError("`order` must be 0, 1 or 2.")
+        order = int(order)  # scipy takes any value equal to 0, 1 or 2 (1.0, True, numpy ints)
         t = np.asarray(times, dtype=np.float64)
         if t.ndim > 1:
             raise ValueError("`times` must be at most 1-dimensional.")

@@ -42,12 +42,18 @@ def test_non_finite_quaternion(bad, pos):
 
 
 def test_not_a_rotation_matrix():
-    M = np.array([np.eye(3), np.diag([1.0, 1.0, 1.0 + 1e-9])])
+    M = np.array([np.eye(3), np.diag([1.0, 1.0, 1.0 + 1e-5])])
     with pytest.raises(rotkit.NotARotation) as e:
         R.from_matrix(M)
     msg = str(e.value)
-    assert msg.startswith("matrix[1]: the matrix is not a rotation: it is not orthonormal, max|MᵀM − I| = 2.0")
+    assert msg.startswith("matrix[1]: the matrix is no rotation, nor a rotation drifted by rounding: "
+                          "max|RᵀR − I| = 2.0")
     assert "rotkit.native.nearest_rotation" in msg
+    # a defect of 1e-9 is drift (docs/python.md): its nearest rotation, where the strict raw
+    # function refuses it
+    drifted = np.diag([1.0, 1.0, 1.0 + 1e-9])
+    np.testing.assert_array_equal(R.from_matrix(drifted).as_matrix(), np.eye(3))
+    assert rotkit.native.matrix_to_quat(drifted).invalid == 1
     # scipy silently returns some rotation for the same matrix
     assert SRotation.from_matrix(M).as_matrix().shape == (2, 3, 3)
     # the explicit repair

@@ -288,10 +288,11 @@ def test_as_euler_lock_warning_and_refusals_of_one_rotation():
             call()
         assert len(w) == 1 and w[0].filename == __file__
     r = R.from_quat([0.1, 0.2, 0.3, 0.9])
-    for seq in ("ZZX", "xyzx", "XY", "xYz", 3):
-        with pytest.raises(ValueError) as fast_error:
+    for seq, exc in (("ZZX", ValueError), ("xyzx", ValueError), ("XY", ValueError), ("xYz", ValueError),
+                     (3, TypeError), (b"xyz", TypeError)):  # (scipy's types)
+        with pytest.raises(exc) as fast_error:
             r.as_euler(seq)
-        with pytest.raises(ValueError) as general_error:
+        with pytest.raises(exc) as general_error:
             r._as_euler(seq)
         assert type(fast_error.value) is type(general_error.value)
         assert str(fast_error.value) == str(general_error.value)
