@@ -453,7 +453,11 @@ PyObject* from_drifted(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
   double* o = data(out);
   Py_ssize_t first = -1;
   std::string message;
-  for (npy_intp i = 0; i < n && first < 0; ++i) {
+  bool no_memory = false;
+  // The projection (an SVD) costs ~5 µs a matrix: the GIL is released, as the batch calls do,
+  // from 64 matrices on (the loop touches only the two buffers and C++ objects).
+  PyThreadState* released = n >= 64 ? PyEval_SaveThread() : nullptr;
+  for (npy_intp i = 0; i < n && first < 0 && !no_memory; ++i) {
     Eigen::Matrix3d M;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) M(r, c) = in[9 * i + 3 * r + c];
@@ -464,11 +468,14 @@ PyObject* from_drifted(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
     } catch (const rotkit::invalid_input& e) {
       first = static_cast<Py_ssize_t>(i);
       message = e.message();
-    } catch (const std::exception& e) {  // (std::bad_alloc building a message)
-      Py_DECREF(out);
-      PyErr_SetString(PyExc_MemoryError, e.what());
-      return nullptr;
+    } catch (const std::exception&) {  // (std::bad_alloc building a message)
+      no_memory = true;
     }
+  }
+  if (released) PyEval_RestoreThread(released);
+  if (no_memory) {
+    Py_DECREF(out);
+    return PyErr_NoMemory();
   }
   return Py_BuildValue("(Nns#)", out, first, message.data(), static_cast<Py_ssize_t>(message.size()));
 }
