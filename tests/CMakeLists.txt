@@ -57,14 +57,18 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch_cli.py $<TARGET_FILE:rotkit_cli>)
   # issue 10: rotkit draw / rotkit plot, the SVG read back (elements, labels, projected frames, breaks)
   add_test(NAME cli_draw COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_draw_cli.py $<TARGET_FILE:rotkit_cli>)
-  # the plot picture as a function of columns in memory (tools/rotkit/plot.hpp)
-  add_executable(rotkit_cli_render_tests ${CMAKE_CURRENT_SOURCE_DIR}/cli_unit/test_plot_render.cpp)
+  # every subcommand that writes a file: regular files, links, FIFOs, devices, long names, modes, signals
+  add_test(NAME cli_output_files
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_output_files_cli.py $<TARGET_FILE:rotkit_cli>)
+  # the plot picture as a function of columns in memory (tools/rotkit/plot.hpp), the SVG text escaping
+  add_executable(rotkit_cli_render_tests ${CMAKE_CURRENT_SOURCE_DIR}/cli_unit/test_plot_render.cpp
+                                         ${CMAKE_CURRENT_SOURCE_DIR}/cli_unit/test_svg_text.cpp)
   target_link_libraries(rotkit_cli_render_tests PRIVATE rotkit_cli_lib rotkit_dev_flags GTest::gtest GTest::gtest_main)
   add_test(NAME cli_plot_render COMMAND rotkit_cli_render_tests --gtest_brief=1)
   # A cross build's CLI runs under its emulator (tests/cli/harness.py reads ROTKIT_EMULATOR).
   if(CMAKE_CROSSCOMPILING_EMULATOR)
     list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " _emulator)
-    set_tests_properties(cli cli_rates cli_bad_input cli_batch cli_draw PROPERTIES ENVIRONMENT "ROTKIT_EMULATOR=${_emulator}")
+    set_tests_properties(cli cli_rates cli_bad_input cli_batch cli_draw cli_output_files PROPERTIES ENVIRONMENT "ROTKIT_EMULATOR=${_emulator}")
   endif()
 endif()
 

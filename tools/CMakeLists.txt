@@ -11,6 +11,7 @@ add_library(rotkit_cli_lib STATIC
   rotkit/batch.cpp
   rotkit/csv.cpp
   rotkit/row_convert.cpp
+  rotkit/output_file.cpp
   rotkit/svg.cpp
   rotkit/draw.cpp
   rotkit/plot.cpp)

@@ -286,7 +286,8 @@ rc, out, err = batch(*common)
 check(rc == 3 and "line 3, column 4 (qz): 'zero' is not a number" in err,
       f"fail: exit 3 and line 3, column, reason: {rc} {err!r}")
 rc, out, err = batch(*common, "-o", path("fail_out.csv"))
-check(rc == 3 and not os.path.exists(path("fail_out.csv")) and not glob.glob(path("fail_out.csv") + "*"),
+check(rc == 3 and not os.path.exists(path("fail_out.csv")) and not glob.glob(path("fail_out.csv") + "*") and
+      not glob.glob(os.path.join(TMP, ".rotkit-*")),
       f"fail with -o: no output file and no temporary file left ({rc})")
 write("existing.csv", "precious\n")
 rc, out, err = batch(*common, "-o", path("existing.csv"))
@@ -442,7 +443,7 @@ check(rc == 0 and "3000 rows" in err and "100%" in err and err.endswith("\n"), f
 
 # ---- done --------------------------------------------------------------------------------
 
-for leftover in glob.glob(os.path.join(TMP, "*rotkit-tmp*")):
+for leftover in glob.glob(os.path.join(TMP, "*rotkit-tmp*")) + glob.glob(os.path.join(TMP, ".rotkit-*")):
     check(False, f"temporary file left behind: {leftover}")
 if not failures:
     shutil.rmtree(TMP)  # kept for a look when something failed

@@ -13,14 +13,17 @@ failed check and exits non-zero if there was any.
 
 import math
 import os
+import random
 import re
 import shutil
+import subprocess
 import tempfile
+import xml.dom.minidom
 import xml.etree.ElementTree as ET
 
 from closed_forms import AXIS_R, Rx, Ry, Rz, euler_matrix, matmul, matvec
 
-from harness import check, finish, run
+from harness import ROTKIT_CMD, check, finish, run
 
 NS = "{http://www.w3.org/2000/svg}"
 TMP = tempfile.mkdtemp(prefix="rotkit-draw-test-")
@@ -381,6 +384,20 @@ for args, code, what in [
 rc, out, err = run("draw", "--from", "quat-wxyz", "1", "1", "0", "0")
 check("--normalize" in err, "draw names the repair, as convert does")
 
+# --steps takes SEQ or euler-SEQ: a refusal quotes the argument as typed (never a name with
+# "euler-" put in front of it) and says that --steps takes an Euler sequence.
+for typed in ("rotvec", "matrix", "quat-wxyz", "rpy", "gibbs", "euler-rotvec", "ZZX", "euler-ZZX", "zyx1", "XYZW",
+              "euler-", "", "all", "ZyX"):
+    rc, out, err = run("draw", "--from", "euler-ZYX", "--steps", typed, "1", "2", "3")
+    check(rc == 2 and f"--steps: '{typed}' is " in err and "Euler sequence" in err and "SEQ or euler-SEQ" in err and
+          f"'euler-{typed}'" not in err and out == "",
+          f"--steps {typed!r}: exit 2 quoting the argument as given, naming what --steps takes: {rc} {err.strip()!r}")
+rc, out, err = run("draw", "--from", "euler-ZYX", "--steps", "rpy", "1", "2", "3")
+check("--steps ZYX" in err, f"--steps rpy: points to the sequence rpy's angles are: {err.strip()!r}")
+for typed in ("ZYX", "euler-ZYX", "zxz", "euler-xyz"):
+    rc, out, err = run("draw", "--from", "euler-ZYX", "--steps", typed, "1", "2", "3")
+    check(rc == 0 and "<svg" in out, f"--steps {typed}: accepted: {rc} {err.strip()}")
+
 for sub in ("draw", "plot"):
     rc, out, err = run(sub, "--help")
     check(rc == 0 and "Examples:" in out and f"rotkit {sub} --from" in out, f"{sub} --help has examples")
@@ -388,6 +405,70 @@ rc, out, err = run("draw", "--help")
 check("azimuth 35°" in out and "elevation 25°" in out, "draw --help documents the projection")
 
 # ---- rotkit plot ----------------------------------------------------------------------------------
+
+# Every string in the SVG is valid UTF-8 XML text, whatever the bytes given: bytes that are not
+# UTF-8 become U+FFFD (one per maximal subpart, as Python's decoder does), and so do the
+# characters XML 1.0 forbids (C0 controls other than tab, LF, CR; U+FFFE, U+FFFF).
+
+
+def xml_text(b):
+    s = b.decode("utf-8", "replace")
+    return "".join("\ufffd" if (ord(c) < 0x20 and c not in "\t\n\r") or c in "\ufffe\uffff" else c for c in s)
+
+
+def picture_bytes(args, stdin=b""):
+    p = subprocess.run([*ROTKIT_CMD, *args], input=stdin, capture_output=True, timeout=60)
+    return p.returncode, p.stdout, p.stderr.decode(errors="replace")
+
+
+def parse_both(svg, what):
+    """The document parsed by two XML parsers (expat through ElementTree, and minidom)."""
+    try:
+        root = ET.fromstring(svg)
+        xml.dom.minidom.parseString(svg)
+        return root
+    except Exception as e:  # noqa: BLE001 - any parser error is the failure being tested
+        check(False, f"{what}: the SVG is not well-formed XML: {e}")
+        return None
+
+
+Q_CSV = b"qw,qx,qy,qz\n1,0,0,0\n0.8,0.6,0,0\n"
+title_cases = [b"caf\xe9 au lait", b"\xff\xfe", b"cut \xe2\x82", b"cut \xe2\x82A", b"overlong \xc0\xaf \xe0\x80\xaf",
+               b"surrogate \xed\xa0\x80", b"beyond \xf4\x90\x80\x80 \xf5\xf8", b"controls \x01\x07\x1b\x7f\x0b\x0c",
+               b"nonchars \xef\xbf\xbe \xef\xbf\xbf", "valid °αβ😀 \t&<>\"'".encode(), b"\x80\x80\xbf", b"\xc3"]
+rng = random.Random(20261222)
+title_cases += [bytes(rng.randrange(1, 256) for _ in range(rng.randrange(1, 24))) for _ in range(150)]
+for t in title_cases:
+    rc, out, err = picture_bytes(["plot", "--from", "quat-wxyz", "--to", "rotvec", "--title", t, "-"], Q_CSV)
+    root = parse_both(out, f"plot --title {t!r}") if check(rc == 0, f"plot --title {t!r}: exit {rc} {err}") else None
+    if root is not None:
+        want = xml_text(t)
+        check(root.find(NS + "title").text == want and by_id(root, "title") is None and
+              any(all_text(el) == want for el in root.iter(NS + "text")),
+              f"plot --title {t!r}: <title> and the heading are {want!r}: {root.find(NS + 'title').text!r}")
+# the time column's name (the x-axis label) and the input file's name (the default title)
+for name in (b"t\xe9", b"\xff", b"a\x01b", b"z\xe2\x82"):
+    csv_text = b"qw,qx,qy,qz," + name + b"\n1,0,0,0,0\n0.8,0.6,0,0,1\n"
+    rc, out, err = picture_bytes(["plot", "--from", "quat-wxyz", "--to", "rotvec", "--time", "5", "-"], csv_text)
+    root = parse_both(out, f"plot, time column {name!r}") if check(rc == 0, f"plot time column {name!r}: {rc} {err}") else None
+    if root is not None:
+        check(any(all_text(el) == "time: " + xml_text(name) for el in root.iter(NS + "text")),
+              f"plot, time column {name!r}: the x label names it as {xml_text(name)!r}")
+    f_name = os.path.join(os.fsencode(TMP), b"donn\xe9es-" + name.replace(b"\x01", b"_") + b".csv")
+    with open(f_name, "wb") as f:
+        f.write(Q_CSV)
+    rc, out, err = picture_bytes(["plot", "--from", "quat-wxyz", "--to", "rotvec", f_name])
+    root = parse_both(out, f"plot {f_name!r}") if check(rc == 0, f"plot {f_name!r}: {rc} {err}") else None
+    if root is not None:
+        check(root.find(NS + "title").text.endswith(" of " + xml_text(f_name)),
+              f"plot {f_name!r}: the default title names the file as {xml_text(f_name)!r}")
+# draw: every picture it makes parses with both parsers too (its text is numbers and names).
+for args in (["--from", "euler-ZYX", "--deg", "30", "45", "60"], ["--from", "rpy", "--deg", "--steps", "ZYX", "10", "90", "20"],
+             ["--from", "quat-wxyz", "--normalize", "2", "0", "0", "0"], ["--from", "matrix", "--project", "--steps", "zxz",
+                                                                          "1", "0", "0", "0", "1", "0", "0", "0", "1.0001"]):
+    rc, out, err = picture_bytes(["draw", *args])
+    if check(rc == 0, f"draw {args}: {rc} {err}"):
+        parse_both(out, f"draw {args}")
 
 
 def series_pieces(root, n):

@@ -13,8 +13,6 @@
 // thread reads the next blocks and writes the finished ones in order, so memory stays bounded
 // by (threads + 2) blocks whatever the length of the input.
 #include <CLI/CLI.hpp>
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -36,6 +34,7 @@
 
 #include "common.hpp"
 #include "csv.hpp"
+#include "output_file.hpp"
 #include "row_convert.hpp"
 
 namespace rotkit::cli {
@@ -81,73 +80,6 @@ std::vector<std::vector<std::string>> output_column_names(const std::vector<Repr
       if (std::count(all.begin(), all.end(), s) > 1) s = outs[j].name() + "." + s;
   return names;
 }
-
-// ---- where the output goes -------------------------------------------------------------------
-
-/// Standard output, or a temporary file beside OUT renamed to OUT by commit(); a sink
-/// destroyed without commit() removes its temporary file, so a failed run leaves no OUT.
-class Sink {
- public:
-  Sink(const std::string& path, std::ostream& out) : out_(out), path_(path) {
-    if (path_ == "-") return;
-    struct stat st {};
-    if (::stat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-      throw usage_error("-o: '" + path_ + "' is a directory; give a file name");
-    for (int attempt = 0; attempt < 100 && !file_; ++attempt) {
-      tmp_ = path_ + ".rotkit-tmp-" + std::to_string(::getpid()) + "-" + std::to_string(attempt);
-      const int fd = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0666);  // the umask applies
-      if (fd < 0) {
-        if (errno == EEXIST) continue;
-        throw usage_error("-o: cannot write '" + path_ + "': " + std::strerror(errno));
-      }
-      file_ = ::fdopen(fd, "wb");
-      if (!file_) {
-        ::close(fd);
-        ::unlink(tmp_.c_str());
-        throw cli_error(exit_io, "-o: cannot write '" + path_ + "': " + std::strerror(errno));
-      }
-    }
-    if (!file_) throw cli_error(exit_io, "-o: cannot create a temporary file beside '" + path_ + "'");
-  }
-  Sink(const Sink&) = delete;
-  Sink& operator=(const Sink&) = delete;
-  ~Sink() {
-    if (file_) std::fclose(file_);
-    if (!tmp_.empty() && !committed_) ::unlink(tmp_.c_str());
-  }
-  void write(const std::string& s) { write(s.data(), s.size()); }
-  void write(const char* p, std::size_t n) {
-    if (n == 0) return;
-    if (file_) {
-      if (std::fwrite(p, 1, n, file_) != n)
-        throw cli_error(exit_io, "writing '" + path_ + "' failed: " + std::strerror(errno));
-    } else {
-      out_.write(p, static_cast<std::streamsize>(n));
-      if (!out_) throw cli_error(exit_io, "writing the output failed");
-    }
-  }
-  void commit() {
-    if (file_) {
-      const bool ok = std::fflush(file_) == 0 && !std::ferror(file_);
-      const int e = errno;
-      const bool closed = std::fclose(file_) == 0;
-      file_ = nullptr;
-      if (!ok || !closed) throw cli_error(exit_io, "writing '" + path_ + "' failed: " + std::strerror(e));
-      if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
-        throw cli_error(exit_io, "cannot rename '" + tmp_ + "' to '" + path_ + "': " + std::strerror(errno));
-      committed_ = true;
-    } else {
-      out_.flush();
-      if (!out_) throw cli_error(exit_io, "writing the output failed");
-    }
-  }
-
- private:
-  std::ostream& out_;
-  std::string path_, tmp_;
-  std::FILE* file_ = nullptr;
-  bool committed_ = false;
-};
 
 // ---- the progress bar ------------------------------------------------------------------------
 
@@ -357,7 +289,7 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   const csv::RowExtractor extractor(dialect, value_cols, kept_cols);
   const Job job{o, mode, delimiter, header, extractor, converter};
 
-  Sink sink(o.output, ctx.out);
+  OutputFile sink(o.output, ctx.out);  // after every usage check: a usage error writes nothing
   if (header.present) {
     std::string h;
     for (const std::size_t c : kept_cols) h += header.raw[c] + delimiter;
@@ -485,10 +417,12 @@ Output: the kept columns, then each --to format's columns, named by the format's
 Bad rows (too few columns, a field that is not a number, NaN or Inf, a zero or non-unit
   quaternion without --normalize, a matrix that is not a rotation without --project):
   --on-error fail  (default) stop with exit code 3 and a message with the line number, the
-                   column and the reason; with -o no output file is left behind (the output
-                   is written to a temporary file beside OUT and renamed at the end)
+                   column and the reason; with -o a file OUT is left as it was, or not
+                   created (see Output files below)
   --on-error nan   write the row with NaN values and its status; a note on stderr counts them
   --on-error skip  leave the row out; a note on stderr says how many and the first line numbers
+
+%OUTPUT_FILES%
 
 Progress: a progress bar on stderr (rows, rows/s; percent and time left when the input is a
   file) when stderr is a terminal; --quiet never shows it, --progress always does.
@@ -512,6 +446,8 @@ std::string footer() {
   std::string s = batch_footer;
   const std::string marker = "%FORMATS%";
   s.replace(s.find(marker), marker.size(), names);
+  const std::string files = "%OUTPUT_FILES%";
+  s.replace(s.find(files), files.size(), output_file_help);
   return s;
 }
 

@@ -37,6 +37,7 @@
 #include <rotkit/rotation_matrix.hpp>
 
 #include "common.hpp"
+#include "output_file.hpp"
 #include "svg.hpp"
 
 namespace rotkit::cli {
@@ -56,6 +57,7 @@ struct DrawOptions {
   bool normalize = false;
   std::string gimbal_policy = "zero-first";
   std::string steps;
+  bool steps_given = false;  // --steps on the command line, even as an empty string
   std::string out = "-";
   bool png = false;
   std::vector<std::string> values;
@@ -698,23 +700,39 @@ std::string draw_steps(const ReadRotation& r, const DrawOptions& o, const EulerS
   return doc.str();
 }
 
+// The sequence --steps names, written SEQ or euler-SEQ. Messages quote the argument as typed.
+EulerSequence steps_sequence(const std::string& typed) {
+  const std::string advice = "--steps takes an Euler sequence, written SEQ or euler-SEQ (e.g. ZYX, zxz, XYZ)";
+  constexpr std::string_view prefix = "euler-";
+  const std::string seq = typed.compare(0, prefix.size(), prefix) == 0 ? typed.substr(prefix.size()) : typed;
+  const Representation::LookupResult format = Representation::lookup(typed);
+  if (format.status == Representation::Lookup::found && format.representation.kind() != RepresentationKind::euler)
+    throw usage_error("--steps: '" + typed + "' is a format, not an Euler sequence; " + advice +
+                      (format.representation.kind() == RepresentationKind::rpy
+                           ? " (rpy's angles are those of ZYX, reversed: --steps ZYX)"
+                           : ""));
+  try {
+    return EulerSequence(seq);
+  } catch (const invalid_euler_sequence& e) {
+    // The library's reason, without its lead (which quotes the sequence without "euler-").
+    std::string reason = e.message();
+    const std::string lead = "\"" + seq + "\" is not an Euler sequence: ";
+    if (reason.compare(0, lead.size(), lead) == 0) reason.erase(0, lead.size());
+    throw usage_error("--steps: '" + typed + "' is not an Euler sequence: " + reason + ". " + advice);
+  }
+}
+
 void run_draw(const DrawOptions& o, const Context& ctx) {
   const PictureOutput output{o.out, o.png};
   output.check();
-  std::string steps = o.steps;
-  if (!steps.empty() && steps.rfind("euler-", 0) != 0) steps = "euler-" + steps;
-  Representation seq_rep = Representation::of(RepresentationKind::matrix);
-  if (!o.steps.empty()) {
-    seq_rep = parse_format(steps, "--steps");
-    if (seq_rep.kind() != RepresentationKind::euler)
-      throw usage_error("--steps takes an Euler sequence euler-SEQ (e.g. euler-ZYX, euler-zxz), not '" + o.steps + "'");
-  }
+  const bool steps = o.steps_given;
+  const EulerSequence seq = steps ? steps_sequence(o.steps) : EulerSequence("ZYX");
   const ReadRotation r = read_input(o);
   if (r.report.projected)
     ctx.err << "rotkit: note: --project replaced the matrix by its nearest rotation R, moving it by ‖M − R‖_F = "
             << shortest(r.report.frobenius_distance) << "\n";
   if (r.report.normalized) ctx.err << "rotkit: note: --normalize divided by the norm " << shortest(r.report.input_norm) << "\n";
-  const std::string text = o.steps.empty() ? draw_single(r, o) : draw_steps(r, o, seq_rep.sequence());
+  const std::string text = steps ? draw_steps(r, o, seq) : draw_single(r, o);
   output.write(text, ctx.out);
 }
 
@@ -740,8 +758,10 @@ The picture (SVG 1.1, self-contained: no scripts, no external references, no fon
 
 Output: -o NAME.svg writes the SVG (default: standard output); --png also writes NAME.png;
   -o NAME.png writes only the PNG. PNGs are made by rsvg-convert (Debian/Ubuntu package
-  librsvg2-bin) or the program in $ROTKIT_SVG_TO_PNG (called as PROGRAM -f png -o OUT IN).
-  Files are written under a temporary name and renamed: a failure leaves no partial file.
+  librsvg2-bin) or the program in $ROTKIT_SVG_TO_PNG (called as PROGRAM -f png -o OUT IN),
+  on scratch files in $TMPDIR (or /tmp).
+
+%OUTPUT_FILES%
 
 Formats, units, input checks: as `rotkit convert --help` (the same parser and messages).
 
@@ -763,8 +783,10 @@ void register_draw(CLI::App& app, const Context& ctx) {
   CLI::App* sub = app.add_subcommand("draw", "Draw a rotation as an SVG picture (frames, Euler steps)");
   restores_values(sub->add_option("--from", opts->from, "Input format, as for convert (e.g. euler-ZYX, quat-wxyz)")->required());
   sub->add_flag("--deg", opts->deg, "Angles in degrees: the input values and the picture's text");
-  restores_values(sub->add_option("--steps", opts->steps,
-                                  "Draw the decomposition into this Euler sequence, one panel per rotation (euler-SEQ)"));
+  CLI::Option* steps = sub->add_option("--steps", opts->steps,
+                                       "Draw the decomposition into this Euler sequence, one panel per rotation "
+                                       "(SEQ or euler-SEQ, e.g. ZYX, zxz)");
+  restores_values(steps);
   restores_values(sub->add_option("-o,--output", opts->out, "Output file: NAME.svg, NAME.png, or - for stdout (default)"));
   sub->add_flag("--png", opts->png, "Also write a PNG beside the SVG (needs rsvg-convert)");
   sub->add_flag("--project", opts->project, "Matrix input: use the nearest rotation (as convert)");
@@ -774,8 +796,14 @@ void register_draw(CLI::App& app, const Context& ctx) {
   restores_values(policy);
   policy->check(CLI::IsMember({"zero-first", "zero-third"}))->capture_default_str();
   restores_values(sub->add_option("values", opts->values, "The input numbers (negative numbers work with or without '--')"));
-  sub->footer(draw_footer);
-  sub->callback([opts, ctx] { run_draw(*opts, ctx); });
+  std::string footer = draw_footer;
+  const std::string files = "%OUTPUT_FILES%";
+  footer.replace(footer.find(files), files.size(), output_file_help);
+  sub->footer(footer);
+  sub->callback([opts, ctx, steps] {
+    opts->steps_given = steps->count() > 0;
+    run_draw(*opts, ctx);
+  });
 }
 
 }  // namespace rotkit::cli

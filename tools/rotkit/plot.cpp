@@ -27,6 +27,7 @@
 
 #include "common.hpp"
 #include "csv.hpp"
+#include "output_file.hpp"
 #include "row_convert.hpp"
 #include "svg.hpp"
 
@@ -585,7 +586,10 @@ The picture: axes with ticks and units, a legend beside the plot; for Euler and 
 
 Output: -o NAME.svg (default: standard output), --png also writes NAME.png, -o NAME.png
   only the PNG (rsvg-convert, Debian librsvg2-bin, or $ROTKIT_SVG_TO_PNG). Self-contained
-  SVG 1.1: no scripts, no external references.
+  SVG 1.1: no scripts, no external references; text that is not UTF-8 (a Latin-1 title, header
+  or file name) is shown with U+FFFD in place of each byte that is not.
+
+%OUTPUT_FILES%
 
 Exit codes: 0 ok, 2 usage error, 3 invalid input (a bad row with --on-error fail, an
   empty input), 4 writing failed (or the PNG converter is missing).
@@ -627,7 +631,10 @@ void register_plot(CLI::App& app, const Context& ctx) {
   sub->add_option("-o,--output", opts->output, "Output file: NAME.svg, NAME.png, or - for stdout (default)");
   sub->add_flag("--png", opts->png, "Also write a PNG beside the SVG (needs rsvg-convert)");
   sub->add_option("input", opts->input, "Input CSV/TSV file (default: standard input, also '-')");
-  sub->footer(plot_footer);
+  std::string footer = plot_footer;
+  const std::string files = "%OUTPUT_FILES%";
+  footer.replace(footer.find(files), files.size(), output_file_help);
+  sub->footer(footer);
   sub->callback([opts, ctx] { run_plot(*opts, ctx); });
 }
 

@@ -11,29 +11,87 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 
 #include "common.hpp"
+#include "output_file.hpp"
 
 extern char** environ;
 
 namespace rotkit::cli::svg {
 
+namespace {
+// The well-formed UTF-8 sequence at the start of `s` (1 to 4 bytes, Unicode's table 3-7: no
+// overlong form, no surrogate, nothing above U+10FFFF): returns its length and sets `cp`. If
+// `s` does not start with one, returns 0 and sets `bad` to the length of the maximal subpart
+// (the longest start of a well-formed sequence; at least 1 byte), the unit Unicode replaces by
+// one U+FFFD (chapter 3, "U+FFFD Substitution of Maximal Subparts", as Python's decoder does).
+std::size_t utf8_sequence(std::string_view s, char32_t& cp, std::size_t& bad) {
+  const unsigned char c = static_cast<unsigned char>(s[0]);
+  bad = 1;
+  if (c < 0x80) {
+    cp = c;
+    return 1;
+  }
+  std::size_t n = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+  if (c >= 0xC2 && c <= 0xDF) {
+    n = 2;
+    cp = c & 0x1Fu;
+  } else if (c >= 0xE0 && c <= 0xEF) {
+    n = 3;
+    cp = c & 0x0Fu;
+    if (c == 0xE0) lo = 0xA0;  // overlong
+    if (c == 0xED) hi = 0x9F;  // surrogates
+  } else if (c >= 0xF0 && c <= 0xF4) {
+    n = 4;
+    cp = c & 0x07u;
+    if (c == 0xF0) lo = 0x90;  // overlong
+    if (c == 0xF4) hi = 0x8F;  // above U+10FFFF
+  } else {
+    return 0;  // a continuation byte, C0/C1 (overlong), F5-FF
+  }
+  for (std::size_t i = 1; i < n; ++i) {
+    if (i >= s.size()) return 0;  // cut short: the bytes so far are the maximal subpart
+    const unsigned char t = static_cast<unsigned char>(s[i]);
+    if (t < (i == 1 ? lo : 0x80) || t > (i == 1 ? hi : 0xBF)) return 0;
+    cp = (cp << 6) | (t & 0x3Fu);
+    bad = i + 1;
+  }
+  return n;
+}
+}  // namespace
+
 std::string escape(std::string_view text) {
+  static constexpr std::string_view replacement = "\xEF\xBF\xBD";  // U+FFFD
   std::string out;
   out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n') break;  // not allowed in XML 1.0
-        out += c;
+  while (!text.empty()) {
+    char32_t cp = 0;
+    std::size_t bad = 1;
+    const std::size_t n = utf8_sequence(text, cp, bad);
+    if (n == 0) {  // bytes that are no UTF-8 (Latin-1 text, a cut or overlong sequence)
+      out += replacement;
+      text.remove_prefix(bad);
+      continue;
     }
+    switch (cp) {
+      case U'&': out += "&amp;"; break;
+      case U'<': out += "&lt;"; break;
+      case U'>': out += "&gt;"; break;
+      case U'"': out += "&quot;"; break;
+      case U'\'': out += "&apos;"; break;
+      case U'\r': out += "&#13;"; break;  // a literal CR would reach the reader as a line feed
+      default:
+        // XML 1.0's Char: tab, line feed, carriage return, U+0020-U+D7FF, U+E000-U+FFFD and
+        // U+10000-U+10FFFF (surrogates never decode). Not even a reference may name the rest.
+        if ((cp < 0x20 && cp != U'\t' && cp != U'\n') || cp == 0xFFFE || cp == 0xFFFF) {
+          out += replacement;
+        } else {
+          out.append(text.data(), n);
+        }
+    }
+    text.remove_prefix(n);
   }
   return out;
 }
@@ -226,33 +284,12 @@ bool ends_with_png(const std::string& s) {
   return tail == ".png";
 }
 
-// A temporary name beside `path` (same directory, so that rename() is atomic).
-std::string temporary_beside(const std::string& path) {
-  return path + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
-}
-
-// Writes `text` to `path` (a temporary name); messages name `shown`, the file asked for.
-void write_file(const std::string& path, const std::string& text, const std::string& shown) {
-  std::ofstream f(path, std::ios::binary | std::ios::trunc);
-  if (!f) throw cli_error(exit_io, "cannot write '" + shown + "': " + std::strerror(errno));
-  f << text;
-  f.close();
-  if (!f) {
-    std::remove(path.c_str());
-    throw cli_error(exit_io, "cannot write '" + shown + "' (disk full?)");
-  }
-}
-
-void commit(const std::string& tmp, const std::string& path) {
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw cli_error(exit_io, "cannot write '" + path + "': " + why);
-  }
-}
-
-// Runs the converter on `svg_path`, writing `png_path`; throws exit_io on failure.
-void svg_to_png(const std::string& svg_path, const std::string& png_path, const std::string& svg_note) {
+// The PNG of `svg_text`, made by the converter on scratch files; throws exit_io on failure.
+std::string svg_to_png(const std::string& svg_text, const std::string& svg_note) {
+  ScratchFile svg_file(".svg"), png_file(".png");
+  svg_file.write(svg_text);
+  const std::string& svg_path = svg_file.path();
+  const std::string& png_path = png_file.path();
   const char* env = std::getenv("ROTKIT_SVG_TO_PNG");
   const std::string program = env && *env ? env : "rsvg-convert";
   std::vector<std::string> args = {program, "-f", "png", "-o", png_path, svg_path};
@@ -268,21 +305,29 @@ void svg_to_png(const std::string& svg_path, const std::string& png_path, const 
     throw cli_error(exit_io, "PNG output needs the SVG converter '" + program +
                                            "', which was not found (Debian/Ubuntu: apt install librsvg2-bin, or "
                                            "set ROTKIT_SVG_TO_PNG to a compatible program)" + svg_note);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::remove(png_path.c_str());
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
     throw cli_error(exit_io, "the SVG converter '" + program + "' failed (" +
                                            (WIFEXITED(status) ? "exit code " + std::to_string(WEXITSTATUS(status))
                                                               : std::string("killed by a signal")) +
                                            ") and no PNG was written" + svg_note);
-  }
+  std::string png = png_file.read();
+  if (png.empty())
+    throw cli_error(exit_io, "the SVG converter '" + program + "' wrote no PNG (exit code 0, empty output)" + svg_note);
+  return png;
+}
+
+// Writes `bytes` to `path` by the output-file rule; returns `path`.
+std::string write_output(const std::string& path, const std::string& bytes, std::ostream& stdout_stream) {
+  OutputFile f(path, stdout_stream);
+  f.write(bytes);
+  f.commit();
+  return path;
 }
 
 }  // namespace
 
 void PictureOutput::check() const {
-  struct stat st {};
-  if (!out.empty() && out != "-" && ::stat(out.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-    throw usage_error("-o: '" + out + "' is a directory; give a file name (NAME.svg or NAME.png)");
+  OutputFile::refuse_directory(out, "-o", "give a file name (NAME.svg or NAME.png)");
   if (png && (out.empty() || out == "-"))
     throw usage_error("--png needs an output file name (-o NAME.svg or -o NAME.png); a PNG is not written to stdout");
 }
@@ -293,30 +338,13 @@ std::vector<std::string> PictureOutput::write(const std::string& svg_text, std::
     stdout_stream << svg_text;
     return {"-"};
   }
-  if (ends_with_png(out)) {
-    const std::string tmp_svg = temporary_beside(out) + ".svg", tmp_png = temporary_beside(out) + ".png";
-    write_file(tmp_svg, svg_text, out);
-    try {
-      svg_to_png(tmp_svg, tmp_png, "");
-    } catch (...) {
-      std::remove(tmp_svg.c_str());
-      std::remove(tmp_png.c_str());
-      throw;
-    }
-    std::remove(tmp_svg.c_str());
-    commit(tmp_png, out);
-    return {out};
-  }
-  const std::string tmp = temporary_beside(out);
-  write_file(tmp, svg_text, out);
-  commit(tmp, out);
+  if (ends_with_png(out)) return {write_output(out, svg_to_png(svg_text, ""), stdout_stream)};
+  write_output(out, svg_text, stdout_stream);
   if (!png) return {out};
   const bool has_svg_ext = out.size() >= 4 && (out.compare(out.size() - 4, 4, ".svg") == 0 ||
                                                out.compare(out.size() - 4, 4, ".SVG") == 0);
   const std::string png_path = (has_svg_ext ? out.substr(0, out.size() - 4) : out) + ".png";
-  const std::string tmp_png = temporary_beside(png_path) + ".png";
-  svg_to_png(out, tmp_png, "; the SVG was written to '" + out + "'");
-  commit(tmp_png, png_path);
+  write_output(png_path, svg_to_png(svg_text, "; the SVG was written to '" + out + "'"), stdout_stream);
   return {out, png_path};
 }
 

@@ -23,8 +23,14 @@ struct Point {
   double y = 0;
 };
 
-/// Text with '&', '<', '>', '"' and '\'' replaced by entities, and control characters other
-/// than tab and newline dropped (XML 1.0 does not allow them, even as references).
+/// `text` as XML 1.0 character data or attribute value, valid UTF-8 whatever the bytes given:
+/// '&', '<', '>', '"' and '\'' become entities and carriage return a reference (parsers turn a
+/// literal one into a line feed); bytes that are not well-formed UTF-8 (Latin-1 text, a cut or
+/// overlong sequence, an encoded surrogate) become U+FFFD, the replacement character, one per
+/// maximal subpart as Unicode recommends (and Python decodes); so does each character XML 1.0
+/// forbids even as a reference (controls other than tab, line feed and carriage return;
+/// U+FFFE, U+FFFF). Every string of a picture passes through here (Document escapes its text,
+/// title, ids, classes and styles).
 std::string escape(std::string_view text);
 
 /// A number for an attribute: fixed, at most 3 decimals, trailing zeros removed, -0 as 0.
@@ -127,10 +133,12 @@ namespace rotkit::cli {
 
 /// Where a picture goes: `out` = "" or "-" is standard output (SVG only); a name ending in
 /// ".png" (any case) is a PNG only; any other name gets the SVG, and with `png` also a PNG
-/// beside it (".svg" replaced by ".png", or ".png" appended). Files are written to a
-/// temporary name in the same directory and renamed at the end, so a failure leaves no
-/// partial file. PNGs are made by `rsvg-convert` (Debian: librsvg2-bin), or by the program
-/// named in the environment variable ROTKIT_SVG_TO_PNG (called as: PROGRAM -f png -o OUT IN).
+/// beside it (".svg" replaced by ".png", or ".png" appended). Files are written by OutputFile
+/// (output_file.hpp: a regular file is replaced atomically, keeping its mode, so a failure
+/// leaves no partial file; a link is followed; a device or FIFO is written through). PNGs are
+/// made by `rsvg-convert` (Debian: librsvg2-bin), or by the program named in the environment
+/// variable ROTKIT_SVG_TO_PNG (called as: PROGRAM -f png -o OUT IN), on scratch files in
+/// $TMPDIR (or /tmp); the PNG's bytes are then written like any other file.
 struct PictureOutput {
   std::string out;
   bool png = false;
