@@ -13,6 +13,8 @@
 // thread reads the next blocks and writes the finished ones in order, so memory stays bounded
 // by (threads + 2) blocks whatever the length of the input.
 #include <CLI/CLI.hpp>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>

@@ -267,7 +267,16 @@ OutputFile::OutputFile(const std::string& path, std::ostream& stdout_stream, std
           bits &= ~static_cast<mode_t>(S_ISUID | S_ISGID);
       }
     }
-    if (::fchmod(fd_, bits) != 0) fail("cannot keep the permission bits of", errno);
+    if (::fchmod(fd_, bits) != 0) {
+      const int e = errno;
+      // A constructor that throws runs no destructor: the temporary file goes here.
+      ::close(fd_);
+      fd_ = -1;
+      ::unlink(temp_.c_str());
+      release_temporary(slot_);
+      slot_ = -1;
+      fail("cannot keep the permission bits of", e);
+    }
   }
 }
 
