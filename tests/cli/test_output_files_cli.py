@@ -264,7 +264,7 @@ check(read(precious) == b"precious\n" and sorted(os.listdir(d)) == ["bad.csv", "
 # ---- signals: the temporary file is removed and the process ends by the signal -------------
 # A batch run reading a pipe that stays open is blocked with its temporary file in place; the
 # signal then comes. Python's returncode -N is the shell's status 128 + N.
-STREAM_ARGS = ["batch", "--from", "quat-xyzw", "--to", "quat-wxyz", "--threads", "2", "-"]
+STREAM_ARGS = ["batch", "--from", "quat-xyzw", "--to", "quat-wxyz", "--threads", "2", "--block-bytes", "4096", "-"]
 ROWS = "".join(f"0,0,{k / 1e4},{(1 - (k / 1e4) ** 2) ** 0.5}\n" for k in range(5000))
 
 
