@@ -586,8 +586,8 @@ The picture: axes with ticks and units, a legend beside the plot; for Euler and 
 
 Output: -o NAME.svg (default: standard output), --png also writes NAME.png, -o NAME.png
   only the PNG (rsvg-convert, Debian librsvg2-bin, or $ROTKIT_SVG_TO_PNG). Self-contained
-  SVG 1.1: no scripts, no external references; text that is not UTF-8 (a Latin-1 title, header
-  or file name) is shown with U+FFFD in place of each byte that is not.
+  SVG 1.1: no scripts, no external references; in text that is not UTF-8 (a Latin-1 title,
+  header or file name) U+FFFD stands where the bytes are not.
 
 %OUTPUT_FILES%
 
