@@ -16,25 +16,40 @@
 // can be compared entry by entry), and the singular values give both the degeneracy test and
 // the sensitivity matrix directly. The cost (one 3×3 SVD) does not matter for this problem.
 //
+// Accuracy. The SVD alone is not enough for nearly parallel observations: the answer itself is
+// well conditioned (two unit pairs δ rad apart fix it to ~eps/δ, which is what TRIAD achieves),
+// but the rotation about the common direction is the weak singular direction of B, whose
+// singular values s₂, s₃ shrink like δ², so the SVD's own rounding moves the result by about
+// eps·s₁/(s₂ + d s₃) ~ eps/δ² rad (measured: 1e-8 rad at δ = 2e-4, 0.3 rad at δ = 1e-7). So
+// the SVD's answer is refined: (1) the angle about u₁, the dominant left singular vector (the
+// common direction), is re-solved in closed form, φ = atan2(Σ wᵢ aᵢ⊥·(u₁ × cᵢ⊥), Σ wᵢ aᵢ⊥·cᵢ⊥)
+// with cᵢ = R bᵢ and ⊥ the parts perpendicular to u₁, formed before any product so that their
+// rounding is eps absolute on parts of size δ; (2) Newton steps on the loss, R ← Exp(ω) R with
+// H ω = g, g = Σ wᵢ cᵢ × (aᵢ − cᵢ) (the residuals, not cᵢ × aᵢ, so the weak component of g
+// keeps its relative accuracy) and H = Σ wᵢ ((aᵢ·cᵢ) I − ½(aᵢcᵢᵀ + cᵢaᵢᵀ)), until the step is
+// at the rounding level. The result is within ~eps·√(s₁/(s₂ + d s₃)) rad of the exact optimum.
+//
 // Degeneracy. The rotation is unique exactly when s₂ + d·s₃ > 0 (singular values s₁ ≥ s₂ ≥ s₃
-// of B): i.e. when at least two observations with positive weight are not collinear. The polar
-// factor U diag(1, 1, d) Vᵀ has the condition number ~2/(s₂ + d s₃), so the rounding in forming
-// B and in the SVD moves the result by about eps·s₁/(s₂ + d s₃) rad; align_vectors refuses
-// (s₂ + d s₃) <= tol·s₁ with the default tol = alignment_degeneracy_tolerance<T>() = sqrt(eps)
-// (1.5e-8 for double): beyond that, half of the digits of the answer would be noise. Pass a
-// smaller tolerance to go further. Note that s₂ + s₃ shrinks like the *square* of the angle δ
-// between the two most different directions (two unit pairs: s₂ = 1 − cos δ), so the default
-// refuses δ below ~2.4e-4 rad; triad and exact_primary work from the vectors themselves, with
-// an error ~eps/δ, and are the better choice for nearly parallel observations.
+// of B). It fails in two ways: the pairs with positive weight are all collinear (s₂ ≈ s₃ ≈ 0),
+// or d = −1 with s₂ = |s₃| (det B < 0 and the two smallest singular values equal: the a
+// vectors look like a mirror image of the b vectors, e.g. an orthonormal basis against its
+// negation; a one-parameter family of rotations is then optimal). align_vectors estimates the
+// error of its answer from the conditioning, eps·√(s₁/(s₂ + d s₃)) rad, and refuses when that
+// exceeds AlignmentOptions::degeneracy_tolerance (default alignment_degeneracy_tolerance<T>() =
+// sqrt(eps), 1.5e-8 rad for double: beyond it, half of the digits would be noise), saying
+// which of the two causes it is. For two unit pairs δ rad apart the estimate is ~2 eps/δ, so
+// the default accepts δ down to ~3e-8 rad, like triad's own collinearity test.
 #pragma once
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -65,8 +80,10 @@ struct AlignmentOptions {
   /// refuses infinite weights, so this flag is the way to ask for it. No sensitivity matrix is
   /// computed in this mode (Alignment::has_sensitivity is false).
   bool exact_primary = false;
-  /// The degeneracy test (file comment): refuse when (s₂ + d s₃) <= tol · s₁; in exact_primary
-  /// mode, when the other pairs' lever about â₀ is <= tol times their total weighted size.
+  /// The degeneracy test (file comment), in radians: refuse when the estimated error of the
+  /// answer, eps·√(s₁/(s₂ + d s₃)), exceeds tol (or s₂ + d s₃ <= 0); in exact_primary mode when
+  /// eps·√(size/lever) exceeds it, with lever the other pairs' weighted lever about â₀ and size
+  /// their total weighted size Σ wᵢ ‖aᵢ‖ ‖bᵢ‖.
   /// (In exact_primary mode weights[0] is ignored and may be +Inf, scipy >= 1.11's spelling.)
   detail::real_t<T> degeneracy_tolerance = alignment_degeneracy_tolerance<T>();
 };
@@ -206,6 +223,47 @@ UnitQuaternion<T> shortest_rotation_of(const Eigen::Matrix<T, 3, 1>& from_B, con
 
 namespace detail {
 
+/// The refinement of the SVD's rotation R (file comment, "Accuracy"): the angle about the
+/// dominant direction u1 re-solved in closed form, then Newton steps on the weighted loss.
+/// as(i), bs(i), w(i) give the (scaled) pairs.
+template <typename T, typename A, typename B, typename W>
+Eigen::Matrix<T, 3, 3> refine_alignment(Eigen::Matrix<T, 3, 3> R, Eigen::Matrix<T, 3, 1> u1, std::size_t n,
+                                        const A& as, const B& bs, const W& w) {
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  using Matrix3 = Eigen::Matrix<T, 3, 3>;
+  using std::atan2;
+  normalize3(u1[0], u1[1], u1[2]);
+  T cos_sum(0), sin_sum(0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector3 a = as(i), c = R * bs(i);
+    const Vector3 ap = a - a.dot(u1) * u1, cp = c - c.dot(u1) * u1;
+    cos_sum += w(i) * ap.dot(cp);
+    sin_sum += w(i) * ap.dot(u1.cross(cp));
+  }
+  if (value_of(cos_sum) != 0 || value_of(sin_sum) != 0)
+    R = RotationMatrix<T>::from_axis_angle(u1, atan2(sin_sum, cos_sum)).matrix() * R;
+  // Newton converges quadratically from here (what is left is the error of the well-conditioned
+  // directions): a few steps at most, stopped once the step is at the rounding level.
+  real_t<T> last = std::numeric_limits<real_t<T>>::infinity();
+  for (int step = 0; step < 6; ++step) {
+    Vector3 g = Vector3::Zero();
+    Matrix3 H = Matrix3::Zero();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vector3 a = as(i), c = R * bs(i);
+      const T wi = w(i);
+      g += wi * c.cross(a - c);
+      H += wi * (a.dot(c) * Matrix3::Identity() - T(0.5) * (a * c.transpose() + c * a.transpose()));
+    }
+    const Vector3 omega = H.inverse() * g;
+    const real_t<T> size = value_of(omega.norm());
+    if (!(size < last) || !(size < 1)) break;  // not contracting (or not finite): keep R
+    R = RotationMatrix<T>::from_rotation_vector(omega).matrix() * R;
+    if (size <= 4 * eps<T>()) break;
+    last = size;
+  }
+  return R;
+}
+
 /// align_vectors on raw arrays (Observations; sizes already checked).
 template <typename T>
 Alignment<T> align_observations(const Observations<T>& obs, const AlignmentOptions<T>& options) {
@@ -260,19 +318,26 @@ Alignment<T> align_observations(const Observations<T>& obs, const AlignmentOptio
     for (std::size_t i = 1; i < n; ++i) {
       const Vector3 a = as(i), c = R1 * bs(i);
       const T wi = w(i);
-      cos_sum += wi * (a.dot(c) - a.dot(nA) * c.dot(nA));
-      sin_sum += wi * a.dot(nA.cross(c));
+      // The parts perpendicular to â₀ first (accuracy: file comment), then their products.
+      const Vector3 ap = a - a.dot(nA) * nA, cp = c - c.dot(nA) * nA;
+      cos_sum += wi * ap.dot(cp);
+      sin_sum += wi * ap.dot(nA.cross(cp));
       size += wi * a.norm() * c.norm();
     }
     using std::atan2;
     using std::hypot;
     const T lever = hypot(cos_sum, sin_sum);
-    if (!(detail::value_of(lever) > options.degeneracy_tolerance * detail::value_of(size)))
+    const detail::real_t<T> lever_v = detail::value_of(lever), size_v = detail::value_of(size);
+    using std::sqrt;
+    const detail::real_t<T> error = lever_v > 0 ? detail::eps<T>() * sqrt(size_v / lever_v)
+                                                : std::numeric_limits<detail::real_t<T>>::infinity();
+    if (!(error <= options.degeneracy_tolerance))
       throw invalid_input(who, "the rotation about the primary direction a_A[0] is not determined: the other pairs "
-                               "with positive weight are (nearly) parallel to the primary pair (their lever about it, " +
-                                   fmt(lever) + ", is " + fmt(detail::value_of(size) > 0 ? lever / size : T(0)) +
-                                   " of their weighted size, <= the tolerance " + fmt(options.degeneracy_tolerance) +
-                                   "); add a pair that is not parallel to the primary one");
+                               "with positive weight are (nearly) parallel to the primary pair (their lever about it is " +
+                                   fmt(size_v > 0 ? lever_v / size_v : detail::real_t<T>(0)) +
+                                   " of their weighted size, so the angle about a_A[0] would be uncertain by about " +
+                                   fmt(error) + " rad, beyond the tolerance " + fmt(options.degeneracy_tolerance) +
+                                   " rad); add a pair that is not parallel to the primary one");
     const T phi = atan2(sin_sum, cos_sum);
     const Matrix3 R = RotationMatrix<T>::from_axis_angle(nA, phi).matrix() * R1;
     out.R_AB = RotationMatrix<T>::make_unchecked(R);
@@ -296,18 +361,36 @@ Alignment<T> align_observations(const Observations<T>& obs, const AlignmentOptio
     U.col(2) = -U.col(2);
     s[2] = -s[2];
   }
-  if (!(detail::value_of(s[1] + s[2]) > options.degeneracy_tolerance * detail::value_of(s[0])))
-    throw invalid_input(who, "the vectors do not determine the rotation: the pairs with positive weight are (nearly) "
-                             "collinear (singular values of B = Σ wᵢ aᵢ bᵢᵀ: " +
-                                 fmt(detail::times_pow2(s[0], 2 * kv + kw)) + ", " +
-                                 fmt(detail::times_pow2(s[1], 2 * kv + kw)) + ", " +
-                                 fmt(detail::times_pow2(s[2], 2 * kv + kw)) + "; (s₂ + s₃)/s₁ = " +
-                                 fmt(detail::value_of(s[0]) > 0 ? T((s[1] + s[2]) / s[0]) : T(0)) +
-                                 " <= the tolerance " + fmt(options.degeneracy_tolerance) +
-                                 "). Give at least two pairs that are not parallel (for nearly parallel pairs, triad "
-                                 "or exact_primary stay accurate), or use shortest_rotation for one direction");
-  const Matrix3 R = U * V.transpose();
-  // U Vᵀ of an accurate SVD is orthonormal to a few eps; nearest() makes the invariant certain.
+  const auto sv = [&](int k) { return fmt(detail::times_pow2(s[k], 2 * kv + kw)); };
+  {
+    // The conditioning test (file comment): the estimated error of the answer, in radians.
+    using std::sqrt;
+    const detail::real_t<T> s1 = detail::value_of(s[0]), s2 = detail::value_of(s[1]), s3 = detail::value_of(s[2]);
+    const detail::real_t<T> inf = std::numeric_limits<detail::real_t<T>>::infinity();
+    const detail::real_t<T> gap = s2 + s3;
+    const detail::real_t<T> error = gap > 0 ? detail::eps<T>() * sqrt(s1 / gap) : inf;
+    if (!(error <= options.degeneracy_tolerance)) {
+      const detail::real_t<T> error_s2 = s2 > 0 ? detail::eps<T>() * sqrt(s1 / s2) : inf;
+      if (s3 < 0 && error_s2 <= options.degeneracy_tolerance)
+        throw invalid_input(
+            who, "the optimal rotation is not unique: B = Σ wᵢ aᵢ bᵢᵀ has det B < 0 and its two smallest singular "
+                 "values are (nearly) equal (singular values " + sv(0) + ", " + sv(1) + ", " + sv(2) +
+                     ", the last with the sign of det B), so a whole family of rotations fits equally well: the "
+                     "a_A vectors are (nearly) a mirror image of the b_B vectors (e.g. an orthonormal basis against its "
+                     "negation). Check the handedness of both frames and the signs of the vectors; to let the first "
+                     "pair decide, use exact_primary");
+      throw invalid_input(who, "the vectors do not determine the rotation: the pairs with positive weight are (nearly) "
+                               "collinear (singular values of B = Σ wᵢ aᵢ bᵢᵀ: " + sv(0) + ", " + sv(1) + ", " + sv(2) +
+                                   "), so the rotation about their common direction would be uncertain by about " +
+                                   fmt(error) + " rad (eps·√(s₁/(s₂ + s₃))), beyond the tolerance " +
+                                   fmt(options.degeneracy_tolerance) +
+                                   " rad. Add a pair that is not parallel to the others; for a single direction, "
+                                   "shortest_rotation gives the smallest rotation onto it");
+    }
+  }
+  const Matrix3 R = refine_alignment<T>(Matrix3(U * V.transpose()), Vector3(U.col(0)), n, as, bs, w);
+  // U Vᵀ of an accurate SVD and the refinement are orthonormal to a few eps; nearest() makes the
+  // invariant certain.
   out.R_AB = RotationMatrix<T>::nearest(R);
   out.rssd = residual(out.R_AB.matrix(), 0);
   const T zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0]);

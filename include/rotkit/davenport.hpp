@@ -116,13 +116,15 @@ class DavenportAxes {
   void require_perpendicular(int a, int b) const {
     const T d = n_[a].dot(n_[b]);
     if (std::fabs(detail::value_of(d)) <= davenport_orthogonality_tolerance<T>()) return;
-    using std::asin;
-    const T off = asin(std::fabs(detail::value_of(d)) >= 1 ? T(1) : T(std::fabs(detail::value_of(d))));
+    // The angle itself, atan2(|n_a × n_b|, n_a·n_b) in [0°, 180°] (accurate also near 0° and
+    // 180°, where acos of the dot product is not).
+    using std::atan2;
+    const T angle = atan2(n_[a].cross(n_[b]).norm(), d) * T(57.29577951308232);
     throw invalid_input("DavenportAxes",
                         "axis " + std::to_string(a + 1) + " and axis " + std::to_string(b + 1) +
                             " are not perpendicular: n" + std::to_string(a + 1) + "·n" + std::to_string(b + 1) + " = " +
-                            detail::fmt(d) + " (the angle between them is 90° " + (detail::value_of(d) > 0 ? "−" : "+") +
-                            " " + detail::fmt(T(off * T(57.29577951308232))) + "°), beyond the tolerance " +
+                            detail::fmt(d) + " (the angle between them is " + detail::fmt(angle) +
+                            "°, not 90°), beyond the tolerance " +
                             detail::fmt(davenport_orthogonality_tolerance<T>()) +
                             ". Davenport angles need the middle axis perpendicular to the other two; make it so "
                             "(e.g. n2 − (n2·n1) n1, normalized) or choose other axes");

@@ -73,6 +73,17 @@ void check_rate_input(const Vec3<T>& angles, const Vec3<T>* v, const char* who, 
 
 inline const char* frame_name(RateFrame f) { return f == RateFrame::body ? "body" : "fixed"; }
 
+/// The lock tolerance of the inverse rate maps must be a finite angle >= 0: a NaN would make
+/// every distance compare false (the lock guard off), a negative one would refuse nothing.
+/// @throws invalid_input naming `who` and the value.
+template <typename R>
+void require_rate_tolerance(R tol, const char* who) {
+  if (!(tol >= 0 && tol <= std::numeric_limits<R>::max()))
+    throw invalid_input(who, "the gimbal-lock tolerance tol = " + shortest(tol) +
+                                 " rad must be a finite angle >= 0 (the default, euler_rate_lock_tolerance, is " +
+                                 shortest(euler_rate_lock_tolerance<R>()) + " rad)");
+}
+
 // The shared bodies of the public functions below; `who` is the public name for messages.
 
 template <typename T>
@@ -229,6 +240,7 @@ template <typename T>
 bool is_euler_rate_singular(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
                             detail::real_t<T> tol = euler_rate_lock_tolerance<T>()) {
   detail::check_angles(angles, "is_euler_rate_singular");  // what euler_lock_distance refuses, named here
+  detail::require_rate_tolerance(tol, "is_euler_rate_singular");
   return detail::value_of(euler_lock_distance<T>(seq, angles)) <= tol;
 }
 
@@ -237,7 +249,8 @@ bool is_euler_rate_singular(const EulerSequence& seq, const Eigen::Matrix<T, 3, 
 template <typename T>
 struct EulerRateResult {
   using Vector3 = Eigen::Matrix<T, 3, 1>;
-  bool ok = false;          ///< false at (or within `tolerance` of) gimbal lock
+  bool ok = false;          ///< false at (or within `tolerance` of) gimbal lock, or when the result overflows
+  bool overflow = false;    ///< not ok because the result overflows the scalar type (away from the lock)
   Vector3 value = Vector3::Zero();  ///< the rates or accelerations when ok; zero otherwise (never inf/NaN)
   T lock_distance{0};       ///< distance of the middle angle from the lock (radians)
   detail::real_t<T> tolerance{0};  ///< the tolerance that was applied (radians)
@@ -256,6 +269,7 @@ EulerRateResult<T> rates_status(const EulerSequence& seq, const Vec3<T>& angles,
   r.tolerance = tol;
   r.lock_distance = s.lock_distance;
   r.ok = s.status == RateStatus::ok;
+  r.overflow = s.status == RateStatus::overflow;
   r.value = s.value;
   return r;
 }
@@ -263,7 +277,7 @@ EulerRateResult<T> rates_status(const EulerSequence& seq, const Vec3<T>& angles,
 template <typename T>
 [[noreturn]] ROTKIT_COLD void throw_singular(const EulerSequence& seq, const Vec3<T>& angles, const EulerRateResult<T>& r,
                                              const char* who, RateFrame frame) {
-  if (value_of(r.lock_distance) > r.tolerance)
+  if (r.overflow)
     throw singular_configuration(who, "sequence \"" + seq.to_string() +
                                           "\": the Euler rates overflow the scalar type (the input is too large for "
                                           "the distance " + fmt(r.lock_distance) + " rad from gimbal lock); rescale it");
@@ -282,6 +296,7 @@ template <typename T>
 EulerRateResult<T> rates_from_velocity_status(const EulerSequence& seq, const Vec3<T>& angles, const Vec3<T>& w,
                                               RateFrame frame, real_t<T> tol, const char* who) {
   check_rate_input<T>(angles, &w, who, "the angular velocity");
+  require_rate_tolerance(tol, who);
   return rates_status<T>(seq, angles, w, frame, tol);
 }
 
@@ -299,6 +314,7 @@ EulerRateResult<T> accelerations_from_acceleration_status(const EulerSequence& s
                                                           real_t<T> tol, const char* who) {
   check_rate_input<T>(angles, &rates, who, "the Euler rates");
   require_finite_vector(alpha, who, "the angular acceleration");
+  require_rate_tolerance(tol, who);
   const Vec3<T> rhs = alpha - rate_matrix_derivative<T>(seq, angles, rates, frame, who) * rates;
   return rates_status<T>(seq, angles, rhs, frame, tol);
 }
@@ -319,7 +335,7 @@ Vec3<T> accelerations_from_acceleration(const EulerSequence& seq, const Vec3<T>&
 ///   euler_rate_lock_tolerance<T>() = sqrt(eps), 1.5e-8 for double).
 /// @throws singular_configuration at or near gimbal lock (the message gives the distance to the
 ///   lock, the tolerance and the alternatives) or when the rates overflow; non_finite_input
-///   for NaN/Inf.
+///   for NaN/Inf; invalid_input for a tol that is NaN, Inf or negative.
 template <typename T>
 Eigen::Matrix<T, 3, 1> euler_rates_from_angular_velocity_body(const EulerSequence& seq, const Eigen::Matrix<T, 3, 1>& angles,
                                                               const detail::nondeduced_t<Eigen::Matrix<T, 3, 1>>& w_B,
@@ -341,8 +357,10 @@ Eigen::Matrix<T, 3, 1> euler_rates_from_angular_velocity_fixed(const EulerSequen
 
 /// As euler_rates_from_angular_velocity_body, but reports the singularity as a status instead
 /// of throwing: result.ok is false (and result.value zero, never inf/NaN) within `tol` of
-/// gimbal lock or when the rates overflow; result.lock_distance and result.tolerance say why.
-/// @throws non_finite_input for NaN/Inf (bad input is not a status).
+/// gimbal lock or when the rates overflow (result.overflow tells the two apart);
+/// result.lock_distance and result.tolerance say why.
+/// @throws non_finite_input for NaN/Inf (bad input is not a status); invalid_input for a tol
+///   that is NaN, Inf or negative.
 template <typename T>
 EulerRateResult<T> euler_rates_from_angular_velocity_body_status(const EulerSequence& seq,
                                                                  const Eigen::Matrix<T, 3, 1>& angles,

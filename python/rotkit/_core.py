@@ -28,7 +28,7 @@ _EXCEPTION_OF_STATUS = {
 
 def _threads_from_env():
     try:
-        return max(0, int(os.environ.get("ROTKIT_THREADS", "1")))
+        return _rotkit.check_threads(int(os.environ.get("ROTKIT_THREADS", "1")))
     except ValueError:
         return 1
 
@@ -39,12 +39,11 @@ _threads = _threads_from_env()
 def set_threads(n):
     """Threads of the batch engine for every later call: 1 (the default, or the environment
     variable ROTKIT_THREADS) runs on the calling thread, 0 uses every hardware thread. Batches
-    below 16384 elements per thread use fewer. Results never depend on it."""
+    below 16384 elements per thread use fewer. Results never depend on it. n is an integer
+    from 0 to 2^32 − 1: anything else raises at once (TypeError for a non-integer or a bool,
+    InvalidInput, a ValueError, out of that range), as every call taking threads checks it."""
     global _threads
-    n = int(n)
-    if n < 0:
-        raise ValueError(f"threads must be >= 0 (0 = every hardware thread), got {n}")
-    _threads = n
+    _threads = _rotkit.check_threads(n)
 
 
 def get_threads():

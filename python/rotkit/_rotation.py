@@ -573,18 +573,8 @@ class Rotation(_rotkit.RotationBase):
             right = Rotation.identity()
         elif left is None:
             left = Rotation.identity()
-        L, P, Rn = left._quat.shape[0], self._quat.shape[0], right._quat.shape[0]
-        # Every combination l_i * p_j * r_k at once on the batch engine; the largest |w| is the
-        # smallest magnitude.
-        lq = np.ascontiguousarray(np.broadcast_to(left._quat[:, None, None, :], (L, P, Rn, 4))).reshape(-1, 4)
-        pq = np.ascontiguousarray(np.broadcast_to(self._quat[None, :, None, :], (L, P, Rn, 4))).reshape(-1, 4)
-        rq = np.ascontiguousarray(np.broadcast_to(right._quat[None, None, :, :], (L, P, Rn, 4))).reshape(-1, 4)
-        lp = check(_rotkit.multiply(lq, pq, _ORDER, False, threads(), False), lq, "quat-xyzw", "quat")
-        lpr = check(_rotkit.multiply(lp, rq, _ORDER, False, threads(), False), lp, "quat-xyzw", "quat")
-        w = np.abs(lpr[:, 3]).reshape(L, P, Rn).transpose(1, 0, 2).reshape(P, L * Rn)
-        best = np.argmax(w, axis=1)
-        il, ir = np.divmod(best, Rn)
-        q = lpr.reshape(L, P, Rn, 4)[il, np.arange(P), ir]
+        # rotkit::reduce_by_groups per rotation (groups.hpp): memory linear in the output.
+        q, il, ir = _rotkit.reduce_by_groups(left._quat, self._quat, right._quat)
         reduced = self._from_rows(np.ascontiguousarray(q), self._single)
         if return_indices:
             if self._single:

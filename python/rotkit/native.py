@@ -40,10 +40,20 @@ def simd_level():
     return _rotkit.simd_level()
 
 
-def _rows(x, width):
+_SHAPES = {3: ("(3,)", "(n, 3)"), 4: ("(4,)", "(n, 4)"), 9: ("(3, 3)", "(n, 3, 3)"), 1: ("()", "(n,)")}
+_ELEMENT_SHAPES = {3: (3,), 4: (4,), 9: (3, 3), 1: ()}
+
+
+def _rows(x, width, name):
+    """x as C-contiguous float64 rows (n, width), after checking that its shape is exactly one
+    element ((3,), (4,), (3, 3); a scalar for width 1) or a stack of them ((n, 3), (n, 4),
+    (n, 3, 3); (n,) for width 1). Anything else raises InvalidInput naming the argument, the
+    shapes expected and the shape given: nothing is reinterpreted or truncated."""
     a = np.asarray(x, dtype=np.float64)
-    if a.size % width:
-        raise _core.InvalidInput(f"expected elements of {width} values (shape (n, {width})), got shape {a.shape}")
+    element = _ELEMENT_SHAPES[width]
+    if a.shape != element and (a.ndim != len(element) + 1 or a.shape[1:] != element):
+        one, stack = _SHAPES[width]
+        raise _core.InvalidInput(f"{name}: expected shape {one} or {stack}, got shape {a.shape}")
     return np.ascontiguousarray(a).reshape(-1, width)
 
 
@@ -63,110 +73,117 @@ def _policy(policy):
 # ---- the batch engine on raw arrays --------------------------------------------------------
 def quat_to_matrix(q, order="wxyz", normalize=False):
     """R(q) for (n, 4) quaternions: (n, 3, 3)."""
-    q = _rows(q, 4)
+    q = _rows(q, 4, "q")
     return _result(_rotkit.quat_to_matrix(q, order, normalize, get_threads(), True), (-1, 3, 3))
 
 
 def matrix_to_quat(R, order="wxyz"):
     """Canonical (w >= 0) quaternions of (n, 3, 3) rotation matrices (Shepperd's method)."""
-    R = _rows(R, 9)
+    R = _rows(R, 9, "R")
     return _result(_rotkit.matrix_to_quat(R, order, get_threads(), True), (-1, 4))
 
 
 def euler_to_matrix(seq, angles):
     """R of (n, 3) Euler angles (radians, in the order `seq` is written)."""
-    a = _rows(angles, 3)
+    a = _rows(angles, 3, "angles")
     return _result(_rotkit.euler_to_matrix(seq, a, get_threads(), True), (-1, 3, 3))
 
 
 def euler_to_quat(seq, angles, order="wxyz"):
     """q of (n, 3) Euler angles: the product of the three axis quaternions (not sign-normalized)."""
-    a = _rows(angles, 3)
+    a = _rows(angles, 3, "angles")
     return _result(_rotkit.euler_to_quat(seq, a, order, get_threads(), True), (-1, 4))
 
 
 def matrix_to_euler(R, seq, policy="zero_first"):
     """Euler angles (n, 3) of (n, 3, 3) matrices, canonical ranges; at gimbal lock the policy's
     solution, flagged in gimbal_lock."""
-    R = _rows(R, 9)
+    R = _rows(R, 9, "R")
     return _result(_rotkit.matrix_to_euler(R, seq, _policy(policy), get_threads(), True, True), (-1, 3))
 
 
 def quat_to_euler(q, seq, order="wxyz", policy="zero_first", normalize=False):
     """Euler angles (n, 3) of (n, 4) quaternions (Bernardes & Viollet's direct method),
     canonical ranges; at gimbal lock the policy's solution, flagged in gimbal_lock."""
-    q = _rows(q, 4)
+    q = _rows(q, 4, "q")
     return _result(_rotkit.quat_to_euler(q, order, seq, _policy(policy), normalize, get_threads(), True, True),
                    (-1, 3))
+
+
+def _axes(axes):
+    a = np.asarray(axes, dtype=np.float64)
+    if a.shape != (3, 3):
+        raise _core.InvalidInput(f"axes: expected shape (3, 3) (one unit axis per row), got shape {a.shape}")
+    return np.ascontiguousarray(a)
 
 
 def davenport_to_quat(axes, angles, intrinsic=True, order="wxyz"):
     """q of Davenport angles (n, 3) (radians) about the three unit axes, rows of `axes` (3, 3),
     the second perpendicular to the others (davenport.hpp, CONVENTIONS §5): intrinsic q_n1(α) ⊗
     q_n2(β) ⊗ q_n3(γ), extrinsic the reverse product."""
-    ax = np.ascontiguousarray(np.asarray(axes, dtype=np.float64))
-    return _result(_rotkit.davenport_to_quat(ax, bool(intrinsic), _rows(angles, 3), order, True), (-1, 4))
+    ax = _axes(axes)
+    return _result(_rotkit.davenport_to_quat(ax, bool(intrinsic), _rows(angles, 3, "angles"), order, True), (-1, 4))
 
 
 def quat_to_davenport(q, axes, intrinsic=True, order="wxyz", policy="zero_first", normalize=False):
     """Davenport angles (n, 3) of (n, 4) quaternions about the axes (rows of `axes`, (3, 3)),
     in davenport.hpp's canonical ranges (Euler's for coordinate axes); at gimbal lock the
     policy's solution, flagged in gimbal_lock."""
-    ax = np.ascontiguousarray(np.asarray(axes, dtype=np.float64))
-    return _result(_rotkit.quat_to_davenport(_rows(q, 4), order, ax, bool(intrinsic), _policy(policy), normalize,
+    ax = _axes(axes)
+    return _result(_rotkit.quat_to_davenport(_rows(q, 4, "q"), order, ax, bool(intrinsic), _policy(policy), normalize,
                                              True, True), (-1, 3))
 
 
 def rotvec_to_quat(r, order="wxyz"):
     """exp: (n, 3) rotation vectors (radians) -> (cos(θ/2), sin(θ/2) n)."""
-    r = _rows(r, 3)
+    r = _rows(r, 3, "r")
     return _result(_rotkit.rotvec_to_quat(r, order, get_threads(), True), (-1, 4))
 
 
 def quat_to_rotvec(q, order="wxyz", normalize=False):
     """log: (n, 4) quaternions -> rotation vectors of length <= π."""
-    q = _rows(q, 4)
+    q = _rows(q, 4, "q")
     return _result(_rotkit.quat_to_rotvec(q, order, normalize, get_threads(), True), (-1, 3))
 
 
 def rotvec_to_matrix(r):
     """exp: (n, 3) rotation vectors -> (n, 3, 3) matrices."""
-    r = _rows(r, 3)
+    r = _rows(r, 3, "r")
     return _result(_rotkit.rotvec_to_matrix(r, get_threads(), True), (-1, 3, 3))
 
 
 def matrix_to_rotvec(R):
     """log: (n, 3, 3) matrices -> rotation vectors of length <= π."""
-    R = _rows(R, 9)
+    R = _rows(R, 9, "R")
     return _result(_rotkit.matrix_to_rotvec(R, get_threads(), True), (-1, 3))
 
 
 def multiply(a, b, order="wxyz", normalize=False):
     """a_i ⊗ b_i (Hamilton product; R(a ⊗ b) = R(a) R(b))."""
-    a, b = _rows(a, 4), _rows(b, 4)
+    a, b = _rows(a, 4, "a"), _rows(b, 4, "b")
     return _result(_rotkit.multiply(a, b, order, normalize, get_threads(), True), (-1, 4))
 
 
 def rotate(q, v, order="wxyz", normalize=False):
     """R(q_i) v_i for (n, 4) quaternions and (n, 3) vectors."""
-    q, v = _rows(q, 4), _rows(v, 3)
+    q, v = _rows(q, 4, "q"), _rows(v, 3, "v")
     return _result(_rotkit.rotate(q, order, v, normalize, get_threads(), True), (-1, 3))
 
 
 def slerp(q0, q1, t, order="wxyz", normalize=False):
     """UnitQuaternion::slerp(q0_i, q1_i, t) along the shorter arc; `t` a float for every
     element, or an (n,) array of one time per element."""
-    q0, q1 = _rows(q0, 4), _rows(q1, 4)
+    q0, q1 = _rows(q0, 4, "q0"), _rows(q1, 4, "q1")
     if np.ndim(t) == 0:
         return _result(_rotkit.slerp(q0, q1, order, float(t), normalize, get_threads(), True), (-1, 4))
-    t = _rows(t, 1)
+    t = _rows(t, 1, "t")
     return _result(_rotkit.slerp_at(q0, q1, t, order, normalize, True), (-1, 4))
 
 
 def normalize_quat(q):
     """q / ‖q‖ per element (scaled: exact for huge and tiny norms); zero and non-finite
     quaternions are refused (status)."""
-    q = _rows(q, 4)
+    q = _rows(q, 4, "q")
     return _result(_rotkit.normalize_quat(q, _core.threads(), True), (-1, 4))
 
 
@@ -180,7 +197,7 @@ def euler_solutions(x, seq, input="wxyz", policy="zero_first", normalize=False, 
     from ._rotation import Rotation
     if isinstance(x, Rotation):
         x, input = x._quat, "xyzw"
-    rows = _rows(x, 9 if input == "matrix" else 4)
+    rows = _rows(x, 9 if input == "matrix" else 4, "x")
     angles, alternate, status, lock, _ = _rotkit.euler_solutions(rows, input, seq, _policy(policy), normalize)
     if degrees:
         angles, alternate = np.rad2deg(angles), np.rad2deg(alternate)
@@ -193,9 +210,7 @@ def nearest_rotation(M, return_status=False):
     from_matrix refuses. Raises NotARotation (the library's message) for a zero,
     rank-deficient or reflecting matrix, unless return_status: then a BatchResult."""
     m = np.asarray(M, dtype=np.float64)
-    if m.shape[-2:] != (3, 3) or m.ndim not in (2, 3):
-        raise ValueError(f"Expected `M` to have shape (3, 3) or (N, 3, 3), got {m.shape}")
-    rows = _rows(m, 9)
+    rows = _rows(m, 9, "M")
     res = _rotkit.nearest_rotation(rows, True)
     if return_status:
         return _result(res, (-1, 3, 3))
@@ -222,14 +237,27 @@ def _frame(frame):
     return frame
 
 
+def _raise_rate_error(res, seq, a, v, frame, inverse, tol):
+    """Raises the scalar API's exception (type and message) for the first refused element."""
+    first, invalid = res[5], res[3]
+    more = f" ({invalid} of the elements are refused)" if invalid > 1 else ""
+    try:
+        _rotkit.euler_rates_message(seq, np.ascontiguousarray(a[first]), np.ascontiguousarray(v[first]), frame,
+                                    inverse, tol)
+    except (_core.InvalidInput, _core.SingularConfiguration) as e:
+        raise type(e)(f"element {first}: {e}{more}") from None
+    raise AssertionError(f"element {first} was refused by the batch call but not by the scalar API")
+
+
 def angular_velocity_from_euler_rates(seq, angles, rates, frame="body"):
     """w = E(Θ) Θ̇ (rad/s) for (n, 3) angles (rad) and rates (rad/s): w_B in the moving
     frame (frame="body", what a body-mounted gyro measures) or w_A in the fixed frame.
-    Defined everywhere; NaN/Inf raise NonFiniteInput."""
-    a, r = _rows(angles, 3), _rows(rates, 3)
+    Defined everywhere; NaN/Inf raise NonFiniteInput, a result beyond the largest double
+    InvalidInput (the library's messages)."""
+    a, r = _rows(angles, 3, "angles"), _rows(rates, 3, "rates")
     res = _rotkit.euler_rates(seq, a, r, _frame(frame), False, 0.0, True)
     if res[3]:
-        raise _core.NonFiniteInput(f"element {res[5]}: an angle or rate is NaN or Inf; finite values are required")
+        _raise_rate_error(res, seq, a, r, frame, False, 0.0)
     return res[0].reshape(np.shape(angles))
 
 
@@ -237,17 +265,15 @@ def euler_rates_from_angular_velocity(seq, angles, w, frame="body", tol=None, re
     """Θ̇ = E(Θ)⁻¹ w (rad/s). Within `tol` (default RATE_LOCK_TOLERANCE = sqrt(eps) rad) of
     gimbal lock the map is singular: raises SingularConfiguration with the library's message
     (distance to the lock, tolerance, alternatives), or with return_status a BatchResult whose
-    refused elements are NaN with status 14 ("singular"; 13 "overflow" where the rates overflow)."""
+    refused elements are NaN with status 14 ("singular"; 13 "overflow" where the rates overflow).
+    `tol` (radians) must be finite and >= 0 (InvalidInput otherwise)."""
     tol = RATE_LOCK_TOLERANCE if tol is None else float(tol)
-    a, v = _rows(angles, 3), _rows(w, 3)
+    a, v = _rows(angles, 3, "angles"), _rows(w, 3, "w")
     res = _rotkit.euler_rates(seq, a, v, _frame(frame), True, tol, True)
     if return_status:
         return _result(res, (-1, 3))
     if res[3]:
-        first = res[5]
-        _rotkit.euler_rates_message(seq, np.ascontiguousarray(a[first]), np.ascontiguousarray(v[first]), frame,
-                                    tol)
-        raise _core.InvalidInput(f"element {first}: refused")  # the call above raises first
+        _raise_rate_error(res, seq, a, v, frame, True, tol)
     return res[0].reshape(np.shape(angles))
 
 
@@ -261,7 +287,7 @@ unique (the top eigenvalue of Σ w_i q_i q_iᵀ is simple beyond sqrt(eps)); the
 def mean(q, weights=None, order="wxyz"):
     """The weighted chordal L2 mean of (n, 4) unit quaternions (chordal_mean, mean.hpp) with its
     uniqueness report (rotkit.Rotation.mean returns the rotation only, as scipy)."""
-    q = _rows(q, 4)
+    q = _rows(q, 4, "q")
     if order == "wxyz":
         q = np.ascontiguousarray(np.roll(q, -1, axis=1))
     elif order != "xyzw":
@@ -275,8 +301,10 @@ def mean(q, weights=None, order="wxyz"):
 def random_quaternions(n, seed, order="wxyz"):
     """n Haar-uniform unit quaternions (canonical, w >= 0) of UniformRotationSampler(seed)
     (batch::random_quaternions): the C++ sampler's stream, to within the SIMD sine and cosine's
-    rounding (a few ulp; bit for bit on the scalar tier)."""
-    q = _rotkit.random_quats(int(n), int(seed), _core.threads())
+    rounding (a few ulp; bit for bit on the scalar tier). n is an integer >= 0 and seed one in
+    [0, 2^64 − 1]; anything else raises TypeError (not an integer, or a bool) or InvalidInput
+    (out of range)."""
+    q = _rotkit.random_quats(n, seed, _core.threads())
     return np.ascontiguousarray(np.roll(q, 1, axis=1)) if order == "wxyz" else q
 
 
@@ -288,25 +316,41 @@ invalid (count of refused elements) and first_invalid (-1 if none)."""
 
 
 def _lie(name, a, width_a, b=None, width_b=0, order="wxyz", normalize=False, jacobians=False,
-         return_status=False, matrix_out=False):
-    """One so3.hpp operation per row of a (and b, broadcast when either has one row)."""
+         return_status=False, matrix_out=False, names=("a", "b")):
+    """One so3.hpp operation per row of a (and b): the element axes broadcast as numpy's do
+    (equal counts, or one of them 1; one with none gives none). `names` name the operands."""
     a = np.asarray(a, dtype=np.float64)
-    rows_a = _rows(a, width_a)
-    rows_b = _rows(b, width_b) if width_b else np.empty((0, 1))
-    out, J1, J2, status, invalid, first = _rotkit.so3(name, rows_a, rows_b, order, normalize, jacobians, False)
+    rows_a = _rows(a, width_a, names[0])
+    rows_b = _rows(b, width_b, names[1]) if width_b else np.empty((0, 1))
+    out, J1, J2, status, invalid, first = _rotkit.so3(name, rows_a, rows_b, order, normalize, jacobians, False,
+                                                      names[0], names[1])
     out = out.reshape((-1, 3, 3) if matrix_out else (-1, out.shape[1]))
     Js = tuple(J.reshape(-1, 3, 3) for J in (J1, J2) if J is not None)
     if return_status:
         return LieResult(out, Js, status, invalid, first)
     if invalid:
-        # The library's exception and message for the first refused element.
+        # The library's exception and message for the first refused element: an operand the
+        # library refuses is named with its own index (broadcast operands have one row).
         ia = 0 if rows_a.shape[0] == 1 else first
         ib = 0 if rows_b.shape[0] == 1 else first
+        label_a, label_b = f"{names[0]}[{ia}]", f"{names[1]}[{ib}]"
+        more = f" ({invalid} of the elements are refused)" if invalid > 1 else ""
+        # A refused quaternion operand: the conversion engine's status and message (the text
+        # every front end gives for that status: the measured norm and the remedy).
+        for rows, width, label, i in ((rows_a, width_a, label_a, ia), (rows_b, width_b, label_b, ib)):
+            if width == 4:
+                code, _, message = _rotkit.element_message("quat-" + order, np.ascontiguousarray(rows[i]),
+                                                           normalize)
+                if code:
+                    raise _core._EXCEPTION_OF_STATUS.get(code, _core.InvalidInput)(f"{label}: {message}{more}")
         try:
             _rotkit.so3(name, rows_a[ia:ia + 1], rows_b[ib:ib + 1] if width_b else rows_b, order, normalize,
-                        False, True)
+                        False, True, label_a, label_b)
         except (_core.InvalidInput, _core.SingularConfiguration) as e:
-            raise type(e)(f"element {first}: {e}") from None
+            message = str(e)
+            if not message.startswith((label_a + ":", label_b + ":")):
+                message = f"element {first}: {message}"
+            raise type(e)(message + more) from None
     if a.ndim == 1 and (b is None or np.ndim(b) == 1):
         out, Js = out[0], tuple(J[0] for J in Js)
     return (out, *Js) if jacobians else out
@@ -316,61 +360,66 @@ def so3_exp(tau, order="wxyz", return_jacobian=False, return_status=False):
     """Exp(τ) = (cos(θ/2), sin(θ/2) τ/θ), θ = |τ| (radians), for (3,) or (n, 3) τ: unit quaternions
     (4,) or (n, 4), canonical. With return_jacobian also J_r(τ) (Exp(τ + δ) ≈ Exp(τ) Exp(J_r δ)).
     Raises NonFiniteInput for NaN/Inf, InvalidInput beyond the rotation-vector length limit."""
-    return _lie("exp", tau, 3, order=order, jacobians=return_jacobian, return_status=return_status)
+    return _lie("exp", tau, 3, order=order, jacobians=return_jacobian, return_status=return_status,
+                names=("tau", ""))
 
 
 def so3_log(q, order="wxyz", normalize=False, return_jacobian=False, return_status=False):
     """Log(q): rotation vectors (radians, |τ| <= π) of (4,) or (n, 4) unit quaternions. With
     return_jacobian also J_r(τ)⁻¹ (Log(q Exp(δ)) ≈ τ + J_r⁻¹ δ)."""
     return _lie("log", q, 4, order=order, normalize=normalize, jacobians=return_jacobian,
-                return_status=return_status)
+                return_status=return_status, names=("q", ""))
 
 
 def right_jacobian(tau, return_status=False):
     """J_r(τ) = I − (1 − cos θ)/θ² S + (θ − sin θ)/θ³ S² (S = hat(τ)), (3, 3) or (n, 3, 3)."""
-    return _lie("right_jacobian", tau, 3, return_status=return_status, matrix_out=True)
+    return _lie("right_jacobian", tau, 3, return_status=return_status, matrix_out=True, names=("tau", ""))
 
 
 def left_jacobian(tau, return_status=False):
     """J_l(τ) = J_r(−τ): Exp(τ + δ) ≈ Exp(J_l δ) Exp(τ)."""
-    return _lie("left_jacobian", tau, 3, return_status=return_status, matrix_out=True)
+    return _lie("left_jacobian", tau, 3, return_status=return_status, matrix_out=True, names=("tau", ""))
 
 
 def right_jacobian_inverse(tau, return_status=False):
     """J_r(τ)⁻¹ = I + ½ S + (1/θ² − (1 + cos θ)/(2θ sin θ)) S². Raises SingularConfiguration
     for |τ| >= 2π (J_r is singular at 2π)."""
-    return _lie("right_jacobian_inverse", tau, 3, return_status=return_status, matrix_out=True)
+    return _lie("right_jacobian_inverse", tau, 3, return_status=return_status, matrix_out=True,
+                names=("tau", ""))
 
 
 def left_jacobian_inverse(tau, return_status=False):
     """J_l(τ)⁻¹ = I − ½ S + (1/θ² − (1 + cos θ)/(2θ sin θ)) S². Raises as right_jacobian_inverse."""
-    return _lie("left_jacobian_inverse", tau, 3, return_status=return_status, matrix_out=True)
+    return _lie("left_jacobian_inverse", tau, 3, return_status=return_status, matrix_out=True,
+                names=("tau", ""))
 
 
 def adjoint(q, order="wxyz", normalize=False):
     """Ad_q = R(q): q Exp(τ) q⁻¹ = Exp(Ad_q τ). (3, 3) or (n, 3, 3)."""
-    return _lie("adjoint", q, 4, order=order, normalize=normalize, matrix_out=True)
+    return _lie("adjoint", q, 4, order=order, normalize=normalize, matrix_out=True, names=("q", ""))
 
 
 def plus_right(q, tau, order="wxyz", normalize=False, return_jacobians=False, return_status=False):
     """q ⊕ τ = q Exp(τ), τ in q's body frame (radians). With return_jacobians also
     (J_out_q = Exp(τ)ᵀ, J_out_tau = J_r(τ))."""
-    return _lie("plus_right", q, 4, tau, 3, order, normalize, return_jacobians, return_status)
+    return _lie("plus_right", q, 4, tau, 3, order, normalize, return_jacobians, return_status, names=("q", "tau"))
 
 
 def plus_left(q, tau, order="wxyz", normalize=False, return_jacobians=False, return_status=False):
     """τ ⊕ q = Exp(τ) q, τ in the fixed frame (radians). With return_jacobians also
     (J_out_q = I, J_out_tau = R(q)ᵀ J_r(τ))."""
-    return _lie("plus_left", q, 4, tau, 3, order, normalize, return_jacobians, return_status)
+    return _lie("plus_left", q, 4, tau, 3, order, normalize, return_jacobians, return_status, names=("q", "tau"))
 
 
 def minus_right(q_Y, q_X, order="wxyz", normalize=False, return_jacobians=False, return_status=False):
     """q_Y ⊖ q_X = Log(q_X⁻¹ q_Y): the body-frame τ (|τ| <= π) with q_X ⊕ τ = q_Y. With
     return_jacobians also (J_tau_Y = J_r(τ)⁻¹, J_tau_X = −J_l(τ)⁻¹)."""
-    return _lie("minus_right", q_Y, 4, q_X, 4, order, normalize, return_jacobians, return_status)
+    return _lie("minus_right", q_Y, 4, q_X, 4, order, normalize, return_jacobians, return_status,
+                names=("q_Y", "q_X"))
 
 
 def minus_left(q_Y, q_X, order="wxyz", normalize=False, return_jacobians=False, return_status=False):
     """Log(q_Y q_X⁻¹): the fixed-frame τ (|τ| <= π) with Exp(τ) q_X = q_Y. With return_jacobians
     also (J_tau_Y = J_r(τ)⁻¹ R(q_X), J_tau_X = −J_r(τ)⁻¹ R(q_X))."""
-    return _lie("minus_left", q_Y, 4, q_X, 4, order, normalize, return_jacobians, return_status)
+    return _lie("minus_left", q_Y, 4, q_X, 4, order, normalize, return_jacobians, return_status,
+                names=("q_Y", "q_X"))

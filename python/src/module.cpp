@@ -34,9 +34,84 @@
 
 #include "rotation_base.hpp"
 #include "rotkit/batch.hpp"
+#include "rotkit/groups.hpp"
 #include "rotkit/rotkit.hpp"
 
 namespace py = pybind11;
+
+// ---- integer arguments ------------------------------------------------------------------------
+// Every integer that reaches C++ is one of these types, so each binding refuses a bad value at
+// once, naming the argument and its accepted range, instead of pybind11's "incompatible function
+// arguments" for a value beyond the C++ type (or a silent truncation of 2.5 to 2). Accepted: a
+// Python int or anything with __index__ (numpy integers) within [0, max]; bool and non-integral
+// values (floats, strings) are a TypeError, as for range() and numpy's shapes.
+namespace rotkit_python_args {
+template <typename U>
+struct Bounded {
+  U value = 0;
+  operator U() const { return value; }  // NOLINT(google-explicit-constructor): used as the plain integer
+};
+/// Threads of the batch engine (batch::Options::threads): 0 = every hardware thread.
+struct Threads : Bounded<unsigned> {
+  static constexpr const char* name = "threads";
+  static constexpr const char* meaning = " (0 = every hardware thread)";
+  static constexpr unsigned long long max = std::numeric_limits<unsigned>::max();
+};
+/// A number of rotations to make: at most what an array of n quaternions (32 n bytes) can hold.
+struct Count : Bounded<std::size_t> {
+  static constexpr const char* name = "n";
+  static constexpr const char* meaning = "";
+  static constexpr unsigned long long max = static_cast<unsigned long long>(PTRDIFF_MAX) / 32;
+};
+/// A seed of UniformRotationSampler: any 64-bit unsigned value.
+struct Seed : Bounded<std::uint64_t> {
+  static constexpr const char* name = "seed";
+  static constexpr const char* meaning = "";
+  static constexpr unsigned long long max = std::numeric_limits<std::uint64_t>::max();
+};
+
+/// The value of `src` as an integer in [0, A::max]. @throws py::type_error for a bool or a
+/// non-integer; rotkit::invalid_input (InvalidInput, a ValueError) outside the range.
+template <typename A>
+unsigned long long integer_argument(py::handle src) {
+  const auto range = [] {
+    return std::string(A::name) + " must be an integer from 0 to " + std::to_string(A::max) + A::meaning;
+  };
+  if (PyBool_Check(src.ptr()) || !PyIndex_Check(src.ptr()))
+    throw py::type_error(range() + ", got " + std::string(py::str(py::type::handle_of(src).attr("__name__"))) + " " +
+                         std::string(py::repr(src)));
+  const py::int_ v = py::reinterpret_steal<py::int_>(PyNumber_Index(src.ptr()));
+  if (!v) throw py::error_already_set();
+  int overflow = 0;
+  const long long s = PyLong_AsLongLongAndOverflow(v.ptr(), &overflow);
+  if (overflow < 0 || (overflow == 0 && s < 0)) throw rotkit::invalid_input(range() + ", got " + std::string(py::str(py::handle(v))));
+  const unsigned long long u = PyLong_AsUnsignedLongLong(v.ptr());
+  if (u == static_cast<unsigned long long>(-1) && PyErr_Occurred()) {
+    PyErr_Clear();
+    throw rotkit::invalid_input(range() + ", got " + std::string(py::str(py::handle(v))));
+  }
+  if (u > A::max) throw rotkit::invalid_input(range() + ", got " + std::string(py::str(py::handle(v))));
+  return u;
+}
+}  // namespace rotkit_python_args
+
+namespace pybind11::detail {
+template <typename A>
+struct bounded_caster {
+  PYBIND11_TYPE_CASTER(A, const_name("int"));
+  bool load(handle src, bool) {
+    value.value = static_cast<decltype(value.value)>(rotkit_python_args::integer_argument<A>(src));
+    return true;
+  }
+  static handle cast(const A& a, return_value_policy, handle) { return PyLong_FromUnsignedLongLong(a.value); }
+};
+template <>
+struct type_caster<rotkit_python_args::Threads> : bounded_caster<rotkit_python_args::Threads> {};
+template <>
+struct type_caster<rotkit_python_args::Count> : bounded_caster<rotkit_python_args::Count> {};
+template <>
+struct type_caster<rotkit_python_args::Seed> : bounded_caster<rotkit_python_args::Seed> {};
+}  // namespace pybind11::detail
 
 namespace {
 
@@ -45,6 +120,9 @@ using rotkit::batch::QuatOrder;
 using rotkit::batch::Report;
 using Arr = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using Status = rotkit::ConversionStatus;
+using rotkit_python_args::Count;
+using rotkit_python_args::Seed;
+using rotkit_python_args::Threads;
 
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 
@@ -138,7 +216,7 @@ using ToQuatFn = Report (*)(const double*, double*, QuatOrder, std::size_t, cons
 void def_from_quat(py::module_& m, const char* name, py::ssize_t wout, FromQuatFn f, const char* doc) {
   m.def(
       name,
-      [f, wout](const Arr& q, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+      [f, wout](const Arr& q, const std::string& order, bool normalize, Threads threads, bool want_status) {
         const QuatOrder ord = parse_order(order);
         return unary(q, 4, wout, "q", threads, normalize, want_status, false,
                      [f, ord](const double* a, double* b, std::size_t n, const Options& o) { return f(a, ord, b, n, o); });
@@ -150,7 +228,7 @@ void def_from_quat(py::module_& m, const char* name, py::ssize_t wout, FromQuatF
 void def_to_quat(py::module_& m, const char* name, py::ssize_t win, const char* in_name, ToQuatFn f, const char* doc) {
   m.def(
       name,
-      [f, win, in_name](const Arr& x, const std::string& order, unsigned threads, bool want_status) {
+      [f, win, in_name](const Arr& x, const std::string& order, Threads threads, bool want_status) {
         const QuatOrder ord = parse_order(order);
         return unary(x, win, 4, in_name, threads, false, want_status, false,
                      [f, ord](const double* a, double* b, std::size_t n, const Options& o) { return f(a, b, ord, n, o); });
@@ -230,6 +308,23 @@ void write_quat(double* p, QuatOrder order, const rotkit::UnitQuaternion<double>
     throw rotkit::non_finite_input(std::string(what) + "[" + std::to_string(i) + "] has a NaN or Inf component");
   throw rotkit::invalid_quaternion(std::string(what) + "[" + std::to_string(i) + "] is not a unit quaternion (" +
                                    rotkit::to_string(s) + ")");
+}
+
+/// Refuses row i (xyzw) of `what` with the conversion engine's status and message (the text the
+/// CLI and rotkit.Rotation give for it: the measured norm and the remedy), as its exception type.
+[[noreturn]] __attribute__((noinline)) void refuse_quaternion_row(const double* p, std::size_t i, const char* what) {
+  rotkit::ConversionOptions o;
+  rotkit::ConvertedRotation<double> rot;
+  rotkit::ConversionReport<double> rep;
+  rotkit::ConversionDiagnostic<double> diag;
+  const rotkit::Representation in = rotkit::Representation::from_name("quat-xyzw");
+  const Status s = rotkit::try_read_rotation(in, p, 4, o, rot, rep, &diag);
+  rotkit::ConversionOptionNames names;
+  names.normalize = "normalize=True";
+  const std::string message = std::string(what) + "[" + std::to_string(i) + "]: " +
+                              (s == Status::ok ? std::string("refused") : rotkit::conversion_message(in, diag, names));
+  if (s == Status::non_finite) throw rotkit::non_finite_input(message);
+  throw rotkit::invalid_quaternion(message);
 }
 
 /// Row i (xyzw) as a unit quaternion, checked as the batch engine checks it.
@@ -366,6 +461,9 @@ class Spline {
  public:
   Spline(const Arr& times, const Arr& q) : spline_(doubles_of(times), quats_of(q, "rotations")) {}
   py::array_t<double> evaluate(const Arr& ts, int order) const {
+    if (order < 0 || order > 2)
+      throw rotkit::invalid_input("order must be 0 (rotations), 1 (angular velocity) or 2 (angular acceleration), got " +
+                                  std::to_string(order));
     const std::vector<double> t = doubles_of(ts);
     if (order == 0) {
       std::vector<rotkit::UnitQuaternion<double>> q;
@@ -421,6 +519,10 @@ PYBIND11_MODULE(_rotkit, m) {
   m.def("simd_level", [] { return std::string(rotkit::batch::simd_level()); },
         "The instruction set the batch engine runs on (avx512, avx2, sse2 or scalar).");
   m.def("hardware_threads", [] { return std::thread::hardware_concurrency(); });
+  m.def(
+      "check_threads", [](Threads threads) { return threads; }, py::arg("threads"),
+      "threads checked as every binding checks it: an integer from 0 (every hardware thread) to 2^32 − 1; "
+      "raises TypeError or InvalidInput (a ValueError) naming the range.");
 
   m.def(
       "check_sequence",
@@ -457,7 +559,7 @@ PYBIND11_MODULE(_rotkit, m) {
   def_to_quat(m, "matrix_to_quat", 9, "R", &rotkit::batch::matrix_to_quat, "batch::matrix_to_quat.");
   m.def(
       "euler_to_matrix",
-      [](const std::string& seq, const Arr& angles, unsigned threads, bool want_status) {
+      [](const std::string& seq, const Arr& angles, Threads threads, bool want_status) {
         const rotkit::EulerSequence s(seq);
         return unary(angles, 3, 9, "angles", threads, false, want_status, false,
                      [s](const double* a, double* b, std::size_t n, const Options& o) {
@@ -467,7 +569,7 @@ PYBIND11_MODULE(_rotkit, m) {
       py::arg("seq"), py::arg("angles"), py::arg("threads"), py::arg("want_status"));
   m.def(
       "euler_to_quat",
-      [](const std::string& seq, const Arr& angles, const std::string& order, unsigned threads, bool want_status) {
+      [](const std::string& seq, const Arr& angles, const std::string& order, Threads threads, bool want_status) {
         const rotkit::EulerSequence s(seq);
         const QuatOrder ord = parse_order(order);
         return unary(angles, 3, 4, "angles", threads, false, want_status, false,
@@ -478,7 +580,7 @@ PYBIND11_MODULE(_rotkit, m) {
       py::arg("seq"), py::arg("angles"), py::arg("order"), py::arg("threads"), py::arg("want_status"));
   m.def(
       "matrix_to_euler",
-      [](const Arr& R, const std::string& seq, const std::string& policy, unsigned threads, bool want_status,
+      [](const Arr& R, const std::string& seq, const std::string& policy, Threads threads, bool want_status,
          bool want_lock) {
         const rotkit::EulerSequence s(seq);
         const auto pol = parse_policy(policy);
@@ -493,7 +595,7 @@ PYBIND11_MODULE(_rotkit, m) {
   m.def(
       "quat_to_euler",
       [](const Arr& q, const std::string& order, const std::string& seq, const std::string& policy, bool normalize,
-         unsigned threads, bool want_status, bool want_lock) {
+         Threads threads, bool want_status, bool want_lock) {
         const rotkit::EulerSequence s(seq);
         const QuatOrder ord = parse_order(order);
         const auto pol = parse_policy(policy);
@@ -509,7 +611,7 @@ PYBIND11_MODULE(_rotkit, m) {
   def_from_quat(m, "quat_to_rotvec", 3, &rotkit::batch::quat_to_rotvec, "batch::quat_to_rotvec.");
   m.def(
       "rotvec_to_matrix",
-      [](const Arr& r, unsigned threads, bool want_status) {
+      [](const Arr& r, Threads threads, bool want_status) {
         return unary(r, 3, 9, "r", threads, false, want_status, false,
                      [](const double* a, double* b, std::size_t n, const Options& o) {
                        return rotkit::batch::rotvec_to_matrix(a, b, n, o);
@@ -518,7 +620,7 @@ PYBIND11_MODULE(_rotkit, m) {
       py::arg("r"), py::arg("threads"), py::arg("want_status"));
   m.def(
       "matrix_to_rotvec",
-      [](const Arr& R, unsigned threads, bool want_status) {
+      [](const Arr& R, Threads threads, bool want_status) {
         return unary(R, 9, 3, "R", threads, false, want_status, false,
                      [](const double* a, double* b, std::size_t n, const Options& o) {
                        return rotkit::batch::matrix_to_rotvec(a, b, n, o);
@@ -527,7 +629,7 @@ PYBIND11_MODULE(_rotkit, m) {
       py::arg("R"), py::arg("threads"), py::arg("want_status"));
   m.def(
       "multiply",
-      [](const Arr& a, const Arr& b, const std::string& order, bool normalize, unsigned threads, bool want_status) {
+      [](const Arr& a, const Arr& b, const std::string& order, bool normalize, Threads threads, bool want_status) {
         const QuatOrder ord = parse_order(order);
         const std::size_t n = count(a, 4, "a");
         if (count(b, 4, "b") != n)
@@ -547,7 +649,7 @@ PYBIND11_MODULE(_rotkit, m) {
       py::arg("a"), py::arg("b"), py::arg("order"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
   m.def(
       "rotate",
-      [](const Arr& q, const std::string& order, const Arr& v, bool normalize, unsigned threads, bool want_status) {
+      [](const Arr& q, const std::string& order, const Arr& v, bool normalize, Threads threads, bool want_status) {
         const QuatOrder ord = parse_order(order);
         const std::size_t n = count(q, 4, "q");
         if (count(v, 3, "v") != n)
@@ -567,7 +669,7 @@ PYBIND11_MODULE(_rotkit, m) {
       py::arg("q"), py::arg("order"), py::arg("v"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
   m.def(
       "slerp",
-      [](const Arr& q0, const Arr& q1, const std::string& order, double t, bool normalize, unsigned threads,
+      [](const Arr& q0, const Arr& q1, const std::string& order, double t, bool normalize, Threads threads,
          bool want_status) {
         const QuatOrder ord = parse_order(order);
         const std::size_t n = count(q0, 4, "q0");
@@ -591,7 +693,7 @@ PYBIND11_MODULE(_rotkit, m) {
   // ---- loops over the scalar API (operations the batch engine does not have) ---------------
   m.def(
       "normalize_quat",
-      [](const Arr& q, unsigned threads, bool want_status) {
+      [](const Arr& q, Threads threads, bool want_status) {
         // xyzw in and out (the Python layer's order).
         return unary(q, 4, 4, "q", threads, true, want_status, false,
                      [](const double* a, double* b, std::size_t n, const Options& o) {
@@ -637,7 +739,7 @@ PYBIND11_MODULE(_rotkit, m) {
       "UnitQuaternion::slerp(q0_i, q1_i, t_i) per element (the shorter arc).");
   m.def(
       "slerp_keys",
-      [](const Arr& key_times, const Arr& key_q, const Arr& key_r, const Arr& t, unsigned threads) {
+      [](const Arr& key_times, const Arr& key_q, const Arr& key_r, const Arr& t, Threads threads) {
         // scipy's Slerp: key k with times[k] < t <= times[k+1] (the first key for t = times[0]),
         // α = (t − times[k]) / (times[k+1] − times[k]), q = q_k ⊗ exp(α r_k) with r_k =
         // log(q_k⁻¹ q_{k+1}) precomputed. The gather and scaling in one pass here, exp and the
@@ -846,6 +948,9 @@ PYBIND11_MODULE(_rotkit, m) {
         if (!body && frame != "fixed")
           throw rotkit::invalid_input("frame must be \"body\" (w_B, the moving frame) or \"fixed\" (w_A), got \"" +
                                       frame + "\"");
+        if (inverse)
+          rotkit::detail::require_rate_tolerance(tol, frame == "fixed" ? "euler_rates_from_angular_velocity_fixed"
+                                                                       : "euler_rates_from_angular_velocity_body");
         const std::size_t n = count(angles, 3, "angles");
         if (count(v, 3, "v") != n)
           throw rotkit::invalid_input("euler_rates needs as many vectors as angle triples, got " +
@@ -875,7 +980,7 @@ PYBIND11_MODULE(_rotkit, m) {
                                       : rotkit::euler_rates_from_angular_velocity_fixed_status(s, a, x, tol);
                 if (!res.ok) {
                   fill_nan(o, 3);
-                  return Status::singular;
+                  return res.overflow ? Status::overflow : Status::singular;
                 }
                 y = res.value;
               }
@@ -893,18 +998,24 @@ PYBIND11_MODULE(_rotkit, m) {
       py::arg("want_status"));
   m.def(
       "euler_rates_message",
-      [](const std::string& seq, const Arr& angles, const Arr& v, const std::string& frame, double tol) {
+      [](const std::string& seq, const Arr& angles, const Arr& v, const std::string& frame, bool inverse, double tol) {
         const rotkit::EulerSequence s(seq);
+        if (angles.size() != 3 || v.size() != 3)
+          throw rotkit::invalid_input("euler_rates_message takes one angle triple and one vector");
         const Eigen::Vector3d a(angles.data()[0], angles.data()[1], angles.data()[2]);
         const Eigen::Vector3d x(v.data()[0], v.data()[1], v.data()[2]);
-        if (frame == "body") {
-          (void)rotkit::euler_rates_from_angular_velocity_body(s, a, x, tol);
+        const bool body = frame == "body";
+        if (!inverse) {
+          (void)(body ? rotkit::angular_velocity_from_euler_rates_body(s, a, x)
+                      : rotkit::angular_velocity_from_euler_rates_fixed(s, a, x));
         } else {
-          (void)rotkit::euler_rates_from_angular_velocity_fixed(s, a, x, tol);
+          (void)(body ? rotkit::euler_rates_from_angular_velocity_body(s, a, x, tol)
+                      : rotkit::euler_rates_from_angular_velocity_fixed(s, a, x, tol));
         }
         return std::string();
       },
-      "Raises the scalar API's exception for one element (for the message).");
+      py::arg("seq"), py::arg("angles"), py::arg("v"), py::arg("frame"), py::arg("inverse"), py::arg("tol"),
+      "Raises the scalar API's exception for one element of euler_rates (its status and message).");
   // ---- issue 11's functions: mean, spline, alignment, random rotations, MRP -------------------
   m.def(
       "chordal_mean",
@@ -958,7 +1069,7 @@ PYBIND11_MODULE(_rotkit, m) {
       "align_vectors (alignment.hpp): (q_AB (1, 4) xyzw, rssd, sensitivity (3, 3)).");
   m.def(
       "random_quats",
-      [](std::size_t n, std::uint64_t seed, unsigned threads) {
+      [](Count n, Seed seed, Threads threads) {
         auto out = empty_out(n, 4);  // written in place: the stream of UniformRotationSampler(seed)
         double* p = out.mutable_data();
         {
@@ -980,15 +1091,18 @@ PYBIND11_MODULE(_rotkit, m) {
   m.def(
       "so3",
       [](const std::string& name, const Arr& a, const Arr& b, const std::string& order, bool normalize,
-         bool want_jacobians, bool raise_errors) {
+         bool want_jacobians, bool raise_errors, const std::string& a_name, const std::string& b_name) {
         const LieSpec& spec = lie_spec(name);
         const QuatOrder ord = parse_order(order);
-        const std::size_t n = count(a, spec.width_a, "a");
-        const std::size_t nb = spec.width_b ? count(b, spec.width_b, "b") : n;
+        const std::size_t n = count(a, spec.width_a, a_name.c_str());
+        const std::size_t nb = spec.width_b ? count(b, spec.width_b, b_name.c_str()) : n;
+        // numpy's broadcasting of the element axis: equal counts, or one of them 1 (then the
+        // result has the other count, 0 included: one element with none gives none).
         if (nb != n && nb != 1 && n != 1)
-          throw rotkit::invalid_input(std::string(spec.name) + ": the two inputs have " + std::to_string(n) + " and " +
-                                      std::to_string(nb) + " elements; give as many of each, or one of either");
-        const std::size_t m = std::max(n, nb);
+          throw rotkit::invalid_input(std::string(spec.name) + ": " + a_name + " has " + std::to_string(n) +
+                                      " elements and " + b_name + " " + std::to_string(nb) +
+                                      "; they broadcast only when the counts are equal or one of them is 1");
+        const std::size_t m = n == 1 ? nb : n;
         const bool jac = want_jacobians && spec.jacobians > 0;
         auto out = empty_out(m, spec.width_out);
         py::array_t<double> J1 = empty_out(jac ? m : 0, 9), J2 = empty_out(jac && spec.jacobians > 1 ? m : 0, 9);
@@ -1015,14 +1129,22 @@ PYBIND11_MODULE(_rotkit, m) {
             };
             rotkit::UnitQuaternion<double> qa, qb;
             if (raise_errors) {  // one element, for its message: the library's checks throw
-              const auto quat = [&](const double* p) {
+              // An operand the library refuses is named in the message (the library's own text
+              // follows: the measured norm and the remedy), with the exception's type kept.
+              const auto quat = [&](const double* p, const std::string& operand) {
                 const auto raw = ord == QuatOrder::wxyz ? rotkit::Quaterniond::from_wxyz(p[0], p[1], p[2], p[3])
                                                         : rotkit::Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]);
-                return normalize ? rotkit::UnitQuaternion<double>::normalized(raw)
-                                 : rotkit::UnitQuaternion<double>::from_quaternion(raw);
+                try {
+                  return normalize ? rotkit::UnitQuaternion<double>::normalized(raw)
+                                   : rotkit::UnitQuaternion<double>::from_quaternion(raw);
+                } catch (const rotkit::non_finite_input& e) {
+                  throw rotkit::non_finite_input(operand + ": " + e.what());
+                } catch (const rotkit::invalid_quaternion& e) {
+                  throw rotkit::invalid_quaternion(operand + ": " + e.what());
+                }
               };
-              if (spec.width_a == 4) qa = quat(ea);
-              if (spec.width_b == 4) qb = quat(eb);
+              if (spec.width_a == 4) qa = quat(ea, a_name);
+              if (spec.width_b == 4) qb = quat(eb, b_name);
               lie_element(spec, ea, eb, qa, qb, ord, jac, eo, e1, e2);
               return Status::ok;
             }
@@ -1043,8 +1165,71 @@ PYBIND11_MODULE(_rotkit, m) {
                               jac && spec.jacobians > 1 ? py::object(J2) : py::none(), status, r.invalid, first);
       },
       py::arg("name"), py::arg("a"), py::arg("b"), py::arg("order"), py::arg("normalize"), py::arg("want_jacobians"),
-      py::arg("raise_errors"),
-      "The SO(3) tools of so3.hpp per element: (out, J1 or None, J2 or None, status, invalid, first_invalid).");
+      py::arg("raise_errors"), py::arg("a_name") = "a", py::arg("b_name") = "b",
+      "The SO(3) tools of so3.hpp per element: (out, J1 or None, J2 or None, status, invalid, first_invalid). "
+      "The operands broadcast as numpy's element axis does (counts equal, or one of them 1); a_name and b_name "
+      "name them in messages.");
+
+  // ---- rotation point groups and the reduction by them (groups.hpp) -------------------------
+  m.def(
+      "point_group",
+      [](const std::string& kind, Count n, int axis) {
+        rotkit::PointGroup g;
+        if (kind == "C") g = rotkit::PointGroup::cyclic;
+        else if (kind == "D") g = rotkit::PointGroup::dihedral;
+        else if (kind == "T") g = rotkit::PointGroup::tetrahedral;
+        else if (kind == "O") g = rotkit::PointGroup::octahedral;
+        else if (kind == "I") g = rotkit::PointGroup::icosahedral;
+        else throw rotkit::invalid_input("point group kind must be \"C\", \"D\", \"T\", \"O\" or \"I\", got \"" + kind + "\"");
+        std::vector<rotkit::UnitQuaternion<double>> q;
+        {
+          const ReleaseGil nogil(n);
+          q = rotkit::point_group(g, n, axis);
+        }
+        return quats_out(q);
+      },
+      py::arg("kind"), py::arg("n"), py::arg("axis"),
+      "point_group (groups.hpp): the elements of C_n, D_n (n-fold axis along axis 0, 1 or 2), T, O or I as "
+      "canonical xyzw quaternions, (m, 4).");
+  m.def(
+      "reduce_by_groups",
+      [](const Arr& left, const Arr& p, const Arr& right) {
+        // Each input row checked as the batch engine checks it (a non-unit row is refused with
+        // the conversion engine's message naming the operand and its index).
+        const auto rows = [](const Arr& a, const char* what) {
+          const std::size_t n = count(a, 4, what);
+          std::vector<rotkit::UnitQuaternion<double>> out(n);
+          for (std::size_t i = 0; i < n; ++i)
+            if (read_unit_xyzw(a.data() + 4 * i, out[i]) != Status::ok) refuse_quaternion_row(a.data() + 4 * i, i, what);
+          return out;
+        };
+        const auto L = rows(left, "left"), R = rows(right, "right");
+        const std::size_t n = count(p, 4, "rotations");
+        const double* pp = p.data();
+        for (std::size_t i = 0; i < n; ++i) {  // checked before the work (and without the GIL released)
+          rotkit::UnitQuaternion<double> q;
+          if (read_unit_xyzw(pp + 4 * i, q) != Status::ok) refuse_quaternion_row(pp + 4 * i, i, "rotations");
+        }
+        auto out = empty_out(n, 4);
+        py::array_t<std::int64_t> il(static_cast<py::ssize_t>(n)), ir(static_cast<py::ssize_t>(n));
+        double* po = out.mutable_data();
+        std::int64_t *pl = il.mutable_data(), *pr = ir.mutable_data();
+        {
+          const ReleaseGil nogil(n * std::max<std::size_t>(1, L.size()) * std::max<std::size_t>(1, R.size()));
+          for (std::size_t i = 0; i < n; ++i) {
+            rotkit::UnitQuaternion<double> q;
+            (void)read_unit_xyzw(pp + 4 * i, q);
+            const auto r = rotkit::reduce_by_groups(L, q, R);
+            write_quat(po + 4 * i, QuatOrder::xyzw, r.q);
+            pl[i] = static_cast<std::int64_t>(r.left);
+            pr[i] = static_cast<std::int64_t>(r.right);
+          }
+        }
+        return py::make_tuple(out, il, ir);
+      },
+      py::arg("left"), py::arg("p"), py::arg("right"),
+      "reduce_by_groups (groups.hpp) per row of p: (q (n, 4) xyzw, left indices (n,), right indices (n,)); an "
+      "empty left or right stands for the identity.");
 
   {
     // The status codes and their names, from the library (conversion.hpp), not copied.

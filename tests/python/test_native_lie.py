@@ -117,7 +117,7 @@ def test_bad_input():
     assert np.isfinite(N.right_jacobian(tau[2])).all()
     # quaternions are checked as everywhere else: a non-unit one is refused unless normalize
     q = np.array([[1.0, 0, 0, 0], [2.0, 0, 0, 0]])
-    with pytest.raises(rotkit.InvalidQuaternion, match=r"^element 1: "):
+    with pytest.raises(rotkit.InvalidQuaternion, match=r"^q\[1\]: the quaternion is not of unit norm: ‖q‖ = 2,"):
         N.so3_log(q)
     np.testing.assert_array_equal(N.so3_log(q, normalize=True), np.zeros((2, 3)))
     with pytest.raises(rotkit.InvalidInput, match="elements"):

@@ -329,21 +329,77 @@ TEST(AlignVectors, DegenerateInputErrors) {
   // Collinear observations (all along x, in both frames), and one non-collinear pair of weight 0.
   msg = ref::thrown_message<invalid_input>(
       [&] { align_vectors(Vs{V3(1, 0, 0), V3(-2, 0, 0), V3(0, 1, 0)}, Vs{V3(0, 1, 0), V3(0, -2, 0), V3(1, 0, 0)}, {1.0, 1.0, 0.0}); });
-  EXPECT_TRUE(ref::contains(msg, "(nearly) collinear"));
-  EXPECT_TRUE(ref::contains(msg, "(s₂ + s₃)/s₁ = 0 <= the tolerance 1.4901161193847656e-08"));
-  // Nearly collinear: two pairs 1e-5 rad apart give (s₂ + s₃)/s₁ ≈ (1e-5)²/4, refused by
-  // default, accepted with a smaller tolerance (rounding error then ~eps/(2.5e-11) ≈ 1e-5 rad).
+  EXPECT_TRUE(ref::contains(msg, "(nearly) collinear")) << msg;
+  EXPECT_TRUE(ref::contains(msg, "beyond the tolerance 1.4901161193847656e-08 rad")) << msg;
+  EXPECT_TRUE(ref::contains(msg, "shortest_rotation")) << msg;
+  // Nearly collinear: two pairs 1e-5 rad apart fix the rotation to ~eps/1e-5 (accepted by
+  // default); a tolerance below that estimate refuses them.
   const Vs an = {V3(1, 0, 0), V3(1, 1e-5, 0)}, bn = {V3(0, 1, 0), V3(-1e-5, 1, 0)};
-  ref::thrown_message<invalid_input>([&] { align_vectors(an, bn); });
-  AlignmentOptions<double> loose;
-  loose.degeneracy_tolerance = 1e-13;
-  EXPECT_LE(align_vectors(an, bn, {}, loose).R_AB.angle_to(RotationMatrixd::Rz(-ref::pi_d / 2)), 1e-5);
+  EXPECT_LE(align_vectors(an, bn).R_AB.angle_to(RotationMatrixd::Rz(-ref::pi_d / 2)), 8 * eps / 1e-5);
+  AlignmentOptions<double> tight;
+  tight.degeneracy_tolerance = 1e-13;
+  msg = ref::thrown_message<invalid_input>([&] { align_vectors(an, bn, {}, tight); });
+  EXPECT_TRUE(ref::contains(msg, "beyond the tolerance 1e-13 rad")) << msg;
+  // An orthonormal basis against its negation: det B < 0 with equal singular values, a family
+  // of optimal rotations (not a collinearity), in every orientation.
+  for (int k = 0; k < 20; ++k) {
+    ref::Rng rng(40 + k);
+    const Eigen::Matrix3d Q = RotationMatrixd::from_axis_angle(rng.unit_vector(), rng.angle()).matrix();
+    const Vs basis = {Q.col(0), Q.col(1), Q.col(2)}, negated = {-Q.col(0), -Q.col(1), -Q.col(2)};
+    msg = ref::thrown_message<invalid_input>([&] { align_vectors(basis, negated); });
+    EXPECT_TRUE(ref::contains(msg, "the optimal rotation is not unique: B = Σ wᵢ aᵢ bᵢᵀ has det B < 0")) << msg;
+    EXPECT_TRUE(ref::contains(msg, "mirror image")) << msg;
+    EXPECT_FALSE(ref::contains(msg, "collinear")) << msg;
+    // exact_primary, which the message offers, decides it: b_B[0] onto a_A[0], the rest fitted.
+    AlignmentOptions<double> primary;
+    primary.exact_primary = true;
+    const auto al = align_vectors(basis, negated, {}, primary);
+    EXPECT_LE((al.R_AB * negated[0] - basis[0]).norm(), 8 * eps);
+  }
+  // The messages advise only what exists in every front end (no triad for nearly parallel pairs:
+  // align_vectors is as accurate there).
+  msg = ref::thrown_message<invalid_input>(
+      [&] { align_vectors(Vs{V3(1, 0, 0), V3(2, 0, 0)}, Vs{V3(0, 1, 0), V3(0, 3, 0)}); });
+  EXPECT_FALSE(ref::contains(msg, "triad")) << msg;
   // exact_primary with the other pairs parallel to the primary one.
   AlignmentOptions<double> p;
   p.exact_primary = true;
   msg = ref::thrown_message<invalid_input>(
       [&] { align_vectors(Vs{V3(1, 0, 0), V3(3, 0, 0)}, Vs{V3(0, 1, 0), V3(0, 1, 0)}, {}, p); });
   EXPECT_TRUE(ref::contains(msg, "the rotation about the primary direction a_A[0] is not determined"));
+}
+
+// Nearly parallel noise-free pairs (file comment, "Accuracy"): the rotation is recovered to
+// ~eps/δ for two unit pairs δ rad apart, in random orientations, down to the default cut-off
+// (~3e-8 rad), where the conditioning estimate first exceeds sqrt(eps); below it, refused.
+// The SVD alone was off by ~eps/δ² (1e-8 rad at δ = 2e-4) and was refused from δ ≈ 1.7e-4.
+TEST(AlignVectors, NearlyParallelPairsAreRecoveredToTheirConditioning) {
+  ref::Rng rng(2024);
+  for (const double delta : {1e-2, 1e-3, 2e-4, 1e-4, 1e-5, 1e-6, 1e-7, 4e-8}) {
+    double worst = 0;
+    for (int k = 0; k < 100; ++k) {
+      const Eigen::Matrix3d R = RotationMatrixd::from_axis_angle(rng.unit_vector(), rng.angle()).matrix();
+      const V3 b0 = rng.unit_vector(), p = b0.cross(rng.unit_vector()).normalized();
+      const V3 b1 = std::cos(delta) * b0 + std::sin(delta) * p;
+      const Vs a = {R * b0, R * b1}, b = {b0, b1};
+      const auto al = align_vectors(a, b);
+      worst = std::max(worst, al.R_AB.angle_to(RotationMatrixd::make_unchecked(R)));
+      // More pairs along the same two directions, weighted: the same accuracy.
+      const auto al3 = align_vectors(Vs{a[0], a[1], 2 * a[1]}, Vs{b[0], b[1], 2 * b[1]}, {0.5, 1.0, 3.0});
+      worst = std::max(worst, al3.R_AB.angle_to(RotationMatrixd::make_unchecked(R)));
+      // exact_primary works from the perpendicular parts as well: as accurate.
+      AlignmentOptions<double> primary;
+      primary.exact_primary = true;
+      worst = std::max(worst, align_vectors(a, b, {}, primary).R_AB.angle_to(RotationMatrixd::make_unchecked(R)));
+    }
+    std::printf("align_vectors, two pairs %.0e rad apart: worst error %.3g rad (eps/δ = %.3g)\n", delta, worst,
+                eps / delta);
+    EXPECT_LE(worst, 16 * eps / delta) << "δ = " << delta;
+  }
+  // Below the cut-off: refused with the estimate in the message.
+  const V3 b0(0.6, 0.8, 0), b1 = V3(0.6, 0.8, 0) + 1e-9 * V3(0, 0, 1);
+  const auto msg = ref::thrown_message<rotkit::invalid_input>([&] { align_vectors(Vs{b0, b1}, Vs{b0, b1}); });
+  EXPECT_TRUE(ref::contains(msg, "would be uncertain by about")) << msg;
 }
 
 TEST(Triad, DegenerateInputErrors) {

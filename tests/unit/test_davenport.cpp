@@ -176,10 +176,16 @@ TEST(Davenport, Errors) {
   auto msg = ref::thrown_message<rotkit::invalid_input>(
       [] { DavenportAxes<double>(V3::UnitX(), V3(0.1, 1, 0).normalized(), V3::UnitZ()); });
   EXPECT_TRUE(ref::contains(msg, "rotkit::DavenportAxes: axis 1 and axis 2 are not perpendicular: n1·n2 = 0.0995037190209989"));
-  EXPECT_TRUE(ref::contains(msg, "90° − 5.71"));
+  EXPECT_TRUE(ref::contains(msg, "(the angle between them is 84.28940686250036°, not 90°)")) << msg;
   msg = ref::thrown_message<rotkit::invalid_input>([] { DavenportAxes<double>(V3::UnitX(), V3::UnitY(), V3(0, -1, 1).normalized()); });
   EXPECT_TRUE(ref::contains(msg, "axis 3 and axis 2 are not perpendicular: n3·n2 = -0.7071067811865476"));
-  EXPECT_TRUE(ref::contains(msg, "90° + 45"));
+  EXPECT_TRUE(ref::contains(msg, "(the angle between them is 135°, not 90°)")) << msg;
+  // Parallel and antiparallel axes: the angle, not an arithmetic of 90°.
+  msg = ref::thrown_message<rotkit::invalid_input>([] { DavenportAxes<double>(V3::UnitX(), V3::UnitX(), V3::UnitZ()); });
+  EXPECT_TRUE(ref::contains(msg, "n1·n2 = 1 (the angle between them is 0°, not 90°)")) << msg;
+  msg = ref::thrown_message<rotkit::invalid_input>([] { DavenportAxes<double>(V3::UnitX(), V3::UnitY(), -V3::UnitY()); });
+  EXPECT_TRUE(ref::contains(msg, "n3·n2 = -1 (the angle between them is 180°, not 90°)")) << msg;
+  EXPECT_FALSE(ref::contains(msg, "90° −")) << msg;
   msg = ref::thrown_message<rotkit::invalid_input>([] { DavenportAxes<double>(V3(2, 0, 0), V3::UnitY(), V3::UnitZ()); });
   EXPECT_TRUE(ref::contains(msg, "the first axis is not a unit vector (‖n‖ = 2"));
   msg = ref::thrown_message<rotkit::non_finite_input>([] { DavenportAxes<double>(V3::UnitX(), V3(0, NAN, 0), V3::UnitZ()); });

@@ -16,6 +16,8 @@
 #include <rotkit/euler_rates.hpp>
 #include <rotkit/rotkit.hpp>
 
+#include "reference.hpp"
+
 namespace {
 
 using rotkit::EulerSequence;
@@ -346,6 +348,58 @@ TEST(EulerRates, HugeInputsNeverGiveInfOrNaN) {
   } catch (const rotkit::singular_configuration& e) {
     EXPECT_NE(std::string(e.what()).find("overflow"), std::string::npos) << e.what();
   }
+}
+
+// The status variants tell an overflow away from the lock from the lock itself (the Python
+// module reports them as different statuses), for both maps and both frames.
+TEST(EulerRates, OverflowIsReportedAsOverflowNotAsTheLock) {
+  const EulerSequence zyx("ZYX");
+  const Vector3d near_lock(0, kPi / 2 - 1e-7, 0), w(1e308, 0, 1e308);
+  for (const auto& r : {rotkit::euler_rates_from_angular_velocity_body_status(zyx, near_lock, w),
+                        rotkit::euler_rates_from_angular_velocity_fixed_status(zyx, near_lock, w),
+                        rotkit::euler_accelerations_from_angular_acceleration_body_status(zyx, near_lock,
+                                                                                          Vector3d::Zero(), w)}) {
+    EXPECT_FALSE(r.ok);
+    EXPECT_TRUE(r.overflow);
+    EXPECT_TRUE(r.value.allFinite());
+  }
+  const Vector3d at_lock(0, kPi / 2, 0);
+  const auto r = rotkit::euler_rates_from_angular_velocity_body_status(zyx, at_lock, w);
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.overflow);
+  const auto ok = rotkit::euler_rates_from_angular_velocity_body_status(zyx, Vector3d(0, 0.3, 0), Vector3d(0, 0, 1));
+  EXPECT_TRUE(ok.ok);
+  EXPECT_FALSE(ok.overflow);
+  const std::string msg = ref::thrown_message<rotkit::singular_configuration>(
+      [&] { rotkit::euler_rates_from_angular_velocity_body(zyx, near_lock, w); });
+  EXPECT_TRUE(ref::contains(msg, "the Euler rates overflow the scalar type")) << msg;
+}
+
+// The lock tolerance is an angle >= 0: a NaN used to switch the lock guard off (every distance
+// compares false against it), a negative one refused nothing. Every function taking tol.
+TEST(EulerRates, ToleranceMustBeAFiniteNonNegativeAngle) {
+  const EulerSequence zyx("ZYX");
+  const Vector3d at_lock(0, kPi / 2, 0), w(0, 0, 1);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const double tol : {std::numeric_limits<double>::quiet_NaN(), -1e-3, -1e-300, inf, -inf}) {
+    const std::string msg = ref::thrown_message<rotkit::invalid_input>(
+        [&] { rotkit::euler_rates_from_angular_velocity_body(zyx, at_lock, w, tol); });
+    EXPECT_TRUE(ref::contains(msg, "rotkit::euler_rates_from_angular_velocity_body: the gimbal-lock tolerance tol = "))
+        << msg;
+    EXPECT_TRUE(ref::contains(msg, "must be a finite angle >= 0")) << msg;
+    EXPECT_THROW(rotkit::euler_rates_from_angular_velocity_fixed(zyx, at_lock, w, tol), rotkit::invalid_input);
+    EXPECT_THROW(rotkit::euler_rates_from_angular_velocity_body_status(zyx, at_lock, w, tol), rotkit::invalid_input);
+    EXPECT_THROW(rotkit::euler_rates_from_angular_velocity_fixed_status(zyx, at_lock, w, tol), rotkit::invalid_input);
+    EXPECT_THROW(rotkit::euler_accelerations_from_angular_acceleration_body(zyx, at_lock, w, w, tol),
+                 rotkit::invalid_input);
+    EXPECT_THROW(rotkit::euler_accelerations_from_angular_acceleration_fixed(zyx, at_lock, w, w, tol),
+                 rotkit::invalid_input);
+    EXPECT_THROW(rotkit::euler_accelerations_from_angular_acceleration_body_status(zyx, at_lock, w, w, tol),
+                 rotkit::invalid_input);
+    EXPECT_THROW(rotkit::is_euler_rate_singular(zyx, at_lock, tol), rotkit::invalid_input);
+  }
+  // 0 is a tolerance (only the exact lock is refused).
+  EXPECT_NO_THROW(rotkit::euler_rates_from_angular_velocity_body(zyx, Vector3d(0, kPi / 2 - 1e-9, 0), w, 0.0));
 }
 
 TEST(EulerRates, NonFiniteInputIsAnInputErrorNotAStatus) {

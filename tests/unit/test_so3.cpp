@@ -172,6 +172,87 @@ TEST(So3, CoefficientBranchesMeetAtTheThreshold) {
   EXPECT_LE(worst, 16 * ref::eps);
 }
 
+// Huge tangent vectors (detail/kernels/so3.hpp, "Huge θ"; CONVENTIONS §5): θ² overflows from
+// θ ≈ 1.34e154, where b·x² used to be 0·Inf = NaN. J_r and J_l are checked against the
+// textbook formula evaluated in long double (x86's range reaches 1e4932, so θ² is finite
+// there): about an axis entry by entry, relative (sin θ/θ and (1 − cos θ)/θ are far below ε
+// and must not be lost); in a general direction to a few ε absolute (the long double sums
+// cancel there). At θ = 2^256 ± 1 ulp, the boundary of the huge-θ form, both forms agree.
+TEST(So3, JacobiansAtHugeAnglesAreFiniteAndExact) {
+  // The formula I ∓ a S + b S² in long double, with S² = ττᵀ − θ² I and θ the double's θ.
+  const auto reference = [](const V3d& t, ld theta, int sign) {
+    const ld a = (1 - std::cos(theta)) / (theta * theta), b = (theta - std::sin(theta)) / (theta * theta * theta);
+    const V3<ld> u = t.cast<ld>();
+    Eigen::Matrix<ld, 3, 3> S;
+    S << 0, -u[2], u[1], u[2], 0, -u[0], -u[1], u[0], 0;
+    const Eigen::Matrix<ld, 3, 3> S2 = u * u.transpose() - theta * theta * Eigen::Matrix<ld, 3, 3>::Identity();
+    return Eigen::Matrix<ld, 3, 3>(Eigen::Matrix<ld, 3, 3>::Identity() + sign * a * S + b * S2);
+  };
+  // About an axis (θ exact): diag 1 and sin θ/θ, off-diagonal ±(1 − cos θ)/θ, each relative.
+  for (const double th : {1e154, 1.5e154, 1e200, 1e300, 1e308, std::numeric_limits<double>::max(), 0x1p256,
+                          std::nextafter(0x1p256, 0.0), 1e100, 1e76, 1e50}) {
+    // Below 2^256 the ordinary form: a few ε absolute (its diagonal is 1 − b x², documented).
+    const bool ordinary = th < 0x1p256;
+    for (int axis = 0; axis < 3; ++axis) {
+      for (const double sgn : {1.0, -1.0}) {
+        const V3d t = sgn * th * V3d::Unit(axis);
+        const ld theta = th;
+        const ld D = std::sin(theta) / theta, A = (1 - std::cos(theta)) / theta;
+        for (const int sign : {-1, 1}) {
+          const M3d J = sign < 0 ? so3::right_jacobian(t) : so3::left_jacobian(t);
+          ASSERT_TRUE(J.allFinite()) << "θ = " << th << "\n" << J;
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+              // n = ±e_axis: n nᵀ is 0 off the diagonal, hat(n) is 0 in the axis's row and column.
+              const ld want = i == j ? (i == axis ? ld(1) : D) : sign * A * rotkit::hat(V3d(sgn * V3d::Unit(axis)))(i, j);
+              const ld got = J(i, j);
+              // 1 − (1 − sin θ/θ) loses sin θ/θ entirely in the old form: relative 4ε here.
+              EXPECT_LE(std::fabs(got - want), 4 * ref::eps * std::fabs(want) + (ordinary ? 4 * ref::eps : 0))
+                  << "θ = " << th << " axis " << axis << " entry " << i << j << " got " << static_cast<double>(got)
+                  << " want " << static_cast<double>(want);
+            }
+        }
+      }
+    }
+  }
+  // General directions: a few ε absolute against the long double formula; at the boundary
+  // 2^256 both sides.
+  ref::Rng rng(1729);
+  double worst = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const V3d n = rng.unit_vector();
+    const double scales[] = {1e154, 1e200, 1e300, 1e308, 0x1p256, std::nextafter(0x1p256, 0.0), 1e76};
+    const double th = scales[k % 7];
+    const V3d t = th * n;
+    const ld theta = ref::Vec3(t.cast<ld>()).norm();
+    for (const int sign : {-1, 1}) {
+      const M3d J = sign < 0 ? so3::right_jacobian(t) : so3::left_jacobian(t);
+      ASSERT_TRUE(J.allFinite()) << t.transpose();
+      const Eigen::Matrix<ld, 3, 3> R = reference(t, theta, sign);
+      worst = std::max(worst, static_cast<double>((J.cast<ld>() - R).cwiseAbs().maxCoeff()));
+    }
+  }
+  std::printf("J_r, J_l at |τ| in [1e76, 1e308] vs the long double formula: worst entry error %.3g\n", worst);
+  EXPECT_LE(worst, 8 * ref::eps);
+  // Beyond the largest double (all three components near it): the terms in 1/θ vanish, J = n nᵀ.
+  const double big = std::numeric_limits<double>::max();
+  const M3d J = so3::right_jacobian(V3d(big, big, -big));
+  const V3d n = V3d(1, 1, -1) / std::sqrt(3.0);
+  EXPECT_LE((J - n * n.transpose()).cwiseAbs().maxCoeff(), 4 * ref::eps) << J;
+  // The Jacobian outputs of Exp and ⊕ go through the same kernel.
+  const V3d t(0, 1e200, 0);
+  M3d Je, Jp, Jl, JX;
+  (void)so3::exp_quaternion(t, &Je);
+  (void)so3::plus_right(rotkit::UnitQuaterniond(), t, &JX, &Jp);
+  (void)so3::plus_left(rotkit::UnitQuaterniond(), t, nullptr, &Jl);
+  EXPECT_TRUE(Je.allFinite() && Jp.allFinite() && Jl.allFinite() && JX.allFinite());
+  EXPECT_EQ(Je, so3::right_jacobian(t));
+  EXPECT_EQ(Jp, so3::right_jacobian(t));
+  EXPECT_EQ(Jl, so3::right_jacobian(t));  // R(identity)ᵀ J_r
+  EXPECT_EQ(Je(1, 1), 1.0);
+  EXPECT_LE(std::fabs(Je(0, 0)), 1e-200);
+}
+
 TEST(So3, BadInput) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(so3::right_jacobian(V3d(nan, 0, 0)), rotkit::non_finite_input);

@@ -28,8 +28,21 @@
 //   to an entry, which for θ >= 1 and the bounds above is ~ε absolute: every entry of the four
 //   matrices is within a few ε (times max(1, θ²c)) of the exact one for every θ.
 // - c has a pole at θ = 2π (J_r is singular there, sin(θ/2) = 0): so3.hpp refuses |τ| >= 2π.
+// - Huge θ (θ² >= 2^512, i.e. θ >= 2^256): a ~ 1/θ² and b ~ 1/θ² head for the subnormals and
+//   τ's squares for +Inf (θ² overflows from θ ≈ 1.34e154), so b·x² became 0·Inf = NaN. There
+//   J_r and J_l are evaluated in the unit direction n = τ/θ (found by scaling τ by its largest
+//   component, so θ itself may exceed the largest double):
+//       J = (sin θ/θ) I + (1 − sin θ/θ) n nᵀ ∓ ((1 − cos θ)/θ) hat(n)     (− right, + left)
+//   the same matrix as I ∓ a S + b S² with S = θ hat(n), S² = θ²(n nᵀ − I). Each entry is a
+//   sum of at most two terms of different size, so it keeps its relative accuracy (sin θ/θ
+//   itself on the diagonal, not 1 − (1 − sin θ/θ)). θ is the double nearest |τ| (to a few ulp):
+//   at such θ one ulp is far beyond 2π, so sin θ and cos θ are those of that double, the only
+//   meaning they can have; their terms are below 2/θ absolute either way. Beyond the largest
+//   double (three components near it) the terms in 1/θ are 0 to within 2/1.8e308. The
+//   inverses never get here (so3.hpp refuses |τ| >= 2π before calling).
 #pragma once
 
+#include <limits>
 #include <type_traits>
 
 #include "../numeric.hpp"
@@ -126,17 +139,77 @@ ROTKIT_KERNEL_INLINE Mat3<T> so3_i_plus(const Vec3<T>& tau, const T& alpha, cons
   return J;
 }
 
-/// J_r(τ) = I − a S + b S² (right Jacobian: Exp(τ + δ) ≈ Exp(τ) Exp(J_r(τ) δ)).
+/// The threshold of the huge-θ regime of J_r and J_l, on θ² (file comment): 2^512.
+template <typename T>
+constexpr lane_real_t<T> so3_huge_limit() {
+  return lane_real_t<T>(0x1p512);
+}
+
+/// J_r (sign = −1) or J_l (sign = +1) in the huge-θ form of the file comment:
+/// (sin θ/θ) I + (1 − sin θ/θ) n nᵀ + sign ((1 − cos θ)/θ) hat(n), n = τ/θ, for θ >= 2^256
+/// (any finite τ; θ beyond the largest double included). Lanes with a smaller θ are computed
+/// on a stand-in (1, 0, 0) and must be discarded by the caller.
+template <typename T>
+ROTKIT_KERNEL_INLINE Mat3<T> so3_jacobian_huge(const Vec3<T>& tau, const typename lane_ops<T>::mask& huge,
+                                               lane_real_t<T> sign) {
+  using O = lane_ops<T>;
+  const Vec3<T> t(O::select(huge, tau[0], T(1)), O::select(huge, tau[1], T(0)), O::select(huge, tau[2], T(0)));
+  const T m = max_abs3(t[0], t[1], t[2]);
+  Vec3<T> n(t[0] / m, t[1] / m, t[2] / m);  // largest component ±1: no overflow below
+  const T r = O::sqrt(sum_of_squares(n));    // in [1, √3]
+  n = Vec3<T>(n[0] / r, n[1] / r, n[2] / r);
+  const T theta = m * r;
+  const auto finite = theta <= T(std::numeric_limits<lane_real_t<T>>::max());
+  const T th = O::select(finite, theta, T(1));
+  T st, ct;
+  O::sincos(th, st, ct);
+  const T D = O::select(finite, st / th, T(0));                           // sin θ / θ
+  const T A = O::select(finite, T(sign) * ((T(1) - ct) / th), T(0));     // ±(1 − cos θ)/θ
+  const T B = T(1) - D;                                                   // 1 − sin θ/θ
+  const T x = n[0], y = n[1], z = n[2];
+  Mat3<T> J;
+  J(0, 0) = D + B * (x * x);
+  J(1, 1) = D + B * (y * y);
+  J(2, 2) = D + B * (z * z);
+  const T bxy = B * (x * y), bxz = B * (x * z), byz = B * (y * z);
+  J(0, 1) = bxy - A * z;
+  J(1, 0) = bxy + A * z;
+  J(0, 2) = bxz + A * y;
+  J(2, 0) = bxz - A * y;
+  J(1, 2) = byz - A * x;
+  J(2, 1) = byz + A * x;
+  return J;
+}
+
+/// I + sign a S + b S² (J_r for sign = −1, J_l for +1), with the huge-θ form where θ² >= 2^512.
+template <typename T>
+ROTKIT_KERNEL_INLINE Mat3<T> so3_exp_jacobian(const Vec3<T>& tau, lane_real_t<T> sign) {
+  using O = lane_ops<T>;
+  const auto huge = O::lnot(sum_of_squares(tau) < T(so3_huge_limit<T>()));  // +Inf (overflowed θ²) included
+  if (!O::any(huge)) {
+    const So3Coefficients<T> k = so3_coefficients(tau);
+    return so3_i_plus<T>(tau, T(sign) * k.a, k.b);
+  }
+  const Mat3<T> H = so3_jacobian_huge<T>(tau, huge, sign);
+  if (O::all(huge)) return H;
+  // Mixed lanes: the ordinary form on the others, with the huge lanes' τ replaced by 0 there.
+  const Vec3<T> t(O::select(huge, T(0), tau[0]), O::select(huge, T(0), tau[1]), O::select(huge, T(0), tau[2]));
+  const So3Coefficients<T> k = so3_coefficients(t);
+  const Mat3<T> J = so3_i_plus<T>(t, T(sign) * k.a, k.b);
+  Mat3<T> out;
+  for (int i = 0; i < 9; ++i) out(i) = O::select(huge, H(i), J(i));
+  return out;
+}
+
+/// J_r(τ) = I − a S + b S² (right Jacobian: Exp(τ + δ) ≈ Exp(τ) Exp(J_r(τ) δ)); any finite τ.
 template <typename T>
 ROTKIT_KERNEL_INLINE Mat3<T> so3_right_jacobian(const Vec3<T>& tau) {
-  const So3Coefficients<T> k = so3_coefficients(tau);
-  return so3_i_plus<T>(tau, T(-k.a), k.b);
+  return so3_exp_jacobian<T>(tau, lane_real_t<T>(-1));
 }
-/// J_l(τ) = I + a S + b S² (left Jacobian: Exp(τ + δ) ≈ Exp(J_l(τ) δ) Exp(τ)).
+/// J_l(τ) = I + a S + b S² (left Jacobian: Exp(τ + δ) ≈ Exp(J_l(τ) δ) Exp(τ)); any finite τ.
 template <typename T>
 ROTKIT_KERNEL_INLINE Mat3<T> so3_left_jacobian(const Vec3<T>& tau) {
-  const So3Coefficients<T> k = so3_coefficients(tau);
-  return so3_i_plus<T>(tau, k.a, k.b);
+  return so3_exp_jacobian<T>(tau, lane_real_t<T>(1));
 }
 /// J_r⁻¹(τ) = I + ½ S + c S².
 template <typename T>
