@@ -34,11 +34,17 @@
 // or d = −1 with s₂ = |s₃| (det B < 0 and the two smallest singular values equal: the a
 // vectors look like a mirror image of the b vectors, e.g. an orthonormal basis against its
 // negation; a one-parameter family of rotations is then optimal). align_vectors estimates the
-// error of its answer from the conditioning, eps·√(s₁/(s₂ + d s₃)) rad, and refuses when that
-// exceeds AlignmentOptions::degeneracy_tolerance (default alignment_degeneracy_tolerance<T>() =
-// sqrt(eps), 1.5e-8 rad for double: beyond it, half of the digits would be noise), saying
-// which of the two causes it is. For two unit pairs δ rad apart the estimate is ~2 eps/δ, so
-// the default accepts δ down to ~3e-8 rad, like triad's own collinearity test.
+// error of its answer from the conditioning and refuses when that exceeds
+// AlignmentOptions::degeneracy_tolerance (default alignment_degeneracy_tolerance<T>() = sqrt(eps),
+// 1.5e-8 rad for double: beyond it, half of the digits would be noise), saying which of the two
+// causes it is:
+//  - nearly collinear (s₂ <= sqrt(eps) s₁): eps·√(s₁/λ), with λ = |Σ wᵢ aᵢ⊥·R cᵢ⊥| the curvature
+//    about u₁ from step (1) above, accurate where s₂ + d s₃ from the SVD is at its rounding level
+//    (~eps s₁; for δ below ~1e-7 the SVD cannot tell the data from exactly collinear ones).
+//    For two unit pairs δ rad apart λ ≈ δ²/2 and the estimate ~2 eps/δ: the default accepts δ
+//    down to ~3e-8 rad, like triad's own collinearity test;
+//  - otherwise eps·s₁/(s₂ + d s₃), the SVD's conditioning (only small for d = −1): a gap
+//    within 64 eps s₁ of 0 is the det B < 0 tie.
 #pragma once
 
 #include <Eigen/Core>
@@ -80,10 +86,10 @@ struct AlignmentOptions {
   /// refuses infinite weights, so this flag is the way to ask for it. No sensitivity matrix is
   /// computed in this mode (Alignment::has_sensitivity is false).
   bool exact_primary = false;
-  /// The degeneracy test (file comment), in radians: refuse when the estimated error of the
-  /// answer, eps·√(s₁/(s₂ + d s₃)), exceeds tol (or s₂ + d s₃ <= 0); in exact_primary mode when
-  /// eps·√(size/lever) exceeds it, with lever the other pairs' weighted lever about â₀ and size
-  /// their total weighted size Σ wᵢ ‖aᵢ‖ ‖bᵢ‖.
+  /// The degeneracy test (file comment, "Degeneracy"), in radians: refuse when the estimated
+  /// error of the answer exceeds tol; in exact_primary mode when eps·√(size/lever) exceeds it,
+  /// with lever the other pairs' weighted lever about â₀ and size their total weighted size
+  /// Σ wᵢ ‖aᵢ‖ ‖bᵢ‖.
   /// (In exact_primary mode weights[0] is ignored and may be +Inf, scipy >= 1.11's spelling.)
   detail::real_t<T> degeneracy_tolerance = alignment_degeneracy_tolerance<T>();
 };
@@ -225,10 +231,11 @@ namespace detail {
 
 /// The refinement of the SVD's rotation R (file comment, "Accuracy"): the angle about the
 /// dominant direction u1 re-solved in closed form, then Newton steps on the weighted loss.
-/// as(i), bs(i), w(i) give the (scaled) pairs.
+/// as(i), bs(i), w(i) give the (scaled) pairs; `lever` receives the curvature about u1 (the
+/// amplitude of the loss as a function of that angle, of the scaled pairs).
 template <typename T, typename A, typename B, typename W>
 Eigen::Matrix<T, 3, 3> refine_alignment(Eigen::Matrix<T, 3, 3> R, Eigen::Matrix<T, 3, 1> u1, std::size_t n,
-                                        const A& as, const B& bs, const W& w) {
+                                        const A& as, const B& bs, const W& w, real_t<T>& lever) {
   using Vector3 = Eigen::Matrix<T, 3, 1>;
   using Matrix3 = Eigen::Matrix<T, 3, 3>;
   using std::atan2;
@@ -240,6 +247,8 @@ Eigen::Matrix<T, 3, 3> refine_alignment(Eigen::Matrix<T, 3, 3> R, Eigen::Matrix<
     cos_sum += w(i) * ap.dot(cp);
     sin_sum += w(i) * ap.dot(u1.cross(cp));
   }
+  using std::hypot;
+  lever = value_of(hypot(cos_sum, sin_sum));  // Σ wᵢ aᵢ⊥·R_φ cᵢ⊥ at the best φ
   if (value_of(cos_sum) != 0 || value_of(sin_sum) != 0)
     R = RotationMatrix<T>::from_axis_angle(u1, atan2(sin_sum, cos_sum)).matrix() * R;
   // Newton converges quadratically from here (what is left is the error of the well-conditioned
@@ -335,9 +344,11 @@ Alignment<T> align_observations(const Observations<T>& obs, const AlignmentOptio
       throw invalid_input(who, "the rotation about the primary direction a_A[0] is not determined: the other pairs "
                                "with positive weight are (nearly) parallel to the primary pair (their lever about it is " +
                                    fmt(size_v > 0 ? lever_v / size_v : detail::real_t<T>(0)) +
-                                   " of their weighted size, so the angle about a_A[0] would be uncertain by about " +
-                                   fmt(error) + " rad, beyond the tolerance " + fmt(options.degeneracy_tolerance) +
-                                   " rad); add a pair that is not parallel to the primary one");
+                                   " of their weighted size, so the angle about a_A[0] is " +
+                                   (lever_v > 0 ? "uncertain by about " + fmt(error) + " rad, beyond the tolerance " +
+                                                      fmt(options.degeneracy_tolerance) + " rad"
+                                                : std::string("not determined")) +
+                                   "); add a pair that is not parallel to the primary one");
     const T phi = atan2(sin_sum, cos_sum);
     const Matrix3 R = RotationMatrix<T>::from_axis_angle(nA, phi).matrix() * R1;
     out.R_AB = RotationMatrix<T>::make_unchecked(R);
@@ -362,33 +373,44 @@ Alignment<T> align_observations(const Observations<T>& obs, const AlignmentOptio
     s[2] = -s[2];
   }
   const auto sv = [&](int k) { return fmt(detail::times_pow2(s[k], 2 * kv + kw)); };
-  {
-    // The conditioning test (file comment): the estimated error of the answer, in radians.
-    using std::sqrt;
-    const detail::real_t<T> s1 = detail::value_of(s[0]), s2 = detail::value_of(s[1]), s3 = detail::value_of(s[2]);
-    const detail::real_t<T> inf = std::numeric_limits<detail::real_t<T>>::infinity();
-    const detail::real_t<T> gap = s2 + s3;
-    const detail::real_t<T> error = gap > 0 ? detail::eps<T>() * sqrt(s1 / gap) : inf;
-    if (!(error <= options.degeneracy_tolerance)) {
-      const detail::real_t<T> error_s2 = s2 > 0 ? detail::eps<T>() * sqrt(s1 / s2) : inf;
-      if (s3 < 0 && error_s2 <= options.degeneracy_tolerance)
-        throw invalid_input(
-            who, "the optimal rotation is not unique: B = Σ wᵢ aᵢ bᵢᵀ has det B < 0 and its two smallest singular "
-                 "values are (nearly) equal (singular values " + sv(0) + ", " + sv(1) + ", " + sv(2) +
-                     ", the last with the sign of det B), so a whole family of rotations fits equally well: the "
-                     "a_A vectors are (nearly) a mirror image of the b_B vectors (e.g. an orthonormal basis against its "
-                     "negation). Check the handedness of both frames and the signs of the vectors; to let the first "
-                     "pair decide, use exact_primary");
-      throw invalid_input(who, "the vectors do not determine the rotation: the pairs with positive weight are (nearly) "
-                               "collinear (singular values of B = Σ wᵢ aᵢ bᵢᵀ: " + sv(0) + ", " + sv(1) + ", " + sv(2) +
-                                   "), so the rotation about their common direction would be uncertain by about " +
-                                   fmt(error) + " rad (eps·√(s₁/(s₂ + s₃))), beyond the tolerance " +
-                                   fmt(options.degeneracy_tolerance) +
-                                   " rad. Add a pair that is not parallel to the others; for a single direction, "
-                                   "shortest_rotation gives the smallest rotation onto it");
-    }
+  // The conditioning test (file comment, "Degeneracy"): the estimated error of the answer.
+  using std::sqrt;
+  using real = detail::real_t<T>;
+  const real s1 = detail::value_of(s[0]), s2 = detail::value_of(s[1]), s3 = detail::value_of(s[2]);
+  const real e = detail::eps<T>(), inf = std::numeric_limits<real>::infinity();
+  const real gap = s2 + s3;  // s₂ + d s₃ (s₃ carries d)
+  const bool collinear_regime = !(s2 > sqrt(e) * s1);
+  // Not collinear, and the gap at the SVD's rounding level (~eps s₁): the det B < 0 tie.
+  if (!collinear_regime && s3 < 0 && !(gap > 64 * e * s1))
+    throw invalid_input(
+        who, "the optimal rotation is not unique: B = Σ wᵢ aᵢ bᵢᵀ has det B < 0 and its two smallest singular "
+             "values are equal (singular values " + sv(0) + ", " + sv(1) + ", " + sv(2) +
+                 ", the last with the sign of det B), so a whole family of rotations fits equally well: the a_A "
+                 "vectors are a mirror image of the b_B vectors (e.g. an orthonormal basis against its negation), "
+                 "and no rotation maps a set onto its mirror image. Check the handedness of both frames and the "
+                 "signs of the vectors");
+  real lever = 0;
+  const Matrix3 R = refine_alignment<T>(Matrix3(U * V.transpose()), Vector3(U.col(0)), n, as, bs, w, lever);
+  // Collinear regime: the curvature about the common direction from the refinement's lever
+  // (accurate to eps·δ where s₂ + d s₃ from the SVD is only accurate to eps·s₁); error ~
+  // eps·√(s₁/lever). Otherwise the SVD's own conditioning, eps·s₁/(s₂ + d s₃).
+  const real error = collinear_regime ? (lever > 0 ? e * sqrt(s1 / lever) : inf) : (gap > 0 ? e * s1 / gap : inf);
+  if (!(error <= options.degeneracy_tolerance)) {
+    const std::string estimate = error < inf ? "uncertain by about " + fmt(error) + " rad, beyond the tolerance " +
+                                                   fmt(options.degeneracy_tolerance) + " rad"
+                                             : std::string("not determined");
+    if (!collinear_regime)
+      throw invalid_input(who, "the optimal rotation is nearly not unique: B = Σ wᵢ aᵢ bᵢᵀ has det B < 0 and its two "
+                               "smallest singular values nearly equal (singular values " + sv(0) + ", " + sv(1) + ", " +
+                                   sv(2) + ", the last with the sign of det B), so the answer is " + estimate +
+                                   ": the a_A vectors are nearly a mirror image of the b_B vectors. Check the "
+                                   "handedness of both frames and the signs of the vectors");
+    throw invalid_input(who, "the vectors do not determine the rotation: the pairs with positive weight are (nearly) "
+                             "collinear (singular values of B = Σ wᵢ aᵢ bᵢᵀ: " + sv(0) + ", " + sv(1) + ", " + sv(2) +
+                                 "), so the rotation about their common direction is " + estimate +
+                                 ". Add a pair that is not parallel to the others; for a single direction, "
+                                 "shortest_rotation gives the smallest rotation onto it");
   }
-  const Matrix3 R = refine_alignment<T>(Matrix3(U * V.transpose()), Vector3(U.col(0)), n, as, bs, w);
   // U Vᵀ of an accurate SVD and the refinement are orthonormal to a few eps; nearest() makes the
   // invariant certain.
   out.R_AB = RotationMatrix<T>::nearest(R);

@@ -1,7 +1,14 @@
 """rotkit's own API beside the scipy-compatible one: every gimbal-lock policy with the lock
 flags and the alternate solution, Euler rates for every sequence in both frames,
-nearest_rotation, the batch engine's functions on raw arrays with per-element status, and the
-SO(3) Lie tools (Exp/Log, the Jacobians, ⊕/⊖ with their Jacobians; so3.hpp) on arrays.
+nearest_rotation, the batch engine's functions on raw arrays with per-element status, the
+SO(3) Lie tools (Exp/Log, the Jacobians, ⊕/⊖ with their Jacobians; so3.hpp) on arrays, and the
+estimators with their reports (mean, align_vectors with exact_primary, triad,
+shortest_rotation; mean.hpp, alignment.hpp).
+
+Arguments are checked as given: arrays must have exactly the shape of one element ((3,), (4,),
+(3, 3)) or of a stack of them ((n, 3), (n, 4), (n, 3, 3)), anything else raises InvalidInput
+naming the argument and the shapes expected; integers (n, seed, threads) must be integers in
+their range (TypeError for a float or a bool, InvalidInput out of range).
 
 Conventions: docs/CONVENTIONS.md (§2 Euler angles and gimbal lock, §3 rates, §4 quaternions,
 §5a arrays, §6 bad input). Unlike rotkit.Rotation, quaternions here are in the order you name
@@ -296,6 +303,62 @@ def mean(q, weights=None, order="wxyz"):
     m, unique, gap = _rotkit.chordal_mean(q, w)
     m = m[0]
     return MeanResult(np.roll(m, 1) if order == "wxyz" else m, bool(unique), float(gap))
+
+
+AlignResult = namedtuple("AlignResult", "q rssd sensitivity")
+AlignResult.__doc__ = """The rotation q_AB (4,) in the order asked for (a_A ≈ R(q_AB) b_B), the root of the
+weighted sum of squared residuals, and scipy's sensitivity matrix (3, 3) (None with exact_primary)."""
+
+
+def _quat_out(q, order):
+    if order == "wxyz":
+        return np.ascontiguousarray(np.roll(q, 1, axis=-1))
+    if order != "xyzw":
+        raise _core.InvalidInput(f'order must be "wxyz" or "xyzw", got {order!r}')
+    return q
+
+
+def align_vectors(a, b, weights=None, exact_primary=False, order="wxyz"):
+    """The rotation R_AB minimizing ½ Σ wᵢ ‖aᵢ − R bᵢ‖² (Wahba's problem, align_vectors in
+    alignment.hpp: a_A ≈ R_AB b_B, as scipy's Rotation.align_vectors(a, b)) for (n, 3) vectors a
+    (frame A) and b (frame B), n >= 2, and weights (n,) >= 0 (default 1). exact_primary=True
+    matches the first pair exactly (R b̂₀ = â₀) and fits the rotation about it to the others
+    (scipy >= 1.11's infinite first weight). Raises InvalidInput, with the library's message,
+    when the pairs do not fix the rotation (all collinear, or a mirror image: det B < 0) or
+    when the answer's estimated error exceeds sqrt(eps) rad."""
+    a, b = _rows(a, 3, "a"), _rows(b, 3, "b")
+    if weights is None:
+        w = np.ones(a.shape[0])
+    else:
+        w = np.ascontiguousarray(np.asarray(weights, dtype=np.float64))
+        if w.shape != (a.shape[0],):
+            raise _core.InvalidInput(f"weights: expected shape ({a.shape[0]},) (one weight per pair), got shape "
+                                     f"{w.shape}")
+    q, rssd, sensitivity = _rotkit.align_vectors(a, b, w, bool(exact_primary))
+    return AlignResult(_quat_out(q[0], order), float(rssd), sensitivity)
+
+
+def triad(a, b, order="wxyz"):
+    """The TRIAD rotation (triad, alignment.hpp) of two vector pairs, a (2, 3) in frame A and
+    b (2, 3) in frame B: R_AB maps b[0] onto the direction of a[0] exactly and b[1] into the
+    half-plane of a[1] about it (lengths ignored). Returns q_AB (4,). Raises InvalidInput for a
+    zero vector or a collinear pair in either frame."""
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    for name, v in (("a", a), ("b", b)):
+        if v.shape != (2, 3):
+            raise _core.InvalidInput(f"{name}: expected shape (2, 3) (two vectors), got shape {v.shape}")
+    q = _rotkit.triad(np.ascontiguousarray(a), np.ascontiguousarray(b))
+    return _quat_out(q[0], order)
+
+
+def shortest_rotation(from_B, to_A, order="wxyz"):
+    """The smallest rotation q_AB taking the direction of from_B onto that of to_A
+    (shortest_rotation, alignment.hpp; at exactly 180° the documented axis), for (3,) or (n, 3)
+    vectors (as many of each): (4,) or (n, 4), canonical. Raises InvalidInput for a zero vector,
+    NonFiniteInput for NaN/Inf."""
+    f, t = _rows(from_B, 3, "from_B"), _rows(to_A, 3, "to_A")
+    q = _quat_out(_rotkit.shortest_rotation(f, t), order)
+    return q[0] if np.ndim(from_B) == 1 and np.ndim(to_A) == 1 else q
 
 
 def random_quaternions(n, seed, order="wxyz"):

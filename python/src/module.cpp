@@ -24,12 +24,14 @@
 #include <pybind11/pybind11.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "rotation_base.hpp"
@@ -70,6 +72,26 @@ struct Seed : Bounded<std::uint64_t> {
   static constexpr unsigned long long max = std::numeric_limits<std::uint64_t>::max();
 };
 
+/// A coordinate axis: 0 (x), 1 (y) or 2 (z).
+struct Axis : Bounded<int> {
+  static constexpr const char* name = "axis";
+  static constexpr const char* meaning = " (0 = x, 1 = y, 2 = z)";
+  static constexpr unsigned long long max = 2;
+};
+/// The derivative order of a spline evaluation: 0, 1 or 2. A float with an integral value
+/// (1.0) is accepted as that integer, as scipy's RotationSpline accepts it.
+struct DerivativeOrder : Bounded<int> {
+  static constexpr const char* name = "order";
+  static constexpr const char* meaning = " (0 = rotations, 1 = angular velocity, 2 = angular acceleration)";
+  static constexpr unsigned long long max = 2;
+  static constexpr bool integral_floats = true;
+};
+
+template <typename A, typename = void>
+struct accepts_integral_floats : std::false_type {};
+template <typename A>
+struct accepts_integral_floats<A, std::void_t<decltype(A::integral_floats)>> : std::bool_constant<A::integral_floats> {};
+
 /// The value of `src` as an integer in [0, A::max]. @throws py::type_error for a bool or a
 /// non-integer; rotkit::invalid_input (InvalidInput, a ValueError) outside the range.
 template <typename A>
@@ -77,6 +99,11 @@ unsigned long long integer_argument(py::handle src) {
   const auto range = [] {
     return std::string(A::name) + " must be an integer from 0 to " + std::to_string(A::max) + A::meaning;
   };
+  if (accepts_integral_floats<A>::value && PyFloat_Check(src.ptr())) {
+    const double d = PyFloat_AsDouble(src.ptr());
+    if (d == std::floor(d) && d >= 0 && d <= static_cast<double>(A::max)) return static_cast<unsigned long long>(d);
+    throw rotkit::invalid_input(range() + ", got " + std::string(py::repr(src)));
+  }
   if (PyBool_Check(src.ptr()) || !PyIndex_Check(src.ptr()))
     throw py::type_error(range() + ", got " + std::string(py::str(py::type::handle_of(src).attr("__name__"))) + " " +
                          std::string(py::repr(src)));
@@ -111,6 +138,10 @@ template <>
 struct type_caster<rotkit_python_args::Count> : bounded_caster<rotkit_python_args::Count> {};
 template <>
 struct type_caster<rotkit_python_args::Seed> : bounded_caster<rotkit_python_args::Seed> {};
+template <>
+struct type_caster<rotkit_python_args::Axis> : bounded_caster<rotkit_python_args::Axis> {};
+template <>
+struct type_caster<rotkit_python_args::DerivativeOrder> : bounded_caster<rotkit_python_args::DerivativeOrder> {};
 }  // namespace pybind11::detail
 
 namespace {
@@ -120,7 +151,9 @@ using rotkit::batch::QuatOrder;
 using rotkit::batch::Report;
 using Arr = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using Status = rotkit::ConversionStatus;
+using rotkit_python_args::Axis;
 using rotkit_python_args::Count;
+using rotkit_python_args::DerivativeOrder;
 using rotkit_python_args::Seed;
 using rotkit_python_args::Threads;
 
@@ -460,10 +493,7 @@ rotkit::DavenportAxes<double> davenport_axes(const Arr& axes, bool intrinsic) {
 class Spline {
  public:
   Spline(const Arr& times, const Arr& q) : spline_(doubles_of(times), quats_of(q, "rotations")) {}
-  py::array_t<double> evaluate(const Arr& ts, int order) const {
-    if (order < 0 || order > 2)
-      throw rotkit::invalid_input("order must be 0 (rotations), 1 (angular velocity) or 2 (angular acceleration), got " +
-                                  std::to_string(order));
+  py::array_t<double> evaluate(const Arr& ts, DerivativeOrder order) const {
     const std::vector<double> t = doubles_of(ts);
     if (order == 0) {
       std::vector<rotkit::UnitQuaternion<double>> q;
@@ -1048,25 +1078,63 @@ PYBIND11_MODULE(_rotkit, m) {
       .def("evaluate", &Spline::evaluate, py::arg("ts"), py::arg("order"));
   m.def(
       "align_vectors",
-      [](const Arr& a, const Arr& b, const Arr& weights) {
+      [](const Arr& a, const Arr& b, const Arr& weights, bool exact_primary) {
         // align_vectors itself, on the numpy rows in place (alignment.hpp's Observations view:
         // no copy of the vectors); the Python layer has checked the shapes as scipy does.
         const std::size_t n = count(a, 3, "a");
         if (count(b, 3, "b") != n || static_cast<std::size_t>(weights.size()) != n)
           throw rotkit::invalid_input("align_vectors: a, b and weights must have the same number of rows");
         const rotkit::detail::Observations<double> obs{n, a.data(), b.data(), weights.data()};
+        rotkit::AlignmentOptions<double> options;
+        options.exact_primary = exact_primary;
         rotkit::Alignment<double> r;
         {
           py::gil_scoped_release nogil;
-          r = rotkit::detail::align_observations(obs, rotkit::AlignmentOptions<double>{});
+          r = rotkit::detail::align_observations(obs, options);
         }
         auto S = empty_out(3, 3);
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j) S.mutable_data()[3 * i + j] = r.sensitivity(i, j);
-        return py::make_tuple(quats_out({rotkit::UnitQuaternion<double>::from_rotation_matrix(r.R_AB)}), r.rssd, S);
+        return py::make_tuple(quats_out({rotkit::UnitQuaternion<double>::from_rotation_matrix(r.R_AB)}), r.rssd,
+                              r.has_sensitivity ? py::object(S) : py::none());
       },
-      py::arg("a"), py::arg("b"), py::arg("weights"),
-      "align_vectors (alignment.hpp): (q_AB (1, 4) xyzw, rssd, sensitivity (3, 3)).");
+      py::arg("a"), py::arg("b"), py::arg("weights"), py::arg("exact_primary") = false,
+      "align_vectors (alignment.hpp): (q_AB (1, 4) xyzw, rssd, sensitivity (3, 3) or None in exact_primary mode).");
+  m.def(
+      "triad",
+      [](const Arr& a, const Arr& b) {
+        if (a.size() != 6 || b.size() != 6)
+          throw rotkit::invalid_input("triad takes two vectors in each frame (shape (2, 3) each), got " +
+                                      std::to_string(a.size()) + " and " + std::to_string(b.size()) + " values");
+        const double *pa = a.data(), *pb = b.data();
+        const std::array<Eigen::Vector3d, 2> va{Eigen::Vector3d(pa[0], pa[1], pa[2]), Eigen::Vector3d(pa[3], pa[4], pa[5])};
+        const std::array<Eigen::Vector3d, 2> vb{Eigen::Vector3d(pb[0], pb[1], pb[2]), Eigen::Vector3d(pb[3], pb[4], pb[5])};
+        return quats_out({rotkit::UnitQuaternion<double>::from_rotation_matrix(rotkit::triad<double>(va, vb))});
+      },
+      py::arg("a"), py::arg("b"), "triad (alignment.hpp): q_AB (1, 4) xyzw with R_AB b_B[0] ∥ a_A[0].");
+  m.def(
+      "shortest_rotation",
+      [](const Arr& from, const Arr& to) {
+        const std::size_t n = count(from, 3, "from_B");
+        if (count(to, 3, "to_A") != n)
+          throw rotkit::invalid_input("shortest_rotation needs as many to_A vectors as from_B vectors, got " +
+                                      std::to_string(count(to, 3, "to_A")) + " and " + std::to_string(n));
+        std::vector<rotkit::UnitQuaternion<double>> q(n);
+        const double *pf = from.data(), *pt = to.data();
+        for (std::size_t i = 0; i < n; ++i) {
+          try {
+            q[i] = rotkit::shortest_rotation(Eigen::Vector3d(pf[3 * i], pf[3 * i + 1], pf[3 * i + 2]),
+                                             Eigen::Vector3d(pt[3 * i], pt[3 * i + 1], pt[3 * i + 2]));
+          } catch (const rotkit::non_finite_input& e) {
+            throw rotkit::non_finite_input("element " + std::to_string(i) + ": " + e.what());
+          } catch (const rotkit::invalid_input& e) {
+            throw rotkit::invalid_input("element " + std::to_string(i) + ": " + e.what());
+          }
+        }
+        return quats_out(q);
+      },
+      py::arg("from_B"), py::arg("to_A"),
+      "shortest_rotation (alignment.hpp) per row: q_AB (n, 4) xyzw, canonical, taking from_B's direction onto to_A's.");
   m.def(
       "random_quats",
       [](Count n, Seed seed, Threads threads) {
@@ -1173,7 +1241,7 @@ PYBIND11_MODULE(_rotkit, m) {
   // ---- rotation point groups and the reduction by them (groups.hpp) -------------------------
   m.def(
       "point_group",
-      [](const std::string& kind, Count n, int axis) {
+      [](const std::string& kind, Count n, Axis axis) {
         rotkit::PointGroup g;
         if (kind == "C") g = rotkit::PointGroup::cyclic;
         else if (kind == "D") g = rotkit::PointGroup::dihedral;

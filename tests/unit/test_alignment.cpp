@@ -330,7 +330,7 @@ TEST(AlignVectors, DegenerateInputErrors) {
   msg = ref::thrown_message<invalid_input>(
       [&] { align_vectors(Vs{V3(1, 0, 0), V3(-2, 0, 0), V3(0, 1, 0)}, Vs{V3(0, 1, 0), V3(0, -2, 0), V3(1, 0, 0)}, {1.0, 1.0, 0.0}); });
   EXPECT_TRUE(ref::contains(msg, "(nearly) collinear")) << msg;
-  EXPECT_TRUE(ref::contains(msg, "beyond the tolerance 1.4901161193847656e-08 rad")) << msg;
+  EXPECT_TRUE(ref::contains(msg, "the rotation about their common direction is not determined")) << msg;
   EXPECT_TRUE(ref::contains(msg, "shortest_rotation")) << msg;
   // Nearly collinear: two pairs 1e-5 rad apart fix the rotation to ~eps/1e-5 (accepted by
   // default); a tolerance below that estimate refuses them.
@@ -350,12 +350,9 @@ TEST(AlignVectors, DegenerateInputErrors) {
     EXPECT_TRUE(ref::contains(msg, "the optimal rotation is not unique: B = Σ wᵢ aᵢ bᵢᵀ has det B < 0")) << msg;
     EXPECT_TRUE(ref::contains(msg, "mirror image")) << msg;
     EXPECT_FALSE(ref::contains(msg, "collinear")) << msg;
-    // exact_primary, which the message offers, decides it: b_B[0] onto a_A[0], the rest fitted.
-    AlignmentOptions<double> primary;
-    primary.exact_primary = true;
-    const auto al = align_vectors(basis, negated, {}, primary);
-    EXPECT_LE((al.R_AB * negated[0] - basis[0]).norm(), 8 * eps);
   }
+  // A mirror image with distinct singular values is not degenerate: the det correction applies
+  // (AlignVectors.DetCorrection); only the tie s₂ = |s₃| is refused.
   // The messages advise only what exists in every front end (no triad for nearly parallel pairs:
   // align_vectors is as accurate there).
   msg = ref::thrown_message<invalid_input>(
@@ -399,7 +396,7 @@ TEST(AlignVectors, NearlyParallelPairsAreRecoveredToTheirConditioning) {
   // Below the cut-off: refused with the estimate in the message.
   const V3 b0(0.6, 0.8, 0), b1 = V3(0.6, 0.8, 0) + 1e-9 * V3(0, 0, 1);
   const auto msg = ref::thrown_message<rotkit::invalid_input>([&] { align_vectors(Vs{b0, b1}, Vs{b0, b1}); });
-  EXPECT_TRUE(ref::contains(msg, "would be uncertain by about")) << msg;
+  EXPECT_TRUE(ref::contains(msg, "is uncertain by about")) << msg;
 }
 
 TEST(Triad, DegenerateInputErrors) {

@@ -244,7 +244,8 @@ TEST(So3, JacobiansAtHugeAnglesAreFiniteAndExact) {
   M3d Je, Jp, Jl, JX;
   (void)so3::exp_quaternion(t, &Je);
   (void)so3::plus_right(rotkit::UnitQuaterniond(), t, &JX, &Jp);
-  (void)so3::plus_left(rotkit::UnitQuaterniond(), t, nullptr, &Jl);
+  M3d unused;
+  (void)so3::plus_left(rotkit::UnitQuaterniond(), t, &unused, &Jl);
   EXPECT_TRUE(Je.allFinite() && Jp.allFinite() && Jl.allFinite() && JX.allFinite());
   EXPECT_EQ(Je, so3::right_jacobian(t));
   EXPECT_EQ(Jp, so3::right_jacobian(t));
