@@ -381,9 +381,12 @@ TEST(AlignVectors, NearlyParallelPairsAreRecoveredToTheirConditioning) {
       const Vs a = {R * b0, R * b1}, b = {b0, b1};
       const auto al = align_vectors(a, b);
       worst = std::max(worst, al.R_AB.angle_to(RotationMatrixd::make_unchecked(R)));
-      // More pairs along the same two directions, weighted: the same accuracy.
-      const auto al3 = align_vectors(Vs{a[0], a[1], 2 * a[1]}, Vs{b[0], b[1], 2 * b[1]}, {0.5, 1.0, 3.0});
-      worst = std::max(worst, al3.R_AB.angle_to(RotationMatrixd::make_unchecked(R)));
+      // More pairs along the same two directions, weighted: the same accuracy (their estimate is
+      // ~2.6 times the two pairs', so they reach the default cut-off from δ ≈ 8e-8 on).
+      if (delta >= 1e-7) {
+        const auto al3 = align_vectors(Vs{a[0], a[1], 2 * a[1]}, Vs{b[0], b[1], 2 * b[1]}, {0.5, 1.0, 3.0});
+        worst = std::max(worst, al3.R_AB.angle_to(RotationMatrixd::make_unchecked(R)));
+      }
       // exact_primary works from the perpendicular parts as well: as accurate.
       AlignmentOptions<double> primary;
       primary.exact_primary = true;

@@ -207,7 +207,9 @@ TEST(So3, JacobiansAtHugeAnglesAreFiniteAndExact) {
               const ld want = i == j ? (i == axis ? ld(1) : D) : sign * A * rotkit::hat(V3d(sgn * V3d::Unit(axis)))(i, j);
               const ld got = J(i, j);
               // 1 − (1 − sin θ/θ) loses sin θ/θ entirely in the old form: relative 4ε here.
-              EXPECT_LE(std::fabs(got - want), 4 * ref::eps * std::fabs(want) + (ordinary ? 4 * ref::eps : 0))
+              // (+ a few subnormal spacings: sin θ/θ at θ near the largest double is subnormal)
+              EXPECT_LE(std::fabs(got - want), 4 * ref::eps * std::fabs(want) + (ordinary ? 4 * ref::eps : 0) +
+                                                   4 * std::numeric_limits<double>::denorm_min())
                   << "θ = " << th << " axis " << axis << " entry " << i << j << " got " << static_cast<double>(got)
                   << " want " << static_cast<double>(want);
             }
