@@ -42,7 +42,9 @@
 // (detail/kernels/rotation_vector.hpp: series below θ = 1e-4, exact at π). The Jacobians'
 // coefficients switch from their series in θ² to the closed forms at θ = 1 (detail/kernels/
 // so3.hpp gives the error analysis): every entry is within a few ε of the exact value, and
-// values and derivatives (jets) are finite at τ = 0.
+// values and derivatives (jets) are finite at τ = 0. J_r and J_l stay finite and exact for any
+// finite τ: from |τ| = 2^256 on (θ² overflows from 1.3e154) they are evaluated in the unit
+// direction, (sin θ/θ) I + (1 − sin θ/θ) n nᵀ ∓ ((1 − cos θ)/θ) hat(n).
 #pragma once
 
 #include <Eigen/Core>
