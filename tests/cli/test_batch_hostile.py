@@ -342,4 +342,12 @@ check(rc == 2 and b"no column 'q\\x01x' in the header" in err, f"a --columns nam
 rc, out, err = batch("--from", "quat-xyzw", "--to", "rotvec", "--no-header", "--keep", b"\xff", stdin=b"0,0,0,1\n")
 check(rc == 2 and b"'\\xff' is a column name, but the input has no header" in err, f"a --keep name not UTF-8: {err!r}")
 
+# An empty value (an unset shell variable) for a flag that takes columns is refused, in batch
+# and plot alike: it read as the flag not given.
+for cmd, flag in [("batch", "--columns"), ("batch", "--keep"), ("plot", "--columns"), ("plot", "--time")]:
+    extra = ["-o", os.path.join(TMP, "empty.svg")] if cmd == "plot" else []
+    rc, out, err = run_bytes(cmd, "--from", "quat-xyzw", "--to", "rotvec", flag, "", *extra, stdin=b"qx,qy,qz,qw\n0,0,0,1\n")
+    check(rc == 2 and flag.encode() in err and b"the value is empty" in err and out == b"",
+          f"{cmd} {flag} '': refused: {rc} {err!r}")
+
 finish()

@@ -365,7 +365,7 @@ def test_from_matrix_takes_integrated_matrices():
     M, exact = _integrated(20000)
     defect = _defect(M)
     assert defect.max() > 128 * EPS  # the strict contract refuses them ...
-    assert rotkit.native.matrix_to_quat(M.reshape(-1, 9), "xyzw").invalid > 0
+    assert rotkit.native.matrix_to_quat(M, "xyzw").invalid > 0
     r = R.from_matrix(M)  # ... the scipy-compatible one takes them
     Q = r.as_matrix()
     assert _defect(Q).max() <= 4 * EPS
@@ -380,7 +380,7 @@ def test_from_matrix_takes_integrated_matrices():
     # rotations within 128 eps keep their bits (no projection): mixed in a stack
     good = R.random(3, random_state=1).as_matrix()
     mixed = R.from_matrix(np.concatenate([good, M[:2]]))
-    np.testing.assert_array_equal(mixed.as_quat()[:3], rotkit.native.matrix_to_quat(good.reshape(-1, 9),
+    np.testing.assert_array_equal(mixed.as_quat()[:3], rotkit.native.matrix_to_quat(good,
                                                                                      "xyzw").out)
     # rotkit.native: strict, with the drift path by name
     np.testing.assert_array_equal(rotkit.native.from_drifted(M), rotkit.native.nearest_rotation(M))

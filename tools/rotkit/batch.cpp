@@ -523,8 +523,10 @@ void register_batch(CLI::App& app, const Context& ctx) {
   sub->add_flag("--deg", opts->deg, "Angles in degrees, in and out (Euler, rpy, axis-angle angle, rotvec length)");
   sub->add_option("--columns", opts->columns,
                   "The input values: header names or 1-based numbers, comma-separated, in the format's value "
-                  "order (default: the first columns)");
-  sub->add_option("--keep", opts->keep, "Columns passed through unchanged, before the outputs (names or numbers)");
+                  "order (default: the first columns)")
+      ->check(refuse_empty_value);
+  sub->add_option("--keep", opts->keep, "Columns passed through unchanged, before the outputs (names or numbers)")
+      ->check(refuse_empty_value);
   sub->add_option("--delimiter", opts->delimiter, "Field delimiter: ',' (default), 'tab', ';' or '|'")
       ->capture_default_str();
   sub->add_flag("--no-header", opts->no_header, "The input has no header line (and the output gets none)");

@@ -116,6 +116,13 @@ inline double parse_number(const std::string& text, const std::string& what) {
 }
 
 /// Splits "a,b,c" at commas (empty items are kept, so callers can reject them).
+/// A check for options that take a list of columns or a sequence (`->check(refuse_empty_value)`):
+/// an empty value (`--keep ""`, from an unset shell variable) is refused, where it would
+/// otherwise read as the option not given. Returns CLI11's error text, empty when `s` is fine.
+inline std::string refuse_empty_value(const std::string& s) {
+  return s.empty() ? "the value is empty; give it, or leave the option out" : "";
+}
+
 inline std::vector<std::string> split_commas(const std::string& s) {
   std::vector<std::string> out;
   std::string::size_type start = 0;

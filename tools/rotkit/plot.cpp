@@ -609,8 +609,10 @@ void register_plot(CLI::App& app, const Context& ctx) {
   sub->add_option("--to", opts->to, "The one format to plot: euler-SEQ, rpy, rotvec, quat-wxyz, ...")->required();
   sub->add_flag("--deg", opts->deg, "Angles in degrees, in and on the plot");
   sub->add_option("--columns", opts->columns,
-                  "The input values: header names or 1-based numbers, comma-separated, in the format's value order");
-  sub->add_option("--time", opts->time, "The column for the x axis (name or 1-based number); default: row number");
+                  "The input values: header names or 1-based numbers, comma-separated, in the format's value order")
+      ->check(refuse_empty_value);
+  sub->add_option("--time", opts->time, "The column for the x axis (name or 1-based number); default: row number")
+      ->check(refuse_empty_value);
   sub->add_option("--delimiter", opts->delimiter, "Field delimiter: ',' (default), 'tab', ';' or '|'")
       ->capture_default_str();
   sub->add_flag("--no-header", opts->no_header, "The input has no header line");
