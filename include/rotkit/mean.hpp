@@ -34,8 +34,10 @@
 // - Karcher: ξ = A⁻¹ Σ w_i Log(q0* ⊗ q_i) / Σ w_i, A = Σ w_i J_l⁻¹(φ_i) / Σ w_i (the Jacobian of
 //   the optimality condition, so3.hpp), q = q0 ⊗ Exp(ξ): the implicit-function derivative of the
 //   fixed point. last_step has zero derivative.
-// The value part of each correction (a rounding residual) is dropped, so the values are exactly
-// those of the real path. Derivatives exist only where the mean is a smooth function of the
+// The value part of each correction (a rounding residual) is dropped, and every division on the
+// way (weights by the largest, M by the weight sum, the relative gap) rounds the values as the
+// real path does (mean_quotient: a jet's division multiplies by a reciprocal), so the values are
+// exactly those of the real path. Derivatives exist only where the mean is a smooth function of the
 // data: for a non-unique chordal mean (repeated top eigenvalue, unique = false) or a Karcher
 // mean outside the uniqueness ball they are meaningless (terms with an exactly zero eigenvalue
 // gap are left out instead of dividing by zero).
@@ -95,6 +97,21 @@ T max_mean_weight(std::size_t n, const T* weights, const char* who) {
   return wmax;
 }
 
+/// a / b, with the value part exactly value_of(a) / value_of(b), the real path's one correctly
+/// rounded division. A jet's operator/ multiplies by the reciprocal of b's value, which can
+/// round differently (by an ulp), and the means promise the real functions' values (file
+/// comment). For a real T, a / b itself.
+template <typename T>
+T mean_quotient(const T& a, const T& b) {
+  if constexpr (std::is_same_v<T, real_t<T>>) {
+    return a / b;
+  } else {
+    T q = a / b;
+    q.a = mean_quotient(a.a, b.a);  // nested jets: the inner jet by the same rule
+    return q;
+  }
+}
+
 /// The raw weights of a weight list: nullptr for an empty one (equal weights).
 /// @throws invalid_input for a size other than n.
 template <typename T>
@@ -114,7 +131,7 @@ std::vector<T> mean_weights(std::size_t n, const std::vector<T>& weights, const 
   const T wmax = max_mean_weight(n, raw, who);
   std::vector<T> w(n, T(1));
   if (raw)
-    for (std::size_t i = 0; i < n; ++i) w[i] = raw[i] / wmax;
+    for (std::size_t i = 0; i < n; ++i) w[i] = mean_quotient(raw[i], wmax);
   return w;
 }
 
@@ -128,7 +145,7 @@ std::array<T, 10> outer_product_sums(std::size_t n, const Coeffs& coeffs, const 
   T s00(0), s01(0), s02(0), s03(0), s11(0), s12(0), s13(0), s22(0), s23(0), s33(0), sw(0);
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Matrix<T, 4, 1> c = coeffs(i);
-    const T w = Weighted ? T(weights[i] / wmax) : T(1);
+    const T w = Weighted ? mean_quotient(weights[i], wmax) : T(1);
     const auto term = [&w](const T& a, const T& b) { return Weighted ? T((a * b) * w) : T(a * b); };
     s00 += term(c[0], c[0]), s01 += term(c[0], c[1]), s02 += term(c[0], c[2]), s03 += term(c[0], c[3]);
     s11 += term(c[1], c[1]), s12 += term(c[1], c[2]), s13 += term(c[1], c[3]);
@@ -184,8 +201,7 @@ ChordalMean<T> detail::chordal_mean_of(std::size_t n, Coeffs coeffs, const T* we
                                       : outer_product_sums<false>(n, coeffs, weights, wmax, wsum);
   Matrix4 M;
   for (int r = 0, k = 0; r < 4; ++r)
-    for (int col = r; col < 4; ++col, ++k) M(r, col) = M(col, r) = m[k];
-  M /= wsum;
+    for (int col = r; col < 4; ++col, ++k) M(r, col) = M(col, r) = mean_quotient(m[k], wsum);
   using R = detail::real_t<T>;
   if constexpr (std::is_same_v<T, R>) {
     const Eigen::SelfAdjointEigenSolver<Matrix4> es(M);  // eigenvalues ascending
@@ -228,7 +244,7 @@ ChordalMean<T> detail::chordal_mean_of(std::size_t n, Coeffs coeffs, const T* we
     for (int k = 0; k < 4; ++k) n[k] = T(nr[k]) + derivative_part(nt[k]);
     ChordalMean<T> out{UnitQuaternion<T>::make_unchecked(Quaternion<T>::from_wxyz(n[0], n[1], n[2], n[3])).canonical(),
                        T(lam0[3]) + derivative_part(l1), T(lam0[2]) + derivative_part(u2.dot(M * u2)), T(0), false};
-    out.relative_gap = (out.top_eigenvalue - out.second_eigenvalue) / out.top_eigenvalue;
+    out.relative_gap = mean_quotient(T(out.top_eigenvalue - out.second_eigenvalue), out.top_eigenvalue);
     out.unique = detail::value_of(out.relative_gap) > uniqueness_tolerance;
     return out;
   }

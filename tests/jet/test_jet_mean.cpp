@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <random>
 #include <string>
 #include <vector>
 #include <rotkit/rotkit.hpp>
@@ -119,6 +121,91 @@ TEST(JetMean, ValuesExact) {
   EXPECT_EQ(kj.last_step.a, kd.last_step);
   EXPECT_EQ(kj.iterations, kd.iterations);
   EXPECT_EQ(kj.converged, kd.converged);
+}
+
+/// x and y the same double, bit for bit (signed zeros and NaN payloads included).
+bool same_bits(double x, double y) { return std::memcmp(&x, &y, sizeof x) == 0; }
+
+// The documented equality on random sets (mean.hpp, "Autodiff scalars"): n = 1…9 rotations,
+// clustered (≤ 0.1 rad, where one rounding of the weight division shows in the last digit) or
+// spread (≤ 1.2 rad), equal or random weights (one of them zero sometimes), signs flipped at
+// random (CONVENTIONS §4: q and −q the same rotation), inputs carrying non-zero derivatives.
+// Every value of every result field is that of the double function bit for bit.
+TEST(JetMean, ValuesExactOnRandomSets) {
+  using J = ceres::Jet<double, 4>;
+  std::mt19937_64 gen(20261222);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int mismatches = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const std::size_t n = 1 + static_cast<std::size_t>(trial % 9);
+    const double spread = trial % 2 ? 1.2 : 0.1;
+    const bool weighted = trial % 4 >= 2;
+    std::vector<UQ<double>> qd;
+    std::vector<UQ<J>> qj;
+    std::vector<double> wd;
+    std::vector<J> wj;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec<double, 3> r(spread * u(gen), spread * u(gen), spread * u(gen));
+      Vec<double, 4> c = UQ<double>::from_rotation_vector(r).coeffs_wxyz();
+      if (u(gen) < 0) c = -c;
+      qd.push_back(UQ<double>::make_unchecked(rotkit::Quaternion<double>::from_wxyz(c[0], c[1], c[2], c[3])));
+      Vec<J, 4> cj;
+      for (int k = 0; k < 4; ++k) {
+        cj[k] = J(c[k]);
+        for (int d = 0; d < 4; ++d) cj[k].v[d] = u(gen);
+      }
+      qj.push_back(UQ<J>::make_unchecked(rotkit::Quaternion<J>::from_wxyz(cj[0], cj[1], cj[2], cj[3])));
+      if (weighted) {
+        const double w = (i == 1 && trial % 8 == 2) ? 0.0 : 0.05 + 3 * (u(gen) + 1);
+        wd.push_back(w);
+        J wjet(w);
+        for (int d = 0; d < 4; ++d) wjet.v[d] = u(gen);
+        wj.push_back(wjet);
+      }
+    }
+    const std::string where = "trial " + std::to_string(trial) + " (n = " + std::to_string(n) + ")";
+    const auto check_same = [&](const char* field, const J& j, double d) {
+      if (!same_bits(j.a, d)) {
+        ++mismatches;
+        ADD_FAILURE() << where << ": " << field << " jet value " << rotkit::detail::shortest(j.a) << " double "
+                      << rotkit::detail::shortest(d);
+      }
+    };
+    const auto cd = rotkit::chordal_mean(qd, wd);
+    const auto cj = rotkit::chordal_mean(qj, wj);
+    const auto kd = rotkit::karcher_mean(qd, wd);
+    const auto kj = rotkit::karcher_mean(qj, wj);
+    for (int k = 0; k < 4; ++k) {
+      check_same("chordal q_mean", cj.q_mean.coeffs_wxyz()[k], cd.q_mean.coeffs_wxyz()[k]);
+      check_same("karcher q_mean", kj.q_mean.coeffs_wxyz()[k], kd.q_mean.coeffs_wxyz()[k]);
+    }
+    check_same("top_eigenvalue", cj.top_eigenvalue, cd.top_eigenvalue);
+    check_same("second_eigenvalue", cj.second_eigenvalue, cd.second_eigenvalue);
+    check_same("relative_gap", cj.relative_gap, cd.relative_gap);
+    check_same("max_angle", kj.max_angle, kd.max_angle);
+    check_same("last_step", kj.last_step, kd.last_step);
+    EXPECT_EQ(cj.unique, cd.unique) << where;
+    EXPECT_EQ(kj.iterations, kd.iterations) << where;
+    EXPECT_EQ(kj.converged, kd.converged) << where;
+    if (mismatches > 20) break;
+  }
+}
+
+// The example this was found on: three small rotations, equal weights.
+TEST(JetMean, ValuesExactThreeSmallRotations) {
+  using J = ceres::Jet<double, 1>;
+  const std::vector<Vec<double, 3>> r = {{0.01, 0.02, -0.1}, {0.03, -0.01, -0.2}, {-0.02, 0.01, -0.15}};
+  std::vector<UQ<double>> qd;
+  std::vector<UQ<J>> qj;
+  for (const auto& ri : r) {
+    qd.push_back(UQ<double>::from_rotation_vector(ri));
+    const Vec<double, 4> c = qd.back().coeffs_wxyz();
+    qj.push_back(UQ<J>::make_unchecked(rotkit::Quaternion<J>::from_wxyz(J(c[0], 0), J(c[1]), J(c[2]), J(c[3]))));
+  }
+  const auto cd = rotkit::chordal_mean(qd);
+  const auto cj = rotkit::chordal_mean(qj);
+  for (int k = 0; k < 4; ++k) EXPECT_TRUE(same_bits(cj.q_mean.coeffs_wxyz()[k].a, cd.q_mean.coeffs_wxyz()[k])) << k;
+  EXPECT_TRUE(same_bits(cj.relative_gap.a, cd.relative_gap));
 }
 
 // A repeated top eigenvalue stays reported (two rotations π apart, equal weights); the jet
