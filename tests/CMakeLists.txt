@@ -68,10 +68,28 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   endif()
 endif()
 
-# The batch engine's ISA tiers share no inline/template symbol with other objects (see the script).
+# The batch engine's ISA tiers: each one's object in the library exports only its entry and
+# shares no inline/template code with other objects (scripts/check-tier-symbols.sh), and each
+# one's run-time check covers every -m extension it is really compiled with
+# (scripts/check-tier-isa.cmake).
+set(rotkit_binutils "NM=${CMAKE_NM}" "READELF=${CMAKE_READELF}" "AR=${CMAKE_AR}")
 add_test(NAME batch_tier_symbols
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-tier-symbols.sh
-                 ${PROJECT_BINARY_DIR}/src/batch/CMakeFiles/rotkit_batch.dir)
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-tier-symbols.sh $<TARGET_FILE:rotkit_batch>)
+set_tests_properties(batch_tier_symbols PROPERTIES ENVIRONMENT "${rotkit_binutils}")
+add_test(NAME batch_tier_isa
+         COMMAND ${CMAKE_COMMAND} -DCOMPILE_COMMANDS=${PROJECT_BINARY_DIR}/compile_commands.json
+                 -DHEADER=${PROJECT_BINARY_DIR}/src/batch/generated/tier_isa.hpp "-DTIERS=sse2|avx2|avx512|neon"
+                 -P ${PROJECT_SOURCE_DIR}/scripts/check-tier-isa.cmake)
+# The same two checks on a Debug (-O0) build of the library alone, where the compiler emits
+# an out-of-line copy of every inline helper (about a minute of compiling; not under the
+# sanitizers nor when cross-compiling, whose builds run the release checks above).
+if(NOT ROTKIT_SANITIZE AND NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME batch_tier_symbols_debug
+           COMMAND ${CMAKE_COMMAND} -DROTKIT_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/tier-debug-work -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tiers/debug_symbols.cmake)
+  set_tests_properties(batch_tier_symbols_debug PROPERTIES ENVIRONMENT "${rotkit_binutils}")
+endif()
 
 # find_package(rotkit) from a fresh install prefix, and add_subdirectory from the source tree.
 if(NOT ROTKIT_SANITIZE)

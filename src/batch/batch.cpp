@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine.hpp"
+#include "tier_isa.hpp"
 
 namespace rotkit::batch {
 namespace {
@@ -47,20 +48,21 @@ int cap_rank(const char* cap) {
 /// The best tier this machine and build have, capped by ROTKIT_SIMD (x86-64:
 /// avx512|avx2|sse2|scalar; aarch64: neon|scalar; a cap of the other architecture counts by its
 /// width: sse2/avx2/avx512 mean neon on aarch64, neon means avx2 on x86-64). Each tier is taken
-/// only when the CPU has every extension its translation unit is compiled with (CMakeLists.txt).
+/// only when the CPU has every extension its translation unit is compiled with: the checks
+/// ROTKIT_TIER_CPU_HAS_*() are generated from the list that gives the tier its -m flags
+/// (CMakeLists.txt, tier_isa.hpp).
 Tier choose_tier() {
   const int rank = cap_rank(std::getenv("ROTKIT_SIMD"));
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_cpu_init();
-  if (rank >= 3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-      __builtin_cpu_supports("fma"))
+  if (rank >= 3 && ROTKIT_TIER_CPU_HAS_AVX512())
     if (RangeFn f = engine::range_fn_avx512()) return {"avx512", f};
-  if (rank >= 2 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+  if (rank >= 2 && ROTKIT_TIER_CPU_HAS_AVX2())
     if (RangeFn f = engine::range_fn_avx2()) return {"avx2", f};
-  if (rank >= 1)
+  if (rank >= 1 && ROTKIT_TIER_CPU_HAS_SSE2())
     if (RangeFn f = engine::range_fn_sse2()) return {"sse2", f};
 #elif defined(__aarch64__)
-  if (rank >= 1)  // AdvSIMD is part of every aarch64 CPU
+  if (rank >= 1 && ROTKIT_TIER_CPU_HAS_NEON())  // AdvSIMD is part of every aarch64 CPU
     if (RangeFn f = engine::range_fn_neon()) return {"neon", f};
 #else
   (void)rank;
