@@ -14,15 +14,18 @@
 #   --clock C        real: wall-clock time (default); cpu: CPU time of the calling thread,
 #                    closer to the uncontended time on a shared machine (no 2-thread column)
 #   --out FILE       the table (default bench-table.md); the raw JSON stays in <build>/bench/speed/results
+#   --threads        only the batch engine on 1 thread (CPU 0) and on 2 (CPUs 0 and 1), no peers
+#                    and no scipy: the thread scaling of every operation in ~1 minute
 #
 # Exits 1 when a benchmark failed (its output was not the reference rotation); the table is
 # written anyway and lists the failures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-native=0 n=${ROTKIT_BENCH_N:-1000000} reps=5 stat=min clock=real out=bench-table.md
+threads_only=0 native=0 n=${ROTKIT_BENCH_N:-1000000} reps=5 stat=min clock=real out=bench-table.md
 while (($#)); do
   case "$1" in
     --native) native=1 ;;
+    --threads) threads_only=1 ;;
     --n) n=$2; shift ;;
     --n=*) n=${1#--n=} ;;
     --repetitions) reps=$2; shift ;;
@@ -33,7 +36,7 @@ while (($#)); do
     --clock=*) clock=${1#--clock=} ;;
     --out) out=$2; shift ;;
     --out=*) out=${1#--out=} ;;
-    -h | --help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h | --help) sed -n '2,22p' "$0"; exit 0 ;;
     *) echo "bench.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -58,15 +61,19 @@ status=0
 common=(--n="$n" --benchmark_repetitions="$reps" --benchmark_report_aggregates_only=true
         --benchmark_out_format=json)
 # Single-threaded variants on one core; the threaded batch variant needs the second one.
-taskset -c 0 "$exe" "${common[@]}" --benchmark_filter=-_threads --benchmark_out="$results/single.json" || status=1
+single_filter=-_threads
+((threads_only)) && single_filter='/rotkit_batch$'
+taskset -c 0 "$exe" "${common[@]}" --benchmark_filter="$single_filter" --benchmark_out="$results/single.json" || status=1
 taskset -c 0,1 "$exe" "${common[@]}" --benchmark_filter=_threads --benchmark_out="$results/threads.json" || status=1
 # scipy returns fresh arrays: with glibc's defaults each one is a new mmap, whose first touch
 # page-faults (~10 µs per 4 KiB page on some VMs, ~10x scipy's own work). These tunables keep
 # freed memory in the heap, so repeated calls run in the steady state of a long-lived program,
 # as the C++ variants (which write into preallocated arrays) do.
-GLIBC_TUNABLES=glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=17179869184 OPENBLAS_NUM_THREADS=1 \
-  taskset -c 0 /usr/bin/python3 bench/speed/scipy_bench.py --n "$n" --repetitions "$reps" \
-  --out "$results/scipy.json" || status=1
+if ((!threads_only)); then
+  GLIBC_TUNABLES=glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=17179869184 OPENBLAS_NUM_THREADS=1 \
+    taskset -c 0 /usr/bin/python3 bench/speed/scipy_bench.py --n "$n" --repetitions "$reps" \
+    --out "$results/scipy.json" || status=1
+fi
 files=()
 for f in single threads scipy; do
   [ -f "$results/$f.json" ] && files+=("$results/$f.json")

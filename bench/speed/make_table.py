@@ -69,8 +69,8 @@ def target(ratio, op):
             return ("≥", 3.0)
     if ratio == 1 and op in MEMORY_BOUND:
         return ("≤", 1.15)
-    if ratio == 2 and op in TRANSCENDENTAL:
-        return ("≥", 1.8)
+    if ratio == 2:  # 2 threads: ≥ 1.8× where the cores compute, never slower where memory limits
+        return ("≥", 1.0) if op in MEMORY_BOUND else ("≥", 1.8)
     if ratio == 3:
         return ("≤", 1.0)
     return None
@@ -175,9 +175,9 @@ def table(context, cells, errors, reps, args):
     ] + [f"* {note}" for note in args.note] + [
         "",
         "Cells: ns per element (lower is better). Ratio columns: ✓ / ✗ = the issue's target met / "
-        "missed (Euler ops: batch ≥ 5× Eigen and 2 threads ≥ 1.8×; slerp, rotation vector ↔ "
-        "quaternion: ≥ 3× Eigen; q→R, R→q, product, rotate: batch ≤ 1.15× copy; every op: "
-        "scalar ≤ Eigen).",
+        "missed (Euler ops: batch ≥ 5× Eigen; slerp, rotation vector ↔ quaternion: ≥ 3× Eigen; "
+        "q→R, R→q, product, rotate (memory-bound): batch ≤ 1.15× copy and 2 threads no slower "
+        "than 1; every other op: 2 threads ≥ 1.8×; every op: scalar ≤ Eigen).",
         "",
     ]
     header = ["operation"] + [h for _, h in present] + [r[0] for r in RATIOS]

@@ -110,7 +110,12 @@ Report run(const char* who, Job j, const Options& o, std::initializer_list<const
     fn(j, 0, j.n, c);
     return {c.invalid, c.gimbal_lock, c.first_invalid};
   }
-  std::vector<Counts> counts(nt);
+  // One cache line (or more) per thread's totals: adjacent slots on one line would make the
+  // threads' writes contend for it (run_op writes its slot once, but nothing else may share it).
+  struct alignas(64) Slot {
+    Counts c;
+  };
+  std::vector<Slot> counts(nt);
   // Contiguous chunks, boundaries on multiples of 64 elements (whole lanes, whole cache lines
   // of the status arrays), the last one on the calling thread.
   const std::size_t chunk = (j.n / nt + 63) / 64 * 64;
@@ -120,7 +125,7 @@ Report run(const char* who, Job j, const Options& o, std::initializer_list<const
     const std::size_t b = std::min(j.n, t * chunk), e = t + 1 == nt ? j.n : std::min(j.n, (t + 1) * chunk);
     auto work = [&, t, b, e] {
       try {
-        fn(j, b, e, counts[t]);
+        fn(j, b, e, counts[t].c);
       } catch (...) {
         errors[t] = std::current_exception();
       }
@@ -135,7 +140,7 @@ Report run(const char* who, Job j, const Options& o, std::initializer_list<const
   for (auto& err : errors)
     if (err) std::rethrow_exception(err);
   Counts total;
-  for (const Counts& c : counts) total.add(c);
+  for (const Slot& s : counts) total.add(s.c);
   return {total.invalid, total.gimbal_lock, total.first_invalid};
 }
 

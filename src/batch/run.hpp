@@ -309,10 +309,17 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
   }
 }
 
+/// The range's totals are kept in a local and written to `counts` once at the end: `counts` is
+/// one thread's slot in an array shared by all of them (batch.cpp), and the lane loop's stores
+/// to the status bytes may alias it, so counting into it directly would write that cache line
+/// once per lane group (every Euler output counts its gimbal locks) and the threads would
+/// contend for it.
 template <typename L, Op op>
 void run_op(const Job& j, std::size_t begin, std::size_t end, Counts& counts) {
   constexpr std::size_t W = static_cast<std::size_t>(lane_ops<L>::width);
-  for (std::size_t i = begin; i < end; i += W) run_lanes<L, op>(j, i, static_cast<int>(std::min(W, end - i)), counts);
+  Counts local;
+  for (std::size_t i = begin; i < end; i += W) run_lanes<L, op>(j, i, static_cast<int>(std::min(W, end - i)), local);
+  counts.add(local);
 }
 
 /// Elements [begin, end) of `j` on lane type L.
