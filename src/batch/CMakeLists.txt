@@ -67,7 +67,9 @@ target_link_libraries(rotkit_batch PUBLIC Eigen3::Eigen PRIVATE Threads::Threads
 # range_fn_<tier>() made local (--keep-global-symbol) and its section groups dissolved
 # (--remove-section=.group: a local symbol in a group the linker discards for another
 # object's copy would be left without its code). Nothing compiled for the tier can then be
-# reached except through its entry, and nothing else can be resolved to it.
+# reached except through its entry, and nothing else can be resolved to it. (The tier's copies
+# are its own: a function-local static of an inline helper would be one per tier, which is
+# harmless for the constants rotkit's helpers keep there.)
 # scripts/check-tier-symbols.sh (ctests batch_tier_symbols and, on a Debug build of the
 # library, batch_tier_symbols_debug) holds the library to that.
 if(NOT CMAKE_OBJCOPY)
