@@ -86,7 +86,9 @@ foreach(tier IN LISTS ROTKIT_ISA_TIERS)
   target_compile_features(${obj} PRIVATE cxx_std_17)
   target_link_libraries(${obj} PRIVATE Eigen3::Eigen rotkit_dev_flags)
   list(TRANSFORM ROTKIT_TIER_ISA_${tier} PREPEND "-m" OUTPUT_VARIABLE flags)
-  target_compile_options(${obj} PRIVATE ${flags})
+  # -fno-gnu-unique: g++ gives the static locals of templates (run_lanes' pads) STB_GNU_UNIQUE
+  # binding, which objcopy leaves global; weak instead, they are made local with the rest.
+  target_compile_options(${obj} PRIVATE ${flags} $<$<CXX_COMPILER_ID:GNU>:-fno-gnu-unique>)
   # The entry's mangled name: rotkit::batch::engine::range_fn_<tier>().
   string(LENGTH "range_fn_${tier}" len)
   set(entry "_ZN6rotkit5batch6engine${len}range_fn_${tier}Ev")
