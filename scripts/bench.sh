@@ -62,7 +62,7 @@ common=(--n="$n" --benchmark_repetitions="$reps" --benchmark_report_aggregates_o
         --benchmark_out_format=json)
 # Single-threaded variants on one core; the threaded batch variant needs the second one.
 single_filter=-_threads
-((threads_only)) && single_filter='/rotkit_batch$'
+((threads_only)) && single_filter='/rotkit_batch/'
 taskset -c 0 "$exe" "${common[@]}" --benchmark_filter="$single_filter" --benchmark_out="$results/single.json" || status=1
 taskset -c 0,1 "$exe" "${common[@]}" --benchmark_filter=_threads --benchmark_out="$results/threads.json" || status=1
 # scipy returns fresh arrays: with glibc's defaults each one is a new mmap, whose first touch
