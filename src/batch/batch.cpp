@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine.hpp"
+#include "tier_isa.hpp"
 
 namespace rotkit::batch {
 namespace {
@@ -47,20 +48,21 @@ int cap_rank(const char* cap) {
 /// The best tier this machine and build have, capped by ROTKIT_SIMD (x86-64:
 /// avx512|avx2|sse2|scalar; aarch64: neon|scalar; a cap of the other architecture counts by its
 /// width: sse2/avx2/avx512 mean neon on aarch64, neon means avx2 on x86-64). Each tier is taken
-/// only when the CPU has every extension its translation unit is compiled with (CMakeLists.txt).
+/// only when the CPU has every extension its translation unit is compiled with: the checks
+/// ROTKIT_TIER_CPU_HAS_*() are generated from the list that gives the tier its -m flags
+/// (CMakeLists.txt, tier_isa.hpp).
 Tier choose_tier() {
   const int rank = cap_rank(std::getenv("ROTKIT_SIMD"));
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_cpu_init();
-  if (rank >= 3 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-      __builtin_cpu_supports("fma"))
+  if (rank >= 3 && ROTKIT_TIER_CPU_HAS_AVX512())
     if (RangeFn f = engine::range_fn_avx512()) return {"avx512", f};
-  if (rank >= 2 && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+  if (rank >= 2 && ROTKIT_TIER_CPU_HAS_AVX2())
     if (RangeFn f = engine::range_fn_avx2()) return {"avx2", f};
-  if (rank >= 1)
+  if (rank >= 1 && ROTKIT_TIER_CPU_HAS_SSE2())
     if (RangeFn f = engine::range_fn_sse2()) return {"sse2", f};
 #elif defined(__aarch64__)
-  if (rank >= 1)  // AdvSIMD is part of every aarch64 CPU
+  if (rank >= 1 && ROTKIT_TIER_CPU_HAS_NEON())  // AdvSIMD is part of every aarch64 CPU
     if (RangeFn f = engine::range_fn_neon()) return {"neon", f};
 #else
   (void)rank;
@@ -108,7 +110,12 @@ Report run(const char* who, Job j, const Options& o, std::initializer_list<const
     fn(j, 0, j.n, c);
     return {c.invalid, c.gimbal_lock, c.first_invalid};
   }
-  std::vector<Counts> counts(nt);
+  // One cache line (or more) per thread's totals: adjacent slots on one line would make the
+  // threads' writes contend for it (run_op writes its slot once, but nothing else may share it).
+  struct alignas(64) Slot {
+    Counts c;
+  };
+  std::vector<Slot> counts(nt);
   // Contiguous chunks, boundaries on multiples of 64 elements (whole lanes, whole cache lines
   // of the status arrays), the last one on the calling thread.
   const std::size_t chunk = (j.n / nt + 63) / 64 * 64;
@@ -118,7 +125,7 @@ Report run(const char* who, Job j, const Options& o, std::initializer_list<const
     const std::size_t b = std::min(j.n, t * chunk), e = t + 1 == nt ? j.n : std::min(j.n, (t + 1) * chunk);
     auto work = [&, t, b, e] {
       try {
-        fn(j, b, e, counts[t]);
+        fn(j, b, e, counts[t].c);
       } catch (...) {
         errors[t] = std::current_exception();
       }
@@ -133,7 +140,7 @@ Report run(const char* who, Job j, const Options& o, std::initializer_list<const
   for (auto& err : errors)
     if (err) std::rethrow_exception(err);
   Counts total;
-  for (const Counts& c : counts) total.add(c);
+  for (const Slot& s : counts) total.add(s.c);
   return {total.invalid, total.gimbal_lock, total.first_invalid};
 }
 
