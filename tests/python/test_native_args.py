@@ -109,10 +109,9 @@ def test_every_integer_argument_is_checked(binding):
 
 @pytest.mark.parametrize("value,exc", BAD_INTEGERS)
 def test_random_quaternions_n_and_seed(value, exc):
-    if value == 2 ** 40:  # in range (an array of that size is addressable), but not in this memory
-        with pytest.raises(MemoryError):
-            N.random_quaternions(value, 0)
-    else:
+    # n = 2**40 is in range (an array of that size is addressable); what allocating 32 TiB does
+    # is the allocator's business (numpy raises MemoryError, a sanitizer's allocator aborts).
+    if value != 2 ** 40:
         with pytest.raises(exc, match=r"^n must be an integer from 0 to 288230376151711743"):
             N.random_quaternions(value, 0)
     if value == 2 ** 40:
