@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine.hpp"
+#include "threads.hpp"
 #include "tier_isa.hpp"
 
 namespace rotkit::batch {
@@ -22,6 +23,7 @@ using engine::Counts;
 using engine::Job;
 using engine::Op;
 using engine::RangeFn;
+using engine::RangeRef;
 
 struct Tier {
   const char* name;
@@ -104,28 +106,44 @@ Report run(const char* who, Job j, const Options& o, std::initializer_list<const
   j.status = o.status;
   j.gimbal_lock = o.gimbal_lock;
   const RangeFn fn = tier().fn;
-  const unsigned nt = thread_count(o.threads, j.n);
+  const auto range = [&](std::size_t b, std::size_t e, Counts& c) { fn(j, b, e, c); };
+  return engine::split_over_threads(j.n, o.threads, range);
+}
+
+Job job(Op op, const double* a, const double* b, double* out, std::size_t n, QuatOrder order = QuatOrder::wxyz) {
+  Job j;
+  j.op = op;
+  j.order = order;
+  j.a = a;
+  j.b = b;
+  j.out = out;
+  j.n = n;
+  return j;
+}
+
+}  // namespace
+
+Report engine::split_over_threads(std::size_t n, unsigned threads, RangeRef range) {
+  const unsigned nt = thread_count(threads, n);
   if (nt <= 1) {  // no allocation: small calls are mostly this path's cost
     Counts c;
-    fn(j, 0, j.n, c);
+    range(0, n, c);
     return {c.invalid, c.gimbal_lock, c.first_invalid};
   }
   // One cache line (or more) per thread's totals: adjacent slots on one line would make the
-  // threads' writes contend for it (run_op writes its slot once, but nothing else may share it).
+  // threads' writes contend for it (a range writes its slot once, but nothing else may share it).
   struct alignas(64) Slot {
     Counts c;
   };
   std::vector<Slot> counts(nt);
-  // Contiguous chunks, boundaries on multiples of 64 elements (whole lanes, whole cache lines
-  // of the status arrays), the last one on the calling thread.
-  const std::size_t chunk = (j.n / nt + 63) / 64 * 64;
+  const std::size_t chunk = (n / nt + 63) / 64 * 64;
   std::vector<std::thread> pool;
   std::vector<std::exception_ptr> errors(nt);
   for (unsigned t = 0; t < nt; ++t) {
-    const std::size_t b = std::min(j.n, t * chunk), e = t + 1 == nt ? j.n : std::min(j.n, (t + 1) * chunk);
+    const std::size_t b = std::min(n, t * chunk), e = t + 1 == nt ? n : std::min(n, (t + 1) * chunk);
     auto work = [&, t, b, e] {
       try {
-        fn(j, b, e, counts[t].c);
+        range(b, e, counts[t].c);
       } catch (...) {
         errors[t] = std::current_exception();
       }
@@ -143,19 +161,6 @@ Report run(const char* who, Job j, const Options& o, std::initializer_list<const
   for (const Slot& s : counts) total.add(s.c);
   return {total.invalid, total.gimbal_lock, total.first_invalid};
 }
-
-Job job(Op op, const double* a, const double* b, double* out, std::size_t n, QuatOrder order = QuatOrder::wxyz) {
-  Job j;
-  j.op = op;
-  j.order = order;
-  j.a = a;
-  j.b = b;
-  j.out = out;
-  j.n = n;
-  return j;
-}
-
-}  // namespace
 
 const char* simd_level() { return tier().name; }
 
