@@ -26,7 +26,8 @@
 // UnitQuaternion::from_rotation_vector, operator*, slerp: not sign-normalized, w may be < 0).
 //
 // Aliasing: an output may be the same array as an input of the same layout — multiply's `out`
-// may be `a` or `b`, rotate's `out` may be `v`, slerp's `out` may be `q0` or `q1` (in place).
+// may be `a` or `b`, rotate's `out` may be `v`, slerp's `out` may be `q0` or `q1`,
+// normalize_quat's and canonical_quat's `out` may be `q` (in place).
 // Any other overlap of an output with an input is undefined. Pointers must be non-null when
 // n > 0 (else invalid_input is thrown before any work).
 //
@@ -128,6 +129,12 @@ Report quat_to_angle(const double* q, QuatOrder order, double* angle, std::size_
 /// q / ‖q‖, as UnitQuaternion::normalized (the same kernel), in the same order; Options::normalize
 /// is implied. Zero quaternions (status 8) and NaN/Inf (4) are refused.
 Report normalize_quat(const double* q, QuatOrder order, double* out, std::size_t n, const Options& = {});
+/// The canonical sign of each quaternion (CONVENTIONS §4: w > 0, or where w = 0 the first
+/// non-zero of x, y, z positive), in the same order, as UnitQuaternion::canonical (the same
+/// kernel): the same rotation, the sign a front end compares or prints. Each input is checked
+/// as every quaternion input is (refused: 4, 8, 9), or normalized with Options::normalize.
+/// `out` may be `q` (in place).
+Report canonical_quat(const double* q, QuatOrder order, double* out, std::size_t n, const Options& = {});
 /// The next n rotations of `sampler`'s stream (random.hpp), canonical unit quaternions: the
 /// same 3n uniform numbers and the same kernel as n calls of sampler.quaternion(), so the same
 /// rotations up to the SIMD sine and cosine's rounding (bit for bit on the scalar tier). Only

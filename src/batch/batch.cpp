@@ -232,6 +232,9 @@ Report normalize_quat(const double* q, QuatOrder order, double* out, std::size_t
   on.normalize = true;
   return run("normalize_quat", job(Op::normalize_quat, q, nullptr, out, n, order), on, {q, out});
 }
+Report canonical_quat(const double* q, QuatOrder order, double* out, std::size_t n, const Options& o) {
+  return run("canonical_quat", job(Op::canonical_quat, q, nullptr, out, n, order), o, {q, out});
+}
 void random_quaternions(UniformRotationSampler& sampler, double* q, QuatOrder order, std::size_t n,
                         const Options& o) {
   require_arrays("random_quaternions", n, {q});

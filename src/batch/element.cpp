@@ -138,6 +138,9 @@ ConversionStatus run_element(const Job& j, std::size_t i, double* out, bool& loc
       case Op::normalize_quat:  // the job normalizes (batch::normalize_quat)
         if ((s = read_quat(a, j.order, j.normalize, q)) == ConversionStatus::ok) write_quat(out, j.order, q);
         break;
+      case Op::canonical_quat:
+        if ((s = read_quat(a, j.order, j.normalize, q)) == ConversionStatus::ok) write_quat(out, j.order, q.canonical());
+        break;
       case Op::quat_to_angle:
         if ((s = read_quat(a, j.order, j.normalize, q)) == ConversionStatus::ok) out[0] = q.angle();
         break;

@@ -30,6 +30,7 @@ enum class Op : std::uint8_t {
   quat_to_angle,
   uniform_to_quat,
   normalize_quat,
+  canonical_quat,
 };
 
 /// What an operation reads and writes per element.
@@ -51,7 +52,8 @@ constexpr Kind in_kind(Op op, int which) {
     case Op::rotvec_to_matrix: return which == 0 ? Kind::rotvec : Kind::none;
     case Op::multiply:
     case Op::slerp: return Kind::quat;
-    case Op::normalize_quat: return which == 0 ? Kind::quat : Kind::none;
+    case Op::normalize_quat:
+    case Op::canonical_quat: return which == 0 ? Kind::quat : Kind::none;
     case Op::rotate: return which == 0 ? Kind::quat : Kind::point;
     case Op::mrp_to_quat: return which == 0 ? Kind::mrp : Kind::none;
     case Op::uniform_to_quat: return which == 0 ? Kind::uniform : Kind::none;
@@ -71,7 +73,8 @@ constexpr Kind out_kind(Op op) {
     case Op::slerp:
     case Op::mrp_to_quat:
     case Op::uniform_to_quat:
-    case Op::normalize_quat: return Kind::quat;
+    case Op::normalize_quat:
+    case Op::canonical_quat: return Kind::quat;
     case Op::matrix_to_euler:
     case Op::quat_to_euler: return Kind::angles;
     case Op::quat_to_rotvec:

@@ -176,7 +176,8 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
   const double lock_tol = gimbal_lock_tolerance<double>();
 
   if constexpr (op == Op::quat_to_matrix || op == Op::quat_to_euler || op == Op::quat_to_rotvec ||
-                op == Op::quat_to_mrp || op == Op::quat_to_angle || op == Op::normalize_quat) {
+                op == Op::quat_to_mrp || op == Op::quat_to_angle || op == Op::normalize_quat ||
+                op == Op::canonical_quat) {
     Vec4<L> q;
     ok = read_quat_lanes<L>(j, a, q);
     q = Vec4<L>(O::select(ok, q[0], L(1)), O::select(ok, q[1], L(0)), O::select(ok, q[2], L(0)),
@@ -194,6 +195,8 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
       for (int k = 0; k < 3; ++k) out[k] = r[k];
     } else if constexpr (op == Op::normalize_quat) {
       write_quat_lanes<L>(j, q, out);  // normalized by read_quat_lanes (the job normalizes)
+    } else if constexpr (op == Op::canonical_quat) {
+      write_quat_lanes<L>(j, detail::quat_canonical<L>(q), out);  // UnitQuaternion::canonical's kernel
     } else if constexpr (op == Op::quat_to_mrp) {
       const Vec3<L> p = detail::quat_to_mrp<L>(q);
       for (int k = 0; k < 3; ++k) out[k] = p[k];
@@ -344,6 +347,7 @@ void run_range(const Job& j, std::size_t begin, std::size_t end, Counts& counts)
     case Op::quat_to_angle: return run_op<L, Op::quat_to_angle>(j, begin, end, counts);
     case Op::uniform_to_quat: return run_op<L, Op::uniform_to_quat>(j, begin, end, counts);
     case Op::normalize_quat: return run_op<L, Op::normalize_quat>(j, begin, end, counts);
+    case Op::canonical_quat: return run_op<L, Op::canonical_quat>(j, begin, end, counts);
   }
 }
 

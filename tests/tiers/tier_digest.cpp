@@ -507,6 +507,25 @@ std::vector<Variant> variants() {
       [](const double* a, const double*, double* out, std::size_t n, const Options& op) {
         return rotkit::batch::normalize_quat(a, QuatOrder::wxyz, out, n, op);
       });
+  // canonical_quat: the quaternion inputs (their ties at w = 0 included) and signed zeros in
+  // every position of a w = 0 tie.
+  std::vector<double> qc = q;
+  for (int m = 0; m < 16; ++m) {
+    const double z0 = m & 1 ? -0.0 : 0.0, z1 = m & 2 ? -0.0 : 0.0, s = m & 4 ? -1.0 : 1.0;
+    qc.insert(qc.end(), {z0, z1, s * 0.6, m & 8 ? -0.8 : 0.8});
+    qc.insert(qc.end(), {z0, z1, z0, s});
+  }
+  for (QuatOrder order : {QuatOrder::wxyz, QuatOrder::xyzw})
+    add(std::string("canonical_quat/") + (order == QuatOrder::wxyz ? "wxyz" : "xyzw"), true, 4, 0, 4, qc, {},
+        [order](const double* a, const double*, double* out, std::size_t n, const Options& op) {
+          return rotkit::batch::canonical_quat(a, order, out, n, op);
+        });
+  add("canonical_quat/wxyz/normalize", true, 4, 0, 4, qn, {},
+      [](const double* a, const double*, double* out, std::size_t n, const Options& op) {
+        Options o = op;
+        o.normalize = true;
+        return rotkit::batch::canonical_quat(a, QuatOrder::wxyz, out, n, o);
+      });
 
   for (const EulerSequence& seq : EulerSequence::all()) {
     const std::string s = seq.to_string();

@@ -232,6 +232,9 @@ const Op kOps[] = {
     {"quat_to_angle", Kind::quat, Kind::none, Kind::angle,
      [](In a, In, Out o, std::size_t n, P p, BO opt) { return batch::quat_to_angle(a, p.order, o, n, opt); },
      [](In a, In, P p, Outcome& r) { r.out[0] = quat_in(a, p).angle(); }},
+    {"canonical_quat", Kind::quat, Kind::none, Kind::quat,
+     [](In a, In, Out o, std::size_t n, P p, BO opt) { return batch::canonical_quat(a, p.order, o, n, opt); },
+     [](In a, In, P p, Outcome& r) { put(quat_in(a, p).canonical(), p, r.out); }},
 };
 constexpr int kOpCount = static_cast<int>(sizeof kOps / sizeof kOps[0]);
 
@@ -1062,18 +1065,20 @@ INSTANTIATE_TEST_SUITE_P(Batch, BatchOp, ::testing::Range(0, kOpCount),
 // ---- aliasing, slerp's t, containers, closed forms, the tier --------------------------------------
 
 // batch.hpp: multiply `out` may be `a` or `b`, rotate `out` may be `v`, slerp `out` may be `q0` or
-// `q1`. In place, every element — refused ones and the ones the lane check sends down the element
+// `q1`, normalize_quat's and canonical_quat's `out` may be `q`. In place, every element — refused ones and the ones the lane check sends down the element
 // path (non-unit within tolerance, huge, normalized, t·angle beyond the lanes' range) included —
 // gets what it gets out of place.
 TEST(BatchAliasing, InPlaceGivesTheOutOfPlaceResults) {
   Summary sum;
   const std::pair<const char*, Alias> cases[] = {{"multiply", Alias::out_is_a}, {"multiply", Alias::out_is_b},
                                                  {"rotate", Alias::out_is_b},   {"slerp", Alias::out_is_a},
-                                                 {"slerp", Alias::out_is_b}};
+                                                 {"slerp", Alias::out_is_b},    {"normalize_quat", Alias::out_is_a},
+                                                 {"canonical_quat", Alias::out_is_a}};
   for (const auto& [name, alias] : cases) {
     const Op& op = op_named(name);
     for (const Params& p : {Params{QuatOrder::wxyz, sequences::ZYX, GimbalLockPolicy::zero_first, false, 0.3},
                             Params{QuatOrder::xyzw, sequences::ZYX, GimbalLockPolicy::zero_first, true, 1e10}}) {
+      if (op.always_normalizes() && !p.normalize) continue;
       const Inputs in = make_inputs(op, p, seed_of(op, 777));
       const BatchRun in_place = run_batch(op, p, in, 1, alias);
       const std::string what = std::string(name) + (alias == Alias::out_is_a ? " out = a" : " out = b") + " [" + describe(p) + "]";
@@ -1081,7 +1086,7 @@ TEST(BatchAliasing, InPlaceGivesTheOutOfPlaceResults) {
       expect_agrees(op, p, in, in_place, sum);
     }
   }
-  sum.print("aliasing", "multiply/rotate/slerp");
+  sum.print("aliasing", "multiply/rotate/slerp/normalize_quat/canonical_quat");
 }
 
 // A non-finite t is refused before any work, naming batch::slerp.
@@ -1416,8 +1421,83 @@ void expect_canonical_outputs(const char* name) {
 
 TEST(BatchContract, ConversionOutputsAreCanonical) {
   for (const char* name : {"matrix_to_quat", "quat_to_rotvec", "matrix_to_rotvec", "matrix_to_euler", "quat_to_euler",
-                           "quat_to_mrp", "mrp_to_quat", "quat_to_angle"})
+                           "quat_to_mrp", "mrp_to_quat", "quat_to_angle", "canonical_quat"})
     expect_canonical_outputs(name);
+}
+
+// canonical_quat (CONVENTIONS §4): w > 0, or where w = 0 the first non-zero of x, y, z positive;
+// the ties at w = 0 (and at w = x = 0, w = x = y = 0) in both storage orders, bit for bit what
+// UnitQuaternion::canonical gives, on the lane path (unit inputs) and the element path (inputs
+// off unit by more than the lanes' margin, normalized ones), in place too; refused inputs get
+// NaN and their status.
+TEST(BatchCanonical, TiesAtWZeroAndRefusedElements) {
+  const double h = std::sqrt(0.5), tol = unit_norm_tolerance<double>();
+  struct Case {
+    Vector4d q, want;  // (w, x, y, z)
+  };
+  const Case cases[] = {
+      {{0.6, -0.8, 0, 0}, {0.6, -0.8, 0, 0}},     // w > 0: kept
+      {{-0.6, 0.8, 0, 0}, {0.6, -0.8, 0, 0}},     // w < 0: flipped
+      {{0, -1, 0, 0}, {0, 1, 0, 0}},              // w = 0: x decides
+      {{0, 1, 0, 0}, {0, 1, 0, 0}},
+      {{0, 0, -1, 0}, {0, 0, 1, 0}},              // w = x = 0: y decides
+      {{0, 0, 0, -1}, {0, 0, 0, 1}},              // w = x = y = 0: z decides
+      {{0, -h, h, 0}, {0, h, -h, 0}},
+      {{0, 0, -h, h}, {0, 0, h, -h}},
+      {{0, 0, h, -h}, {0, 0, h, -h}},
+      {{-0.0, -0.6, 0.8, 0}, {0, 0.6, -0.8, 0}},  // w = −0 is w = 0
+      {{-1, 0, 0, 0}, {1, 0, 0, 0}},
+      {{-1 - tol / 2, 0, 0, 0}, {1 + tol / 2, 0, 0, 0}},  // within the tolerance, beyond the lanes' margin
+  };
+  for (QuatOrder order : {QuatOrder::wxyz, QuatOrder::xyzw})
+    for (bool normalize : {false, true}) {
+      const Params p{order, sequences::ZYX, GimbalLockPolicy::zero_first, normalize};
+      std::vector<double> in;
+      for (const Case& c : cases) {
+        const Vector4d s = stored(c.q, order);
+        in.insert(in.end(), s.data(), s.data() + 4);
+      }
+      // Refused: NaN, zero, and (unless normalizing) non-unit.
+      for (const Vector4d& bad : {Vector4d(nan, 0, 0, 0), Vector4d(0, 0, 0, 0), Vector4d(0, -2, 0, 0)}) {
+        const Vector4d s = stored(bad, order);
+        in.insert(in.end(), s.data(), s.data() + 4);
+      }
+      const std::size_t n = in.size() / 4, nc = std::size(cases);
+      std::vector<double> out(in.size(), -7), inplace = in;
+      std::vector<std::uint8_t> st(n, 0xA5), st2(n, 0xA5);
+      batch::Options o;
+      o.normalize = normalize;
+      o.status = st.data();
+      const batch::Report r = batch::canonical_quat(in.data(), order, out.data(), n, o);
+      o.status = st2.data();
+      const batch::Report r2 = batch::canonical_quat(inplace.data(), order, inplace.data(), n, o);
+      EXPECT_EQ(r.invalid, normalize ? 2u : 3u) << describe(p);
+      EXPECT_EQ(r.first_invalid, nc) << describe(p);
+      EXPECT_EQ(st, st2);
+      EXPECT_EQ(r2.invalid, r.invalid);
+      for (std::size_t i = 0; i < n; ++i) {
+        const double* got = &out[4 * i];
+        EXPECT_EQ(std::memcmp(got, &inplace[4 * i], 4 * sizeof(double)), 0) << "in place, element " << i;
+        if (i >= nc) {
+          const int want = i == nc ? code(Status::non_finite) : i == nc + 1 ? code(Status::zero_quaternion)
+                           : normalize ? 0 : code(Status::non_unit_quaternion);
+          EXPECT_EQ(st[i], want) << describe(p) << " element " << i;
+          if (want != 0) {
+            for (int k = 0; k < 4; ++k) EXPECT_TRUE(std::isnan(got[k])) << describe(p) << " element " << i;
+          }
+          continue;
+        }
+        EXPECT_EQ(st[i], 0) << describe(p) << " element " << i;
+        double want[4];
+        put(quat_in(&in[4 * i], p).canonical(), p, want);
+        EXPECT_EQ(std::memcmp(got, want, sizeof want), 0)
+            << describe(p) << " element " << i << ": " << show(got, 4) << " vs UnitQuaternion::canonical " << show(want, 4);
+        if (!normalize) {  // the closed form (§4); a flipped zero is −0, as UnitQuaternion::canonical gives it
+          const Vector4d g = as_wxyz(got, order);
+          for (int k = 0; k < 4; ++k) EXPECT_EQ(g[k], cases[i].want[k]) << describe(p) << " element " << i << " component " << k;
+        }
+      }
+    }
 }
 
 // KNOWN FAILURE (reported with this test, not yet resolved): rotate of a finite point whose
