@@ -12,6 +12,7 @@
 
 #include "engine.hpp"
 #include "ops.hpp"
+#include "rotkit/detail/kernels/inline.hpp"
 #include "transpose.hpp"
 
 namespace rotkit::batch::engine {

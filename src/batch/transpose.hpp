@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "lane_simd.hpp"
+#include "rotkit/detail/kernels/inline.hpp"
 
 namespace rotkit::batch::engine {
 

@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include "../numeric.hpp"
+#include "inline.hpp"
 #include "lane.hpp"
 #include "norm.hpp"
 

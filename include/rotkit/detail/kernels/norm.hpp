@@ -15,19 +15,9 @@
 
 #include "../numeric.hpp"
 #include "angle.hpp"  // lane_real_t
+#include "inline.hpp"
 #include "lane.hpp"
 #include "types.hpp"
-
-// The double-length helpers and the kernels' internal steps are small functions on lanes:
-// inlined always, so a SIMD instantiation never passes lanes through memory to an
-// out-of-line call (g++ -O2 declines to inline several of them on size grounds).
-#if defined(__GNUC__) || defined(__clang__)
-#define ROTKIT_KERNEL_INLINE inline __attribute__((always_inline))
-#elif defined(_MSC_VER)
-#define ROTKIT_KERNEL_INLINE __forceinline
-#else
-#define ROTKIT_KERNEL_INLINE inline
-#endif
 
 namespace rotkit::detail {
 

@@ -31,6 +31,7 @@
 #include <utility>
 
 #include "../numeric.hpp"
+#include "inline.hpp"
 #include "lane.hpp"
 #include "norm.hpp"
 #include "types.hpp"

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "../numeric.hpp"
+#include "inline.hpp"
 #include "lane.hpp"
 #include "norm.hpp"
 #include "precision.hpp"

@@ -3,6 +3,7 @@
 // and the batch engine's sampler (batch::random_quaternions) compute it the same way.
 #pragma once
 
+#include "inline.hpp"
 #include "lane.hpp"
 #include "norm.hpp"
 #include "precision.hpp"

@@ -8,6 +8,7 @@
 
 #include <limits>
 
+#include "inline.hpp"
 #include "lane.hpp"
 #include "norm.hpp"
 #include "precision.hpp"

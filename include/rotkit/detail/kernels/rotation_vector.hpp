@@ -12,6 +12,7 @@
 
 #include "../numeric.hpp"
 #include "degrees.hpp"
+#include "inline.hpp"
 #include "lane.hpp"
 #include "norm.hpp"
 #include "precision.hpp"

@@ -1,6 +1,7 @@
 // rotkit kernels: spherical linear interpolation q0 ⊗ (q0* ⊗ q1)^t (CONVENTIONS §4).
 #pragma once
 
+#include "inline.hpp"
 #include "lane.hpp"
 #include "norm.hpp"
 #include "precision.hpp"

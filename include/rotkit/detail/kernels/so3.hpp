@@ -47,6 +47,7 @@
 
 #include "../numeric.hpp"
 #include "angle.hpp"
+#include "inline.hpp"
 #include "lane.hpp"
 #include "norm.hpp"
 #include "types.hpp"
