@@ -47,30 +47,6 @@ constexpr real_t<T> eps() {
   return std::numeric_limits<real_t<T>>::epsilon();
 }
 
-// Wider working precision. A conversion computed in T and rounded at every step piles up
-// several half-ulp errors (a product, a sum, an atan2, a division), which is why plain double
-// code ends at 3–5e-16 rad; computed in a type with at least 8 more significand bits and
-// rounded once at the end, each output is within ~0.5 ulp. wide_t<T> is that type when the
-// platform has one: float -> double, double -> long double where it is wider (x86: 64-bit
-// significand), otherwise T itself (then the T code path is used unchanged). Jets and other
-// non-built-in scalars are never widened, so their derivatives are untouched.
-template <typename T>
-struct wider {
-  using type = T;
-};
-template <>
-struct wider<float> {
-  using type = double;
-};
-template <>
-struct wider<double> {
-  using type = std::conditional_t<(std::numeric_limits<long double>::digits >=
-                                   std::numeric_limits<double>::digits + 8),
-                                  long double, double>;
-};
-template <typename T>
-using wide_t = typename wider<T>::type;
-
 // pi = pi_hi + pi_lo. The tail is exact to well below the head's last bit for every type.
 // Each format has its own tail, written out: one computed as literal − pi_hi in long double
 // would be 0 wherever long double is no wider than R (binary64 long double: MSVC, Apple arm64,
