@@ -1,4 +1,4 @@
-# libFuzzer targets for rotkit (issue 4). A project of its own, configured with clang:
+# libFuzzer targets for rotkit. A project of its own, configured with clang:
 #
 #   cmake -S fuzz -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ && cmake --build build/fuzz -j2
 #   bash scripts/run-fuzzers.sh            # builds as above, then runs every target for 30 s

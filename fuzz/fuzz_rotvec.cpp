@@ -131,7 +131,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       fuzz::check_rotation(R, "RotationMatrix::from_axis_angle");
       // An accepted axis is divided by its norm and no product angle·axis is formed, so every
       // path is the rotation by exactly `angle` (any finite value, reduced exactly by cosl/sinl)
-      // about axis/‖axis‖ (issue 7, class 3).
+      // about axis/‖axis‖ (docs/bad-input.md, "Magnitudes").
       const ld n = norm_ld(axis), h = static_cast<ld>(angle) / 2, sh = std::sin(h);
       const Eigen::Matrix<ld, 4, 1> ref(std::cos(h), sh * (axis[0] / n), sh * (axis[1] / n), sh * (axis[2] / n));
       fuzz::require(fuzz::qdist(q, ref) <= 4 * eps, "from_axis_angle is not the rotation about axis/|axis| by angle", ctx);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The speed benchmark of issue 9 (bench/README.md, "speed/"): builds rotkit_speed (Release),
+# The speed benchmark (bench/README.md, "speed/"): builds rotkit_speed (Release),
 # runs it pinned with taskset (CPU 0; the 2-thread batch variant on CPUs 0 and 1), runs the
 # scipy column, and writes the markdown table.
 #

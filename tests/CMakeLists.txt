@@ -49,17 +49,17 @@ endif()
 if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   add_test(NAME cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py $<TARGET_FILE:rotkit_cli>)
   add_test(NAME cli_rates COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_rates.py $<TARGET_FILE:rotkit_cli>)
-  # issue 7: the bad input that used to get through the CLI, over sequences, formats and magnitudes
+  # the bad input that used to get through the CLI, over sequences, formats and magnitudes
   add_test(NAME cli_bad_input
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_bad_input_cli.py $<TARGET_FILE:rotkit_cli>)
-  # issue 10: rotkit batch (CSV/TSV streaming conversion)
+  # rotkit batch (CSV/TSV streaming conversion)
   add_test(NAME cli_batch
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch_cli.py $<TARGET_FILE:rotkit_cli>)
   # rotkit batch / plot on hostile files: half turns within --to all, huge column numbers, the
   # byte order mark, NUL and other bytes in messages
   add_test(NAME cli_batch_hostile
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch_hostile.py $<TARGET_FILE:rotkit_cli>)
-  # issue 10: rotkit draw / rotkit plot, the SVG read back (elements, labels, projected frames, breaks)
+  # rotkit draw / rotkit plot, the SVG read back (elements, labels, projected frames, breaks)
   add_test(NAME cli_draw COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_draw_cli.py $<TARGET_FILE:rotkit_cli>)
   # every subcommand that writes a file: regular files, links, FIFOs, devices, long names, modes, signals
   add_test(NAME cli_output_files

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Benchmark of `rotkit batch` against the natural numpy + scipy script (issue 10).
+"""Benchmark of `rotkit batch` against the natural numpy + scipy script (target: ≤ 1/20 of its time).
 
 The workload: N rows of `t,qx,qy,qz,qw` (a timestamp and a unit quaternion, scalar last,
 every number in shortest round-trip form, as Python's repr writes it) converted to intrinsic
@@ -144,7 +144,7 @@ def main():
               f"| {c:.3f} | {scipy_cpu / c:.1f} |")
     r2 = best[variants[1][0]]
     print()
-    print(f"Target (issue 10): rotkit <= 1/20 of the scipy time, i.e. <= {scipy_s / 20:.3f} s here: "
+    print(f"Target: rotkit <= 1/20 of the scipy time, i.e. <= {scipy_s / 20:.3f} s here: "
           f"{'met' if r2 <= scipy_s / 20 else 'missed'} ({scipy_s / r2:.1f}x faster with 2 threads).")
 
     if a.rss_rows:

@@ -1,4 +1,4 @@
-// Why SLEEF for the batch engine's sin/cos/atan2 (issue 9): measures, on this machine, the
+// Why SLEEF for the batch engine's sin/cos/atan2: measures, on this machine, the
 // ulp error (against binary128) and the speed of the candidates for AVX-512 lanes of doubles:
 // SLEEF 3.5 u10 and u35, xsimd 8.1's own functions, and glibc's scalar ones. Highway 1.0's
 // contrib/math has no atan2 and its sin/cos are documented at 3 ulp, so it is not measured.

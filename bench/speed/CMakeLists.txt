@@ -1,4 +1,4 @@
-# rotkit_speed: the speed benchmark of issue 9 (Google Benchmark). Every peer is optional:
+# rotkit_speed: the speed benchmark (Google Benchmark; bench/README.md). Every peer is optional:
 # a peer not found at configure time is simply not a column of the table. Run it through
 # scripts/bench.sh (bench/README.md).
 find_package(benchmark QUIET)

@@ -1,4 +1,4 @@
-// rotkit speed benchmark (issue 9): every operation × variant on arrays of N elements, in
+// rotkit speed benchmark (bench/README.md): every operation × variant on arrays of N elements, in
 // ns per element. bench/README.md describes the variants and scripts/bench.sh runs it.
 //
 //   rotkit_speed [--n=N] [Google Benchmark flags]

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Builds the speed benchmark's markdown table (issue 9) from Google Benchmark JSON files
+"""Builds the speed benchmark's markdown table from Google Benchmark JSON files
 (rotkit_speed --benchmark_format=json ...) and scipy_bench.py's JSON. Standard library only.
 
     make_table.py [--out bench-table.md] [--statistic min|median] [--clock real|cpu] [--note TEXT]... FILE.json...
@@ -10,7 +10,7 @@ elements) divided by N, taken from the aggregate named by --statistic over the r
 run). --clock cpu uses the CPU time of the calling thread instead: on a machine shared with
 other jobs it is closer to the uncontended time of the single-threaded variants, and the
 2-thread column (whose work is on other threads) is left out. The ratio columns and the
-issue's targets are defined in bench/README.md.
+speed targets are defined in bench/README.md.
 """
 import argparse
 import datetime
@@ -18,7 +18,7 @@ import json
 import subprocess
 import sys
 
-# (operation, label) in the order of the issue's table.
+# (operation, label) in the order of the speed table.
 OPS = [
     ("quat_to_matrix", "quaternion → matrix"),
     ("matrix_to_quat", "matrix → quaternion"),
@@ -61,7 +61,7 @@ RATIOS = [
 
 
 def target(ratio, op):
-    """The issue's target for ratio column `ratio` on `op`: (relation, bound) or None."""
+    """The speed target for ratio column `ratio` on `op`: (relation, bound) or None."""
     if ratio == 0:
         if op in TRANSCENDENTAL:
             return ("≥", 5.0)
@@ -174,7 +174,7 @@ def table(context, cells, errors, reps, args):
         f"* peers: {context.get('rotkit_peers', '?')}",
     ] + [f"* {note}" for note in args.note] + [
         "",
-        "Cells: ns per element (lower is better). Ratio columns: ✓ / ✗ = the issue's target met / "
+        "Cells: ns per element (lower is better). Ratio columns: ✓ / ✗ = the speed target met / "
         "missed (Euler ops: batch ≥ 5× Eigen; slerp, rotation vector ↔ quaternion: ≥ 3× Eigen; "
         "q→R, R→q, product, rotate (memory-bound): batch ≤ 1.15× copy and 2 threads no slower "
         "than 1; every other op: 2 threads ≥ 1.8×; every op: scalar ≤ Eigen).",

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The scipy column of the speed benchmark (issue 9): the same operations as rotkit_speed, on
+"""The scipy column of the speed benchmark (bench/README.md): the same operations as rotkit_speed, on
 arrays of the same N random rotations, through scipy's Rotation (run with /usr/bin/python3,
 which has numpy and scipy 1.10).
 

@@ -1,4 +1,4 @@
-// rotkit speed benchmark (issue 9): the shared vocabulary of the operations, their array
+// rotkit speed benchmark (bench/README.md): the shared vocabulary of the operations, their array
 // layouts, and the one loop every per-element variant runs.
 //
 // Layouts are the batch engine's (CONVENTIONS §5a, include/rotkit/batch.hpp): quaternions
@@ -16,7 +16,7 @@
 
 namespace rotkit_speed {
 
-/// The operations of the issue's table, in the order the table lists them.
+/// The operations of the speed table, in the order the table lists them.
 enum class Op {
   quat_to_matrix,
   matrix_to_quat,

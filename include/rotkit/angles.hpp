@@ -25,8 +25,8 @@ namespace detail {
 /// x·k rounded (nearly) once, k = π/180 or 180/π as a double-length constant
 /// (kernels/degrees.hpp: scale_dd, which also keeps x near the largest double away from
 /// the overflow of Dekker's split), in the kernels' working type (compute<T>), so e.g. 90°
-/// gives the correctly rounded π/2 without a wider type. (Merge of main's a607cfb, the same
-/// product written inline: this version is the lane-generic kernel, jets included.)
+/// gives the correctly rounded π/2 without a wider type. The kernel is lane-generic, so
+/// jets and the batch engine's lanes scale the same way.
 enum class DegScale { rad_per_deg, deg_per_rad };
 template <typename T>
 T scale_by(const T& x, DegScale k) {

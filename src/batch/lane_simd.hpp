@@ -1,7 +1,7 @@
 // rotkit batch engine: lane_ops for SIMD batches of doubles (see
 // include/rotkit/detail/kernels/lane.hpp for what a lane type provides).
 //
-// Why these libraries (measured on this project's machine, issue 9; docs/architecture.md):
+// Why these libraries (measured on this project's machine: bench/simd_choice/; docs/architecture.md):
 // - xsimd (header-only, Debian libxsimd-dev) for the lane type: arithmetic, comparisons,
 //   masks and blends compile to the plain intrinsics of each instruction set, with one
 //   C++ type per instruction set, which is what a kernel written once on a lane type needs.

@@ -1,4 +1,4 @@
-// Heap allocations on rotkit's valid-input paths (issue 8): parsing a valid Euler sequence,
+// Heap allocations on rotkit's valid-input paths: parsing a valid Euler sequence,
 // rpy() and to_rpy() allocate nothing; only a refused input builds a message.
 //
 // A separate executable (registered with ctest as `allocations`) because it replaces the

@@ -17,6 +17,12 @@ namespace jet_check {
 template <typename S, int N>
 using Vec = Eigen::Matrix<S, N, 1>;
 
+/// A matrix as one vector (column-major), for functions whose output is a matrix.
+template <typename S, int R, int C>
+Vec<S, R * C> flat(const Eigen::Matrix<S, R, C>& M) {
+  return Eigen::Map<const Vec<S, R * C>>(M.data());
+}
+
 /// Checks f (Vec<S, N> -> Vec<S, M> for S = ceres::Jet<double, N>, double and long double) at x:
 /// the jet's derivative within tol of the finite differences, relative to max(1, |FD|), and each
 /// output's value within value_tol of f(double) relative to max(1, |value|), finite. Returns

@@ -36,10 +36,7 @@ const double pi = 3.14159265358979323846;
 template <typename S, int N>
 using Vec = Eigen::Matrix<S, N, 1>;
 
-template <typename S, int R, int C>
-Vec<S, R * C> flat(const Eigen::Matrix<S, R, C>& M) {
-  return Eigen::Map<const Vec<S, R * C>>(M.data());
-}
+using jet_check::flat;
 
 struct Worst {
   double err = 0;

@@ -457,7 +457,7 @@ TEST(BadInput, SlerpAndPowParameter) {
   const UnitQuaterniond s = UnitQuaterniond::slerp(q0, q1, 1e300);
   EXPECT_LE(std::fabs(s.coeffs_wxyz().cast<ld>().norm() - 1), 2 * eps);
   // (Along x, t·θ is exact. In a general direction, beyond rotation_vector_length_limit its
-  // residue modulo 2π cannot be determined: refused since issue 7, accepted up to there.)
+  // residue modulo 2π cannot be determined: refused there, accepted up to there.)
   const UnitQuaterniond g0 = UnitQuaterniond::from_rotation_vector(V3(0.1, -0.2, 0.3));
   const UnitQuaterniond g1 = UnitQuaterniond::from_rotation_vector(V3(-0.4, 0.5, 0.6));
   m = thrown_message<rotkit::invalid_input>([&] { UnitQuaterniond::slerp(g0, g1, 1e300); });

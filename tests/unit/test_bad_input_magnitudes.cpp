@@ -1,4 +1,4 @@
-// Bad input by magnitude (issue 7; CONVENTIONS §6: nothing returns a silently wrong rotation
+// Bad input by magnitude (docs/bad-input.md, "Magnitudes"; CONVENTIONS §6: nothing returns a silently wrong rotation
 // or a non-finite number): results that overflow, huge angles in degrees and radians, axes
 // accepted within tolerance, subnormal and huge axes, matrices whose MᵀM or determinant
 // overflow or underflow. Each class is tried beyond the example that found it: every
@@ -81,7 +81,7 @@ TEST(Magnitudes, OverflowingRatesAreRefusedInEverySequenceAndFrame) {
     }
   }
   EXPECT_GT(refused, 48);  // at least the 1.7e308 case everywhere
-  // The issue's example: ZYX at θ = −1.5 with rates (1.7e308, 0, 1.7e308).
+  // The case that used to return Inf: ZYX at θ = −1.5 with rates (1.7e308, 0, 1.7e308).
   const std::string m = thrown_message<rotkit::invalid_input>([] {
     rotkit::angular_velocity_from_euler_rates_body(EulerSequence("ZYX"), V3(0, -1.5, 0), V3(1.7e308, 0, 1.7e308));
   });
@@ -171,7 +171,7 @@ TEST(Magnitudes, RotationVectorsInRadiansUseTheirExactLength) {
 }
 
 TEST(Magnitudes, LongVectorNormIsTripleLength) {
-  // norm3_long (issue 9: the long-vector length without long double) against binary128
+  // norm3_long (the long-vector length without long double) against binary128
   // (2^-113): relative error far below the 2^-125 the length limit is built on, for lengths
   // from 1e3 to 1e300, and exact along an axis.
   ref::Rng rng(7005);
@@ -192,7 +192,7 @@ TEST(Magnitudes, LongVectorNormIsTripleLength) {
   rotkit::detail::norm3_long(-3e300, 0.0, 0.0, hi, mid, lo);
   EXPECT_EQ(hi, 3e300);
   EXPECT_EQ(mid + lo, 0.0);
-  EXPECT_EQ(rotkit::detail::rotation_vector_length_limit<double>(), 0x1p73);  // unchanged by issue 9
+  EXPECT_EQ(rotkit::detail::rotation_vector_length_limit<double>(), 0x1p73);  // the limit long double gave on x86, kept
 }
 
 // ---------------------------------------------------------------------------------------
@@ -213,7 +213,7 @@ TEST(Magnitudes, AcceptedAxesAreNormalized) {
       EXPECT_LE(std::fabs(AxisAngled(axis, angle).axis().cast<ld>().norm() - 1), eps);
     }
   }
-  // The issue's example: (1 + 128 eps, 0, 0) at π was 8.8e-14 rad off.
+  // The case that used to be wrong: (1 + 128 eps, 0, 0) at π was 8.8e-14 rad off.
   const V3 x(1.000000000000028, 0, 0);
   EXPECT_EQ(UnitQuaterniond::from_axis_angle(x, M_PI).coeffs_wxyz(), UnitQuaterniond::Rx(M_PI).coeffs_wxyz());
 }
@@ -260,7 +260,7 @@ TEST(Magnitudes, MeasureNeverOverflowsToNaNOrMisreadsTheSign) {
       }
     }
   }
-  // The issue's example: 1e200·I measured +Inf, det +Inf (was -nan).
+  // The case that used to be wrong: 1e200·I measured +Inf, det +Inf (was -nan).
   const rotkit::RotationDefect<double> d = RotationMatrixd::measure(1e200 * M3::Identity());
   EXPECT_EQ(d.orthonormality, std::numeric_limits<double>::infinity());
   EXPECT_EQ(d.determinant, std::numeric_limits<double>::infinity());

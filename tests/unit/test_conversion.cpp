@@ -310,7 +310,7 @@ TEST(Conversion, Repairs) {
   ASSERT_EQ(r.status, ConversionStatus::ok);
   EXPECT_TRUE(r.report.normalized);
   EXPECT_EQ(r.report.input_norm, 2 * std::sqrt(2.0));
-  // a subnormal axis normalizes exactly (issue 7 #4)
+  // a subnormal axis normalizes exactly
   r = read("axis-angle", {1e-312, 1e-312, 1e-312, 3}, normalize);
   ASSERT_EQ(r.status, ConversionStatus::ok);
   const auto m = write_rotation(rep("matrix"), r.rot, ConversionOptions{});

@@ -1,4 +1,4 @@
-// Every throwing public function names itself (issue 8): its exception is a rotkit exception
+// Every throwing public function names itself: its exception is a rotkit exception
 // whose function() is exactly the public function the caller called, spelled as the caller
 // writes it ("RotationMatrix::Rx", "UnitQuaternion::from_axis_angle", "rpy",
 // "FrameGraph::express"), never an internal helper, a sibling ("Rx/Ry/Rz") or a function the
@@ -81,7 +81,7 @@ Vector3d unit_w(double) { return Vector3d::UnitZ(); }
 const Vector3d overflowing(DBL_MAX, DBL_MAX, 0);
 
 const std::vector<Row> kRows = {
-    // ---- alignment.hpp (issue 11)
+    // ---- alignment.hpp
     {"alignment.hpp", "align_vectors", "collinear", is<invalid_input>, [] {
        (void)align_vectors(std::vector<Vector3d>{Vector3d::UnitX(), -Vector3d::UnitX()},
                            std::vector<Vector3d>{Vector3d::UnitY(), -Vector3d::UnitY()});
@@ -124,7 +124,7 @@ const std::vector<Row> kRows = {
                      Representation::from_name("quat-xyzw"));
      }},
 
-    // ---- davenport.hpp (issue 11)
+    // ---- davenport.hpp
     {"davenport.hpp", "DavenportAxes", "not_perpendicular", is<invalid_input>,
      [] { DavenportAxes<double> a(Vector3d::UnitX(), Vector3d::UnitX(), Vector3d::UnitZ()); }},
     {"davenport.hpp", "davenport_to_quaternion", "nan", is<non_finite_input>,
@@ -311,7 +311,7 @@ const std::vector<Row> kRows = {
     {"representation.hpp", "Representation::from_name", "bad_sequence", is<invalid_euler_sequence>,
      [] { (void)Representation::from_name("euler-ZZX"); }},
 
-    // ---- rodrigues.hpp (issue 11)
+    // ---- rodrigues.hpp
     {"rodrigues.hpp", "mrp_shadow", "zero", is<invalid_input>, [] { (void)mrp_shadow(zero3); }},
     {"rodrigues.hpp", "mrp_to_quaternion", "nan", is<non_finite_input>, [] { (void)mrp_to_quaternion(nan3); }},
     {"rodrigues.hpp", "mrp_to_rotation_matrix", "nan", is<non_finite_input>,
@@ -359,7 +359,7 @@ const std::vector<Row> kRows = {
     {"rotation_matrix.hpp", "RotationMatrix::cast", "unchecked_nan", is<not_a_rotation>,
      [] { (void)RotationMatrixf::make_unchecked(nan_matrix().cast<float>()).cast<double>(); }},
 
-    // ---- interpolation.hpp, mean.hpp, spline.hpp (issue 11)
+    // ---- interpolation.hpp, mean.hpp, spline.hpp
     {"interpolation.hpp", "slerp", "nan", is<non_finite_input>,
      [] { (void)slerp(UnitQuaterniond(), UnitQuaterniond::Rx(1.0), nan); }},
     {"interpolation.hpp", "slerp", "too_long_many", is<invalid_input>,

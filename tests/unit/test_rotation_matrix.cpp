@@ -194,7 +194,7 @@ TEST(RotationMatrix, NearestIsPolarFactor) {
   }
 }
 
-// Regression (fuzz_matrix, CI of stop 15): for a rotation plus noise of 2^-1 .. 2^-40 per
+// Regression (found by fuzz_matrix in CI): for a rotation plus noise of 2^-1 .. 2^-40 per
 // entry, U Vᵀ of double Jacobi factors was up to 18.9 eps from orthonormal (max|QᵀQ − I|,
 // measured over these inputs), beyond the 16 eps a rotation result promises.
 TEST(RotationMatrix, NearestIsOrthonormalToRounding) {

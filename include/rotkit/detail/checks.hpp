@@ -40,7 +40,7 @@ void require_finite_vector(const Eigen::MatrixBase<Derived>& v, const char* who,
 /// determined from its three components: the long-vector norm rotvec_to_quat uses
 /// (norm3_long, triple-length) is within long_length_relative_error (2^-125) of the true
 /// length, which must stay below eps: 2^73 ≈ 9.4e21 rad for double on every platform (the
-/// value x86's long double double-length norm gave before issue 9), 2^102 for float. A vector
+/// value x86's long double double-length norm gave, kept without long double), 2^102 for float. A vector
 /// along a coordinate axis has an exact length and no limit.
 template <typename T>
 real_t<T> rotation_vector_length_limit() {

@@ -1,9 +1,10 @@
-// Issue 11 on ceres::Jet: interpolation.hpp (slerp, nlerp, principal_power, squad), spline.hpp
-// (RotationSpline), alignment.hpp (align_vectors, triad,
-// shortest_rotation), rodrigues.hpp (MRP, Gibbs) and davenport.hpp evaluated with jets: values
-// against the double functions, derivatives against central differences of the same functions in
-// long double (Richardson), at generic points and at one branch point each (equal inputs, the
-// MRP shadow switch at |p| = 1, shortest_rotation's switch at û·v̂ = 0, the Davenport lock).
+// The interpolation, alignment and parameterization headers on ceres::Jet: interpolation.hpp
+// (slerp, nlerp, principal_power, squad), spline.hpp (RotationSpline), alignment.hpp
+// (align_vectors, triad, shortest_rotation), rodrigues.hpp (MRP, Gibbs) and davenport.hpp
+// evaluated with jets: values against the double functions, derivatives against central
+// differences of the same functions in long double (Richardson), at generic points and at one
+// branch point each (equal inputs, the MRP shadow switch at |p| = 1, shortest_rotation's switch
+// at û·v̂ = 0, the Davenport lock).
 // random.hpp is a sampler: double only, not tested here. mean.hpp (chordal_mean, karcher_mean):
 // test_jet_mean.cpp.
 #include <ceres/jet.h>
@@ -30,10 +31,7 @@ using Sc = typename V::Scalar;
 template <typename S>
 using UQ = rotkit::UnitQuaternion<S>;
 
-template <typename S, int R, int C>
-Vec<S, R * C> flat(const Eigen::Matrix<S, R, C>& M) {
-  return Eigen::Map<const Vec<S, R * C>>(M.data());
-}
+using jet_check::flat;
 
 struct Worst {
   double err = 0;
@@ -56,7 +54,7 @@ UQ<S> quat(const Vec<S, N>& x, int at) {
 
 // slerp (scalar and vector of ts), nlerp (both): x = (r0, r1, t). Generic, then q1 1e-9 from q0
 // (the small-angle branch of the kernels), then q1 on the other hemisphere (sign flip).
-TEST(Issue11Jet, SlerpNlerp) {
+TEST(InterpolationAlignmentJet, SlerpNlerp) {
   const Vec<double, 3> r0(0.3, -0.8, 0.5);
   const Vec<double, 3> n(0.36, -0.48, 0.8);
   const Vec<double, 3> r1s[] = {Vec<double, 3>(-1.1, 0.4, 0.9), r0 + 1e-9 * n, Vec<double, 3>(0.6 * n * (2 * pi - 0.5))};
@@ -94,7 +92,7 @@ TEST(Issue11Jet, SlerpNlerp) {
 }
 
 // principal_power(q, t) = Exp(t Log q): generic, tiny angle, near π.
-TEST(Issue11Jet, PrincipalPower) {
+TEST(InterpolationAlignmentJet, PrincipalPower) {
   const Vec<double, 3> n(0.36, -0.48, 0.8);
   for (const double a : {1e-9, 0.7, 2.5, pi - 1e-3})
     for (const double t : {0.3, -1.4, 2.2}) {
@@ -108,7 +106,7 @@ TEST(Issue11Jet, PrincipalPower) {
 }
 
 // squad with its control points: x = (r0, r1, r2, r3, u).
-TEST(Issue11Jet, Squad) {
+TEST(InterpolationAlignmentJet, Squad) {
   for (const double u : {0.02, 0.35, 0.97}) {  // differences stay in [0, 1]
     Vec<double, 13> x;
     x << 0.1, 0.2, -0.3, 0.6, -0.2, 0.4, 1.0, 0.5, 0.1, 1.2, 1.1, -0.6, u;
@@ -125,7 +123,7 @@ TEST(Issue11Jet, Squad) {
 
 // RotationSpline through 3 keys (fixed times), the keys' rotation vectors and the time t the
 // variables: rotation, angular velocity and acceleration; t on a key and inside segments.
-TEST(Issue11Jet, RotationSpline) {
+TEST(InterpolationAlignmentJet, RotationSpline) {
   for (const double t : {0.3, 1.0, 1.9}) {
     Vec<double, 10> x;
     x << 0.1, 0.2, -0.3, 0.6, -0.2, 0.4, 1.0, 0.5, 0.1, t;
@@ -140,7 +138,7 @@ TEST(Issue11Jet, RotationSpline) {
 }
 
 // align_vectors (3 pairs: all of a and the first b vary), triad, shortest_rotation.
-TEST(Issue11Jet, Alignment) {
+TEST(InterpolationAlignmentJet, Alignment) {
   Vec<double, 12> x;
   x << 1.0, 0.1, -0.2, 0.2, 0.9, 0.3, -0.1, 0.4, 1.2, 0.8, 0.3, -0.1;
   check<12>("align_vectors/triad", [](const auto& x) {
@@ -169,7 +167,7 @@ TEST(Issue11Jet, Alignment) {
 // MRP and Gibbs vectors both ways. The MRP extraction switches to the shadow at |p| = 1
 // (angle π): checked just below π (step below the distance); mrp_to_* is smooth through
 // |p| = 1 (checked at |p| = 1 exactly, differences crossing it).
-TEST(Issue11Jet, RodriguesMrpGibbs) {
+TEST(InterpolationAlignmentJet, RodriguesMrpGibbs) {
   const Vec<double, 3> n(0.36, -0.48, 0.8);
   for (const double a : {1e-9, 0.7, 2.0, pi - 1e-5}) {
     const bool nearpi = a > 3;
@@ -209,7 +207,7 @@ TEST(Issue11Jet, RodriguesMrpGibbs) {
 // Davenport angles on non-coordinate axes (λ generic) and on coordinate axes (the Euler path):
 // composition everywhere, extraction off the lock and 1e-3 from it, and at the lock the
 // rotation rebuilt from the extracted angles carries the derivative of the rotation.
-TEST(Issue11Jet, Davenport) {
+TEST(InterpolationAlignmentJet, Davenport) {
   const double c = std::cos(0.7), s = std::sin(0.7);
   const Vec<double, 3> n1(c, 0, s), n2(0, 1, 0), n3(1, 0, 0);
   for (const bool intrinsic : {true, false}) {
@@ -259,7 +257,8 @@ TEST(Issue11Jet, Davenport) {
 class PrintWorst : public ::testing::Environment {
  public:
   void TearDown() override {
-    std::printf("[ issue11 ] worst |J_jet - J_fd| / max(1, |J|): %.3g (%s)\n", worst.err, worst.where.c_str());
+    std::printf("[ interpolation/alignment ] worst |J_jet - J_fd| / max(1, |J|): %.3g (%s)\n",
+                worst.err, worst.where.c_str());
   }
 };
 const auto* const print_worst = ::testing::AddGlobalTestEnvironment(new PrintWorst);
