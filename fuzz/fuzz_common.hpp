@@ -75,6 +75,12 @@ class Reader {
       for (int j = 0; j < 3; ++j) M(i, j) = raw_double();
     return M;
   }
+  /// A number in [−1, 1) from two bytes (steps of 2^-15), for noise of a chosen scale.
+  double unit_noise() {
+    const uint8_t lo = byte(), hi = byte();  // sequenced: the operands of | would not be
+    const uint16_t u = static_cast<uint16_t>(lo | (hi << 8));
+    return (static_cast<double>(u) - 32768.0) / 32768.0;
+  }
   /// The remaining bytes as a string.
   std::string rest() {
     std::string s(reinterpret_cast<const char*>(p_), n_);

@@ -25,11 +25,6 @@ using fuzz::ld;
 
 namespace {
 
-double unit_noise(fuzz::Reader& in) {
-  const uint16_t u = static_cast<uint16_t>(in.byte() | (in.byte() << 8));
-  return (static_cast<double>(u) - 32768.0) / 32768.0;
-}
-
 Eigen::Matrix3d some_rotation(fuzz::Reader& in) {
   const double w = in.raw_double(), x = in.raw_double(), y = in.raw_double(), z = in.raw_double();
   rotkit::UnitQuaterniond q;
@@ -50,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     R0 = some_rotation(in);
     const int k = in.byte() % 64;
     Eigen::Matrix3d E;
-    for (int i = 0; i < 9; ++i) E(i) = std::ldexp(unit_noise(in), -k);
+    for (int i = 0; i < 9; ++i) E(i) = std::ldexp(in.unit_noise(), -k);
     M = R0 + E;
     noise = fuzz::mdist(M, R0);
   } else {

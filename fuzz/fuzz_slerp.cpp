@@ -50,7 +50,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   double t;
   if (mode == 1) {
-    t = static_cast<double>(static_cast<uint16_t>(in.byte() | (in.byte() << 8))) / 65535.0;
+    const uint8_t lo = in.byte(), hi = in.byte();  // in this order (operands are unsequenced)
+    t = static_cast<double>(static_cast<uint16_t>(lo | (hi << 8))) / 65535.0;
   } else {
     t = in.raw_double();
   }
@@ -69,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                     "overflow message does not explain", e.what());
     return 0;
   } catch (const rotkit::invalid_input& e) {
-    // Documented (issue 7): t·θ beyond rotation_vector_length_limit (9.4e21 rad), where its
+    // Documented (docs/bad-input.md, slerp / pow): t·θ beyond rotation_vector_length_limit (9.4e21 rad), where its
     // residue modulo 2π cannot be determined; θ <= π, so only for |t| > limit / π.
     fuzz::require(std::fabs(t) > rotkit::detail::rotation_vector_length_limit<double>() / 3.2,
                   "slerp/pow refused a t below the length limit", ctx + "\n" + e.what());

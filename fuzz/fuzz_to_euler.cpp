@@ -23,11 +23,6 @@ using fuzz::ld;
 
 namespace {
 
-double unit_noise(fuzz::Reader& in) {
-  const uint16_t u = static_cast<uint16_t>(in.byte() | (in.byte() << 8));
-  return (static_cast<double>(u) - 32768.0) / 32768.0;
-}
-
 ld wrapped_diff(double a, double b) {
   const ld two_pi = 2 * 3.141592653589793238462643383279502884L;
   ld d = std::fmod(static_cast<ld>(a) - b, two_pi);
@@ -103,8 +98,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     } else {
       const double p = rotkit::pi<double>();
       const double lock = seq.is_proper_euler() ? (in.byte() % 2 ? p : 0.0) : (in.byte() % 2 ? p / 2 : -p / 2);
-      const int k = (in.byte() | (in.byte() << 8)) % 1024;
-      a = Eigen::Vector3d(p * unit_noise(in), lock + std::ldexp(unit_noise(in), -k), p * unit_noise(in));
+      const uint8_t lo = in.byte(), hi = in.byte();  // in this order (operands are unsequenced)
+      const int k = (lo | (hi << 8)) % 1024;
+      const double n0 = in.unit_noise(), n1 = in.unit_noise(), n2 = in.unit_noise();
+      a = Eigen::Vector3d(p * n0, lock + std::ldexp(n1, -k), p * n2);
     }
     const bool fin = std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
     try {

@@ -276,6 +276,21 @@ State rkmk4_step(const State& X, Fn&& w_of_t, const typename State::Scalar& t, c
   return renormalize(exp_update<State, T>(X, theta, body, who));
 }
 
+/// integrate_body / integrate_fixed: `steps` equal RKMK4 steps from t0 to t1, checked and
+/// named as `who`.
+template <typename State, typename Fn>
+State integrate_rkmk4(const State& X0, Fn&& w_of_t, const typename State::Scalar& t0,
+                      const typename State::Scalar& t1, long steps, bool body, const char* who) {
+  using T = typename State::Scalar;
+  if (steps < 1) throw invalid_input(who, "steps = " + std::to_string(steps) + " must be >= 1");
+  require_finite(t0, who, "t0");
+  require_finite(t1, who, "t1");
+  const T h = (t1 - t0) / T(steps);
+  State X = X0;
+  for (long n = 0; n < steps; ++n) X = rkmk4_step(X, w_of_t, t0 + T(n) * h, h, body, who);
+  return X;
+}
+
 }  // namespace detail
 
 /// Exact step for an angular velocity w_B (moving frame) held constant over dt:
@@ -337,28 +352,14 @@ State rkmk4_step_fixed(const State& X_AB, Fn&& w_A_of_t, const typename State::S
 template <typename State, typename Fn>
 State integrate_body(const State& X0_AB, Fn&& w_B_of_t, const typename State::Scalar& t0,
                      const typename State::Scalar& t1, long steps) {
-  using T = typename State::Scalar;
-  if (steps < 1) throw invalid_input("integrate_body", "steps = " + std::to_string(steps) + " must be >= 1");
-  detail::require_finite(t0, "integrate_body", "t0");
-  detail::require_finite(t1, "integrate_body", "t1");
-  const T h = (t1 - t0) / T(steps);
-  State X = X0_AB;
-  for (long n = 0; n < steps; ++n) X = detail::rkmk4_step(X, w_B_of_t, t0 + T(n) * h, h, true, "integrate_body");
-  return X;
+  return detail::integrate_rkmk4(X0_AB, w_B_of_t, t0, t1, steps, true, "integrate_body");
 }
 
 /// Integrates Ṙ = S(w_A(t)) R from t0 to t1 with `steps` RKMK4 steps. @throws as integrate_body.
 template <typename State, typename Fn>
 State integrate_fixed(const State& X0_AB, Fn&& w_A_of_t, const typename State::Scalar& t0,
                       const typename State::Scalar& t1, long steps) {
-  using T = typename State::Scalar;
-  if (steps < 1) throw invalid_input("integrate_fixed", "steps = " + std::to_string(steps) + " must be >= 1");
-  detail::require_finite(t0, "integrate_fixed", "t0");
-  detail::require_finite(t1, "integrate_fixed", "t1");
-  const T h = (t1 - t0) / T(steps);
-  State X = X0_AB;
-  for (long n = 0; n < steps; ++n) X = detail::rkmk4_step(X, w_A_of_t, t0 + T(n) * h, h, false, "integrate_fixed");
-  return X;
+  return detail::integrate_rkmk4(X0_AB, w_A_of_t, t0, t1, steps, false, "integrate_fixed");
 }
 
 }  // namespace rotkit

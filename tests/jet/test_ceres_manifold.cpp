@@ -62,6 +62,19 @@ TEST(CeresManifold, PlusIsTheNamedSide) {
   EXPECT_FALSE(right.Plus(zero.data(), d.data(), out.data()));
 }
 
+// Both problems are solved to the last bits (tolerances far below double's), so the optimum
+// can be compared with its closed form.
+ceres::Solver::Summary solve_to_convergence(ceres::Problem& problem) {
+  ceres::Solver::Options options;
+  options.function_tolerance = 1e-20;
+  options.gradient_tolerance = 1e-20;
+  options.parameter_tolerance = 1e-20;
+  options.max_num_iterations = 200;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  return summary;
+}
+
 // Wahba's problem: a_i = R_true b_i + noise.
 struct AlignmentResidual {
   V3 a, b;
@@ -92,13 +105,7 @@ void solve_alignment() {
                              nullptr, q.data());
   }
   problem.SetManifold(q.data(), new Manifold);
-  ceres::Solver::Options options;
-  options.function_tolerance = 1e-20;
-  options.gradient_tolerance = 1e-20;
-  options.parameter_tolerance = 1e-20;
-  options.max_num_iterations = 200;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  const ceres::Solver::Summary summary = solve_to_convergence(problem);
   ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
   const auto R_ceres = rotkit::UnitQuaterniond::from_wxyz_normalized(q[0], q[1], q[2], q[3]).to_rotation_matrix();
   const auto R_closed = rotkit::RotationMatrixd::nearest(B);  // the polar factor of Σ w a bᵀ
@@ -137,13 +144,7 @@ TEST(CeresManifold, GeodesicRotationAveraging) {
   }
   q = qs.front().coeffs_wxyz();  // start from a sample
   problem.SetManifold(q.data(), new rotkit::RightQuaternionManifold);
-  ceres::Solver::Options options;
-  options.function_tolerance = 1e-20;
-  options.gradient_tolerance = 1e-20;
-  options.parameter_tolerance = 1e-20;
-  options.max_num_iterations = 200;
-  ceres::Solver::Summary summary;
-  ceres::Solve(options, &problem, &summary);
+  const ceres::Solver::Summary summary = solve_to_convergence(problem);
   ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
   const auto mean = rotkit::UnitQuaterniond::from_wxyz_normalized(q[0], q[1], q[2], q[3]);
   // Karcher's condition: the gradient of ½ Σ |τ_i|², τ_i = Log(q_i⁻¹ q), in the right

@@ -255,6 +255,19 @@ std::string thrown_message(F&& f) {
   return {};
 }
 
+/// Run f and require a rotkit exception of type E (or derived from it) whose function() is
+/// `function` and whose what() contains `fragment`.
+template <typename E, typename F>
+void expect_throw(F&& f, const std::string& function, const std::string& fragment) {
+  try {
+    f();
+    ADD_FAILURE() << "no exception from " << function;
+  } catch (const E& e) {
+    EXPECT_EQ(e.function(), function);
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
 /// Does `s` contain `part`?
 inline ::testing::AssertionResult contains(const std::string& s, const std::string& part) {
   if (s.find(part) != std::string::npos) return ::testing::AssertionSuccess();

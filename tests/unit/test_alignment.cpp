@@ -128,18 +128,28 @@ TEST(AlignVectors, DetCorrection) {
   EXPECT_LT(al.singular_values[2], 0);
 }
 
+// A generated scipy case's vector pairs and weights.
+struct Pairs {
+  Vs a, b;
+  std::vector<double> w;
+};
+template <typename Case>
+Pairs pairs_of(const Case& c) {
+  Pairs p;
+  for (int i = 0; i < c.n; ++i) {
+    p.a.emplace_back(c.a[i][0], c.a[i][1], c.a[i][2]);
+    p.b.emplace_back(c.b[i][0], c.b[i][1], c.b[i][2]);
+    p.w.push_back(c.w[i]);
+  }
+  return p;
+}
+
 // scipy 1.10: rotation, rssd and sensitivity of the generated cases (noise from 0 to 3,
 // 2 to 8 pairs, random weights, the mirrored set). The worst disagreements are printed.
 TEST(AlignVectors, MatchesScipy110) {
   ld worst_angle = 0, worst_rssd = 0, worst_sens = 0;
   for (const auto& c : scipy_ref::align_cases) {
-    Vs a, b;
-    std::vector<double> w;
-    for (int i = 0; i < c.n; ++i) {
-      a.emplace_back(c.a[i][0], c.a[i][1], c.a[i][2]);
-      b.emplace_back(c.b[i][0], c.b[i][1], c.b[i][2]);
-      w.push_back(c.w[i]);
-    }
+    const auto [a, b, w] = pairs_of(c);
     const auto al = align_vectors(a, b, w);
     Eigen::Matrix3d R, S;
     for (int i = 0; i < 9; ++i) {
@@ -170,13 +180,7 @@ TEST(AlignVectors, RssdMatchesScipyWithoutCancellation) {
   ld worst = 0;
   for (const auto& c : scipy_ref::align_cases) {
     if (c.rssd < 1) continue;
-    Vs a, b;
-    std::vector<double> w;
-    for (int i = 0; i < c.n; ++i) {
-      a.emplace_back(c.a[i][0], c.a[i][1], c.a[i][2]);
-      b.emplace_back(c.b[i][0], c.b[i][1], c.b[i][2]);
-      w.push_back(c.w[i]);
-    }
+    const auto [a, b, w] = pairs_of(c);
     worst = std::max(worst, std::fabs(static_cast<ld>(align_vectors(a, b, w).rssd) - c.rssd) / c.rssd);
   }
   EXPECT_LE(worst, 1e-11);

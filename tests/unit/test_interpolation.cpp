@@ -13,8 +13,11 @@
 #include <rotkit/interpolation.hpp>
 #include <rotkit/rotkit.hpp>
 
+#include "reference.hpp"
+
 namespace {
 
+using ref::expect_throw;
 using rotkit::UnitQuaterniond;
 using Eigen::Vector3d;
 
@@ -34,17 +37,6 @@ std::vector<UnitQuaterniond> random_rotations(int n, unsigned seed, double max_a
     out.push_back(UnitQuaterniond::from_rotation_vector(axis * u(rng)));
   }
   return out;
-}
-
-template <typename E, typename F>
-void expect_throw(F f, const std::string& function, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception from " << function;
-  } catch (const E& e) {
-    EXPECT_EQ(e.function(), function);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
 }
 
 // ---------------------------------------------------------------------------------------

@@ -15,10 +15,12 @@
 #include <rotkit/mean.hpp>
 #include <rotkit/rotkit.hpp>
 
+#include "reference.hpp"
 #include "scipy_interp_reference.hpp"
 
 namespace {
 
+using ref::expect_throw;
 using rotkit::UnitQuaterniond;
 using Eigen::Vector3d;
 
@@ -49,17 +51,6 @@ std::vector<double> weights(int n, unsigned seed) {
   std::vector<double> w;
   for (int i = 0; i < n; ++i) w.push_back(u(rng));
   return w;
-}
-
-template <typename E, typename F>
-void expect_throw(F f, const std::string& function, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception from " << function;
-  } catch (const E& e) {
-    EXPECT_EQ(e.function(), function);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
 }
 
 // ---------------------------------------------------------------------------------------

@@ -16,12 +16,14 @@
 #include <rotkit/rotkit.hpp>
 #include <rotkit/spline.hpp>
 
+#include "reference.hpp"
 #include "scipy_interp_reference.hpp"
 
 namespace {
 
 using rotkit::RotationSpline;
 using rotkit::RotationSplined;
+using ref::expect_throw;
 using rotkit::UnitQuaterniond;
 using Eigen::Vector3d;
 
@@ -74,44 +76,40 @@ Worst compare(const scipy_ref::SplineCase& c, const std::vector<double>& q_ref, 
 // ---------------------------------------------------------------------------------------
 // scipy 1.10.
 
-TEST(RotationSpline, AgreesWithScipyConverged) {
-  // scipy's algorithm run to rounding (MAX_ITER = 200, TOL = 1e-15). Remaining differences:
-  // rounding, and scipy's coefficient formulas, which cancel for rotation vectors of 1e-4 ..
-  // 1 rad (relative error up to ~180 eps/x⁴ in its d2 term; rotkit uses series there).
+// Every generated case against one of scipy's results (`against(case)` -> Worst), each case
+// and the worst printed under `tag`; rotation in rad, rate and acceleration relative.
+template <typename Against>
+void expect_agreement(const char* tag, Against against, double rot_tol, double rate_tol, double acc_tol) {
   Worst all;
   for (const auto& c : scipy_ref::spline_cases()) {
-    const Worst w = compare(c, c.q_converged, c.w_converged, c.a_converged);
-    std::cout << "[ scipy converged ] " << c.name << ": rotation " << w.rot << " rad, rate " << w.rate
-              << ", acceleration " << w.acc << " (relative)\n";
-    EXPECT_LE(w.rot, 1e-14) << c.name;
-    EXPECT_LE(w.rate, 1e-14) << c.name;
-    EXPECT_LE(w.acc, 1e-13) << c.name;
+    const Worst w = against(c);
+    std::cout << tag << c.name << ": rotation " << w.rot << " rad, rate " << w.rate << ", acceleration " << w.acc
+              << "\n";
+    EXPECT_LE(w.rot, rot_tol) << c.name;
+    EXPECT_LE(w.rate, rate_tol) << c.name;
+    EXPECT_LE(w.acc, acc_tol) << c.name;
     all.rot = std::max(all.rot, w.rot);
     all.rate = std::max(all.rate, w.rate);
     all.acc = std::max(all.acc, w.acc);
   }
-  std::cout << "[ scipy converged ] worst: rotation " << all.rot << " rad, rate " << all.rate << ", acceleration "
-            << all.acc << "\n";
+  std::cout << tag << "worst: rotation " << all.rot << " rad, rate " << all.rate << ", acceleration " << all.acc
+            << "\n";
+}
+
+TEST(RotationSpline, AgreesWithScipyConverged) {
+  // scipy's algorithm run to rounding (MAX_ITER = 200, TOL = 1e-15). Remaining differences:
+  // rounding, and scipy's coefficient formulas, which cancel for rotation vectors of 1e-4 ..
+  // 1 rad (relative error up to ~180 eps/x⁴ in its d2 term; rotkit uses series there).
+  const auto converged = [](const auto& c) { return compare(c, c.q_converged, c.w_converged, c.a_converged); };
+  expect_agreement("[ scipy converged ] ", converged, 1e-14, 1e-14, 1e-13);
 }
 
 TEST(RotationSpline, AgreesWithScipyDefaultWithinItsStoppingRule) {
   // scipy as shipped stops its solve when the change is below 1e-9 (1 + |ω|) (or after 10
   // iterations), so its key rates are converged only to about that; rotkit's are converged to
   // rounding. The difference is scipy's truncation error, bounded here.
-  Worst all;
-  for (const auto& c : scipy_ref::spline_cases()) {
-    const Worst w = compare(c, c.q_default, c.w_default, c.a_default);
-    std::cout << "[ scipy default   ] " << c.name << ": rotation " << w.rot << " rad, rate " << w.rate
-              << ", acceleration " << w.acc << "\n";
-    EXPECT_LE(w.rot, 1e-9) << c.name;
-    EXPECT_LE(w.rate, 1e-8) << c.name;
-    EXPECT_LE(w.acc, 1e-8) << c.name;
-    all.rot = std::max(all.rot, w.rot);
-    all.rate = std::max(all.rate, w.rate);
-    all.acc = std::max(all.acc, w.acc);
-  }
-  std::cout << "[ scipy default   ] worst: rotation " << all.rot << " rad, rate " << all.rate << ", acceleration "
-            << all.acc << "\n";
+  const auto as_shipped = [](const auto& c) { return compare(c, c.q_default, c.w_default, c.a_default); };
+  expect_agreement("[ scipy default   ] ", as_shipped, 1e-9, 1e-8, 1e-8);
 }
 
 TEST(RotationSpline, ScipyStoppingRuleReproducesScipyAsShipped) {
@@ -370,17 +368,6 @@ TEST(RotationSpline, FloatAndLongDoubleCompile) {
 
 // ---------------------------------------------------------------------------------------
 // Bad input (CONVENTIONS §6): a rotkit exception naming the function, nothing half-built.
-
-template <typename E, typename F>
-void expect_throw(F f, const std::string& function, const std::string& fragment) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception from " << function;
-  } catch (const E& e) {
-    EXPECT_EQ(e.function(), function);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
-}
 
 TEST(RotationSpline, RefusesBadInput) {
   using rotkit::invalid_input;
