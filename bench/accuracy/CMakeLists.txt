@@ -6,7 +6,7 @@ if(NOT ROTKIT_HAVE_BINARY128)  # cmake/binary128.cmake
   return()
 endif()
 
-add_executable(rotkit_accuracy main.cpp reference.cpp rotkit_lib.cpp rotkit_batch_lib.cpp peers_cpp.cpp)
+add_executable(rotkit_accuracy main.cpp families.cpp reference.cpp rotkit_lib.cpp rotkit_batch_lib.cpp peers_cpp.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(rotkit_accuracy PRIVATE rotkit::rotkit rotkit_dev_flags rotkit_binary128 Threads::Threads)
 # g++ 12 -O2 reports a false "may be used uninitialized" inside Eigen's JacobiSVD (used by

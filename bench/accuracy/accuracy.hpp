@@ -6,7 +6,9 @@
 // judged by the same code.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
+#include <cstddef>
 #include <vector>
 
 #include "reference.hpp"
@@ -43,6 +45,28 @@ struct Output {
   std::array<double, 9> v{};
   bool lock = false;
 };
+
+// The layouts as Eigen types, shared by every C++ adapter (rotkit's and the peers').
+/// A row-major matrix input (r00 r01 ... r22).
+inline Eigen::Matrix3d mat_in(const double* in) {
+  Eigen::Matrix3d M;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) M(i, j) = in[3 * i + j];
+  return M;
+}
+/// A matrix into the row-major output layout.
+inline void mat_out(const Eigen::Matrix3d& M, Output& out) {
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out.v[static_cast<std::size_t>(3 * i + j)] = M(i, j);
+}
+/// A quaternion (rotkit's or Eigen's: anything with w(), x(), y(), z()) into (w, x, y, z).
+template <typename Q>
+void quat_out(const Q& q, Output& out) {
+  out.v[0] = q.w();
+  out.v[1] = q.x();
+  out.v[2] = q.y();
+  out.v[3] = q.z();
+}
 
 /// Evaluates one sample; returns false if the library lacks the operation or convention.
 /// May throw (counted as a failure of that sample).

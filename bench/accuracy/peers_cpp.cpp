@@ -29,22 +29,6 @@ using V3 = Eigen::Vector3d;
 using M3 = Eigen::Matrix3d;
 using EQ = Eigen::Quaterniond;
 
-M3 mat_in(const double* in) {
-  M3 M;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) M(i, j) = in[3 * i + j];
-  return M;
-}
-void mat_out(const M3& M, Output& out) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out.v[static_cast<size_t>(3 * i + j)] = M(i, j);
-}
-void quat_out(const EQ& q, Output& out) {
-  out.v[0] = q.w();
-  out.v[1] = q.x();
-  out.v[2] = q.y();
-  out.v[3] = q.z();
-}
 EQ quat_in(const double* in) { return EQ(in[0], in[1], in[2], in[3]); }  // Eigen's ctor is (w, x, y, z)
 Eigen::AngleAxisd rotvec_aa(const double* r) {
   const V3 v(r[0], r[1], r[2]);

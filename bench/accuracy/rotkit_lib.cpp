@@ -12,22 +12,6 @@ using rotkit::UnitQuaterniond;
 using V3 = Eigen::Vector3d;
 using M3 = Eigen::Matrix3d;
 
-M3 mat_in(const double* in) {
-  M3 M;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) M(i, j) = in[3 * i + j];
-  return M;
-}
-void mat_out(const M3& M, Output& out) {
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) out.v[static_cast<size_t>(3 * i + j)] = M(i, j);
-}
-void quat_out(const UnitQuaterniond& q, Output& out) {
-  out.v[0] = q.w();
-  out.v[1] = q.x();
-  out.v[2] = q.y();
-  out.v[3] = q.z();
-}
 void vec_out(const V3& v, Output& out) {
   for (int i = 0; i < 3; ++i) out.v[static_cast<size_t>(i)] = v[i];
 }

@@ -1,3 +1,4 @@
+// Over 600 lines but one concept (Euler angles, every test over the same 24 sequences and reference).
 // Euler angles in all 24 conventions (CONVENTIONS §2): the lecture's facts, sequence parsing,
 // conversions both ways through matrices and quaternions, canonical ranges, alternate
 // solutions, the gimbal-lock flag and policy, and a sweep 10^-1 … 10^-16 rad from every
