@@ -110,6 +110,10 @@ if(NOT ROTKIT_SANITIZE)
 endif()
 add_subdirectory(compile_fail)
 
+# docs/architecture.md names only files, functions and kernels that exist (outside its batch section).
+add_test(NAME docs_architecture
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_architecture.py ${PROJECT_SOURCE_DIR})
+
 # The README's API tour compiles as written.
 get_target_property(ROTKIT_EIGEN_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 add_test(NAME readme_api_tour
