@@ -35,7 +35,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <string>
 
 #include "angles.hpp"
@@ -133,6 +135,31 @@ class DavenportAxes {
   Vector3 n_[3];
   bool intrinsic_;
 };
+
+/// The three axes that 1 to 3 Davenport axes stand for, as scipy's from_davenport takes them
+/// (`count` rows of `axes`), the angles of the added rotations being 0: (n₁) is (n₁, m, n₁), m the
+/// unit vector along n₁ × e_k with e_k the coordinate axis of n₁'s smallest |component| (the
+/// first such), so m ⟂ n₁; (n₁, n₂) is (n₁, n₂, n₁); three axes are returned as given. A rotation
+/// of angle 0 is the identity about any axis, so only validity matters: these keep the sequence
+/// acceptable to DavenportAxes whenever the given axes are. Nothing else is checked here:
+/// DavenportAxes checks the result (a non-unit or non-finite n₁ is refused there as "the first
+/// axis", with its message).
+/// @throws invalid_input if `count` is not 1, 2 or 3.
+template <typename T>
+std::array<Eigen::Matrix<T, 3, 1>, 3> davenport_padded_axes(const Eigen::Matrix<T, 3, 1>* axes, std::size_t count) {
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  if (count < 1 || count > 3)
+    throw invalid_input("davenport_padded_axes", "Davenport angles take 1 to 3 axes, got " + std::to_string(count));
+  if (count == 3) return {axes[0], axes[1], axes[2]};
+  const Vector3& n1 = axes[0];
+  if (count == 2) return {n1, axes[1], n1};
+  int k = 0;
+  for (int j = 1; j < 3; ++j) {
+    using std::fabs;
+    if (fabs(detail::value_of(n1[j])) < fabs(detail::value_of(n1[k]))) k = j;
+  }
+  return {n1, n1.cross(Vector3::Unit(k)).normalized(), n1};
+}
 
 namespace detail {
 /// True when every axis is exactly a (positive) coordinate axis; `index` receives 0, 1, 2 for x, y, z.

@@ -74,6 +74,39 @@ class EulerSequence {
       if (axes_[static_cast<size_t>(n)] == axes_[static_cast<size_t>(n + 1)]) refuse(s, problem::repeated_axis, n);
   }
 
+  /// The 3-axis sequence that a sequence of 1 to 3 axis letters stands for, as scipy's
+  /// from_euler takes them: "a" is a-b-a and "ab" is a-b-c, where the added rotations have
+  /// angle 0 (the given letters' angles come first, the added ones are 0). The added letter is
+  /// y after an x, else x, in the case of the given ones, so consecutive axes stay different:
+  /// "x" → "xyx", "Z" → "ZXZ", "xy" → "xyx", "ZX" → "ZXY". A 3-letter string is parsed as by
+  /// the constructor.
+  /// @throws invalid_euler_sequence, its message about `s` as given (not the padded string),
+  ///   if `s` is empty or longer than 3, has a character outside {x, y, z, X, Y, Z}, mixes
+  ///   cases or repeats an axis in consecutive positions.
+  static constexpr EulerSequence padded(std::string_view s) {
+    if (s.size() == 3) return EulerSequence(s);
+    if (s.size() != 1 && s.size() != 2) refuse(s, problem::length, 0, true);
+    int axes[2] = {0, 0};
+    int upper = 0;
+    for (int n = 0; n < static_cast<int>(s.size()); ++n) {
+      const char c = s[static_cast<size_t>(n)];
+      if (c >= 'x' && c <= 'z') {
+        axes[n] = c - 'x';
+      } else if (c >= 'X' && c <= 'Z') {
+        axes[n] = c - 'X';
+        ++upper;
+      } else {
+        refuse(s, problem::character, n, true);
+      }
+    }
+    if (upper != 0 && upper != static_cast<int>(s.size())) refuse(s, problem::mixed_case, 0, true);
+    if (s.size() == 2 && axes[0] == axes[1]) refuse(s, problem::repeated_axis, 0, true);
+    const int last = axes[s.size() - 1];
+    const int added = last == 0 ? 1 : 0;
+    return s.size() == 1 ? EulerSequence(last, added, last, upper != 0)
+                         : EulerSequence(axes[0], axes[1], added, upper != 0);
+  }
+
   /// All 24 conventions: the 12 intrinsic ones, then the 12 extrinsic ones (the same order as
   /// rotkit::sequences). Usable in constant expressions.
   static constexpr std::array<EulerSequence, 24> all() {
@@ -120,18 +153,20 @@ class EulerSequence {
   /// The failure path of the constructor, kept out of line and cold: builds the message
   /// (what was wrong, at which position, and the rule) and throws. Never reached in a
   /// constant expression for a valid string; for an invalid one, it stops compilation.
-  [[noreturn]] ROTKIT_COLD static void refuse(std::string_view s, problem p, int n) {
+  /// `short_form`: the rule is padded()'s (1 to 3 letters).
+  [[noreturn]] ROTKIT_COLD static void refuse(std::string_view s, problem p, int n, bool short_form = false) {
     std::string what = quote(s) + " is not an Euler sequence: ";
     switch (p) {
       case problem::length:
-        what += "it has " + std::to_string(s.size()) + " characters instead of 3";
+        what += "it has " + std::to_string(s.size()) + " characters instead of " + (short_form ? "1 to 3" : "3");
         break;
       case problem::character:
         what += "character " + std::to_string(n + 1) + " (" + quote(s.substr(static_cast<size_t>(n), 1), '\'') +
                 ") is not one of x, y, z, X, Y, Z";
         break;
       case problem::mixed_case:
-        what += "it mixes upper case (intrinsic) and lower case (extrinsic) letters; write all three in one case";
+        what += "it mixes upper case (intrinsic) and lower case (extrinsic) letters; write " +
+                std::string(short_form ? "all of them" : "all three") + " in one case";
         break;
       case problem::repeated_axis:
         what += "the axis '" + std::string(1, s[static_cast<size_t>(n)]) + "' appears at positions " +
@@ -139,10 +174,11 @@ class EulerSequence {
                 "; consecutive rotations about the same axis merge into one";
         break;
     }
+    what += short_form ? ". A sequence here is 1 to 3 axis letters (the missing rotations have angle 0)"
+                       : ". A sequence is three axis letters";
     what +=
-        ". A sequence is three axis letters, upper case for intrinsic rotations (about the moving "
-        "axes, e.g. \"ZYX\") or lower case for extrinsic ones (about the fixed axes, e.g. \"xyz\"), "
-        "with consecutive letters different";
+        ", upper case for intrinsic rotations (about the moving axes, e.g. \"ZYX\") or lower case for extrinsic "
+        "ones (about the fixed axes, e.g. \"xyz\"), with consecutive letters different";
     throw invalid_euler_sequence("EulerSequence", std::move(what));
   }
 
