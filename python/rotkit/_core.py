@@ -16,14 +16,13 @@ InvalidEulerSequence = _rotkit.InvalidEulerSequence
 NonFiniteInput = _rotkit.NonFiniteInput
 SingularConfiguration = _rotkit.SingularConfiguration
 
-# Status codes (rotkit::ConversionStatus, conversion.hpp) the batch engine reports per element:
-# code -> name ("ok", "non_finite", "not_a_rotation", ...), as the library names them.
+# Status codes (rotkit::ConversionStatus, conversion.hpp) the batch engine reports per element,
+# as the library names them: code -> name ("ok", "non_finite", "not_a_rotation", ...), name ->
+# code, and the exception class of each refusal status (decided in C++, python/src/rules.cpp).
 STATUS_NAMES = dict(_rotkit.status_names)
-
-_EXCEPTION_OF_STATUS = {
-    4: NonFiniteInput, 5: NotARotation, 6: NotARotation, 7: NotARotation,
-    8: InvalidQuaternion, 9: InvalidQuaternion, 12: InvalidInput, 13: InvalidInput,
-}
+STATUS_CODES = dict(_rotkit.status_codes)
+OK = STATUS_CODES["ok"]
+EXCEPTION_OF_STATUS = dict(_rotkit.exception_of_status)
 
 
 def _threads_from_env():
@@ -55,11 +54,6 @@ def threads():
     return _threads
 
 
-def as_float_array(x):
-    """x as a float64 array; C-contiguous float64 arrays are returned as they are (no copy)."""
-    return np.asarray(x, dtype=np.float64)
-
-
 def raise_first_invalid(result, values, representation, what, normalize=False):
     """Raises for the first element the batch engine refused, with the conversion engine's
     message (the same text the CLI prints) and rotkit's exception type for its status."""
@@ -69,7 +63,7 @@ def raise_first_invalid(result, values, representation, what, normalize=False):
     width = {"quat-xyzw": 4, "quat-wxyz": 4, "matrix": 9, "rotvec": 3}.get(representation, 3)
     element = np.ascontiguousarray(np.asarray(values, dtype=np.float64).reshape(-1, width)[first])
     status, _, message = _rotkit.element_message(representation, element, normalize)
-    exc = _EXCEPTION_OF_STATUS.get(status, InvalidInput)
+    exc = EXCEPTION_OF_STATUS[status]
     more = f" ({invalid} of the elements are refused)" if invalid > 1 else ""
     raise exc(f"{what}[{first}]: {message}{more}")
 

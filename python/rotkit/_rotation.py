@@ -1,5 +1,4 @@
-"""rotkit.Rotation and rotkit.Slerp: scipy 1.10's scipy.spatial.transform API on rotkit's
-batch engine.
+"""rotkit.Rotation: scipy 1.10's scipy.spatial.transform.Rotation API on rotkit's batch engine.
 
 Conventions: docs/CONVENTIONS.md §5a. Where scipy's semantics differ from rotkit's native API,
 this module follows scipy: quaternions are scalar-last (x, y, z, w), from_quat normalizes, and
@@ -9,192 +8,21 @@ with the C++ library's messages. The places where rotkit chooses not to copy sci
 in docs/python.md.
 
 A Rotation holds an (N, 4) C-contiguous float64 array of unit quaternions, scalar last, and
-a flag for a single rotation; every method hands that array to the batch engine as it is.
+a flag for a single rotation; every method hands that array to the batch engine as it is. The
+arguments are prepared and the refusals raised in _arguments.py; Slerp and RotationSpline are
+in _interpolation.py (and importable from here, as before).
 """
 import math
 import numbers
-import operator
 import warnings
 
 import numpy as np
 
 from . import _core, _rotkit
+from ._arguments import (DRIFT_TOLERANCE, _LOCK_WARNING, _NEGATE_W, _ORDER, _angles_rows,  # noqa: F401
+                         _count, _davenport_order, _drifted_matrices, _matrix_rows_to_quat, _parse_euler_sequence,
+                         _quat_format, _raise_refused_operand, _rows)
 from ._core import check, threads
-
-_ORDER = "xyzw"
-# (x, y, z, w) -> (x, y, z, −w): the inverse rotation as scipy writes it; one broadcast
-# product (an in-place `q[:, 3] *= -1` on the strided column costs ~10x more for one element).
-_NEGATE_W = np.array([1.0, 1.0, 1.0, -1.0])
-# RotationMatrix::from_drifted's default (drift_tolerance<double>(), tolerances.hpp): the largest
-# max|MᵀM − I| from_matrix takes for rounding drift and projects onto the nearest rotation.
-DRIFT_TOLERANCE = _rotkit.RotationBase._drift_tolerance()
-_LOCK_WARNING = ("Gimbal lock detected. Setting third angle to zero since it is not possible to uniquely "
-                 "determine all angles.")
-
-
-def _quat_format(scalar_first):
-    """The conversion engine's name of the quaternion order given to from_quat."""
-    return "quat-wxyz" if scalar_first else "quat-xyzw"
-
-
-def _rows(x, width):
-    """x as an (n, width) view without copying when it is C-contiguous float64 already."""
-    return np.ascontiguousarray(x, dtype=np.float64).reshape(-1, width)
-
-
-def _parse_euler_sequence(seq, allow_short):
-    """(sequence for the batch engine, number of given axes). A 1- or 2-axis sequence (scipy's
-    from_euler accepts them) is padded to a valid 3-axis one whose extra angles are zero; a
-    malformed one raises InvalidEulerSequence with the library's message (about `seq`)."""
-    if not isinstance(seq, str):
-        raise TypeError(f"seq must be a str such as 'ZYX' or 'xyz', got {type(seq).__name__}")
-    num = len(seq)
-    if allow_short and num in (1, 2):
-        last = seq[-1].lower()
-        pad = next(c for c in "xyz" if c != last)
-        if seq[-1].isupper():
-            pad = pad.upper()
-        full = seq + pad + (seq if num == 1 else "")
-        try:
-            _rotkit.check_sequence(full)
-        except _core.InvalidEulerSequence as e:
-            # The padding comes after the given letters: the positions in the message hold.
-            raise _core.InvalidEulerSequence(str(e).replace(f'"{full}"', f'"{seq}"')) from None
-        return full, num
-    if allow_short and num != 3:
-        raise _core.InvalidEulerSequence(
-            f'rotkit::EulerSequence: "{seq}" is not an Euler sequence: from_euler takes 1 to 3 axis letters, '
-            'upper case for intrinsic rotations (about the moving axes, e.g. "ZYX") or lower case for extrinsic '
-            'ones (about the fixed axes, e.g. "xyz"), with consecutive letters different')
-    _rotkit.check_sequence(seq)  # raises InvalidEulerSequence with the library's message
-    return seq, 3
-
-
-def _davenport_order(order):
-    """True for intrinsic (moving axes), False for extrinsic (fixed axes), as scipy spells them."""
-    if order in ("i", "intrinsic"):
-        return True
-    if order in ("e", "extrinsic"):
-        return False
-    raise ValueError(f"order should be 'e'/'extrinsic' or 'i'/'intrinsic', got {order!r}")
-
-
-def _angles_rows(angles, num):
-    """(rows (N, 3) of float64 angles, single) from angles shaped as scipy's from_euler and
-    from_davenport take them for `num` axes (a float or (N,) for one axis, (num,) or (N, num)
-    otherwise), with zero angles for the axes beyond `num`."""
-    a = np.asarray(angles, dtype=np.float64)
-    single = False
-    if num == 1:
-        if a.ndim == 0:
-            a, single = a.reshape(1, 1), True
-        elif a.ndim == 1:
-            a = a[:, None]
-        elif a.ndim == 2 and a.shape[-1] != 1:
-            raise ValueError(f"Expected `angles` parameter to have shape (N, 1), got {a.shape}.")
-        elif a.ndim > 2:
-            raise ValueError("Expected float, 1D array, or 2D array for parameter `angles` corresponding "
-                             f"to `seq`, got shape {a.shape}.")
-    else:
-        if a.ndim not in (1, 2) or a.shape[-1] != num:
-            raise ValueError("Expected `angles` to be at most 2-dimensional with width equal to number of "
-                             f"axes specified, got {a.shape} for shape")
-        if a.ndim == 1:
-            a, single = a[None, :], True
-    if num < 3:
-        padded = np.zeros((a.shape[0], 3))
-        padded[:, :num] = a
-        a = padded
-    return a, single
-
-
-# The most rotations an (n, 4) float64 array can hold in the address space (numpy's limit on
-# its byte size); more are refused before any allocation.
-_MAX_ROTATIONS = np.iinfo(np.intp).max // 32
-
-
-def _count(num, name):
-    """num as a number of rotations, as numpy's size= (and so scipy's random) takes it: an int
-    or numpy integer >= 0; a bool, float, str or sequence raises TypeError."""
-    if isinstance(num, (bool, np.bool_)):
-        raise TypeError(f"{name} must be an integer number of rotations (or None), got the bool {num}")
-    try:
-        n = operator.index(num)
-    except TypeError:
-        raise TypeError(f"{name} must be an integer number of rotations (or None), got {type(num).__name__} "
-                        f"{num!r}") from None
-    if n < 0:
-        raise ValueError(f"negative dimensions are not allowed: {name} = {n} (a number of rotations >= 0)")
-    if n > _MAX_ROTATIONS:
-        raise ValueError(f"Maximum allowed dimension exceeded: {name} = {n} rotations would take more bytes than "
-                         f"the address space holds (at most {_MAX_ROTATIONS})")
-    return n
-
-
-def _raise_refused_operand(res, operands):
-    """Raises for the first element a batch call on several quaternion operands refused, naming
-    the operand that holds the refused quaternion, its index and the library's message (with
-    the measured norm). operands: (label, (n, 4) xyzw array) in the order the call reads them;
-    an operand of one row is broadcast to every element, as in * and apply."""
-    first, invalid = res[5], res[3]
-    more = f" ({invalid} of the elements are refused)" if invalid > 1 else ""
-    for label, q in operands:
-        i = first if q.shape[0] > 1 else 0
-        status, _, message = _rotkit.element_message("quat-xyzw", np.ascontiguousarray(q[i]), False)
-        if status != 0:
-            exc = _core._EXCEPTION_OF_STATUS.get(status, _core.InvalidInput)
-            raise exc(f"quat[{i}] of {label}: {message}{more}")
-    _core.raise_first_invalid(res, operands[0][1], "quat-xyzw", "quat")
-
-
-def _require_unit(q, label):
-    """Raises, naming `label`, for the first quaternion of q ((n, 4) xyzw) that is not of unit
-    norm within the library's tolerance (a Rotation made with normalize=False)."""
-    res = _rotkit.magnitude(q, _ORDER, False, threads(), False)
-    if res[3]:
-        _raise_refused_operand(res, [(label, q)])
-
-
-def _drifted_matrices(rows, tol, what):
-    """RotationMatrix::from_drifted of each row-major matrix of rows ((n, 9) float64) at `tol`: a
-    rotation as it is, a matrix whose defect is drift (within `tol`) its nearest rotation;
-    raises (naming what[index]) NonFiniteInput for NaN/Inf, else NotARotation with the library's
-    message, for the first other one."""
-    t = float(tol)
-    if not t >= 0:
-        raise ValueError(f"tol must be a number >= 0 (the largest max|MᵀM − I| taken for drift), got {tol!r}")
-    rows = np.ascontiguousarray(rows, dtype=np.float64)
-    fixed, bad, message = _rotkit.RotationBase._from_drifted(rows, t)
-    if bad >= 0:
-        if not np.all(np.isfinite(rows[bad])):
-            raise _core.NonFiniteInput(f"{what}[{bad}]: an entry is NaN or Inf; finite values are required")
-        raise _core.NotARotation(f"{what}[{bad}]: {message}")
-    return fixed
-
-
-def _matrix_rows_to_quat(rows):
-    """The quaternions (n, 4) xyzw of the row-major matrices rows ((n, 9)) as scipy's from_matrix
-    takes them: rotations within 128 eps as they are, matrices whose defect is drift (up to
-    DRIFT_TOLERANCE) projected onto their nearest rotation, anything else refused with the
-    library's message for the first such matrix."""
-    res = _rotkit.matrix_to_quat(rows, _ORDER, threads(), True)
-    if not res[3]:
-        return res[0]
-    status = res[1]
-    refused = np.flatnonzero(status != 0)
-    not_orthonormal = refused[status[refused] == 5]  # not_a_rotation: maybe drift
-    other = refused[status[refused] != 5]  # NaN/Inf, reflections: the strict message
-    stop = other[0] if other.size else rows.shape[0]
-    candidates = not_orthonormal[not_orthonormal < stop]
-    fixed, bad, message = _rotkit.RotationBase._from_drifted(np.ascontiguousarray(rows[candidates]),
-                                                             DRIFT_TOLERANCE)
-    if bad >= 0:
-        raise _core.NotARotation(f"matrix[{candidates[bad]}]: {message}")
-    if other.size:
-        _core.raise_first_invalid((None, None, None, refused.size, None, int(other[0])), rows, "matrix", "matrix")
-    repaired = rows.copy()
-    repaired[candidates] = fixed
-    return check(_rotkit.matrix_to_quat(repaired, _ORDER, threads(), False), repaired, "matrix", "matrix")
 
 
 class Rotation(_rotkit.RotationBase):
@@ -406,33 +234,23 @@ class Rotation(_rotkit.RotationBase):
     @classmethod
     def from_davenport(cls, axes, order, angles, degrees=False):
         """From Davenport angles (scipy >= 1.11): rotations about 1 to 3 unit axes (rows of
-        `axes`, (3,) or (n, 3)), the second perpendicular to the first and third (within 128
-        eps; CONVENTIONS §5), `order` 'e'/'extrinsic' (fixed axes) or 'i'/'intrinsic' (moving
-        axes); angles in radians (degrees if `degrees`) shaped as from_euler takes them. Unlike
-        scipy, axes that are not unit within 128 eps are refused (normalize them first)."""
+        `axes`, (3,) or (n, 3)), the second perpendicular to the first and third (within
+        rotkit.native.DAVENPORT_ORTHOGONALITY_TOLERANCE; CONVENTIONS §5), `order` 'e'/'extrinsic'
+        (fixed axes) or 'i'/'intrinsic' (moving axes); angles in radians (degrees if `degrees`)
+        shaped as from_euler takes them. Fewer than 3 axes stand for 3 whose extra angles are 0
+        (davenport_padded_axes, davenport.hpp). Unlike scipy, axes that are not unit within
+        rotkit.native.UNIT_NORM_TOLERANCE are refused (normalize them first)."""
         intrinsic = _davenport_order(order)
         ax = np.asarray(axes, dtype=np.float64)
         if ax.ndim == 1:
             ax = ax[None, :]
         if ax.ndim != 2 or ax.shape[-1] != 3 or not 1 <= ax.shape[0] <= 3:
             raise ValueError(f"Expected axes of shape (3,) or (n, 3) with 1 <= n <= 3, got {np.shape(axes)}.")
-        num = ax.shape[0]
-        a, single = _angles_rows(angles, num)
+        a, single = _angles_rows(angles, ax.shape[0])
         if degrees:
             a = np.deg2rad(a)
-        if num < 3:
-            # The missing rotations have angle 0 about axes that keep the sequence valid: after
-            # (n1) or (n1, n2) come (n2', n1) with n2' perpendicular to n1 (an angle of 0 about
-            # any axis is the identity).
-            if num == 1:
-                n1 = ax[0]
-                helper = np.eye(3)[int(np.argmin(np.abs(n1)))]
-                n2 = np.cross(n1, helper)
-                ax = np.stack([n1, n2 / np.linalg.norm(n2), n1])
-            else:
-                ax = np.stack([ax[0], ax[1], ax[0]])
         rows = _rows(a, 3)
-        res = _rotkit.davenport_to_quat(np.ascontiguousarray(ax), intrinsic, rows, _ORDER, False)
+        res = _rotkit.davenport_to_quat(_rotkit.padded_davenport_axes(ax), intrinsic, rows, _ORDER, False)
         if res[3]:
             raise _core.NonFiniteInput(f"angles[{res[5]}]: an angle is NaN or Inf; finite angles are required")
         return cls._from_rows(res[0], single)
@@ -683,11 +501,8 @@ class Rotation(_rotkit.RotationBase):
             right = Rotation.identity()
         elif left is None:
             left = Rotation.identity()
-        # The operands' own refusals (normalize=False, not unit), named before their products.
-        _require_unit(self._quat, "the rotations reduced")
-        _require_unit(left._quat, "`left`")
-        _require_unit(right._quat, "`right`")
-        # rotkit::reduce_by_groups per rotation (groups.hpp): memory linear in the output.
+        # rotkit::reduce_by_groups per rotation (groups.hpp): memory linear in the output. It
+        # refuses a quaternion that is not unit (normalize=False) naming its operand and index.
         q, il, ir = _rotkit.reduce_by_groups(left._quat, self._quat, right._quat)
         reduced = self._from_rows(np.ascontiguousarray(q), self._single)
         if return_indices:
@@ -697,154 +512,5 @@ class Rotation(_rotkit.RotationBase):
         return reduced
 
 
-def _key_times(times, rotations, who, ndim_message, order_message):
-    """The key times of Slerp and RotationSpline as a float64 array, checked as scipy checks them
-    (with each class's own scipy wording) and finite."""
-    if not isinstance(rotations, Rotation):
-        raise TypeError("`rotations` must be a `Rotation` instance.")
-    if rotations.single:
-        raise ValueError("`rotations` must be a sequence of rotations.")
-    if len(rotations) < 2:  # (scipy 1.10 has no empty Rotation: its from_quat refuses one)
-        raise ValueError("`rotations` must contain at least 2 rotations.")
-    _require_unit(rotations._quat, "`rotations`")  # the key made with normalize=False, named
-    times = np.array(times, dtype=np.float64)  # a copy: the caller's array may change later
-    if times.ndim != 1:
-        raise ValueError(ndim_message.format(times.ndim))
-    if times.shape[0] != len(rotations):
-        raise ValueError("Expected number of rotations to be equal to number of timestamps given, got "
-                         f"{len(rotations)} rotations and {times.shape[0]} timestamps.")
-    if not np.all(np.isfinite(times)):
-        raise _core.NonFiniteInput(f"{who}: a key time is NaN or Inf; finite times are required")
-    if np.any(np.diff(times) <= 0):
-        raise ValueError(order_message)
-    return times
-
-
-class Slerp:
-    """Spherical linear interpolation of rotations at increasing key times (scipy's Slerp):
-    between keys i and i+1, the rotation along the shorter arc at the fraction of the time."""
-
-    def __init__(self, times, rotations):
-        self._times = _key_times(times, rotations, "Slerp",
-                                 "Expected times to be specified in a 1 dimensional array, got {} dimensions.",
-                                 "Times must be in strictly increasing order.")
-        self.rotations = rotations
-        self._set_times(times)
-        self._prepare()
-
-    def _set_times(self, times):
-        # scipy 1.10 keeps the key times in the dtype given (int times stay int, and so does
-        # timedelta); a copy here, so that changing the caller's array changes nothing.
-        given = np.asarray(times)
-        keep = np.issubdtype(given.dtype, np.integer) or np.issubdtype(given.dtype, np.floating)
-        self.times = given.copy() if keep else self._times.copy()
-        self.timedelta = np.diff(self.times)
-
-    def _prepare(self):
-        # The rotation vector from each key to the next, log(q_i⁻¹ q_{i+1}), |r| <= π (the
-        # shorter arc), once; each call is then exp(α r) composed onto q_i, as scipy computes it.
-        # scipy 1.10 exposes them as the attribute `rotvecs` (N − 1, 3). The interpolation reads
-        # private copies of them and of the keys, so assigning to `rotvecs`, or to the Rotation
-        # given as keys, later changes no result.
-        q = self._quat = self.rotations._quat.copy()
-        q0_inv = q[:-1] * _NEGATE_W
-        d = check(_rotkit.multiply(q0_inv, np.ascontiguousarray(q[1:]), _ORDER, False, threads(), False), q,
-                  "quat-xyzw", "quat")
-        self._rotvecs = check(_rotkit.quat_to_rotvec(d, _ORDER, False, threads(), False), d, "quat-xyzw", "quat")
-        self.rotvecs = self._rotvecs.copy()
-
-    def __getstate__(self):
-        return self.times, self.rotations
-
-    def __setstate__(self, state):
-        times, self.rotations = state
-        self._times = np.asarray(times, dtype=np.float64)
-        self._set_times(times)
-        self._prepare()
-
-    def __call__(self, times):
-        """The interpolated rotations at `times` (a float: a single rotation; (N,): N)."""
-        given = np.asarray(times)
-        if given.dtype == object and any(x is None for x in given.reshape(-1)):
-            # np.asarray(None, float) is NaN; scipy 1.10 raises TypeError (it compares the times)
-            raise TypeError("Slerp: an interpolation time is None; times must be numbers")
-        compute_times = np.asarray(given, dtype=np.float64)
-        if compute_times.ndim > 1:
-            raise ValueError("`times` must be at most 1-dimensional.")
-        single = compute_times.ndim == 0
-        t = compute_times.reshape(-1)
-        if single:  # one time: Python's float tests cost a tenth of numpy's reductions
-            x = float(compute_times)
-            finite, inside = math.isfinite(x), self._times[0] <= x <= self._times[-1]
-        else:
-            finite = bool(np.all(np.isfinite(t)))
-            inside = not t.size or (t.min() >= self._times[0] and t.max() <= self._times[-1])
-        if not finite:
-            raise _core.NonFiniteInput("Slerp: an interpolation time is NaN or Inf; finite times are required")
-        if not inside:
-            raise ValueError("Interpolation times must be within the range "
-                             f"[{self._times[0]}, {self._times[-1]}], both inclusive.")
-        # The interval of each time: a key time ends the interval before it (alpha = 1), as in
-        # scipy, so the sign of the quaternion returned at a key is scipy's too.
-        res = _rotkit.slerp_keys(self._times, self._quat, self._rotvecs, t, threads())
-        out = check(res, self.rotations._quat, "quat-xyzw", "quat")
-        return Rotation._from_rows(out, single)
-
-
-class RotationSpline:
-    """A C2 spline of rotations through keys at increasing times, with continuous angular
-    velocity and acceleration (scipy's RotationSpline; RotationSpline in spline.hpp, whose key
-    rates are solved to rounding, where scipy 1.10 stops at 1e-9).
-
-    Attributes as scipy 1.10's: times, rotations, interpolator (the segment cubics of the
-    rotation vectors as a scipy.interpolate.PPoly, coefficients (4, N − 1, 3)), and the class
-    attributes MAX_ITER and TOL of scipy's stopping rule (rotkit's solve does not use them:
-    it iterates to rounding, at most 100 times, and raises if it does not get there)."""
-
-    # scipy 1.10's iteration cap and tolerance, kept for code that reads them.
-    MAX_ITER = 10
-    TOL = 1e-9
-
-    def __init__(self, times, rotations):
-        times = _key_times(times, rotations, "RotationSpline", "`times` must be 1-dimensional, got {} dimensions.",
-                           "Values in `times` must be in a strictly increasing order.")
-        self.times = times
-        self.rotations = rotations
-        self._spline = _rotkit.Spline(np.ascontiguousarray(times), rotations._quat)
-        self._quat = rotations._quat.copy()  # the keys the spline was built from, for interpolator
-        self._interpolator = None
-
-    @property
-    def interpolator(self):
-        """The rotation vectors of the segments as a piecewise cubic in t (scipy 1.10's
-        attribute): on [t_k, t_{k+1}], θ_k(t) = c[0] τ³ + c[1] τ² + c[2] τ (τ = t − t_k, c[3] = 0;
-        coefficients (4, N − 1, 3), rad), the rotation being rotations[k] * Rotation.from_rotvec(θ_k).
-        These are rotkit's own cubics (RotationSpline::segment_cubic, spline.hpp), made on first
-        use; a scipy.interpolate.PPoly, which needs scipy (ImportError without it)."""
-        if self._interpolator is None:
-            from scipy.interpolate import PPoly  # scipy's type, as scipy's attribute is
-            c = _rotkit.RotationBase._spline_coefficients(np.ascontiguousarray(self.times), self._quat)
-            self._interpolator = PPoly(c, self.times)
-        return self._interpolator
-
-    def __getstate__(self):
-        return self.times, self.rotations
-
-    def __setstate__(self, state):
-        self.__init__(*state)
-
-    def __call__(self, times, order=0):
-        """order 0: the rotations at `times`; 1: the angular rates (rad/s), 2: the angular
-        accelerations (rad/s²), (3,) for a scalar time, else (N, 3). Outside the key times the
-        end segments are extrapolated, as in scipy."""
-        if order not in (0, 1, 2):
-            raise ValueError("`order` must be 0, 1 or 2.")
-        order = int(order)  # scipy takes any value equal to 0, 1 or 2 (1.0, True, numpy ints)
-        t = np.asarray(times, dtype=np.float64)
-        if t.ndim > 1:
-            raise ValueError("`times` must be at most 1-dimensional.")
-        single = t.ndim == 0
-        out = self._spline.evaluate(np.ascontiguousarray(t.reshape(-1)), order)
-        if order == 0:
-            return Rotation._from_rows(out, single)
-        return out[0] if single else out
+# Slerp and RotationSpline import Rotation from here: imported after it is defined.
+from ._interpolation import RotationSpline, Slerp  # noqa: E402,F401

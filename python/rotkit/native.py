@@ -17,7 +17,7 @@ unless `normalize=True`, and the default gimbal-lock policy is the lecture's ("z
 
 The raw functions (quat_to_matrix, ..., slerp) never raise for bad elements: they return a
 BatchResult whose `out` holds NaN for each refused element, `status` its reason (a code of
-STATUS_NAMES) and `invalid` / `first_invalid` the count and the first index. Inputs are
+STATUS_NAMES; STATUS_CODES gives the code of a name) and `invalid` / `first_invalid` the count and the first index. Inputs are
 C-contiguous float64 arrays used in place (anything else is converted once); the GIL is
 released during the work (from 64 elements on); rotkit.set_threads(n) chooses the threads.
 """
@@ -26,11 +26,11 @@ from collections import namedtuple
 import numpy as np
 
 from . import _core, _rotkit
-from ._core import STATUS_NAMES, get_threads, set_threads  # noqa: F401 (re-exported)
+from ._core import STATUS_CODES, STATUS_NAMES, get_threads, set_threads  # noqa: F401 (re-exported)
 
 BatchResult = namedtuple("BatchResult", "out status gimbal_lock invalid locked first_invalid")
 BatchResult.__doc__ = """The result of a raw batch call: out (n, ...) float64 (NaN where refused),
-status (n,) uint8 (0 = ok, else a code of STATUS_NAMES), gimbal_lock (n,) bool or None,
+status (n,) uint8 (STATUS_CODES["ok"], else a code of STATUS_NAMES), gimbal_lock (n,) bool or None,
 invalid (count of refused elements), locked (count at gimbal lock), first_invalid (-1 if none)."""
 
 EulerSolutions = namedtuple("EulerSolutions", "angles gimbal_lock alternate status")
@@ -39,6 +39,17 @@ EulerSolutions.__doc__ = """Euler angles (n, 3) in the canonical ranges, the gim
 the per-element status (n,) uint8."""
 
 POLICIES = ("zero_first", "zero_third")
+
+# The library's tolerances (tolerances.hpp, davenport.hpp, mean.hpp, alignment.hpp), as the
+# docstrings name them: unit quaternions and axes within UNIT_NORM_TOLERANCE of norm 1, rotation
+# matrices within ORTHONORMALITY_TOLERANCE of orthonormal, Davenport axes perpendicular within
+# DAVENPORT_ORTHOGONALITY_TOLERANCE; a mean unique beyond MEAN_UNIQUENESS_TOLERANCE; align_vectors'
+# largest estimated error ALIGNMENT_DEGENERACY_TOLERANCE (rad).
+UNIT_NORM_TOLERANCE = _rotkit.unit_norm_tolerance
+ORTHONORMALITY_TOLERANCE = _rotkit.orthonormality_tolerance
+DAVENPORT_ORTHOGONALITY_TOLERANCE = _rotkit.davenport_orthogonality_tolerance
+MEAN_UNIQUENESS_TOLERANCE = _rotkit.mean_uniqueness_tolerance
+ALIGNMENT_DEGENERACY_TOLERANCE = _rotkit.alignment_degeneracy_tolerance
 
 
 def simd_level():
@@ -223,7 +234,7 @@ def nearest_rotation(M, return_status=False):
         return _result(res, (-1, 3, 3))
     if res[3]:
         first = res[5]
-        if res[1][first] == 4:
+        if res[1][first] == STATUS_CODES["non_finite"]:
             raise _core.NonFiniteInput(f"M[{first}]: an entry is NaN or Inf; finite values are required")
         try:
             _rotkit.nearest_rotation_message(np.ascontiguousarray(rows[first]))
@@ -269,10 +280,11 @@ def angular_velocity_from_euler_rates(seq, angles, rates, frame="body"):
 
 
 def euler_rates_from_angular_velocity(seq, angles, w, frame="body", tol=None, return_status=False):
-    """Θ̇ = E(Θ)⁻¹ w (rad/s). Within `tol` (default RATE_LOCK_TOLERANCE = sqrt(eps) rad) of
-    gimbal lock the map is singular: raises SingularConfiguration with the library's message
-    (distance to the lock, tolerance, alternatives), or with return_status a BatchResult whose
-    refused elements are NaN with status 14 ("singular"; 13 "overflow" where the rates overflow).
+    """Θ̇ = E(Θ)⁻¹ w (rad/s). Within `tol` (radians; default RATE_LOCK_TOLERANCE) of gimbal
+    lock the map is singular: raises SingularConfiguration with the library's message (distance
+    to the lock, tolerance, alternatives), or with return_status a BatchResult whose refused
+    elements are NaN with status STATUS_CODES["singular"] (STATUS_CODES["overflow"] where the
+    rates overflow).
     `tol` (radians) must be finite and >= 0 (InvalidInput otherwise)."""
     tol = RATE_LOCK_TOLERANCE if tol is None else float(tol)
     a, v = _rows(angles, 3, "angles"), _rows(w, 3, "w")
@@ -284,10 +296,10 @@ def euler_rates_from_angular_velocity(seq, angles, w, frame="body", tol=None, re
     return res[0].reshape(np.shape(angles))
 
 
-# ---- issue 11's estimators with their reports ---------------------------------------------------
+# ---- the estimators with their reports (mean.hpp, alignment.hpp) ------------------------------
 MeanResult = namedtuple("MeanResult", "q_mean unique relative_gap")
 MeanResult.__doc__ = """The chordal L2 mean (4,) in the order asked for, canonical (w >= 0); whether it is
-unique (the top eigenvalue of Σ w_i q_i q_iᵀ is simple beyond sqrt(eps)); the relative gap
+unique (the top eigenvalue of Σ w_i q_i q_iᵀ is simple beyond MEAN_UNIQUENESS_TOLERANCE); the relative gap
 (λ1 − λ2)/λ1."""
 
 
@@ -325,7 +337,7 @@ def align_vectors(a, b, weights=None, exact_primary=False, order="wxyz"):
     matches the first pair exactly (R b̂₀ = â₀) and fits the rotation about it to the others
     (scipy >= 1.11's infinite first weight). Raises InvalidInput, with the library's message,
     when the pairs do not fix the rotation (all collinear, or a mirror image: det B < 0) or
-    when the answer's estimated error exceeds sqrt(eps) rad."""
+    when the answer's estimated error exceeds ALIGNMENT_DEGENERACY_TOLERANCE rad."""
     a, b = _rows(a, 3, "a"), _rows(b, 3, "b")
     if weights is None:
         w = np.ones(a.shape[0])
@@ -404,8 +416,8 @@ def _lie(name, a, width_a, b=None, width_b=0, order="wxyz", normalize=False, jac
             if width == 4:
                 code, _, message = _rotkit.element_message("quat-" + order, np.ascontiguousarray(rows[i]),
                                                            normalize)
-                if code:
-                    raise _core._EXCEPTION_OF_STATUS.get(code, _core.InvalidInput)(f"{label}: {message}{more}")
+                if code != _core.OK:
+                    raise _core.EXCEPTION_OF_STATUS[code](f"{label}: {message}{more}")
         try:
             _rotkit.so3(name, rows_a[ia:ia + 1], rows_b[ib:ib + 1] if width_b else rows_b, order, normalize,
                         False, True, label_a, label_b)
@@ -489,17 +501,17 @@ def minus_left(q_Y, q_X, order="wxyz", normalize=False, return_jacobians=False, 
 
 
 # ---- drifted rotation matrices (RotationMatrix::from_drifted, rotation_matrix.hpp) -----------
-DRIFT_TOLERANCE = _rotkit.RotationBase._drift_tolerance()
+DRIFT_TOLERANCE = _rotkit.drift_tolerance
 
 
 def from_drifted(M, tol=DRIFT_TOLERANCE):
     """The rotations that matrices integrated or composed step by step have drifted from
-    (RotationMatrix::from_drifted): each matrix M (3, 3) or (n, 3, 3) within 128 eps of a
-    rotation as it is, one whose defect is drift (max|MᵀM − I| <= tol, det > 0; default 1e-6)
-    its nearest rotation; matrix_to_quat and the other raw functions stay strict. Raises
+    (RotationMatrix::from_drifted): each matrix M (3, 3) or (n, 3, 3) within
+    ORTHONORMALITY_TOLERANCE of a rotation as it is, one whose defect is drift (max|MᵀM − I| <=
+    tol, det > 0; default DRIFT_TOLERANCE) its nearest rotation; matrix_to_quat and the other raw functions stay strict. Raises
     NonFiniteInput for NaN/Inf, NotARotation (the library's message) for a reflection, a
     singular matrix or a defect beyond tol (use nearest_rotation for those known to be close)."""
-    from ._rotation import _drifted_matrices
+    from ._arguments import _drifted_matrices
     m = _rows(M, 9, "M")
     out = _drifted_matrices(m, tol, "M").reshape(-1, 3, 3)
     return out[0] if np.ndim(M) == 2 else out

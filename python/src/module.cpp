@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "rotation_base.hpp"
+#include "rules.hpp"
 #include "rotkit/batch.hpp"
 #include "rotkit/groups.hpp"
 #include "rotkit/rotkit.hpp"
@@ -1316,4 +1317,5 @@ PYBIND11_MODULE(_rotkit, m) {
 
   // rotkit.Rotation's C base (its storage and single-rotation fast paths): raw C API, see there.
   if (rotkit_python::add_rotation_base(m.ptr()) != 0) throw py::error_already_set();
+  rotkit_python::def_rules(m);  // the library's rules for the Python package (rules.cpp)
 }

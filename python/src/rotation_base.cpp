@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "rotation_base.hpp"
+#include "rotkit/angles.hpp"
 #include "rotkit/batch.hpp"
 #include "rotkit/euler.hpp"
 #include "rotkit/rotation_matrix.hpp"
@@ -43,11 +44,11 @@ using rotkit::batch::QuatOrder;
 using rotkit::batch::Report;
 constexpr QuatOrder xyzw = QuatOrder::xyzw;
 
-// numpy's own formulas for deg2rad and rad2deg (x·(π/180), x·(180/π)), so the fast path
-// rounds degrees exactly as the general path's np.deg2rad / np.rad2deg do.
-constexpr double pi = 3.14159265358979323846;
-constexpr double rad_per_deg = pi / 180.0;
-constexpr double deg_per_rad = 180.0 / pi;
+// numpy's own formulas for deg2rad and rad2deg (x·(π/180), x·(180/π), π the double nearest to
+// it, as numpy's), so the fast path rounds degrees exactly as the general path's np.deg2rad /
+// np.rad2deg do.
+constexpr double rad_per_deg = rotkit::pi<double>() / 180.0;
+constexpr double deg_per_rad = 180.0 / rotkit::pi<double>();
 
 struct RotationBase {
   PyObject_HEAD
@@ -538,8 +539,6 @@ PyObject* spline_coefficients(PyObject*, PyObject* const* args, Py_ssize_t nargs
   return out;
 }
 
-PyObject* drift_tolerance(PyObject*, PyObject*) { return PyFloat_FromDouble(rotkit::drift_tolerance<double>()); }
-
 void dealloc(PyObject* self) {
   PyTypeObject* type = Py_TYPE(self);
   Py_CLEAR(base(self)->quat);
@@ -569,9 +568,10 @@ PyMethodDef methods[] = {
      "scipy >= 1.11)."},
     {"from_matrix", c_function(from_matrix), class_o,
      "from_matrix($type, matrix)\n--\n\nFrom rotation matrices, (3, 3) or (N, 3, 3). A matrix drifted off "
-     "orthonormality by rounding (step-by-step integration, long chains of products: max|M^T M - I| <= 1e-6 = "
+     "orthonormality by rounding (step-by-step integration, long chains of products: max|M^T M - I| <= "
      "rotkit.native.DRIFT_TOLERANCE, det M > 0) is taken as its nearest rotation, as scipy orthonormalizes. Unlike "
-     "scipy, anything else that is not a rotation within 128 eps (a larger defect, det M <= 0) is refused with "
+     "scipy, anything else that is not a rotation within rotkit.native.ORTHONORMALITY_TOLERANCE (a larger defect, "
+     "det M <= 0) is refused with "
      "NotARotation (a ValueError) instead of being silently replaced: repair it explicitly with "
      "rotkit.native.nearest_rotation if it is known to approximate a rotation."},
     {"as_matrix", c_function(as_matrix), METH_NOARGS, "as_matrix($self)\n--\n\nThe rotation matrices, (3, 3) or (N, 3, 3)."},
@@ -589,9 +589,10 @@ PyMethodDef methods[] = {
      "as_euler($self, seq, degrees=False)\n--\n\nEuler angles in sequence `seq` (three letters), radians (degrees if "
      "`degrees`): (3,) or (N, 3); first and third in (-pi, pi], middle in [-pi/2, pi/2] (Tait-Bryan) or [0, pi] "
      "(proper Euler). At gimbal lock the third angle is set to 0 and a UserWarning is issued (scipy's policy; "
-     "rotkit.native.quat_to_euler offers the others and the flags). Gimbal lock is where the middle angle is within "
-     "1 eps of its singular value (scipy 1.10: 1e-7, which costs it up to ~1e-7 rad); closer to it than that the "
-     "outer angles are not separable in double precision."},
+     "rotkit.native.quat_to_euler offers the others and the flags). Gimbal lock is where the sine of the middle "
+     "angle's distance from its singular value is within rotkit.native.GIMBAL_LOCK_TOLERANCE (scipy 1.10: 1e-7 rad, "
+     "which costs it up to ~1e-7 rad); closer to it than that the outer angles are not separable in double "
+     "precision."},
     {"apply", c_function(apply), fast,
      "apply($self, vectors, inverse=False)\n--\n\nRotates vectors, (3,) or (P, 3): v' = R v (R^-1 v if `inverse`). A single "
      "rotation applies to every vector, a single vector is rotated by every rotation; else the numbers must be "
@@ -611,8 +612,6 @@ PyMethodDef methods[] = {
     {"_spline_coefficients", c_function(spline_coefficients), METH_FASTCALL | METH_STATIC,
      "_spline_coefficients(times, keys)\n--\n\nRotationSpline<double>'s segment cubics in powers of t - t_k, in "
      "scipy's PPoly layout (4, n - 1, 3)."},
-    {"_drift_tolerance", c_function(drift_tolerance), METH_NOARGS | METH_STATIC,
-     "_drift_tolerance()\n--\n\nrotkit::drift_tolerance<double>() (1e-6)."},
     {nullptr, nullptr, 0, nullptr}};
 
 PyMemberDef members[] = {

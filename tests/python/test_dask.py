@@ -1,4 +1,4 @@
-"""Dask (issue 12): a chunked dask.array of quaternions converted to Euler angles with
+"""Dask: a chunked dask.array of quaternions converted to Euler angles with
 map_blocks on a dask.distributed LocalCluster of worker processes, against the in-memory
 conversion; rotkit's objects and functions travel to the workers by pickling."""
 import importlib.util

@@ -1,4 +1,4 @@
-"""Issue 12's promises about how array calls reach the batch engine, observed from outside:
+"""The Python module's promises about how array calls reach the batch engine, observed from outside:
 C-contiguous float64 input is used in place (no copy), other dtypes and layouts are converted
 once, and the GIL is released while the C++ work runs."""
 import threading

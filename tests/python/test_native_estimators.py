@@ -197,9 +197,9 @@ def test_reduce_matches_scipy_and_stays_linear_in_memory(L, R):
 def test_reduce_refuses_a_non_unit_operand_by_name():
     good = rotkit.Rotation.from_quat([0, 0, 0, 1])
     bad = rotkit.Rotation([[0, 0, 0, 1], [0, 0, 0, 2]], normalize=False)
-    with pytest.raises(rotkit.InvalidQuaternion, match=r"^quat\[1\] of the rotations reduced: the quaternion is not of unit norm: ‖q‖ = 2"):
+    with pytest.raises(rotkit.InvalidQuaternion, match=r"^rotations\[1\]: the quaternion is not of unit norm: ‖q‖ = 2"):
         bad.reduce(left=rotkit.Rotation.create_group("O"))
-    with pytest.raises(rotkit.InvalidQuaternion, match=r"^quat\[1\] of `left`: the quaternion is not of unit norm: ‖q‖ = 2"):
+    with pytest.raises(rotkit.InvalidQuaternion, match=r"^left\[1\]: the quaternion is not of unit norm: ‖q‖ = 2"):
         good.reduce(left=bad)
-    with pytest.raises(rotkit.InvalidQuaternion, match=r"^quat\[1\] of `right`: the quaternion is not of unit norm: ‖q‖ = 2"):
+    with pytest.raises(rotkit.InvalidQuaternion, match=r"^right\[1\]: the quaternion is not of unit norm: ‖q‖ = 2"):
         good.reduce(right=bad)

@@ -1,6 +1,6 @@
 """rotkit.Rotation / rotkit.Slerp against scipy 1.10 itself on the same inputs: values, shapes,
-dtypes, types, exceptions and warnings (issue 12; CONVENTIONS §5a: scipy's semantics in the
-Python module). Deliberate differences are tested as such (docs/python.md lists them)."""
+dtypes, types, exceptions and warnings (CONVENTIONS §5a: scipy's semantics in the Python
+module). Deliberate differences are tested as such (docs/python.md lists them)."""
 import copy
 import pickle
 import warnings

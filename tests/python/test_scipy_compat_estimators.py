@@ -1,5 +1,5 @@
-"""mean, RotationSpline, align_vectors, random, from_mrp/as_mrp (on issue 11's mean.hpp,
-spline.hpp, alignment.hpp, random.hpp, rodrigues.hpp) against scipy 1.10 on the same inputs."""
+"""mean, RotationSpline, align_vectors, random, from_mrp/as_mrp (on mean.hpp, spline.hpp,
+alignment.hpp, random.hpp, rodrigues.hpp) against scipy 1.10 on the same inputs."""
 import pickle
 
 import numpy as np
