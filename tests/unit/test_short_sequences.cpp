@@ -24,7 +24,7 @@ using V3 = Eigen::Vector3d;
 /// The product of the elementary rotations of the given letters (CONVENTIONS §2: intrinsic
 /// a-b: q_a(α) ⊗ q_b(β); extrinsic a-b: q_b(β) ⊗ q_a(α)).
 UnitQuaterniond elementary_product(const std::string& s, const std::vector<double>& angles) {
-  UnitQuaterniond q = UnitQuaterniond::identity();
+  UnitQuaterniond q;  // the identity
   for (std::size_t k = 0; k < s.size(); ++k) {
     const bool upper = s[k] >= 'X' && s[k] <= 'Z';
     const UnitQuaterniond e = UnitQuaterniond::from_axis_angle(V3::Unit(s[k] - (upper ? 'X' : 'x')), angles[k]);
@@ -62,7 +62,9 @@ TEST(ShortSequences, PaddedEulerSequenceIsTheGivenRotationsThenZeroAngles) {
     const std::string full = p.to_string();
     ASSERT_EQ(full.substr(0, s.size()), s) << s;  // the given letters first, in their case
     EXPECT_EQ(p.is_intrinsic(), s[0] <= 'Z') << s;
-    if (s.size() == 1) EXPECT_EQ(full[2], s[0]) << s;  // a-b-a
+    if (s.size() == 1) {
+      EXPECT_EQ(full[2], s[0]) << s;  // a-b-a
+    }
     for (int k = 0; k < 20; ++k) {
       const std::vector<double> a = {rng.angle(), rng.angle()};
       const V3 angles(a[0], s.size() == 2 ? a[1] : 0.0, 0.0);
