@@ -17,9 +17,10 @@ unless `normalize=True`, and the default gimbal-lock policy is the lecture's ("z
 
 The raw functions (quat_to_matrix, ..., slerp) never raise for bad elements: they return a
 BatchResult whose `out` holds NaN for each refused element, `status` its reason (a code of
-STATUS_NAMES; STATUS_CODES gives the code of a name) and `invalid` / `first_invalid` the count and the first index. Inputs are
-C-contiguous float64 arrays used in place (anything else is converted once); the GIL is
-released during the work (from 64 elements on); rotkit.set_threads(n) chooses the threads.
+STATUS_NAMES; STATUS_CODES gives the code of a name) and `invalid` / `first_invalid` the count
+and the first index. Inputs are C-contiguous float64 arrays used in place (anything else is
+converted once); the GIL is released during the work (from 64 elements on);
+rotkit.set_threads(n) chooses the threads.
 """
 from collections import namedtuple
 
@@ -299,8 +300,8 @@ def euler_rates_from_angular_velocity(seq, angles, w, frame="body", tol=None, re
 # ---- the estimators with their reports (mean.hpp, alignment.hpp) ------------------------------
 MeanResult = namedtuple("MeanResult", "q_mean unique relative_gap")
 MeanResult.__doc__ = """The chordal L2 mean (4,) in the order asked for, canonical (w >= 0); whether it is
-unique (the top eigenvalue of Σ w_i q_i q_iᵀ is simple beyond MEAN_UNIQUENESS_TOLERANCE); the relative gap
-(λ1 − λ2)/λ1."""
+unique (the top eigenvalue of Σ w_i q_i q_iᵀ is simple beyond MEAN_UNIQUENESS_TOLERANCE, relative);
+the relative gap (λ1 − λ2)/λ1."""
 
 
 def mean(q, weights=None, order="wxyz"):
@@ -508,9 +509,10 @@ def from_drifted(M, tol=DRIFT_TOLERANCE):
     """The rotations that matrices integrated or composed step by step have drifted from
     (RotationMatrix::from_drifted): each matrix M (3, 3) or (n, 3, 3) within
     ORTHONORMALITY_TOLERANCE of a rotation as it is, one whose defect is drift (max|MᵀM − I| <=
-    tol, det > 0; default DRIFT_TOLERANCE) its nearest rotation; matrix_to_quat and the other raw functions stay strict. Raises
-    NonFiniteInput for NaN/Inf, NotARotation (the library's message) for a reflection, a
-    singular matrix or a defect beyond tol (use nearest_rotation for those known to be close)."""
+    tol, det > 0; default DRIFT_TOLERANCE) its nearest rotation; matrix_to_quat and the other
+    raw functions stay strict. Raises NonFiniteInput for NaN/Inf, NotARotation (the library's
+    message) for a reflection, a singular matrix or a defect beyond tol (use nearest_rotation
+    for those known to be close)."""
     from ._arguments import _drifted_matrices
     m = _rows(M, 9, "M")
     out = _drifted_matrices(m, tol, "M").reshape(-1, 3, 3)

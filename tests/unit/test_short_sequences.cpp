@@ -99,7 +99,8 @@ TEST(ShortSequences, MalformedShortSequencesAreRefusedWithTheirOwnText) {
       ADD_FAILURE() << "accepted " << s;
     } catch (const rotkit::invalid_euler_sequence& e) {
       std::string quoted;
-      for (const char c : s) quoted += c == '\0' ? std::string("\\x00") : c == '\n' ? std::string("\\x0a") : std::string(1, c);
+      for (const char c : s)
+        quoted += c == '\0' ? std::string("\\x00") : c == '\n' ? std::string("\\x0a") : std::string(1, c);
       EXPECT_EQ(e.message().rfind("\"" + quoted + "\" is not an Euler sequence: ", 0), 0u) << e.message();
       EXPECT_NE(e.message().find("1 to 3 axis letters"), std::string::npos) << e.message();
       EXPECT_EQ(e.function(), "EulerSequence");
