@@ -144,13 +144,14 @@ class Rotation(_rotkit.RotationBase):
 
     def _as_quat(self, canonical=False, *, scalar_first=False):
         """General path of as_quat (rotation_base.cpp has its fast path and documentation)."""
-        q = self._quat.copy()
         if canonical:
-            # CONVENTIONS §4 (and scipy >= 1.11): w > 0, or where w = 0 the first non-zero of
-            # (x, y, z) positive.
-            x, y, z, w = q.T
-            first = np.where(x != 0, x, np.where(y != 0, y, z))
-            q[(w < 0) | ((w == 0) & (first < 0))] *= -1
+            # The library's sign (batch::canonical_quat; CONVENTIONS §4, scipy >= 1.11); a
+            # quaternion made with normalize=False that is not unit is refused, as by every
+            # method that computes with it.
+            res = _rotkit.canonical_quat(self._quat, _ORDER, threads())
+            q = check(res, self._quat, "quat-xyzw", "quat").reshape(-1, 4)
+        else:
+            q = self._quat.copy()
         if scalar_first:
             q = np.roll(q, 1, axis=1)  # (x, y, z, w) -> (w, x, y, z)
         return q[0] if self._single else q

@@ -11,6 +11,8 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "rotkit/alignment.hpp"
@@ -58,9 +60,44 @@ const char* exception_name(Status s) {
   return "InvalidInput";
 }
 
+/// "wxyz" (scalar first) or "xyzw" (scalar last). @throws invalid_input otherwise.
+rotkit::batch::QuatOrder quat_order(const std::string& order) {
+  if (order == "wxyz") return rotkit::batch::QuatOrder::wxyz;
+  if (order == "xyzw") return rotkit::batch::QuatOrder::xyzw;
+  throw rotkit::invalid_input("order must be \"wxyz\" or \"xyzw\", got \"" + order + "\"");
+}
+
 }  // namespace
 
 void rotkit_python::def_rules(py::module_& m) {
+  m.def(
+      "canonical_quat",
+      [](const Arr& q, const std::string& order, unsigned threads) {
+        const auto size = static_cast<std::size_t>(q.size());
+        if (size % 4 != 0)
+          throw rotkit::invalid_input("q: expected a multiple of 4 values (quaternions), got " + std::to_string(size));
+        const std::size_t n = size / 4;
+        const rotkit::batch::QuatOrder o = quat_order(order);
+        Arr out(static_cast<py::ssize_t>(size));
+        py::array_t<std::uint8_t> status(static_cast<py::ssize_t>(n));
+        rotkit::batch::Options options;
+        options.threads = threads;
+        options.status = status.mutable_data();
+        rotkit::batch::Report r;
+        {
+          // The GIL is released as every batch binding releases it: from 64 elements on.
+          std::optional<py::gil_scoped_release> nogil;
+          if (n >= 64) nogil.emplace();
+          r = rotkit::batch::canonical_quat(q.data(), o, out.mutable_data(), n, options);
+        }
+        const auto first = r.first_invalid == SIZE_MAX ? py::ssize_t(-1) : static_cast<py::ssize_t>(r.first_invalid);
+        return py::make_tuple(out, status, py::none(), r.invalid, r.gimbal_lock, first);
+      },
+      py::arg("q"), py::arg("order"), py::arg("threads"),
+      "batch::canonical_quat: the canonical sign of each quaternion (CONVENTIONS §4: w > 0, or where w = 0 the "
+      "first non-zero of x, y, z positive), flat; the usual (out, status, lock, invalid, locked, first_invalid), "
+      "refused elements (NaN, zero or not unit) NaN.");
+
   m.def(
       "padded_euler_sequence", [](const std::string& seq) { return rotkit::EulerSequence::padded(seq).to_string(); },
       py::arg("seq"),

@@ -122,3 +122,35 @@ def test_docstrings_name_the_librarys_tolerances_instead_of_restating_them():
     assert N.DAVENPORT_ORTHOGONALITY_TOLERANCE == N.ORTHONORMALITY_TOLERANCE
     assert N.DRIFT_TOLERANCE > N.ORTHONORMALITY_TOLERANCE
     assert N.MEAN_UNIQUENESS_TOLERANCE == N.ALIGNMENT_DEGENERACY_TOLERANCE == np.sqrt(np.finfo(float).eps)
+
+
+def _canonical_by_rule(q):
+    """CONVENTIONS §4, written out for the test: w > 0, or where w = 0 the first non-zero of
+    (x, y, z) positive (−0.0 counts as zero)."""
+    out = []
+    for x, y, z, w in q:
+        first = next((c for c in (x, y, z) if c != 0), 0.0)
+        flip = w < 0 or (w == 0 and first < 0)
+        out.append([-x, -y, -z, -w] if flip else [x, y, z, w])
+    return np.array(out)
+
+
+def test_canonical_sign_is_the_librarys():
+    """as_quat(canonical=True) is batch::canonical_quat: every sign pattern of unit quaternions
+    with zeros (signed zeros included) in every position, as a stack, one by one and scalar
+    first; a quaternion made with normalize=False that is not unit is refused (named), as by
+    every method that computes with it."""
+    values = (0.0, -0.0, 0.6, -0.6, 0.8, -0.8, 1.0, -1.0)
+    q = np.array([[x, y, z, w] for x in values for y in values for z in values for w in values])
+    q = q[np.isclose(np.linalg.norm(q, axis=1), 1.0, rtol=0, atol=1e-15)]
+    assert len(q) > 100
+    r = R(q, normalize=False)
+    expected = _canonical_by_rule(q)
+    got = r.as_quat(canonical=True)
+    assert np.array_equal(got, expected) and np.array_equal(np.signbit(got), np.signbit(expected))
+    assert np.array_equal(r.as_quat(canonical=True, scalar_first=True), np.roll(expected, 1, axis=1))
+    for i in (0, 7, len(q) - 1):
+        assert np.array_equal(r[i].as_quat(canonical=True), expected[i])
+    bad = R([[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, -2.0]], normalize=False)
+    with pytest.raises(rotkit.InvalidQuaternion, match=r"^quat\[1\]: the quaternion is not of unit norm: ‖q‖ = 2"):
+        bad.as_quat(canonical=True)

@@ -1,4 +1,4 @@
-"""scipy >= 1.11 additions that rotkit.Rotation also offers (the issue welcomes them; scipy 1.10,
+"""scipy >= 1.11 additions that rotkit.Rotation also offers (scipy 1.10,
 the reference installed here, lacks them, so the expected values are closed forms and
 identities: CONVENTIONS §4 for the canonical sign and the scalar-first order, §5 for powers as
 multiples of the rotation vector)."""
