@@ -564,8 +564,8 @@ PyMethodDef methods[] = {
     {"as_quat", c_function(as_quat), fast,
      "as_quat($self, canonical=False, *, scalar_first=False)\n--\n\nThe quaternions (x, y, z, w), scalar last ((w, x, "
      "y, z) if `scalar_first`), of unit norm: (4,) or (N, 4). The sign is the one stored (q and -q are the same "
-     "rotation), or with `canonical` w > 0, and where w = 0 the first non-zero of x, y, z positive (CONVENTIONS §4; "
-     "scipy >= 1.11)."},
+     "rotation), or with `canonical` the library's canonical sign (batch::canonical_quat: w > 0, and where w = 0 the "
+     "first non-zero of x, y, z positive; CONVENTIONS §4, scipy >= 1.11)."},
     {"from_matrix", c_function(from_matrix), class_o,
      "from_matrix($type, matrix)\n--\n\nFrom rotation matrices, (3, 3) or (N, 3, 3). A matrix drifted off "
      "orthonormality by rounding (step-by-step integration, long chains of products: max|M^T M - I| <= "

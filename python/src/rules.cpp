@@ -72,7 +72,10 @@ rotkit::batch::QuatOrder quat_order(const std::string& order) {
 void rotkit_python::def_rules(py::module_& m) {
   m.def(
       "canonical_quat",
-      [](const Arr& q, const std::string& order, unsigned threads) {
+      // threads checked by the module's check_threads (module.cpp's Threads argument: the same
+      // range and messages as every other binding).
+      [check_threads = py::object(m.attr("check_threads"))](const Arr& q, const std::string& order,
+                                                            const py::object& threads) {
         const auto size = static_cast<std::size_t>(q.size());
         if (size % 4 != 0)
           throw rotkit::invalid_input("q: expected a multiple of 4 values (quaternions), got " + std::to_string(size));
@@ -81,7 +84,7 @@ void rotkit_python::def_rules(py::module_& m) {
         Arr out(static_cast<py::ssize_t>(size));
         py::array_t<std::uint8_t> status(static_cast<py::ssize_t>(n));
         rotkit::batch::Options options;
-        options.threads = threads;
+        options.threads = check_threads(threads).cast<unsigned>();
         options.status = status.mutable_data();
         rotkit::batch::Report r;
         {

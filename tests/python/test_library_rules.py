@@ -154,3 +154,8 @@ def test_canonical_sign_is_the_librarys():
     bad = R([[0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, -2.0]], normalize=False)
     with pytest.raises(rotkit.InvalidQuaternion, match=r"^quat\[1\]: the quaternion is not of unit norm: ‖q‖ = 2"):
         bad.as_quat(canonical=True)
+    # Its binding checks threads as every binding does.
+    from rotkit import _rotkit
+    for bad, exc in ((-1, rotkit.InvalidInput), (2 ** 40, rotkit.InvalidInput), (1.5, TypeError), (True, TypeError)):
+        with pytest.raises(exc, match=r"^threads must be an integer from 0 to \d+"):
+            _rotkit.canonical_quat(q, "xyzw", bad)
