@@ -1,4 +1,4 @@
-# The Python module (issue 12): rotkit._rotkit (pybind11, python/src/module.cpp) and the pure
+# The Python module: rotkit._rotkit (pybind11, python/src/module.cpp and the bind_*.cpp files) and the pure
 # Python package python/rotkit/. Built whenever Python 3's development files and pybind11 are
 # installed (Debian: python3-dev, pybind11-dev / python3-pybind11); skipped with a message
 # otherwise. The package is assembled in <build>/python/rotkit, so
@@ -40,7 +40,8 @@ message(STATUS "rotkit: the Python module is built for ${Python3_EXECUTABLE} (${
 set(ROTKIT_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotkit)
 # NO_EXTRAS: no link-time optimization (its serial LTRANS link costs CI a minute; the work is in
 # the batch engine, which is compiled and optimized on its own).
-pybind11_add_module(_rotkit MODULE NO_EXTRAS src/module.cpp src/rotation_base.cpp)
+pybind11_add_module(_rotkit MODULE NO_EXTRAS src/module.cpp src/marshal.cpp src/bind_conversions.cpp src/bind_angles.cpp
+                    src/bind_lie.cpp src/bind_estimation.cpp src/rotation_base.cpp)
 target_link_libraries(_rotkit PRIVATE rotkit::rotkit rotkit_dev_flags)
 target_include_directories(_rotkit SYSTEM PRIVATE ${Python3_NumPy_INCLUDE_DIRS})
 if(ROTKIT_SANITIZE)

@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "conversion.hpp"
+#include "davenport.hpp"
 #include "euler.hpp"
 #include "quaternion.hpp"
 #include "random.hpp"
@@ -171,6 +172,148 @@ Report rotate(const std::vector<UnitQuaternion<double>>& q, const std::vector<Ei
               std::vector<Eigen::Vector3d>& out, const Options& = {});
 Report slerp(const std::vector<UnitQuaternion<double>>& q0, const std::vector<UnitQuaternion<double>>& q1, double t,
              std::vector<UnitQuaternion<double>>& out, const Options& = {});
+
+// ---- element operations: the scalar API per element, on arrays ----------------------------
+// These run the public scalar function named in each comment for every element (no lane
+// kernel), so each output is that function's result bit for bit. The contract is the one of the
+// conversions above: inputs are read as the conversions read them (quaternions checked, or
+// normalized under Options::normalize; matrices: max|RᵀR − I| <= orthonormality_tolerance,
+// det > 0), a refused element never throws and never stops the batch — its outputs (every output
+// array given) are NaN, its status (Options::status) is its reason, and the Report counts it —
+// and Options::threads splits the work (results do not depend on it). Argument errors (a null
+// array with n > 0, a bad tolerance, counts that do not broadcast) throw invalid_input before
+// any work. Beyond the codes listed at Status: 7 projection_failed (nearest_rotation), 14
+// singular (a Jacobian inverse at |τ| >= 2π, Euler rates at gimbal lock). Outputs must not
+// overlap inputs unless a function says so.
+
+/// Angular velocity from Euler angles Θ (radians, n × 3, `seq`'s written order, CONVENTIONS §2)
+/// and their rates Θ̇ (rad/s, n × 3): w_B = E_B(Θ) Θ̇ in the moving frame B (what a body-mounted
+/// gyro measures), as angular_velocity_from_euler_rates_body (euler_rates.hpp, CONVENTIONS §3);
+/// w (rad/s, n × 3). Every sequence, defined everywhere. Statuses: 4 (NaN/Inf angle or rate),
+/// 13 (the result overflows).
+Report angular_velocity_from_euler_rates_body(const EulerSequence& seq, const double* angles, const double* rates,
+                                              double* w, std::size_t n, const Options& = {});
+/// As angular_velocity_from_euler_rates_body, in the fixed frame A: w_A = E_A(Θ) Θ̇ = R_AB w_B.
+Report angular_velocity_from_euler_rates_fixed(const EulerSequence& seq, const double* angles, const double* rates,
+                                               double* w, std::size_t n, const Options& = {});
+/// Euler rates Θ̇ (rad/s, n × 3) from Euler angles Θ (radians) and the angular velocity w_B
+/// (rad/s) in the moving frame: Θ̇ = E_B(Θ)⁻¹ w_B, as euler_rates_from_angular_velocity_body_status.
+/// `tol` (radians) is the gimbal-lock tolerance: a finite angle >= 0 (else invalid_input before
+/// any work, with euler_rates.hpp's message); euler_rate_lock_tolerance<double>() is the scalar
+/// API's default. Statuses: 14 singular (the middle angle within tol of its lock), 13 (the
+/// rates overflow), 4 (NaN/Inf input).
+Report euler_rates_from_angular_velocity_body(const EulerSequence& seq, const double* angles, const double* w,
+                                              double tol, double* rates, std::size_t n, const Options& = {});
+/// As euler_rates_from_angular_velocity_body, for w_A in the fixed frame: Θ̇ = E_A(Θ)⁻¹ w_A.
+Report euler_rates_from_angular_velocity_fixed(const EulerSequence& seq, const double* angles, const double* w,
+                                               double tol, double* rates, std::size_t n, const Options& = {});
+
+/// The nearest rotation (orthogonal polar factor, Frobenius norm) of each row-major 3×3 matrix
+/// M_i (n × 9), as RotationMatrix::nearest; R (n × 9) may be M (in place). Statuses: 4 (NaN/Inf
+/// entry), 7 projection_failed (rank-deficient or det M <= 0: nearest refuses it).
+Report nearest_rotation(const double* M, double* R, std::size_t n, const Options& = {});
+/// RotationMatrix::from_drifted(M_i, tol) of each row-major matrix (n × 9): a rotation as it
+/// is, a matrix drifted by rounding (max|MᵀM − I| <= tol, det > 0) its nearest rotation; R
+/// (n × 9) may be M. `tol` >= 0 (else invalid_input before any work, from_drifted's message).
+/// Statuses: 4 (NaN/Inf entry), 6 reflection (det < 0), 5 not_a_rotation (anything else
+/// from_drifted refuses). The message of a refused element is from_drifted's own (call it for
+/// that element).
+Report rotation_from_drifted(const double* M, double tol, double* R, std::size_t n, const Options& = {});
+
+/// q of Davenport angles (radians, n × 3, one per axis) about `axes` (davenport.hpp), as
+/// davenport_to_quaternion (not sign-normalized). Statuses: 4 (NaN/Inf angle).
+Report davenport_to_quat(const DavenportAxes<double>& axes, const double* angles, double* q, QuatOrder order,
+                         std::size_t n, const Options& = {});
+/// Davenport angles (radians, n × 3, davenport_from_quaternion's canonical ranges) of q about
+/// `axes`; at gimbal lock Options::policy's solution, flagged in Options::gimbal_lock and
+/// counted in Report::gimbal_lock.
+Report quat_to_davenport(const double* q, QuatOrder order, const DavenportAxes<double>& axes, double* angles,
+                         std::size_t n, const Options& = {});
+
+/// Both Euler solutions of q (EulerSolution, euler.hpp; CONVENTIONS §2): `angles` (n × 3,
+/// canonical ranges, at gimbal lock Options::policy's) and `alternate` (n × 3, the other
+/// solution of the same rotation; may be null), as euler_from_quaternion. Lock flags as quat_to_euler.
+Report quat_to_euler_solutions(const double* q, QuatOrder order, const EulerSequence& seq, double* angles,
+                               double* alternate, std::size_t n, const Options& = {});
+/// As quat_to_euler_solutions, of row-major matrices (n × 9), as euler_from_rotation_matrix.
+Report matrix_to_euler_solutions(const double* R, const EulerSequence& seq, double* angles, double* alternate,
+                                 std::size_t n, const Options& = {});
+
+/// Slerp between m >= 2 keys at n times, as scipy's Slerp: for each t, the key k with
+/// key_times[k] < t <= key_times[k+1] (k = 0 for t <= key_times[0], k = m − 2 beyond the last
+/// key), α = (t − key_times[k]) / (key_times[k+1] − key_times[k]) and
+/// out = q_k ⊗ Exp(α r_k) (UnitQuaternion::from_rotation_vector, then operator*), where
+/// key_r (m − 1 rows of 3, radians) holds r_k = Log(q_k⁻¹ q_{k+1}) (so3::minus_right(q_{k+1},
+/// q_k)), computed once per set of keys by the caller. key_times (m) strictly increasing and
+/// finite, m >= 2 (else invalid_input before any work); key_q (m × 4) and out (n × 4) in `order`.
+/// Outside the keys' span α leaves [0, 1] (extrapolation along the end segment). Runs on the
+/// lane kernels (rotvec_to_quat, multiply) in cache-sized blocks. Statuses: 4 (NaN/Inf t),
+/// 13 (α r_k overflows), 8/9 (a key quaternion refused; Options::normalize applies).
+Report slerp_keys(const double* key_times, const double* key_q, const double* key_r, std::size_t m, QuatOrder order,
+                  const double* t, double* out, std::size_t n, const Options& = {});
+
+/// reduce_by_groups (groups.hpp) of each quaternion p_i (n × 4): q_i = l · p_i · r with the
+/// l of `left` (n_left × 4) and r of `right` (n_right × 4) giving the largest |w| (the smallest
+/// rotation angle; the first (l, r) on ties); out (n × 4), left_index and right_index (n each,
+/// may be null; -1 for a refused p_i) the chosen rows.
+/// n_left = 0 or n_right = 0 stands for the identity. Every row of `left` and `right` must be a
+/// unit quaternion (read as the conversions read them, Options::normalize applies): else
+/// invalid_input before any work, naming the row (read_quaternions gives the status and the
+/// front end the conversion engine's message). Statuses of p_i as the conversions'.
+Report reduce_by_groups(const double* left, std::size_t n_left, const double* p, const double* right,
+                        std::size_t n_right, QuatOrder order, double* out, std::int64_t* left_index,
+                        std::int64_t* right_index, std::size_t n, const Options& = {});
+
+/// Reads n quaternions (n × 4 in `order`) into `out` (n UnitQuaternion<double>), each as the
+/// conversions read it (checked; normalized under Options::normalize). A refused element's
+/// out[i] is the identity (a UnitQuaternion cannot hold NaN).
+Report read_quaternions(const double* q, QuatOrder order, UnitQuaternion<double>* out, std::size_t n,
+                        const Options& = {});
+
+/// The shortest rotation taking the direction of from_B_i onto that of to_A_i (n × 3 each, any
+/// non-zero length): q_AB (n × 4, canonical), as shortest_rotation (alignment.hpp). Statuses: 4
+/// (NaN/Inf), 10 zero_axis (a zero vector: it has no direction; shortest_rotation's message
+/// says which).
+Report shortest_rotation(const double* from_B, const double* to_A, double* q, QuatOrder order, std::size_t n,
+                         const Options& = {});
+
+// SO(3) (so3.hpp, CONVENTIONS §5) per element: tangent vectors τ (radians, n × 3) in the frames
+// so3.hpp documents; quaternions (n × 4) in `order`; Jacobians and adjoints 3×3 row-major (n × 9).
+// A Jacobian output given as null is not computed. Statuses: 4 (NaN/Inf component, checked for
+// every operand before the quaternions are read), 8/9 (quaternion refused), 13 (a tangent whose
+// length overflows or is beyond rotation_vector_length_limit), 14 (a Jacobian inverse at
+// |τ| >= 2π). Two-operand functions broadcast the element axis as numpy does: counts n_a and n_b
+// equal, or one of them 1 (that element is used for every output); the output has
+// n_a == 1 ? n_b : n_a elements (one with none gives none); other counts throw invalid_input
+// before any work.
+
+/// Exp(τ) as q = (cos(θ/2), sin(θ/2) τ/θ), as so3::exp_quaternion; J (optional): J_r(τ).
+Report so3_exp(const double* tau, double* q, QuatOrder order, double* J, std::size_t n, const Options& = {});
+/// Log(q): τ with |τ| <= π, as so3::log; J (optional): J_r(τ)⁻¹.
+Report so3_log(const double* q, QuatOrder order, double* tau, double* J, std::size_t n, const Options& = {});
+/// J_r(τ) (so3::right_jacobian), J_l(τ) (so3::left_jacobian), J_r(τ)⁻¹ and J_l(τ)⁻¹
+/// (so3::right_jacobian_inverse, so3::left_jacobian_inverse: status 14 for |τ| >= 2π).
+Report so3_right_jacobian(const double* tau, double* J, std::size_t n, const Options& = {});
+Report so3_left_jacobian(const double* tau, double* J, std::size_t n, const Options& = {});
+Report so3_right_jacobian_inverse(const double* tau, double* J, std::size_t n, const Options& = {});
+Report so3_left_jacobian_inverse(const double* tau, double* J, std::size_t n, const Options& = {});
+/// Ad_q = R(q) (so3::adjoint).
+Report so3_adjoint(const double* q, QuatOrder order, double* Ad, std::size_t n, const Options& = {});
+/// q ⊕ τ = q Exp(τ) (τ in q's body frame), as so3::plus_right; J_out_q = Exp(τ)ᵀ and
+/// J_out_tau = J_r(τ) optional. Operands q (n_q × 4) and τ (n_tau × 3) broadcast.
+Report so3_plus_right(const double* q, std::size_t n_q, const double* tau, std::size_t n_tau, QuatOrder order,
+                      double* out, double* J_out_q, double* J_out_tau, const Options& = {});
+/// τ ⊕ q = Exp(τ) q (τ in the fixed frame), as so3::plus_left; J_out_q = I and
+/// J_out_tau = R(q)ᵀ J_r(τ) optional.
+Report so3_plus_left(const double* q, std::size_t n_q, const double* tau, std::size_t n_tau, QuatOrder order,
+                     double* out, double* J_out_q, double* J_out_tau, const Options& = {});
+/// Y ⊖ X = Log(X⁻¹ Y) (body frame), as so3::minus_right(Y, X); J_tau_Y = J_r(τ)⁻¹ and
+/// J_tau_X = −J_l(τ)⁻¹ optional. Operands Y (n_y × 4) and X (n_x × 4) broadcast.
+Report so3_minus_right(const double* Y, std::size_t n_y, const double* X, std::size_t n_x, QuatOrder order,
+                       double* tau, double* J_tau_Y, double* J_tau_X, const Options& = {});
+/// Y ⊖ X = Log(Y X⁻¹) (fixed frame), as so3::minus_left(Y, X); Jacobians as so3::minus_left.
+Report so3_minus_left(const double* Y, std::size_t n_y, const double* X, std::size_t n_x, QuatOrder order,
+                      double* tau, double* J_tau_Y, double* J_tau_X, const Options& = {});
 
 /// The instruction set the engine runs on in this process ("avx512", "avx2", "sse2", "neon"
 /// or "scalar"); the environment variable ROTKIT_SIMD caps it (for tests and benchmarks):

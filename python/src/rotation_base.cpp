@@ -453,30 +453,34 @@ PyObject* from_drifted(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
   double* o = data(out);
   Py_ssize_t first = -1;
   std::string message;
-  bool no_memory = false;
   // The projection (an SVD) costs ~5 µs a matrix: the GIL is released, as the batch calls do,
-  // from 64 matrices on (the loop touches only the two buffers and C++ objects).
+  // from 64 matrices on (batch::rotation_from_drifted touches only the two buffers).
   PyThreadState* released = n >= 64 ? PyEval_SaveThread() : nullptr;
-  for (npy_intp i = 0; i < n && first < 0 && !no_memory; ++i) {
-    Eigen::Matrix3d M;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) M(r, c) = in[9 * i + 3 * r + c];
-    try {
-      const auto R = rotkit::RotationMatrix<double>::from_drifted(M, tol, "rotkit.native.nearest_rotation");
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) o[9 * i + 3 * r + c] = R(r, c);
-    } catch (const rotkit::invalid_input& e) {
-      first = static_cast<Py_ssize_t>(i);
-      message = e.message();
-    } catch (const std::exception&) {  // (std::bad_alloc building a message)
-      no_memory = true;
+  try {
+    const rotkit::batch::Report r = rotkit::batch::rotation_from_drifted(in, tol, o, static_cast<std::size_t>(n));
+    if (r.invalid) {
+      // The library's message for the first refused matrix: from_drifted itself, for that one.
+      first = static_cast<Py_ssize_t>(r.first_invalid);
+      Eigen::Matrix3d M;
+      for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) M(row, col) = in[9 * first + 3 * row + col];
+      try {
+        (void)rotkit::RotationMatrix<double>::from_drifted(M, tol, "rotkit.native.nearest_rotation");
+      } catch (const rotkit::invalid_input& e) {
+        message = e.message();
+      }
     }
-  }
-  if (released) PyEval_RestoreThread(released);
-  if (no_memory) {
+  } catch (const rotkit::invalid_input& e) {  // a bad tolerance, before any work
+    if (released) PyEval_RestoreThread(released);
+    Py_DECREF(out);
+    PyErr_SetString(PyExc_ValueError, e.what());
+    return nullptr;
+  } catch (const std::exception&) {  // (std::bad_alloc building a message)
+    if (released) PyEval_RestoreThread(released);
     Py_DECREF(out);
     return PyErr_NoMemory();
   }
+  if (released) PyEval_RestoreThread(released);
   return Py_BuildValue("(Nns#)", out, first, message.data(), static_cast<Py_ssize_t>(message.size()));
 }
 

@@ -1,0 +1,64 @@
+// rotkit batch engine: what the element operations (the batch functions without a lane kernel,
+// run by engine::run_elements) share — reading one element the way the conversion engine reads
+// it, the status of a scalar function's exception, and the argument checks done before any work.
+// Compiled for the baseline instruction set only (elements.cpp).
+#pragma once
+
+#include <cstddef>
+#include <initializer_list>
+#include <string>
+
+#include "rotkit/batch.hpp"
+
+namespace rotkit::batch::engine {
+
+/// True when the k values at p are all finite.
+bool finite_values(const double* p, std::size_t k) noexcept;
+
+/// One quaternion in `order`, as the conversion engine reads it (element.cpp): non_finite for
+/// a NaN or Inf component; else the checked constructor (UnitQuaternion::from_quaternion, or
+/// UnitQuaternion::normalized when `normalize`), zero_quaternion / non_unit_quaternion when it
+/// refuses. Never throws.
+ConversionStatus read_quaternion(const double* p, QuatOrder order, bool normalize, UnitQuaternion<double>& q) noexcept;
+
+/// One row-major 3×3 matrix, as the conversion engine reads it: non_finite; reflection (det <
+/// 0) or not_a_rotation (max|RᵀR − I| > orthonormality_tolerance); else the rotation. Never throws.
+ConversionStatus read_rotation_matrix(const double* p, RotationMatrix<double>& R) noexcept;
+
+/// Three values as a vector (no check) and a row-major 3×3 matrix (no check).
+Eigen::Vector3d vector_at(const double* p) noexcept;
+Eigen::Matrix3d matrix_at(const double* p) noexcept;
+
+void write_quaternion(double* p, QuatOrder order, const UnitQuaternion<double>& q) noexcept;
+void write_vector(double* p, const Eigen::Vector3d& v) noexcept;
+void write_matrix(double* p, const Eigen::Matrix3d& M) noexcept;
+
+/// The status of the rotkit exception being handled (call it only inside a catch block): the
+/// one mapping of the scalar API's refusals of a checked element to statuses —
+/// non_finite_input -> non_finite, singular_configuration -> singular, any other invalid_input
+/// -> overflow (what remains once the inputs were read: a rotation vector whose length
+/// overflows or is beyond rotation_vector_length_limit, a result beyond the double range).
+/// Anything else is rethrown.
+ConversionStatus status_of_current_exception();
+
+/// Runs f() (returning ConversionStatus) and turns the scalar API's exceptions into the
+/// element's status (status_of_current_exception).
+template <typename F>
+ConversionStatus guarded(F&& f) {
+  try {
+    return f();
+  } catch (const invalid_input&) {
+    return status_of_current_exception();
+  } catch (const singular_configuration&) {
+    return status_of_current_exception();
+  }
+}
+
+/// invalid_input naming the public function as "batch::<who>" (what() reads
+/// "rotkit::batch::<who>: ..."), as batch.cpp's argument checks.
+[[noreturn]] void refuse_arguments(const char* who, const std::string& what);
+
+/// Refuses a null array among `ptrs` when n > 0 (before any work).
+void require_arrays(const char* who, std::size_t n, std::initializer_list<const void*> ptrs);
+
+}  // namespace rotkit::batch::engine
