@@ -69,6 +69,8 @@ TEST(ElementBatchAngles, EulerSolutionsAreTheScalarApisBitForBit) {
         std::size_t locked = 0;
         for (std::size_t i = 0; i < n; ++i) {
           rotkit::EulerSolution<double> sol;
+          sol.angles.setZero();
+          sol.alternate.setZero();
           Q u;
           if (from_matrix) {
             try {
@@ -107,7 +109,7 @@ TEST(ElementBatchAngles, DavenportAnglesBothWaysAreTheScalarApisBitForBit) {
   std::vector<double> ang = uniform(3 * n, -3, 3, 41);
   ang[3 * 4] = qnan;
   ang[3 * 7 + 2] = -inf;
-  const Eigen::Vector3d e1 = Eigen::Vector3d(1, 2, 0).normalized(), e2(0, 0, 1), e3 = Eigen::Vector3d(0, 1, 1).normalized();
+  const Eigen::Vector3d e1 = Eigen::Vector3d(1, 2, 0).normalized(), e2(0, 0, 1), e3 = Eigen::Vector3d(1, -1, 0).normalized();
   for (bool intrinsic : {true, false}) {
     const rotkit::DavenportAxes<double> axes(e1, e2, e3, intrinsic);
     std::vector<double> qo(4 * n), wq(4 * n), a(3 * n), wa(3 * n);

@@ -104,7 +104,7 @@ TEST(ElementBatchLie, TangentOperationsAreSo3hppsAnswersBitForBit) {
     for (std::size_t i = 0; i < n; ++i) {
       const double* t = &tau[3 * i];
       expected[i] = finite(t, 3) ? scalar_call([&] {
-        J Jm;
+        J Jm = J::Zero();
         op.scalar(vec(t), &want[op.width * i], op.jacobian ? &Jm : nullptr);
         if (op.jacobian) put(&Jw[9 * i], Eigen::Matrix3d(Jm));
       })
@@ -149,7 +149,7 @@ TEST(ElementBatchLie, QuaternionOperationsAreSo3hppsAnswersBitForBit) {
         Q u;
         expected[i] = scalar_quaternion(&q[4 * i], order, normalize, u);
         if (expected[i] == Status::ok) {
-          J Jm;
+          J Jm = J::Zero();
           put(&wt[3 * i], so3::log(u, &Jm));
           put(&wJ[9 * i], Eigen::Matrix3d(Jm));
           put(&wAd[9 * i], Eigen::Matrix3d(so3::adjoint(u)));
@@ -187,7 +187,7 @@ Status scalar_binary(Bin b, const double* x, const double* y, QuatOrder order, d
   if (s == Status::ok && !plus) s = scalar_quaternion(y, order, false, qy);
   if (s != Status::ok) return s;
   return scalar_call([&] {
-    J a, c;
+    J a = J::Zero(), c = J::Zero();
     switch (b) {
       case Bin::plus_right: put(out, order, so3::plus_right(qx, vec(y), &a, &c)); break;
       case Bin::plus_left: put(out, order, so3::plus_left(qx, vec(y), &a, &c)); break;
