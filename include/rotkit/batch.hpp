@@ -182,9 +182,9 @@ Report slerp(const std::vector<UnitQuaternion<double>>& q0, const std::vector<Un
 // array given) are NaN, its status (Options::status) is its reason, and the Report counts it —
 // and Options::threads splits the work (results do not depend on it). Argument errors (a null
 // array with n > 0, a bad tolerance, counts that do not broadcast) throw invalid_input before
-// any work. Beyond the codes listed at Status: 7 projection_failed (nearest_rotation), 14
-// singular (a Jacobian inverse at |τ| >= 2π, Euler rates at gimbal lock). Outputs must not
-// overlap inputs unless a function says so.
+// any work. Beyond the codes listed at Status: 7 projection_failed (nearest_rotation), 10
+// zero_axis (shortest_rotation: a zero vector), 14 singular (a Jacobian inverse at |τ| >= 2π,
+// Euler rates at gimbal lock). Outputs must not overlap inputs unless a function says so.
 
 /// Angular velocity from Euler angles Θ (radians, n × 3, `seq`'s written order, CONVENTIONS §2)
 /// and their rates Θ̇ (rad/s, n × 3): w_B = E_B(Θ) Θ̇ in the moving frame B (what a body-mounted
