@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Bad input that used to get through the CLI (issue 7), tried over more than the one example:
+"""Bad input that used to get through the CLI, tried over more than the one example:
 other sequences, formats, magnitudes and spellings.
 
 Usage: python3 tests/cli/test_bad_input_cli.py path/to/rotkit

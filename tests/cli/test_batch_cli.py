@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""End-to-end tests of `rotkit batch` (issue 10), driven as a user would.
+"""End-to-end tests of `rotkit batch`, driven as a user would.
 
 Usage: python3 tests/cli/test_batch_cli.py path/to/rotkit
 

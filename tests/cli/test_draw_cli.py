@@ -44,7 +44,7 @@ def svg_of(*args, stdin=None):
 
 
 def check_self_contained(root, text, what):
-    """No scripts, no external references, nothing that loads anything (the issue's rule)."""
+    """No scripts, no external references, nothing that loads anything (a picture must be safe to open anywhere)."""
     check(root.tag == NS + "svg", f"{what}: the root is <svg> in the SVG namespace, not {root.tag}")
     for el in root.iter():
         tag = el.tag.replace(NS, "")
