@@ -35,19 +35,21 @@
 
 namespace rotkit {
 
-namespace detail {
-/// The two parts of every rotkit message: the public function that refused its input
+/// The two parts of every rotkit message, carried by every rotkit exception (invalid_input,
+/// singular_configuration and their subclasses): the public function that refused its input
 /// ("UnitQuaternion::from_axis_angle") and what was wrong, by how much and what to do.
 /// what() is "rotkit::<function>: <message>"; front ends (the CLI, bindings) show message()
-/// alone, so no caller ever cuts a prefix out of a string.
+/// alone, so no caller ever cuts a prefix out of a string. Catch `const message_parts&` to
+/// handle both branches of the exception tree in one place.
 class message_parts {
  public:
   message_parts(std::string function, std::string message)
       : function_(std::move(function)), message_(std::move(message)) {}
   /// The throwing public function, without the "rotkit::" namespace ("" if unknown).
   const std::string& function() const noexcept { return function_; }
-  /// The message without the function name.
+  /// The message without the function name: what was wrong, by how much, what to do.
   const std::string& message() const noexcept { return message_; }
+  /// "rotkit::<function>: <message>", or `message` alone when `function` is empty (what()).
   static std::string joined(const std::string& function, const std::string& message) {
     return function.empty() ? message : "rotkit::" + function + ": " + message;
   }
@@ -55,10 +57,14 @@ class message_parts {
  private:
   std::string function_, message_;
 };
+
+namespace detail {
+/// The former internal name of message_parts (code written against it keeps compiling).
+using message_parts = rotkit::message_parts;
 }  // namespace detail
 
 /// Base of every exception rotkit throws because an argument is unacceptable.
-class invalid_input : public std::invalid_argument, public detail::message_parts {
+class invalid_input : public std::invalid_argument, public message_parts {
  public:
   /// @param function the public function that refused the input, e.g. "RotationMatrix::nearest".
   /// @param message what was wrong, by how much, and what to call instead.
@@ -137,7 +143,7 @@ class conversion_error : public invalid_input {
 };
 
 /// The requested map is singular at the given input (e.g. Euler rates at gimbal lock).
-class singular_configuration : public std::domain_error, public detail::message_parts {
+class singular_configuration : public std::domain_error, public message_parts {
  public:
   /// @param function and @param message as for invalid_input.
   singular_configuration(std::string function, std::string message)

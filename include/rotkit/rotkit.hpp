@@ -22,5 +22,6 @@
 #include "rotation_matrix.hpp"
 #include "spline.hpp"
 #include "so3.hpp"
+#include "text.hpp"
 #include "tolerances.hpp"
 #include "typed.hpp"
