@@ -4,7 +4,8 @@
 //   "rotkit: error: <message>" on the error stream and returns the code.
 // - Context: the output and error streams of one run() (cli.hpp).
 // - parse_number: strict decimal parsing (the whole token, no "1.5x", no hex, finite only).
-// - shortest: numbers in shortest round-trip form (std::to_chars), so printing loses nothing.
+// - shortest: numbers in shortest round-trip form (std::to_chars), so printing loses nothing;
+//   fixed_text: rounded numbers for pictures (the one fixed-point formatter: draw, plot, svg).
 // - require_finite_output: every number printed is checked (a result that overflows is
 //   invalid input, exit 3, never an "inf" on the output).
 // - JsonObject: the one JSON writer (one line, or one member per line), valid JSON only.
@@ -14,8 +15,10 @@
 // conventions of the numbers printed: docs/CONVENTIONS.md.
 #pragma once
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <ostream>
 #include <stdexcept>
@@ -26,6 +29,8 @@
 
 #include <fast_float/fast_float.h>
 #include <rotkit/conversion.hpp>
+#include <rotkit/errors.hpp>
+#include <rotkit/text.hpp>
 
 namespace CLI {
 class App;
@@ -70,7 +75,23 @@ struct Context {
 
 /// Shortest decimal text that reads back to exactly `x` (std::to_chars), with −0 printed
 /// as 0. Non-finite values are printed as nan / inf (only ever used in messages).
-inline std::string shortest(double x) { return rotkit::detail::number_text(x); }
+inline std::string shortest(double x) { return shortest_text(x); }
+
+/// `v` fixed with `decimals` decimals (0 or more), for picture text and SVG coordinates, where
+/// a reader wants a short number and the exact value is not the point (`rotkit convert` prints
+/// that): trailing zeros and a trailing point removed unless `keep_zeros`; a value that rounds
+/// to zero is written without a sign ("0", or "0.0000" with `keep_zeros`). `v` must be finite.
+inline std::string fixed_text(double v, int decimals, bool keep_zeros = false) {
+  const int d = std::max(0, decimals);
+  std::string s(static_cast<std::size_t>(std::snprintf(nullptr, 0, "%.*f", d, v)), '\0');
+  std::snprintf(s.data(), s.size() + 1, "%.*f", d, v);
+  if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-') s.erase(0, 1);  // -0.0000
+  if (!keep_zeros && s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  return s;
+}
 
 /// The outcome of reading one decimal number (read_number).
 enum class NumberStatus { ok, not_a_number, too_large };
@@ -229,7 +250,7 @@ class JsonObject {
 };
 
 /// A library exception's message for the user (no "rotkit::" prefix).
-inline std::string library_message(const rotkit::detail::message_parts& e) {
+inline std::string library_message(const rotkit::message_parts& e) {
   return e.message();
 }
 

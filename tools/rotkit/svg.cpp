@@ -13,6 +13,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <rotkit/angles.hpp>
+
 #include "common.hpp"
 #include "output_file.hpp"
 
@@ -98,13 +100,7 @@ std::string escape(std::string_view text) {
 
 std::string num(double v) {
   if (!std::isfinite(v)) throw std::logic_error("svg::num: a non-finite coordinate reached the SVG writer");
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  std::string s = buf;
-  while (!s.empty() && s.back() == '0') s.pop_back();
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  if (s == "-0") s = "0";
-  return s;
+  return fixed_text(v, 3);
 }
 
 double text_width(std::string_view text, double size, bool mono) {
@@ -212,7 +208,7 @@ void Document::circle(Point c, double r, const Style& s, std::string_view cls) {
 void Document::arc(Point c, double r, double a0, double a1, const Style& s, std::string_view cls) {
   const Point p0{c.x + r * std::cos(a0), c.y - r * std::sin(a0)};
   const Point p1{c.x + r * std::cos(a1), c.y - r * std::sin(a1)};
-  const bool large = std::fabs(a1 - a0) > 3.14159265358979323846;
+  const bool large = std::fabs(a1 - a0) > pi<double>();
   const bool sweep = a1 < a0;  // SVG's sweep flag 1 = clockwise on screen (y down)
   path("M" + num(p0.x) + "," + num(p0.y) + " A" + num(r) + "," + num(r) + " 0 " + (large ? "1" : "0") + " " +
            (sweep ? "1" : "0") + " " + num(p1.x) + "," + num(p1.y),

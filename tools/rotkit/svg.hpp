@@ -6,7 +6,8 @@
 // (= px at 100 %), y pointing down as in every SVG; numbers are written with at most 3
 // decimals (1/1000 px: far below what a screen or a PNG can show).
 //
-// The writer knows shapes, not rotations: the pictures are composed in draw.cpp and plot.cpp.
+// The writer knows shapes, not rotations: the pictures are composed in draw*.cpp (draw_scene.hpp)
+// and plot_render.cpp.
 #pragma once
 
 #include <ostream>
@@ -33,7 +34,8 @@ struct Point {
 /// title, ids, classes and styles).
 std::string escape(std::string_view text);
 
-/// A number for an attribute: fixed, at most 3 decimals, trailing zeros removed, -0 as 0.
+/// A number for an attribute: fixed_text(v, 3) (common.hpp: at most 3 decimals, trailing zeros
+/// removed, -0 as 0). @throws std::logic_error for NaN/Inf (a defect of the picture).
 std::string num(double v);
 
 /// Stroke and fill of a shape. Empty strings leave the attribute out (SVG's default).
