@@ -46,6 +46,7 @@
 #include "euler.hpp"
 #include "quaternion.hpp"
 #include "random.hpp"
+#include "representation.hpp"
 #include "rotation_matrix.hpp"
 
 namespace rotkit::batch {
@@ -135,6 +136,34 @@ Report normalize_quat(const double* q, QuatOrder order, double* out, std::size_t
 /// refused.
 void random_quaternions(UniformRotationSampler& sampler, double* q, QuatOrder order, std::size_t n,
                         const Options& = {});
+
+// ---- arrays of any representation (the conversion engine's table) ------------------------
+
+/// Converts n rotations given as `in` to `out` (representation.hpp: any of the table's formats,
+/// e.g. Representation::lookup("euler-ZYX")): `values` holds n × in.value_count() numbers, each
+/// element's in the format's value order, and `out_values` receives n × out.value_count().
+/// Each element is converted exactly as try_read_rotation and try_write_rotation
+/// (conversion.hpp) convert it with `conversion` — its units (degrees in and out), repairs
+/// (normalize, project) and lock policy: the same values, the same refusals with the same
+/// ConversionStatus in Options::status (any reason conversion.hpp lists, e.g. norm_overflow or
+/// singular for a Gibbs vector at 180°), NaN outputs for a refused element, and the gimbal-lock
+/// flag of an Euler or rpy output in Options::gimbal_lock (0 for other outputs).
+/// Pairs that the lane operations above compute the same way run there (quaternion → matrix,
+/// rotvec, euler-SEQ; matrix → quaternion, rotvec, euler-SEQ; euler-SEQ and rotvec → matrix,
+/// quaternion, rotvec, euler-SEQ; without `project`), degrees converted by the functions the
+/// conversion engine uses (angles.hpp); their values are the per-element ones bit for bit on the
+/// scalar tier and to the lane operations' last-bit agreement on the SIMD tiers (the statuses
+/// and flags are the same on every tier). Every other pair (rpy, axis-angle, mrp, gibbs in or
+/// out, quaternion → quaternion, matrix → matrix, `project`) runs element by element through
+/// the conversion engine itself. Options::threads, status and gimbal_lock are used;
+/// Options::normalize and policy are not (`conversion` holds them). `out_values` must not
+/// overlap `values`.
+/// @throws conversion_error (its status() is_request_error) before any work when `conversion`
+///   does not apply to `in` (project for a non-matrix input, normalize for an input other than
+///   a quaternion or axis-angle), with conversion_message()'s text; invalid_input for a null
+///   array when n > 0.
+Report convert(const Representation& in, const double* values, const Representation& out, double* out_values,
+               std::size_t n, const ConversionOptions& conversion, const Options& options = {});
 
 // ---- the same operations on containers of rotkit types -----------------------------------
 // Outputs are resized to the input's size (binary operations: both inputs must have the same

@@ -47,7 +47,7 @@ foreach(tier IN LISTS ROTKIT_ISA_TIERS)
 endforeach()
 configure_file(tier_isa.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tier_isa.hpp @ONLY)
 
-add_library(rotkit_batch STATIC batch.cpp element.cpp tier_scalar.cpp)
+add_library(rotkit_batch STATIC batch.cpp convert.cpp element.cpp tier_scalar.cpp)
 set_target_properties(rotkit_batch PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME batch)
 target_include_directories(rotkit_batch
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

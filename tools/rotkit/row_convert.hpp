@@ -2,21 +2,16 @@
 // for the subcommands that read tables (`rotkit batch`, `rotkit plot`).
 //
 // One row is what `rotkit convert` takes (the same formats, units, options, checks and
-// messages), and its outputs are what `rotkit convert` prints for it. The work is routed:
-//   - through the batch engine (rotkit/batch.hpp: SIMD kernels, the scalar API's validation)
-//     for the pairs it has: quaternion -> matrix / rotvec / euler-SEQ, matrix -> quaternion /
-//     rotvec / euler-SEQ, euler-SEQ and rotvec -> matrix, and through their quaternion ->
-//     quaternion / rotvec / euler-SEQ;
-//   - element by element through the conversion engine (rotkit/conversion.hpp:
-//     try_read_rotation / try_write_rotation) for everything else: rpy and axis-angle in or
-//     out, quaternion -> quaternion, matrix -> matrix, every matrix input with `project`, and
-//     any representation the table gains later.
-// Degrees are converted with the library's functions the conversion engine uses
-// (deg_to_rad, rotation_vector_deg_to_rad, ... in rotkit/angles.hpp). A row that is refused
-// gets a status (a ConversionStatus value) and NaN outputs; message() gives the conversion
-// engine's message for it, the same text `rotkit convert` prints. Values computed by the batch
-// engine agree with `rotkit convert`'s to a few ulp (its SIMD kernels round differently from
-// the scalar API's widened ones; both meet the accuracy targets, docs/accuracy.md).
+// messages), and its outputs are what `rotkit convert` prints for it: each output is one call
+// of the batch engine's batch::convert (rotkit/batch.hpp), which converts every row as the
+// conversion engine (rotkit/conversion.hpp: try_read_rotation / try_write_rotation) does —
+// through its SIMD lane operations for the pairs they compute the same way, element by element
+// otherwise — with the same statuses. A row that is refused gets a status (a ConversionStatus
+// value) and NaN outputs; message() gives the conversion engine's message for it, the same text
+// `rotkit convert` prints. Values computed on the lanes agree with `rotkit convert`'s to the
+// last bit on the scalar tier and to a few ulp on the SIMD tiers (both meet the accuracy
+// targets, docs/accuracy.md). What is left here is marshalling: one status per row (the CSV
+// reader's, else the first output's refusal), and the optional outputs' undefined flags.
 //
 // A subcommand that reads a table of rotations (as `rotkit batch` does, batch.cpp):
 //
@@ -93,14 +88,10 @@ class RowConverter {
   const ConversionOptions& options() const { return options_; }
 
  private:
-  enum class Route { element, batch };
   Representation in_;
   std::vector<Representation> outs_;
   ConversionOptions options_;
-  std::vector<Route> routes_;
   std::vector<bool> optional_;  // per output
-  bool any_element_ = false;
-  bool batch_input_ = false;  // the input is one the batch engine reads (quaternion, matrix, euler, rotvec)
 };
 
 /// The input value columns of `in` (0-based): `columns` as --columns gives them (names or
