@@ -159,8 +159,10 @@ void random_quaternions(UniformRotationSampler& sampler, double* q, QuatOrder or
 /// rotvec, euler-SEQ; matrix → quaternion, rotvec, euler-SEQ; euler-SEQ and rotvec → matrix,
 /// quaternion, rotvec, euler-SEQ; without `project`), degrees converted by the functions the
 /// conversion engine uses (angles.hpp); their values are the per-element ones bit for bit on the
-/// scalar tier and to the lane operations' last-bit agreement on the SIMD tiers (the statuses
-/// and flags are the same on every tier). Every other pair (rpy, axis-angle, mrp, gibbs in or
+/// scalar tier and to the lane operations' last-bit agreement on the SIMD tiers, with the same
+/// statuses on every tier (and the same lock flags, except where Euler angles or a rotation
+/// vector reach an Euler output through a quaternion the lanes rounded: a rotation at the very
+/// edge of the lock tolerance may be flagged on one tier only). Every other pair (rpy, axis-angle, mrp, gibbs in or
 /// out, quaternion → quaternion, matrix → matrix, `project`) runs element by element through
 /// the conversion engine itself. Options::threads, status and gimbal_lock are used;
 /// Options::normalize and policy are not (`conversion` holds them). `out_values` must not

@@ -117,14 +117,16 @@ Report lane_block(const Call& k, std::size_t b, std::size_t m, const Options& o)
   const bool own_q = (ik == RepresentationKind::euler || ik == RepresentationKind::rotvec) &&
                      ok != RepresentationKind::matrix;
   if (own_q) {
+    // A quaternion output is the canonical sign of this one: written straight into place.
     qo = is_quat(ok) ? order_of(ok) : QuatOrder::wxyz;
+    double* const dst = is_quat(ok) ? out : q_own.data();
     step.status = s_q.data();
     if (ik == RepresentationKind::euler) {
-      euler_to_quat(k.in.sequence(), src, q_own.data(), qo, m, step);
+      euler_to_quat(k.in.sequence(), src, dst, qo, m, step);
     } else {
-      rotvec_to_quat(src, q_own.data(), qo, m, step);
+      rotvec_to_quat(src, dst, qo, m, step);
     }
-    q = q_own.data();
+    q = dst;
   }
 
   step.status = s_out.data();
@@ -145,19 +147,8 @@ Report lane_block(const Call& k, std::size_t b, std::size_t m, const Options& o)
         matrix_to_quat(in, out, order_of(ok), m, step);
       } else {
         // try_write_rotation writes the quaternion of Euler angles or of a rotation vector
-        // canonical (UnitQuaternion::canonical: w >= 0).
-        const auto body = [&](std::size_t i, bool&) {
-          const double* p = q + 4 * i;
-          if (!(std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(p[3])))
-            return ConversionStatus::non_finite;  // refused by the step before
-          const Quaterniond raw = qo == QuatOrder::wxyz ? Quaterniond::from_wxyz(p[0], p[1], p[2], p[3])
-                                                        : Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]);
-          const UnitQuaternion<double> c = UnitQuaternion<double>::make_unchecked(raw).canonical();
-          const Eigen::Vector4d v = qo == QuatOrder::wxyz ? c.coeffs_wxyz() : c.coeffs_xyzw();
-          for (int j = 0; j < 4; ++j) out[4 * i + static_cast<std::size_t>(j)] = v[j];
-          return ConversionStatus::ok;
-        };
-        engine::run_elements(m, step, {ElementOutput{out, 4}}, body);
+        // canonical (UnitQuaternion::canonical: w >= 0), in place.
+        canonical_quat(q, qo, out, m, step);
       }
       break;
     case RepresentationKind::rotvec:
