@@ -237,4 +237,19 @@ for axis, unit in (((1.00000000000002, 0, 0), (1, 0, 0)), ((0, 0, 1.000000000000
 for k in (1, 1e200, 1e-200):
     refused(3, ["convert", "--from", "matrix", "--to", "rpy", "--project", "--", k, 0, 0, 0, k, 0, 0, 0, -k], "reflection")
 
+# --normalize of a quaternion whose norm is no double: refused as `convert` refuses it, whatever
+# the outputs (batch and plot; every --to, not only one with a quaternion output)
+big = "1.2e308"
+for order, cols in (("quat-wxyz", "w,x,y,z"), ("quat-xyzw", "x,y,z,w")):
+    refused(3, ["convert", "--from", order, "--to", "matrix", "--normalize", "--", big, big, big, big], "norm")
+    for to in ("matrix", "euler-ZYX", "rotvec", "rpy", "quat-wxyz", "matrix,euler-XYX,rotvec", "all"):
+        rc, out, err = run("batch", "--from", order, "--to", to, "--normalize", "--on-error", "nan",
+                           stdin=f"{cols}\n{big},{big},{big},{big}\n0.5,0.5,0.5,0.5\n")
+        lines = out.strip().split("\n")
+        check(rc == 0 and len(lines) == 3, f"batch --to {to} --normalize: exit {rc}, {out!r} {err!r}")
+        if len(lines) == 3:
+            check(lines[1].endswith(",norm_overflow") and "nan" in lines[1], f"--to {to}: huge row {lines[1]!r}")
+            check(lines[2].endswith(",ok"), f"--to {to}: the unit row {lines[2]!r}")
+            check("the norm of the quaternion exceeds the largest double" in err, f"--to {to}: note {err!r}")
+
 finish()
