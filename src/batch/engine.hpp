@@ -29,6 +29,7 @@ struct Job {
   Op op;
   const double* a = nullptr;  // first input
   const double* b = nullptr;  // second input (multiply, rotate, slerp)
+  const double* c = nullptr;  // third input (an operation whose descriptor has an in2)
   double* out = nullptr;
   std::size_t n = 0;
   QuatOrder order = QuatOrder::wxyz;

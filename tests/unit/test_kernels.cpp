@@ -211,18 +211,62 @@ TEST(Kernels, LogAtPiKeepsTheExactLengthAtMostPi) {
   }
 }
 
+// The *_needs_scalar predicates are what the batch engine's lanes take (src/batch/descriptors.hpp
+// calls them): true exactly where an element must take the element path. Each at its threshold,
+// one ulp either side, and at NaN, Inf, zero and tiny values.
 TEST(Kernels, NeedsScalarPredicates) {
-  // Only rotation vectors longer than 1024 rad leave the lane path; the other kernels take
-  // every finite input on lanes.
-  EXPECT_FALSE(d::rotvec_needs_scalar(d::Vec3<double>(1000, 100, 0)));
-  EXPECT_TRUE(d::rotvec_needs_scalar(d::Vec3<double>(1000, 300, 0)));
-  EXPECT_TRUE(d::rotvec_needs_scalar(d::Vec3<double>(1e300, 1e300, 0)));
-  EXPECT_FALSE(d::rotvec_needs_scalar(d::Vec3<double>(1e-300, 0, 0)));
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const double up = std::nextafter(1024.0, 2048.0);
+  using V3 = d::Vec3<double>;
+  // Rotation vectors: the lanes take squared lengths in (1e-280, 1024²] and exactly zero.
+  EXPECT_FALSE(d::rotvec_needs_scalar(V3(1000, 100, 0)));
+  EXPECT_FALSE(d::rotvec_needs_scalar(V3(1024, 0, 0)));
+  EXPECT_TRUE(d::rotvec_needs_scalar(V3(up, 0, 0)));
+  EXPECT_TRUE(d::rotvec_needs_scalar(V3(1000, 300, 0)));
+  EXPECT_TRUE(d::rotvec_needs_scalar(V3(1e300, 1e300, 0)));
+  EXPECT_FALSE(d::rotvec_needs_scalar(V3(0, 0, 0)));
+  EXPECT_FALSE(d::rotvec_needs_scalar(V3(-0.0, 0, -0.0)));
+  EXPECT_FALSE(d::rotvec_needs_scalar(V3(1e-139, 0, 0)));  // 1e-278
+  EXPECT_TRUE(d::rotvec_needs_scalar(V3(1e-141, 0, 0)));   // 1e-282: rescaling needed
+  EXPECT_TRUE(d::rotvec_needs_scalar(V3(1e-300, 0, 0)));
+  EXPECT_TRUE(d::rotvec_needs_scalar(V3(5e-324, 0, 0)));
+  for (double bad : {nan, inf, -inf}) EXPECT_TRUE(d::rotvec_needs_scalar(V3(0.5, bad, 0))) << bad;
+  // The long regime of the kernels themselves is only the length.
+  EXPECT_FALSE(d::rotvec_is_long(V3(1024, 0, 0)));
+  EXPECT_TRUE(d::rotvec_is_long(V3(up, 0, 0)));
+  EXPECT_FALSE(d::rotvec_is_long(V3(1e-300, 0, 0)));
+  EXPECT_FALSE(d::rotvec_is_long(V3(nan, 0, 0)));
+  // Euler angles: |angle| <= 1e9.
+  EXPECT_FALSE(d::euler_angles_need_scalar(V3(1e9, -1e9, 0.5)));
+  EXPECT_TRUE(d::euler_angles_need_scalar(V3(0, std::nextafter(1e9, 2e9), 0)));
+  EXPECT_TRUE(d::euler_angles_need_scalar(V3(0, 0, -std::nextafter(1e9, 2e9))));
+  for (double bad : {nan, inf, -inf}) EXPECT_TRUE(d::euler_angles_need_scalar(V3(bad, 0, 0))) << bad;
+  // Points to rotate: components up to 1e150.
+  EXPECT_FALSE(d::quat_rotate_needs_scalar(V3(1e150, -1e150, 3)));
+  EXPECT_TRUE(d::quat_rotate_needs_scalar(V3(0, std::nextafter(1e150, 1e151), 0)));
+  EXPECT_TRUE(d::quat_rotate_needs_scalar(V3(0, 0, -1e308)));
+  for (double bad : {nan, inf}) EXPECT_TRUE(d::quat_rotate_needs_scalar(V3(0, bad, 0))) << bad;
+  // Slerp results: a tangent up to 1024 rad and a squared norm within 4 eps of 1.
+  const double eps = std::numeric_limits<double>::epsilon();
+  d::SlerpResult<double> s{V3(1024, 0, 0), d::Vec4<double>(1, 0, 0, 0)};
+  EXPECT_FALSE(d::slerp_needs_scalar(s));
+  s.tangent = V3(up, 0, 0);
+  EXPECT_TRUE(d::slerp_needs_scalar(s));
+  s.tangent = V3(nan, 0, 0);
+  EXPECT_TRUE(d::slerp_needs_scalar(s));
+  s.tangent = V3(0.5, 0, 0);
+  s.q = d::Vec4<double>(1 + eps, 0, 0, 0);  // squared norm 1 + 2 eps
+  EXPECT_FALSE(d::slerp_needs_scalar(s));
+  s.q = d::Vec4<double>(1 + 3 * eps, 0, 0, 0);  // 1 + 6 eps
+  EXPECT_TRUE(d::slerp_needs_scalar(s));
+  s.q = d::Vec4<double>(nan, 0, 0, 0);
+  EXPECT_TRUE(d::slerp_needs_scalar(s));
+  // The other kernels take every valid input on the lanes (the input checks decide the rest).
   EXPECT_FALSE(d::quat_to_matrix_needs_scalar(d::Vec4<double>(1e-300, 0, 0, 0)));
   EXPECT_FALSE(d::quat_to_rotvec_needs_scalar(d::Vec4<double>(1, 0, 0, 0)));
+  EXPECT_FALSE(d::quat_mul_needs_scalar(d::Vec4<double>(1, 0, 0, 0)));
   EXPECT_FALSE(d::matrix_to_quat_needs_scalar<double>(d::Mat3<double>::Identity()));
   EXPECT_FALSE(d::matrix_to_rotvec_needs_scalar<double>(d::Mat3<double>::Identity()));
-  EXPECT_FALSE(d::slerp_needs_scalar(d::Vec4<double>(1, 0, 0, 0)));
 }
 
 // Every public conversion instantiates for every built-in scalar (a build with

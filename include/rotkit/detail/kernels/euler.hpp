@@ -209,6 +209,15 @@ Mat3<L> euler_to_matrix(const EulerAxes& seq, const Vec3<L>& angles) {
   return euler_to_matrix<L>(intrinsic_axes(seq), angles);
 }
 
+/// Euler angles the lanes do not compose (the batch engine's element path does): an angle
+/// beyond 1e9 rad in magnitude, or NaN/Inf — beyond, the C library's exact argument reduction
+/// of the scalar sin and cos is used.
+template <typename L>
+ROTKIT_KERNEL_INLINE auto euler_angles_need_scalar(const Vec3<L>& a) {
+  using O = lane_ops<L>;
+  return O::lnot(O::land(O::land(O::abs(a[0]) <= L(1e9), O::abs(a[1]) <= L(1e9)), O::abs(a[2]) <= L(1e9)));
+}
+
 /// The unit quaternion (w, x, y, z) of Euler angles: the product of the three axis
 /// quaternions q_i(α) q_j(β) q_l(γ) in closed form, with c, s the cosines and sines of the
 /// half angles (sines signed by eps as in euler_to_matrix, the vector part too):

@@ -57,11 +57,15 @@ ROTKIT_KERNEL_INLINE L norm_scale(const L& m) {
   return O::select(m < L(small), L(up), O::select(m > L(big), L(down), L(R(1))));
 }
 
-/// The all-false mask of lane type L (for the `_needs_scalar` predicates of kernels that
-/// have no out-of-range inputs).
+/// The answer of the `_needs_scalar` predicates of kernels that have no out-of-range inputs:
+/// "no lane", as a type of its own, so that the batch engine drops the test at compile time
+/// (engine::and_not); it converts to false.
+struct NoLane {
+  constexpr operator bool() const { return false; }  // NOLINT: a predicate's answer, used as one
+};
 template <typename L>
-auto no_lane() {
-  return L(0) != L(0);
+constexpr NoLane no_lane() {
+  return {};
 }
 
 template <typename L>

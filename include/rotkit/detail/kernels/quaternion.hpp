@@ -66,11 +66,19 @@ ROTKIT_KERNEL_INLINE Vec3<T> quat_rotate(const Vec4<T>& q, const Vec3<T>& v) {
   return Vec3<T>(r[0] * up, r[1] * up, r[2] * up);
 }
 
-/// No input of the product or of rotate needs the scalar path.
+/// No input of the product needs the scalar path.
 template <typename L>
-auto quat_mul_needs_scalar(const Vec4<L>& a) {
+constexpr NoLane quat_mul_needs_scalar(const Vec4<L>& a) {
   (void)a;
   return no_lane<L>();
+}
+
+/// Points whose rotation the lanes do not take (the batch engine's element path does): a
+/// component beyond 1e150 in magnitude, so that no product of the lanes overflows, or NaN/Inf.
+template <typename L>
+ROTKIT_KERNEL_INLINE auto quat_rotate_needs_scalar(const Vec3<L>& v) {
+  using O = lane_ops<L>;
+  return O::lnot(O::land(O::land(O::abs(v[0]) <= L(1e150), O::abs(v[1]) <= L(1e150)), O::abs(v[2]) <= L(1e150)));
 }
 
 /// exp(q) = e^w (cos‖v‖ + sin‖v‖ v/‖v‖) of a general quaternion; sin(a)/a by its series
@@ -197,7 +205,7 @@ Mat3<T> quat_to_matrix_general(const Vec4<T>& q) {
 
 /// quat_to_matrix has no input that needs the scalar path (any finite non-zero q is scaled).
 template <typename L>
-auto quat_to_matrix_needs_scalar(const Vec4<L>& q) {
+constexpr NoLane quat_to_matrix_needs_scalar(const Vec4<L>& q) {
   return quat_mul_needs_scalar(q);
 }
 
@@ -251,7 +259,7 @@ ROTKIT_KERNEL_INLINE CanonicalQuat<T> matrix_to_quat(const Mat3<T>& R) {
 
 /// matrix_to_quat has no input that needs the scalar path.
 template <typename L>
-auto matrix_to_quat_needs_scalar(const Mat3<L>& R) {
+constexpr NoLane matrix_to_quat_needs_scalar(const Mat3<L>& R) {
   (void)R;
   return no_lane<L>();
 }

@@ -2,8 +2,8 @@
 //
 // Lane-generic (kernels/lane.hpp): the regimes (tiny angles, near π) are masks and blends.
 // The one regime that stays scalar is a rotation vector longer than 1024 rad, whose length
-// needs a triple-length norm to be reduced modulo 2π (rotvec_needs_scalar; the batch engine
-// runs such lanes through the L = double instantiation, which takes that path itself).
+// needs a triple-length norm to be reduced modulo 2π (rotvec_is_long; the built-in scalars take
+// that path themselves, and rotvec_needs_scalar sends such vectors off the batch engine's lanes).
 #pragma once
 
 #include <cmath>
@@ -20,11 +20,23 @@
 
 namespace rotkit::detail {
 
-/// Rotation vectors that the lane path does not take: longer than 1024 rad (or with an
-/// overflowing length). NaN compares false.
+/// Rotation vectors of the long regime: longer than 1024 rad (or with an overflowing length).
+/// NaN compares false.
 template <typename L>
-auto rotvec_needs_scalar(const Vec3<L>& r) {
+ROTKIT_KERNEL_INLINE auto rotvec_is_long(const Vec3<L>& r) {
   return sum_of_squares(r) > L(1024.0 * 1024.0);
+}
+
+/// Rotation vectors that the lanes do not take (the batch engine's element path does): not
+/// finite, of the long regime (rotvec_is_long: scalar only), or non-zero with a squared length
+/// below 1e-280 — the lanes take a squared length only where it is normal, so no rescaling is
+/// needed. NaN lanes need the scalar path.
+template <typename L>
+ROTKIT_KERNEL_INLINE auto rotvec_needs_scalar(const Vec3<L>& r) {
+  using O = lane_ops<L>;
+  const L n2 = sum_of_squares(r);
+  const auto zero = O::land(O::land(r[0] == L(0), r[1] == L(0)), r[2] == L(0));
+  return O::lnot(O::land(n2 <= L(1024.0 * 1024.0), O::lor(n2 > L(1e-280), zero)));
 }
 
 /// exp of a long rotation vector (|r| > 1024, built-in scalars): θ modulo 2π needs θ to more
@@ -55,7 +67,7 @@ template <typename T>
 ROTKIT_KERNEL_INLINE Vec4<T> rotvec_to_quat(const Vec3<T>& r) {
   using O = lane_ops<T>;
   if constexpr (std::is_floating_point_v<T>) {
-    if (rotvec_needs_scalar(r)) return rotvec_to_quat_long(r);
+    if (rotvec_is_long(r)) return rotvec_to_quat_long(r);
   }
   const DD<T> parts[3] = {{r[0], T(0)}, {r[1], T(0)}, {r[2], T(0)}};
   const DD<T> t2 = dd_sum_of_squares(parts);
@@ -244,7 +256,7 @@ ROTKIT_KERNEL_INLINE T quat_to_angle(const Vec4<T>& q) {
 
 /// quat_to_rotvec has no input that needs the scalar path.
 template <typename L>
-auto quat_to_rotvec_needs_scalar(const Vec4<L>& q) {
+constexpr NoLane quat_to_rotvec_needs_scalar(const Vec4<L>& q) {
   (void)q;
   return no_lane<L>();
 }
@@ -258,7 +270,7 @@ template <typename T>
 ROTKIT_KERNEL_INLINE Mat3<T> rotvec_to_matrix(const Vec3<T>& r) {
   using O = lane_ops<T>;
   if constexpr (std::is_floating_point_v<T>) {
-    if (rotvec_needs_scalar(r)) return quat_to_matrix<T>(rotvec_to_quat_long(r));
+    if (rotvec_is_long(r)) return quat_to_matrix<T>(rotvec_to_quat_long(r));
   }
   const T x = r[0], y = r[1], z = r[2];
   const T xx = x * x, yy = y * y, zz = z * z, t2 = xx + yy + zz;
@@ -306,7 +318,7 @@ ROTKIT_KERNEL_INLINE RotationVector<T> matrix_to_rotvec(const Mat3<T>& R) {
 
 /// matrix_to_rotvec has no input that needs the scalar path.
 template <typename L>
-auto matrix_to_rotvec_needs_scalar(const Mat3<L>& R) {
+constexpr NoLane matrix_to_rotvec_needs_scalar(const Mat3<L>& R) {
   (void)R;
   return no_lane<L>();
 }

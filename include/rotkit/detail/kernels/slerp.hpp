@@ -1,6 +1,8 @@
 // rotkit kernels: spherical linear interpolation q0 ⊗ (q0* ⊗ q1)^t (CONVENTIONS §4).
 #pragma once
 
+#include <limits>
+
 #include "lane.hpp"
 #include "norm.hpp"
 #include "precision.hpp"
@@ -124,11 +126,17 @@ ROTKIT_KERNEL_INLINE SlerpResult<T> slerp(const Vec4<T>& a, const Vec4<T>& b_in,
   return out;
 }
 
-/// slerp has no input that needs the scalar path.
+/// Slerp results the lanes do not take (the batch engine's element path does, through
+/// UnitQuaternion::slerp): a tangent t · log(q0* ⊗ q1) longer than 1024 rad (t times the angle
+/// must stay in the kernels' single-length range; beyond, the scalar API checks and reduces it),
+/// or a result whose squared norm is off 1 by more than 4 eps (the scalar API's safety net
+/// renormalizes it). NaN lanes need the scalar path.
 template <typename L>
-auto slerp_needs_scalar(const Vec4<L>& q0) {
-  (void)q0;
-  return no_lane<L>();
+ROTKIT_KERNEL_INLINE auto slerp_needs_scalar(const SlerpResult<L>& s) {
+  using O = lane_ops<L>;
+  const L len2 = sum_of_squares(s.tangent), n2 = sum_of_squares(s.q);
+  return O::lnot(O::land(len2 <= L(1024.0 * 1024.0),
+                         O::abs(n2 - L(1)) <= L(4 * std::numeric_limits<lane_real_t<L>>::epsilon())));
 }
 
 }  // namespace rotkit::detail
