@@ -262,6 +262,56 @@ std::string conversion_message(const Representation& in, const ConversionDiagnos
   return "unknown conversion status";
 }
 
+/// The status of a quaternion input from its measurement (UnitQuaternion::measure), the one
+/// mapping the conversion engine and the batch engine share: non_finite, zero_quaternion
+/// (refused even when normalizing), non_unit_quaternion (|‖q‖ − 1| > unit_norm_tolerance and
+/// not normalizing), else ok. Never throws.
+template <typename T>
+ConversionStatus status_of(const QuaternionDefect<T>& d, bool normalize) {
+  if (!d.finite) return ConversionStatus::non_finite;
+  if (d.is_zero()) return ConversionStatus::zero_quaternion;
+  if (normalize || d.is_unit(unit_norm_tolerance<T>())) return ConversionStatus::ok;
+  return ConversionStatus::non_unit_quaternion;
+}
+
+/// The status of a matrix input from its measurement (RotationMatrix::measure): non_finite,
+/// reflection (det < 0, by measure's reliable sign), not_a_rotation (max|MᵀM − I| >
+/// orthonormality_tolerance, or det <= 0 otherwise), else ok. Never throws.
+template <typename T>
+ConversionStatus status_of(const RotationDefect<T>& d) {
+  if (!d.finite) return ConversionStatus::non_finite;
+  if (d.is_rotation(orthonormality_tolerance<T>())) return ConversionStatus::ok;
+  return d.determinant_sign < 0 ? ConversionStatus::reflection : ConversionStatus::not_a_rotation;
+}
+
+/// Reads one quaternion input: checked (status_of its measurement) and, on ok, `q` is `raw`
+/// itself or, with `normalize`, UnitQuaternion::normalized(raw). `measured` (when given)
+/// receives the measurement. Never throws. try_read_rotation and the batch engine read every
+/// quaternion through it.
+template <typename T>
+ConversionStatus try_read_quaternion(const Quaternion<T>& raw, bool normalize, UnitQuaternion<T>& q,
+                                     QuaternionDefect<T>* measured = nullptr) {
+  const QuaternionDefect<T> d = UnitQuaternion<T>::measure(raw);
+  if (measured) *measured = d;
+  const ConversionStatus s = status_of(d, normalize);
+  if (s != ConversionStatus::ok) return s;
+  q = normalize ? UnitQuaternion<T>::normalized(raw) : UnitQuaternion<T>::make_unchecked(raw);
+  return ConversionStatus::ok;
+}
+
+/// Reads one matrix input (RotationMatrix's check, reflections told apart): on ok, `R` is M.
+/// `measured` (when given) receives the measurement. Never throws. try_read_rotation and the
+/// batch engine read every matrix through it.
+template <typename T>
+ConversionStatus try_read_rotation_matrix(const Eigen::Matrix<T, 3, 3>& M, RotationMatrix<T>& R,
+                                          RotationDefect<T>* measured = nullptr) {
+  const RotationDefect<T> d = RotationMatrix<T>::measure(M);
+  if (measured) *measured = d;
+  const ConversionStatus s = status_of(d);
+  if (s == ConversionStatus::ok) R = RotationMatrix<T>::make_unchecked(M);
+  return s;
+}
+
 /// Reads a rotation from `count` values of `in` (radians unless o.degrees). Does not throw for
 /// any values: returns the status, and fills `*diag` (when given) for conversion_message().
 /// On ok, `rot` holds the rotation and `report` what a repair did.
@@ -305,15 +355,14 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
           report.projected = true;
           if (!detail::is_finite(report.frobenius_distance)) return detail::fail(diag, ConversionStatus::norm_overflow);
         } else {
-          const RotationDefect<T> d = RotationMatrix<T>::measure(M);
-          if (!d.is_rotation(orthonormality_tolerance<T>())) {
+          // Only a negative determinant (measure's reliable sign) is a reflection; a positive or
+          // zero one leaves the repair to nearest(), which refuses what it cannot repair.
+          RotationDefect<T> d;
+          const ConversionStatus s = try_read_rotation_matrix(M, rot.R_AB, &d);
+          if (s != ConversionStatus::ok) {
             if (diag) diag->defect = d;
-            // Only a negative determinant (measure's reliable sign) is a reflection; a positive or
-            // zero one leaves the repair to nearest(), which refuses what it cannot repair.
-            return detail::fail(diag, d.determinant_sign < 0 ? ConversionStatus::reflection
-                                                             : ConversionStatus::not_a_rotation);
+            return detail::fail(diag, s);
           }
-          rot.R_AB = RotationMatrix<T>(M);
         }
         rot.q_AB = UnitQuaternion<T>::from_rotation_matrix(rot.R_AB);
         return ConversionStatus::ok;
@@ -323,14 +372,11 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
         const Quaternion<T> raw = in.kind() == RepresentationKind::quat_wxyz
                                       ? Quaternion<T>::from_wxyz(values[0], values[1], values[2], values[3])
                                       : Quaternion<T>::from_xyzw(values[0], values[1], values[2], values[3]);
-        const T n = raw.norm();
+        QuaternionDefect<T> d;
+        const ConversionStatus s = try_read_quaternion(raw, o.normalize, rot.q_AB, &d);
+        const T n = d.norm;
         if (diag) diag->norm = n;
-        try {
-          rot.q_AB = o.normalize ? UnitQuaternion<T>::normalized(raw) : UnitQuaternion<T>::from_quaternion(raw);
-        } catch (const invalid_quaternion&) {
-          return detail::fail(diag, detail::value_of(n) == 0 ? ConversionStatus::zero_quaternion
-                                                             : ConversionStatus::non_unit_quaternion);
-        }
+        if (s != ConversionStatus::ok) return detail::fail(diag, s);
         if (o.normalize) {
           if (!detail::is_finite(n)) return detail::fail(diag, ConversionStatus::norm_overflow);
           report.normalized = true;

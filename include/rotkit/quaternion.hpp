@@ -147,6 +147,25 @@ class Quaternion {
   Vector4 q_;  // (w, x, y, z)
 };
 
+/// How far a quaternion is from unit norm (see UnitQuaternion::measure).
+template <typename T>
+struct QuaternionDefect {
+  bool finite = true;  ///< all four components finite
+  /// ‖q‖, computed without overflow or underflow in the intermediate squares (+Inf only where
+  /// the norm itself exceeds the largest T; 0 only for the zero quaternion); NaN or Inf when
+  /// not finite.
+  T norm{1};
+  /// |‖q‖ − 1| (of the value part, for jets).
+  detail::real_t<T> defect{0};
+  /// The zero quaternion (finite, ‖q‖ = 0): no direction, refused even by normalized().
+  bool is_zero() const { return finite && detail::value_of(norm) == 0; }
+  /// True when UnitQuaternion::normalized accepts q: finite and not zero.
+  bool is_normalizable() const { return finite && detail::value_of(norm) != 0; }
+  /// True when the checked factories (from_quaternion, from_wxyz, from_xyzw) accept q at
+  /// tolerance `tol`: finite, not zero, |‖q‖ − 1| <= tol.
+  bool is_unit(detail::real_t<T> tol) const { return is_normalizable() && defect <= tol; }
+};
+
 /// A unit quaternion q_AB: the rotation R_AB (CONVENTIONS §4), with
 /// |‖q‖ − 1| <= unit_norm_tolerance<T>() as its invariant. q and −q are the same rotation;
 /// functions that return a quaternion for a rotation (from_rotation_matrix, ...) return the
@@ -175,6 +194,18 @@ class UnitQuaternion {
   }
   /// Checked construction from a general quaternion. @throws as from_wxyz.
   static UnitQuaternion from_quaternion(const Quaternion<T>& q) { return checked(q, "UnitQuaternion::from_quaternion"); }
+
+  /// Measures how far q is from unit norm (finiteness, ‖q‖, |‖q‖ − 1|) without throwing. The
+  /// checked factories decide by this measurement (is_unit(unit_norm_tolerance<T>())), and
+  /// normalized() accepts exactly what is_normalizable() says, so a caller that must not throw
+  /// (the conversion engine, the batch engine) asks it first.
+  static QuaternionDefect<T> measure(const Quaternion<T>& q) {
+    QuaternionDefect<T> d;
+    d.finite = q.is_finite();
+    d.norm = q.norm();
+    d.defect = std::fabs(detail::value_of(d.norm) - 1);
+    return d;
+  }
 
   /// Explicit repair: q/‖q‖ for any non-zero finite q (tiny and huge norms included).
   /// @throws invalid_quaternion if q is zero or has a NaN/Inf component.
@@ -361,15 +392,16 @@ class UnitQuaternion {
 
   /// checked's exact decision, with the messages (out of line: only unusual input gets here).
   [[gnu::noinline]] static UnitQuaternion checked_exactly(const Quaternion<T>& q, const char* who) {
-    if (!q.is_finite())
+    const QuaternionDefect<T> d = measure(q);
+    if (!d.finite)
       throw invalid_quaternion(who, "the quaternion " + q.to_string() +
                                " has a NaN or Inf component; it is not a rotation");
-    const T n = q.norm();
-    if (detail::value_of(n) == 0)
+    if (d.is_zero())
       throw invalid_quaternion(who, "the quaternion is zero; it represents no rotation "
                                     "(the identity is (w, x, y, z) = (1, 0, 0, 0))");
-    const auto defect = std::fabs(detail::value_of(n) - 1);
-    if (!(defect <= unit_norm_tolerance<T>()))
+    const T& n = d.norm;
+    const auto defect = d.defect;
+    if (!d.is_unit(unit_norm_tolerance<T>()))
       throw invalid_quaternion(who, "the quaternion " + q.to_string() + " is not of unit norm: ‖q‖ = " +
                                detail::fmt(n) + ", |‖q‖ − 1| = " + detail::shortest(defect) +
                                " exceeds the tolerance " + detail::fmt(unit_norm_tolerance<T>()) +

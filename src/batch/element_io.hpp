@@ -1,6 +1,8 @@
-// rotkit batch engine: what the operations' element functions (ops.hpp) are made of — one
-// element's inputs read and checked as the conversion engine reads them, and its outputs
-// written through the public scalar types. Called only from element.cpp (compiled for the baseline instruction set): a
+// rotkit batch engine: what the operations' element functions (descriptors.hpp) are made of —
+// one element's quaternion and matrix inputs read through the conversion engine's per-element
+// readers (conversion.hpp: try_read_quaternion, try_read_rotation_matrix — the same checks and
+// statuses as try_read_rotation, no exceptions), and its outputs written through the public
+// scalar types. Called only from element.cpp (compiled for the baseline instruction set): a
 // tier's translation unit includes this header but instantiates none of it.
 #pragma once
 
@@ -12,32 +14,19 @@
 
 namespace rotkit::batch::engine {
 
-/// A quaternion input, as the conversion engine reads one: checked, or normalized.
+/// A quaternion input in the job's order: checked, or normalized (Options::normalize).
 inline ConversionStatus read_quat(const Job& j, const double* p, UnitQuaternion<double>& q) {
   const Quaterniond raw = j.order == QuatOrder::wxyz ? Quaterniond::from_wxyz(p[0], p[1], p[2], p[3])
                                                      : Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]);
-  for (int c = 0; c < 4; ++c)
-    if (!std::isfinite(p[c])) return ConversionStatus::non_finite;
-  try {
-    q = j.normalize ? UnitQuaternion<double>::normalized(raw) : UnitQuaternion<double>::from_quaternion(raw);
-  } catch (const invalid_quaternion&) {
-    return raw.norm() == 0 ? ConversionStatus::zero_quaternion : ConversionStatus::non_unit_quaternion;
-  }
-  return ConversionStatus::ok;
+  return try_read_quaternion(raw, j.normalize, q);
 }
 
-/// A row-major matrix input: RotationMatrix's check; a refused matrix with det < 0 is a reflection.
+/// A row-major matrix input.
 inline ConversionStatus read_matrix(const double* p, RotationMatrix<double>& R) {
   Eigen::Matrix3d M;
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) M(r, c) = p[3 * r + c];
-  for (int c = 0; c < 9; ++c)
-    if (!std::isfinite(p[c])) return ConversionStatus::non_finite;
-  const RotationDefect<double> d = RotationMatrix<double>::measure(M);
-  if (!d.is_rotation(orthonormality_tolerance<double>()))
-    return d.determinant_sign < 0 ? ConversionStatus::reflection : ConversionStatus::not_a_rotation;
-  R = RotationMatrix<double>(M);
-  return ConversionStatus::ok;
+  return try_read_rotation_matrix(M, R);
 }
 
 /// Three finite values (angles, vectors, points).

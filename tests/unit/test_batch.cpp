@@ -1102,6 +1102,77 @@ TEST(BatchSlerp, NonFiniteTThrowsBeforeAnyWork) {
     }
 }
 
+// The readers the conversion engine and the batch engine share (conversion.hpp): the quaternion
+// measurement (UnitQuaternion::measure) says what the checked factories and normalized() accept,
+// status_of maps it to the status, and try_read_quaternion / try_read_rotation_matrix never throw
+// and give the statuses of try_read_rotation and of the batch element path, for every hard input.
+TEST(BatchReaders, MeasureAndStatusAgreeWithTheCheckedFactoriesAndTheEngines) {
+  for (bool normalize : {false, true}) {
+    const Params p{QuatOrder::wxyz, sequences::ZYX, GimbalLockPolicy::zero_first, normalize};
+    Gen g(31337, p);
+    std::vector<Elem> quats = g.hard(Kind::quat), more = g.random(Kind::quat, 20);
+    quats.insert(quats.end(), more.begin(), more.end());
+    for (const Elem& e : quats) {
+      const Quaterniond raw = Quaterniond::from_wxyz(e.v[0], e.v[1], e.v[2], e.v[3]);
+      const QuaternionDefect<double> d = UnitQuaterniond::measure(raw);
+      bool checked = true, normalizable = true;
+      try {
+        (void)UnitQuaterniond::from_quaternion(raw);
+      } catch (const invalid_quaternion&) {
+        checked = false;
+      }
+      try {
+        (void)UnitQuaterniond::normalized(raw);
+      } catch (const invalid_quaternion&) {
+        normalizable = false;
+      }
+      EXPECT_EQ(d.is_unit(unit_norm_tolerance<double>()), checked) << e.tag;
+      EXPECT_EQ(d.is_normalizable(), normalizable) << e.tag;
+      EXPECT_EQ(d.finite, std::isfinite(e.v[0]) && std::isfinite(e.v[1]) && std::isfinite(e.v[2]) && std::isfinite(e.v[3]))
+          << e.tag;
+      // status_of is the documented rule; the readers give it without throwing, and so do the
+      // conversion engine and the batch element path.
+      const Status want = static_cast<Status>(input_status(Kind::quat, e.v.data(), p));
+      EXPECT_EQ(status_of(d, normalize), want) << e.tag;
+      UnitQuaterniond q;
+      EXPECT_EQ(try_read_quaternion(raw, normalize, q), want) << e.tag;
+      if (want == Status::ok) {
+        const UnitQuaterniond direct = normalize ? UnitQuaterniond::normalized(raw) : UnitQuaterniond::from_quaternion(raw);
+        EXPECT_EQ(std::memcmp(q.coeffs_wxyz().data(), direct.coeffs_wxyz().data(), 4 * sizeof(double)), 0) << e.tag;
+      }
+      ConversionOptions o;
+      o.normalize = normalize;
+      ConvertedRotation<double> rot;
+      ConversionReport<double> rep;
+      const Status conv = try_read_rotation(Representation::of(RepresentationKind::quat_wxyz), e.v.data(), 4, o, rot, rep);
+      // The conversion engine also refuses a normalized quaternion whose norm overflows (it
+      // reports the norm); everything else is the same rule.
+      if (!(normalize && want == Status::ok && !std::isfinite(d.norm))) {
+        EXPECT_EQ(conv, want) << e.tag;
+      }
+      double out[4];
+      std::uint8_t st = 0xA5;
+      batch::Options bo;
+      bo.normalize = normalize;
+      bo.status = &st;
+      batch::canonical_quat(e.v.data(), QuatOrder::wxyz, out, 1, bo);
+      EXPECT_EQ(st, code(want)) << e.tag;
+    }
+    // Matrices: status_of(RotationMatrix::measure) is the documented rule and the readers'.
+    std::vector<Elem> mats = g.hard(Kind::matrix);
+    for (const Elem& e : mats) {
+      const Status want = static_cast<Status>(input_status(Kind::matrix, e.v.data(), p));
+      EXPECT_EQ(status_of(RotationMatrixd::measure(as_matrix(e.v.data()))), want) << e.tag;
+      RotationMatrixd R;
+      EXPECT_EQ(try_read_rotation_matrix<double>(as_matrix(e.v.data()), R), want) << e.tag;
+      ConvertedRotation<double> rot;
+      ConversionReport<double> rep;
+      EXPECT_EQ(try_read_rotation(Representation::of(RepresentationKind::matrix), e.v.data(), 9, ConversionOptions{}, rot, rep), want)
+          << e.tag;
+    }
+  }
+}
+
 // ---- containers ---------------------------------------------------------------------------------
 
 /// The containers of the container tests, n elements each: valid quaternions and matrices (some
