@@ -64,6 +64,7 @@ enum class QuatOrder { wxyz, xyzw };
 ///   9  non_unit_quaternion   |‖q‖ − 1| > unit_norm_tolerance and not Options::normalize
 ///   13 overflow              a rotation vector whose length overflows or exceeds
 ///                            rotation_vector_length_limit; slerp: t·angle overflows
+///                            (slerp at per-element times: a NaN or Inf t_i is 4)
 using Status = ConversionStatus;
 
 /// Per-call options.
@@ -116,6 +117,12 @@ Report rotate(const double* q, QuatOrder order, const double* v, double* out, st
 /// out_i = UnitQuaternion::slerp(q0_i, q1_i, t) (the shorter arc); t finite (else
 /// invalid_input is thrown before any work).
 Report slerp(const double* q0, const double* q1, QuatOrder order, double t, double* out, std::size_t n,
+             const Options& = {});
+/// out_i = UnitQuaternion::slerp(q0_i, q1_i, t_i) (the shorter arc), one time t_i per element
+/// (n values). Never throws for any values: a NaN or Inf t_i refuses its element (status 4,
+/// non_finite; the quaternions' own statuses first), as does a t_i whose product with the angle
+/// overflows or is too long to reduce modulo 2π (13, overflow). `out` may be `q0` or `q1`.
+Report slerp(const double* q0, const double* q1, QuatOrder order, const double* t, double* out, std::size_t n,
              const Options& = {});
 /// Modified Rodrigues parameters p = v/(1 + w) of the canonical quaternion, ‖p‖ <= 1
 /// (rodrigues.hpp: mrp_from_quaternion).

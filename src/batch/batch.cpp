@@ -217,6 +217,12 @@ Report slerp(const double* q0, const double* q1, QuatOrder order, double t, doub
   j.t = t;
   return run("slerp", j, o, {q0, q1, out});
 }
+Report slerp(const double* q0, const double* q1, QuatOrder order, const double* t, double* out, std::size_t n,
+             const Options& o) {
+  Job j = job(Op::slerp_at, q0, q1, out, n, order);
+  j.c = t;
+  return run("slerp", j, o, {q0, q1, t, out});
+}
 
 Report quat_to_mrp(const double* q, QuatOrder order, double* p, std::size_t n, const Options& o) {
   return run("quat_to_mrp", job(Op::quat_to_mrp, q, nullptr, p, n, order), o, {q, p});

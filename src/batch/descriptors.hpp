@@ -300,6 +300,26 @@ struct slerp {
   }
 };
 
+/// batch::slerp at per-element times: t_i is the third input; a NaN or Inf t_i is the element's
+/// non_finite (after its quaternions' own statuses), t_i times the angle overflowing its overflow.
+struct slerp_at {
+  static constexpr Kind in0 = Kind::quat, in1 = Kind::quat, in2 = Kind::time, out = Kind::quat;
+  template <typename L>
+  static ROTKIT_KERNEL_INLINE Mask<L> lanes(const Job& j, const L* a, const L* b, const L* c, L* o, Mask<L>&) {
+    const Mask<L> t_ok = is_finite(c[0]);
+    const Mask<L> ok = slerp_lanes<L>(j, a, b, lane_ops<L>::select(t_ok, c[0], L(0)), o);
+    return lane_ops<L>::land(ok, t_ok);
+  }
+  static ConversionStatus element(const Job& j, const double* a, const double* b, const double* c, double* o, bool&) {
+    Quat p, q;
+    ConversionStatus s = read_quat(j, a, p);
+    if (s == ConversionStatus::ok) s = read_quat(j, b, q);
+    if (s == ConversionStatus::ok && !std::isfinite(c[0])) s = ConversionStatus::non_finite;
+    if (s == ConversionStatus::ok) write_quat(j, o, Quat::slerp(p, q, c[0]));  // t·angle overflowing: run_element
+    return s;
+  }
+};
+
 struct quat_to_mrp : Unary {
   static constexpr Kind in0 = Kind::quat, out = Kind::mrp;
   template <typename L>

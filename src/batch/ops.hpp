@@ -13,7 +13,7 @@ namespace rotkit::batch::engine {
   X(quat_to_matrix) X(matrix_to_quat) X(euler_to_matrix) X(euler_to_quat) X(matrix_to_euler) X(quat_to_euler) \
   X(rotvec_to_quat) X(quat_to_rotvec) X(rotvec_to_matrix) X(matrix_to_rotvec) X(multiply) X(rotate)           \
   X(slerp) X(quat_to_mrp) X(mrp_to_quat) X(quat_to_angle) X(uniform_to_quat) X(normalize_quat)                \
-  X(canonical_quat)
+  X(canonical_quat) X(slerp_at)
 
 enum class Op : std::uint8_t {
 #define ROTKIT_BATCH_OP_ENUMERATOR(name) name,
@@ -22,10 +22,10 @@ enum class Op : std::uint8_t {
 };
 
 /// What an operation reads and writes per element.
-enum class Kind : std::uint8_t { none, quat, matrix, angles, rotvec, point, mrp, angle, uniform };
+enum class Kind : std::uint8_t { none, quat, matrix, angles, rotvec, point, mrp, angle, uniform, time };
 
 constexpr int width_of(Kind k) {
-  return k == Kind::quat ? 4 : k == Kind::matrix ? 9 : k == Kind::none ? 0 : k == Kind::angle ? 1 : 3;
+  return k == Kind::quat ? 4 : k == Kind::matrix ? 9 : k == Kind::none ? 0 : k == Kind::angle || k == Kind::time ? 1 : 3;
 }
 
 }  // namespace rotkit::batch::engine

@@ -618,6 +618,23 @@ std::vector<Variant> variants() {
             return rotkit::batch::slerp(a, b, QuatOrder::wxyz, t, out, n, op);
           });
     }
+    // slerp at per-element times: q1 and t_i side by side in the second input (5 values), the
+    // times cycling through the constant-t cases and NaN, Inf, 1e300.
+    std::vector<double> s1t;
+    const double ts[] = {0.0, 0.3, 0.5, 1.0, -0.75, 3e6, nan, inf, 1e300};
+    for (std::size_t i = 0; i < s0.size() / 4; ++i) {
+      s1t.insert(s1t.end(), s1.begin() + static_cast<std::ptrdiff_t>(4 * i), s1.begin() + static_cast<std::ptrdiff_t>(4 * i + 4));
+      s1t.push_back(ts[i % (sizeof ts / sizeof ts[0])]);
+    }
+    add("slerp/wxyz/per-element-t", false, 4, 5, 4, s0, s1t,
+        [](const double* a, const double* b, double* out, std::size_t n, const Options& op) {
+          std::vector<double> q1(4 * n), t(n);
+          for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t k = 0; k < 4; ++k) q1[4 * i + k] = b[5 * i + k];
+            t[i] = b[5 * i + 4];
+          }
+          return rotkit::batch::slerp(a, q1.data(), QuatOrder::wxyz, t.data(), out, n, op);
+        });
   }
   add("random_quaternions/wxyz", false, 0, 0, 4, {}, {},
       [](const double*, const double*, double* out, std::size_t n, const Options& op) {

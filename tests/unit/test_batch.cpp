@@ -1173,6 +1173,112 @@ TEST(BatchReaders, MeasureAndStatusAgreeWithTheCheckedFactoriesAndTheEngines) {
   }
 }
 
+// slerp at per-element times: element i is UnitQuaternion::slerp(q0_i, q1_i, t_i) — bit for bit on
+// the scalar tier, within the SIMD bound elsewhere — on slerp's inputs (every hard quaternion and
+// pair), each with times from [0, 1], its ends, extrapolation, t·angle beyond the lanes' range
+// (1e10) and beyond the length limit (1e300), NaN and ±Inf (status 4 unless a quaternion is
+// refused first); never throws. The same as the constant-t function where every t_i is that t,
+// the same in place (out = q0, out = q1) and on any number of threads.
+TEST(BatchSlerpAt, PerElementTimesAgreeWithTheScalarApi) {
+  const Op& op = op_named("slerp");
+  const std::vector<double> times = {0.3, 0, 1, -0.75, 2.5, 1e10, 1e300, nan, inf, -inf, 0.5, 1e-300};
+  const bool exact = scalar_tier();
+  Summary sum;
+  std::set<int> statuses;
+  for (const Params& p0 : {Params{QuatOrder::wxyz}, Params{QuatOrder::xyzw, sequences::ZYX, GimbalLockPolicy::zero_first, true}}) {
+    Params p = p0;
+    const Inputs in = make_inputs(op, p, seed_of(op, 4242)).slice(op, 0, 2 * 16384 + 77, false);
+    std::vector<double> t(in.n);
+    for (std::size_t i = 0; i < in.n; ++i) t[i] = times[(i * 7 + i / 13) % times.size()];
+    const auto run_at = [&](unsigned threads, Alias alias, BatchRun& r) {
+      r.out.assign(4 * in.n, -1234.5);
+      r.status.assign(in.n, 0xA5);
+      std::vector<double> a = in.a, b = in.b;
+      batch::Options o;
+      o.threads = threads;
+      o.normalize = p.normalize;
+      o.status = r.status.data();
+      double* out = alias == Alias::out_is_a ? a.data() : alias == Alias::out_is_b ? b.data() : r.out.data();
+      r.report = batch::slerp(a.data(), b.data(), p.order, t.data(), out, in.n, o);
+      if (alias == Alias::out_is_a) r.out = a;
+      if (alias == Alias::out_is_b) r.out = b;
+    };
+    BatchRun r;
+    run_at(1, Alias::none, r);
+    batch::Report want;
+    int failures = 0;
+    for (std::size_t i = 0; i < in.n; ++i) {
+      p.t = t[i];
+      int st = input_status(Kind::quat, &in.a[4 * i], p);
+      if (st == 0) st = input_status(Kind::quat, &in.b[4 * i], p);
+      if (st == 0 && !std::isfinite(t[i])) st = code(Status::non_finite);
+      double w[4] = {nan, nan, nan, nan};
+      if (st == 0) {
+        try {
+          put(UnitQuaterniond::slerp(quat_in(&in.a[4 * i], p), quat_in(&in.b[4 * i], p), t[i]), p, w);
+        } catch (const invalid_input&) {
+          st = code(Status::overflow);
+        }
+      }
+      statuses.insert(st);
+      const double* got = &r.out[4 * i];
+      std::string problem;
+      if (r.status[i] != st) problem += " status " + std::to_string(r.status[i]) + ", expected " + std::to_string(st);
+      if (st != 0) {
+        for (int k = 0; k < 4; ++k)
+          if (!std::isnan(got[k])) problem += " a refused element's output is not NaN";
+        ++want.invalid;
+        want.first_invalid = std::min(want.first_invalid, i);
+      } else {
+        const Gap g = gap(Kind::quat, p, w, got);
+        sum.max_ulp = std::fmax(sum.max_ulp, g.ulp);
+        if (exact && !g.identical) problem += " not bit-identical to the scalar API (scalar tier)";
+        if (!g.within) problem += " beyond the SIMD bound";
+      }
+      if (!problem.empty() && ++failures <= 8)
+        ADD_FAILURE() << "slerp at t_i = " << t[i] << " [" << describe(p) << "] element " << i << ":" << problem
+                      << "\n  input  " << show(&in.a[4 * i], 4) << " " << show(&in.b[4 * i], 4) << "\n  scalar "
+                      << show(w, 4) << "\n  batch  " << show(got, 4);
+    }
+    expect_same_report(r.report, want, "slerp at per-element times [" + describe(p) + "]");
+    ++sum.calls;
+    sum.elements += in.n;
+    sum.refused += want.invalid;
+    for (unsigned threads : {2u, 0u}) {
+      BatchRun r2;
+      run_at(threads, Alias::none, r2);
+      r2.lock = r.lock;
+      expect_identical(r, r2, "threads = " + std::to_string(threads));
+    }
+    for (Alias alias : {Alias::out_is_a, Alias::out_is_b}) {
+      BatchRun r2;
+      run_at(1, alias, r2);
+      r2.lock = r.lock;
+      expect_identical(r, r2, alias == Alias::out_is_a ? "out = q0" : "out = q1");
+    }
+    // Every t_i equal: the constant-t function's outputs, statuses and Report.
+    for (double tc : {0.3, -0.75, 1e10}) {
+      std::fill(t.begin(), t.end(), tc);
+      BatchRun per, one;
+      run_at(1, Alias::none, per);
+      p.t = tc;
+      one = run_batch(op, p, in, 1);
+      per.lock = one.lock;
+      expect_identical(one, per, "t_i = " + ref::shortest(tc) + " everywhere");
+    }
+  }
+  EXPECT_EQ(statuses, (std::set<int>{0, code(Status::non_finite), code(Status::zero_quaternion),
+                                     code(Status::non_unit_quaternion), code(Status::overflow)}));
+  // Null arrays (t included) throw naming batch::slerp; n = 0 with null arrays does nothing.
+  const double q[4] = {1, 0, 0, 0};
+  double out[4];
+  const std::string what = ref::thrown_message<invalid_input>([&] { batch::slerp(q, q, QuatOrder::wxyz, nullptr, out, 1); });
+  EXPECT_EQ(what.rfind("rotkit::batch::slerp: ", 0), 0u) << what;
+  expect_same_report(batch::slerp(nullptr, nullptr, QuatOrder::wxyz, static_cast<const double*>(nullptr), nullptr, 0),
+                     batch::Report{}, "n = 0");
+  sum.print("per-element times", "slerp");
+}
+
 // ---- containers ---------------------------------------------------------------------------------
 
 /// The containers of the container tests, n elements each: valid quaternions and matrices (some
