@@ -38,39 +38,6 @@ void def_to_quat(py::module_& m, const char* name, py::ssize_t win, const char* 
       py::arg(in_name), py::arg("order"), py::arg("threads"), py::arg("want_status"), doc);
 }
 
-// slerp_at's element loop, until it runs on the batch engine's slerp at per-element times.
-template <typename F>
-Report element_loop(std::size_t n, const Options& o, F body) {
-  Report r;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Status s = body(i);
-    if (o.status) o.status[i] = static_cast<std::uint8_t>(s);
-    if (s != Status::ok) {
-      if (r.invalid == 0) r.first_invalid = i;
-      ++r.invalid;
-    }
-  }
-  return r;
-}
-
-Status read_quat(const double* p, QuatOrder order, bool normalize, rotkit::UnitQuaternion<double>& q) {
-  rotkit::batch::Options o;
-  o.normalize = normalize;
-  std::uint8_t s = 0;
-  o.status = &s;
-  (void)rotkit::batch::read_quaternions(p, order, &q, 1, o);
-  return static_cast<Status>(s);
-}
-
-void write_quat(double* p, QuatOrder order, const rotkit::UnitQuaternion<double>& q) {
-  const Eigen::Vector4d c = order == QuatOrder::wxyz ? q.coeffs_wxyz() : q.coeffs_xyzw();
-  for (int k = 0; k < 4; ++k) p[k] = c[k];
-}
-
-void fill_nan(double* p, int k) {
-  for (int c = 0; c < k; ++c) p[c] = std::numeric_limits<double>::quiet_NaN();
-}
-
 }  // namespace
 
 void def_conversions(py::module_& m) {
@@ -232,31 +199,15 @@ void def_conversions(py::module_& m) {
           throw rotkit::invalid_input("slerp_at needs as many quaternions in q0 and q1 as times");
         auto out = empty_out(n, 4);
         Call c(n, 1, normalize, want_status, false);
-        const double *pa = q0.data(), *pb = q1.data(), *pt = t.data();
-        double* po = out.mutable_data();
         Report r;
         {
           const ReleaseGil nogil(n);
-          r = element_loop(n, c.o, [&](std::size_t i) {
-            rotkit::UnitQuaternion<double> a, b;
-            Status s = read_quat(pa + 4 * i, ord, normalize, a);
-            if (s == Status::ok) s = read_quat(pb + 4 * i, ord, normalize, b);
-            if (s == Status::ok && !std::isfinite(pt[i])) s = Status::non_finite;
-            if (s == Status::ok) {
-              try {
-                write_quat(po + 4 * i, ord, rotkit::UnitQuaternion<double>::slerp(a, b, pt[i]));
-              } catch (const rotkit::invalid_input&) {
-                s = Status::overflow;
-              }
-            }
-            if (s != Status::ok) fill_nan(po + 4 * i, 4);
-            return s;
-          });
+          r = rotkit::batch::slerp(q0.data(), q1.data(), ord, t.data(), out.mutable_data(), n, c.o);
         }
         return c.result(out, r);
       },
       py::arg("q0"), py::arg("q1"), py::arg("t"), py::arg("order"), py::arg("normalize"), py::arg("want_status"),
-      "UnitQuaternion::slerp(q0_i, q1_i, t_i) per element (the shorter arc).");
+      "batch::slerp at per-element times: UnitQuaternion::slerp(q0_i, q1_i, t_i) (the shorter arc).");
   m.def(
       "slerp_keys",
       [](const Arr& key_times, const Arr& key_q, const Arr& key_r, const Arr& t, Threads threads) {

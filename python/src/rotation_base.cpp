@@ -16,6 +16,10 @@
 // underscore (rotkit/_rotation.py), which also holds the methods' documentation of behaviour.
 //
 // Conventions: docs/CONVENTIONS.md §5a (scipy's scalar-last quaternions in the Python layer).
+//
+// Why one file of ~650 lines: it is one C type — its slots, its method table and the fast path
+// of each method, which share the type's private layout and argument readers; split, each part
+// would need that layout exported. The math is the batch engine's, one call per method.
 
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>

@@ -12,6 +12,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "elements.hpp"
 #include "engine.hpp"
 #include "threads.hpp"
 #include "tier_isa.hpp"
@@ -87,17 +88,9 @@ unsigned thread_count(unsigned requested, std::size_t n) {
   return static_cast<unsigned>(std::min<std::size_t>(t, useful));
 }
 
-/// invalid_input naming the public function as "batch::<who>" (function() carries no "rotkit::"
-/// prefix: what() adds it, errors.hpp), so what() reads "rotkit::batch::<who>: ...".
-[[noreturn]] void refuse(const char* who, const std::string& what) {
-  throw invalid_input(std::string("batch::") + who, what);
-}
-
-void require_arrays(const char* who, std::size_t n, std::initializer_list<const void*> ptrs) {
-  if (n == 0) return;
-  for (const void* p : ptrs)
-    if (!p) refuse(who, "an input or output array is null while n = " + std::to_string(n) + "; pass arrays of n elements");
-}
+/// The argument checks of every batch function (elements.hpp): refused before any work.
+[[noreturn]] void refuse(const char* who, const std::string& what) { engine::refuse_arguments(who, what); }
+using engine::require_arrays;
 
 Report run(const char* who, Job j, const Options& o, std::initializer_list<const void*> ptrs) {
   require_arrays(who, j.n, ptrs);

@@ -24,6 +24,7 @@
 #include "rotkit/angles.hpp"
 #include "rotkit/batch.hpp"
 #include "rotkit/conversion.hpp"
+#include "elements.hpp"
 #include "threads.hpp"
 
 namespace rotkit::batch {
@@ -210,9 +211,7 @@ Report convert(const Representation& in, const double* values, const Representat
   diag.status = check_request(in, static_cast<std::size_t>(in.value_count()), conversion);
   if (diag.status != ConversionStatus::ok)
     throw conversion_error("batch::convert", conversion_message(in, diag), diag.status);
-  if (n > 0 && (!values || !out_values))
-    throw invalid_input("batch::convert", "an input or output array is null while n = " + std::to_string(n) +
-                                              "; pass arrays of n elements");
+  engine::require_arrays("convert", n, {values, out_values});
   const Call k{in,         out,       conversion, values, out_values, static_cast<std::size_t>(in.value_count()),
                static_cast<std::size_t>(out.value_count())};
 

@@ -15,27 +15,13 @@ bool finite_values(const double* p, std::size_t k) noexcept {
 }
 
 ConversionStatus read_quaternion(const double* p, QuatOrder order, bool normalize, UnitQuaternion<double>& q) noexcept {
-  if (!finite_values(p, 4)) return ConversionStatus::non_finite;
   const Quaterniond raw = order == QuatOrder::wxyz ? Quaterniond::from_wxyz(p[0], p[1], p[2], p[3])
                                                    : Quaterniond::from_xyzw(p[0], p[1], p[2], p[3]);
-  try {
-    q = normalize ? UnitQuaternion<double>::normalized(raw) : UnitQuaternion<double>::from_quaternion(raw);
-  } catch (const invalid_input&) {  // invalid_quaternion: its message is not needed here
-    return raw.norm() == 0 ? ConversionStatus::zero_quaternion : ConversionStatus::non_unit_quaternion;
-  } catch (...) {  // (building the message failed: the refusal stands)
-    return raw.norm() == 0 ? ConversionStatus::zero_quaternion : ConversionStatus::non_unit_quaternion;
-  }
-  return ConversionStatus::ok;
+  return try_read_quaternion(raw, normalize, q);
 }
 
 ConversionStatus read_rotation_matrix(const double* p, RotationMatrix<double>& R) noexcept {
-  if (!finite_values(p, 9)) return ConversionStatus::non_finite;
-  const Eigen::Matrix3d M = matrix_at(p);
-  const RotationDefect<double> d = RotationMatrix<double>::measure(M);
-  if (!d.is_rotation(orthonormality_tolerance<double>()))
-    return d.determinant_sign < 0 ? ConversionStatus::reflection : ConversionStatus::not_a_rotation;
-  R = RotationMatrix<double>::make_unchecked(M);
-  return ConversionStatus::ok;
+  return try_read_rotation_matrix(matrix_at(p), R);
 }
 
 Eigen::Vector3d vector_at(const double* p) noexcept { return Eigen::Vector3d(p[0], p[1], p[2]); }

@@ -15,14 +15,14 @@ namespace rotkit::batch::engine {
 /// True when the k values at p are all finite.
 bool finite_values(const double* p, std::size_t k) noexcept;
 
-/// One quaternion in `order`, as the conversion engine reads it (element.cpp): non_finite for
-/// a NaN or Inf component; else the checked constructor (UnitQuaternion::from_quaternion, or
-/// UnitQuaternion::normalized when `normalize`), zero_quaternion / non_unit_quaternion when it
-/// refuses. Never throws.
+/// One quaternion in `order`, read by the conversion engine's try_read_quaternion (the same
+/// checks and statuses as every quaternion input: non_finite, zero_quaternion,
+/// non_unit_quaternion; normalized when `normalize`). Never throws.
 ConversionStatus read_quaternion(const double* p, QuatOrder order, bool normalize, UnitQuaternion<double>& q) noexcept;
 
-/// One row-major 3×3 matrix, as the conversion engine reads it: non_finite; reflection (det <
-/// 0) or not_a_rotation (max|RᵀR − I| > orthonormality_tolerance); else the rotation. Never throws.
+/// One row-major 3×3 matrix, read by the conversion engine's try_read_rotation_matrix
+/// (non_finite; reflection for det < 0, else not_a_rotation beyond orthonormality_tolerance).
+/// Never throws.
 ConversionStatus read_rotation_matrix(const double* p, RotationMatrix<double>& R) noexcept;
 
 /// Three values as a vector (no check) and a row-major 3×3 matrix (no check).

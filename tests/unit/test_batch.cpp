@@ -1,4 +1,4 @@
-// The batch engine (rotkit/batch.hpp, issue 9) against the public scalar API, element by
+// The batch engine (rotkit/batch.hpp) against the public scalar API, element by
 // element: every function of batch.hpp, on random inputs (fixed seeds) and on hard ones —
 // near gimbal lock (at the lock ± ulp, at gimbal_lock_tolerance ± ulp), near π, tiny angles down
 // to subnormals, huge and tiny quaternions, matrices and quaternions at their tolerances ± ulp,

@@ -306,7 +306,7 @@ void norm3_long(R a, R b, R c, R& hi, R& mid, R& lo) {
 
 /// The relative error bound of norm3_long that the rotation-vector length limits are built
 /// on (detail/checks.hpp): 2^-125, the bound the limits were established with (x86's
-/// long double double-length norm, issue 7). norm3_long is well inside it for double
+/// long double double-length norm of the first implementation). norm3_long is well inside it for double
 /// (~2^-153) and for long double.
 template <typename R>
 constexpr R long_length_relative_error() {
