@@ -63,6 +63,7 @@ if(ROTKIT_SANITIZE)
 endif()
 
 add_subdirectory(src/batch)
+add_subdirectory(src/identify)
 include(cmake/binary128.cmake)  # the tests' and the accuracy report's binary128 references
 target_link_libraries(rotkit INTERFACE rotkit_batch)
 

@@ -89,8 +89,9 @@ struct IdentifyHypothesis {
   bool jpl = false;               ///< quat: JPL product convention
   bool column_major = false;      ///< matrix
   bool angle_first = false;       ///< axis_angle: (angle, x, y, z) instead of (x, y, z, angle)
-  /// frames: R_known = P_world · R_read · P_body, with P_world = world.matrix() and
-  /// P_body = body.matrix()ᵀ (the known axes in terms of the unknown's: body.axes_text()).
+  /// frames: R_known = P_world · R_read · P_bodyᵀ, with P_world = world.matrix() and
+  /// P_body = body.matrix(), each with the unknown's axes (world, body) in the known's as columns
+  /// (axes_text()).
   FramePermutation world, body;
 
   /// The rotkit format the base reading uses ("euler-xyz", "quat-wxyz", "matrix", "rotvec",
@@ -138,8 +139,10 @@ std::vector<IdentifyHypothesis> identify_hypotheses(IdentifyFamily f, bool frame
 
 /// What the data say about their own precision, for default_identify_tolerance.
 struct ToleranceEvidence {
-  /// Half a unit in the last written digit, the largest over the values (in the values' own
-  /// unit); 0 = exact (full double precision, or integers only).
+  /// Half a unit in the last written digit of the largest value, or of the values' most
+  /// decimals, whichever is larger (in the values' own unit); 0 = exact: full double precision,
+  /// or only integers, zeros and values of at most two significant digits (taken as typed by
+  /// hand: 0.5, 1.2, 30.5; data rounded that coarsely need a stated tolerance).
   double quantum = 0;
   int significant_digits = 17;  ///< the most significant digits seen in one value (17: full precision)
   bool float32 = false;         ///< every value is exactly a float32 and some need > 7 digits: float32 data
