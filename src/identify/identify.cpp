@@ -222,6 +222,43 @@ std::vector<Block> blocks_of(std::size_t n) {
   return out;
 }
 
+// Reads n rows of `rep` into matrices. With `project` (matrices rounded in text) only the rows that
+// need it are projected (the engine projects element by element; most rows are rotations to
+// double precision already). Returns the Report of the rows as finally read.
+batch::Report convert_to_matrices(const Representation& rep, const double* values, double* R, std::size_t n,
+                                  const ConversionOptions& conv, unsigned threads, std::uint8_t* status_out = nullptr) {
+  batch::Options o;
+  o.threads = threads;
+  o.status = status_out;
+  const Representation matrix = Representation::of(RepresentationKind::matrix);
+  if (!conv.project) return batch::convert(rep, values, matrix, R, n, conv, o);
+  std::vector<std::uint8_t> own;
+  if (!status_out) {
+    own.resize(n);
+    o.status = own.data();
+  }
+  std::uint8_t* status = o.status;
+  ConversionOptions plain = conv;
+  plain.project = false;
+  batch::Report r = batch::convert(rep, values, matrix, R, n, plain, o);
+  if (r.invalid == 0) return r;
+  batch::Report out;
+  const std::size_t k = static_cast<std::size_t>(rep.value_count());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (status[i] == static_cast<std::uint8_t>(ConversionStatus::ok)) continue;
+    std::uint8_t st = 0;
+    batch::Options one;
+    one.status = &st;
+    const batch::Report ri = batch::convert(rep, values + i * k, matrix, R + 9 * i, 1, conv, one);
+    status[i] = st;
+    if (ri.invalid) {
+      ++out.invalid;
+      out.first_invalid = std::min(out.first_invalid, i);
+    }
+  }
+  return out;
+}
+
 // Reads rows [begin, end) of the unknown under a base into R (row-major, (end-begin) × 9); NaN rows where refused.
 void read_base_block(const Base& b, const double* unknown, std::size_t begin, std::size_t end, std::vector<double>& tmp,
                      double* R, unsigned threads) {
@@ -229,9 +266,7 @@ void read_base_block(const Base& b, const double* unknown, std::size_t begin, st
   const std::size_t m = end - begin;
   tmp.resize(m * k);
   rewrite_rows(b, unknown + begin * k, tmp.data(), m);
-  batch::Options o;
-  o.threads = threads;
-  batch::convert(b.rep, tmp.data(), Representation::of(RepresentationKind::matrix), R, m, unknown_conversion(b), o);
+  convert_to_matrices(b.rep, tmp.data(), R, m, unknown_conversion(b), threads);
 }
 
 // max over rows of ‖K − variant(U)‖²_F and its row; NaN rows count as infinitely far.
@@ -296,15 +331,21 @@ struct TextDigits {
   double value = 0;
 };
 
-TextDigits analyse(std::string_view t) {
+// `value`: the text's value when the caller has it (a double's own shortest text), else parsed.
+TextDigits analyse(std::string_view t, const double* value = nullptr) {
   TextDigits d;
   while (!t.empty() && (t.front() == ' ' || t.front() == '\t')) t.remove_prefix(1);
   while (!t.empty() && (t.back() == ' ' || t.back() == '\t' || t.back() == '\r')) t.remove_suffix(1);
   if (t.empty()) return d;
   std::string s(t);
-  char* end = nullptr;
-  d.value = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0' || !std::isfinite(d.value)) return d;
+  if (value) {
+    d.value = *value;
+  } else {
+    char* end = nullptr;
+    d.value = std::strtod(s.c_str(), &end);
+    if (end == s.c_str() || *end != '\0') return d;
+  }
+  if (!std::isfinite(d.value)) return d;
   d.number = true;
   std::size_t i = 0;
   if (s[i] == '+' || s[i] == '-') ++i;
@@ -673,17 +714,48 @@ ToleranceEvidence tolerance_evidence(const std::vector<std::string_view>& texts)
 }
 
 ToleranceEvidence tolerance_evidence(const double* values, std::size_t count) {
+  // At most 16384 values, in 64 runs spread over the array (a run keeps whole rows together):
+  // the digits of a data set are uniform, and writing every value of a large batch would cost
+  // more than identifying it. The largest magnitude is taken over all values.
+  constexpr std::size_t sample = 16384, runs = 64;
+  std::vector<std::size_t> picked;
+  if (count <= sample) {
+    picked.resize(count);
+    std::iota(picked.begin(), picked.end(), std::size_t(0));
+  } else {
+    const std::size_t run = sample / runs;
+    for (std::size_t r = 0; r < runs; ++r) {
+      const std::size_t start = (count - run) / (runs - 1) * r;
+      for (std::size_t i = 0; i < run; ++i) picked.push_back(start + i);
+    }
+  }
   std::vector<TextDigits> ds;
-  std::vector<double> vs(values, values + count);
-  ds.reserve(count);
-  for (std::size_t i = 0; i < count; ++i) {
+  std::vector<double> vs;
+  ds.reserve(picked.size());
+  vs.reserve(picked.size());
+  for (std::size_t i : picked) {
+    vs.push_back(values[i]);
     if (!std::isfinite(values[i])) {
       ds.push_back(TextDigits{});
       continue;
     }
-    ds.push_back(analyse(shortest_text(values[i])));
+    ds.push_back(analyse(shortest_text(values[i]), &values[i]));
   }
-  return evidence_of(ds, vs);
+  ToleranceEvidence e = evidence_of(ds, vs);
+  if (count > sample) {
+    double largest = 0;
+    for (std::size_t i = 0; i < count; ++i)
+      if (std::isfinite(values[i])) largest = std::max(largest, std::fabs(values[i]));
+    if (e.quantum > 0 && largest > e.largest) {
+      // The largest value's last digit at the sample's significant digits.
+      const int emax = static_cast<int>(std::floor(std::log10(largest)));
+      e.quantum = std::max(e.quantum, 0.5 * std::pow(10.0, emax - e.significant_digits + 1));
+      if (e.float32) e.quantum = std::max(e.quantum, 8 * largest * 0x1.0p-24);
+    }
+    e.largest = std::max(e.largest, largest);
+    e.values = count;
+  }
+  return e;
 }
 
 IdentifyTolerance default_identify_tolerance(const Representation& known, bool known_degrees,
@@ -727,9 +799,8 @@ batch::Report read_under_hypothesis(const IdentifyHypothesis& h, const double* u
   for (std::size_t i = 0; i < n; ++i) rep = apply_input_modifiers(b.rep, m, order.data() + i * k, rewritten.data() + i * k).representation;
   Base read = b;
   read.rep = rep;
-  batch::Options o = options;
   const batch::Report report =
-      batch::convert(rep, rewritten.data(), Representation::of(RepresentationKind::matrix), R, n, unknown_conversion(read), o);
+      convert_to_matrices(rep, rewritten.data(), R, n, unknown_conversion(read), options.threads, options.status);
   if (!h.world.is_identity() || !h.body.is_identity()) {
     const VariantMap v = variant_map(false, h.world.index, h.body.index);
     for (std::size_t i = 0; i < n; ++i) {
@@ -881,10 +952,7 @@ IdentifyResult identify(const Representation& known, const double* known_values,
     kc.degrees = opt.known_degrees;
     kc.normalize = known.is_quaternion() || known.kind() == RepresentationKind::axis_angle;
     kc.project = known.kind() == RepresentationKind::matrix;
-    batch::Options bo;
-    bo.threads = opt.threads;
-    const batch::Report r = batch::convert(known, known_values, Representation::of(RepresentationKind::matrix), K.data(),
-                                           n, kc, bo);
+    const batch::Report r = convert_to_matrices(known, known_values, K.data(), n, kc, opt.threads);
     if (r.invalid > 0) {
       const std::size_t i = r.first_invalid;
       ConvertedRotation<double> rot;

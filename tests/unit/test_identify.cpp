@@ -10,8 +10,11 @@
 // always-equivalent hypotheses (docs/identify.md) predicts.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -675,3 +678,34 @@ TEST(Identify, KnownAsLibraryTypes) {
 }
 
 }  // namespace
+
+// ---- data written by another library on this machine: Eigen -----------------------------------
+
+TEST(Identify, EigensEulerAnglesAndCoefficients) {
+  // Eigen's R.eulerAngles(2, 0, 2) gives (a, b, c) with R = AngleAxis(a, Z) AngleAxis(b, X)
+  // AngleAxis(c, Z): intrinsic Z-X-Z in the order written. Quaternion::coeffs() stores x y z w.
+  UniformRotationSampler s(2024);
+  Data e, q;
+  e.n = q.n = 50;
+  for (std::size_t i = 0; i < e.n; ++i) {
+    const Matrix3d R = s.quaternion().to_rotation_matrix().matrix();
+    push_matrix(e.known, R);
+    push_matrix(q.known, R);
+    const Vector3d a = R.eulerAngles(2, 0, 2);
+    e.unknown.insert(e.unknown.end(), {a[0], a[1], a[2]});
+    const Eigen::Vector4d c = Eigen::Quaterniond(R).coeffs();
+    q.unknown.insert(q.unknown.end(), {c[0], c[1], c[2], c[3]});
+  }
+  IdentifyHypothesis he;
+  he.sequence = EulerSequence("ZXZ");
+  const IdentifyResult re = run(e, IdentifyFamily::euler);
+  expect_identified(he, re);
+  EXPECT_FALSE(re.ambiguous) << re.summary;
+  EXPECT_EQ(re.candidates[0].convert_args, (std::vector<std::string>{"--from", "euler-ZXZ"}));
+  IdentifyHypothesis hq;
+  hq.family = IdentifyFamily::quat;
+  hq.quat_order = batch::QuatOrder::xyzw;
+  const IdentifyResult rq = run(q, IdentifyFamily::quat);
+  expect_identified(hq, rq);
+  EXPECT_EQ(rq.candidates[0].convert_args, (std::vector<std::string>{"--from", "quat-xyzw"}));
+}
