@@ -160,18 +160,23 @@ ToleranceEvidence tolerance_evidence(const double* values, std::size_t count);
 
 /// How a tolerance was chosen.
 struct IdentifyTolerance {
-  double value = 0;      ///< radians
-  std::string reason;    ///< in words: "stated (--tolerance)", "from 6 significant digits in the unknown values and full precision in the known ones", "float32 data", ...
+  /// Radians: the tolerance of the best candidate (identify), i.e. of its unit; what a front
+  /// end prints as "the tolerance".
+  double value = 0;
+  double radians = 0;  ///< for hypotheses that read the unknown's angles as radians, and for quat and matrix
+  double degrees = 0;  ///< for hypotheses that read them as degrees (the unknown's rounding step × π/180)
+  std::string reason;  ///< in words: "stated: 0.01 rad", "from 6 significant digits in the unknown values and full precision in the known ones", ...
 };
 
-/// The default tolerance (radians) of a comparison: the largest rotation angle the rounding of
-/// both sides can explain, 2 × (known error + unknown error), at least 1e-13. Each side's error is
-/// its ToleranceEvidence::quantum (float32: 8 × largest × 2⁻²⁴) times the representation's
-/// sensitivity (matrix 3, quaternion 4, three angles 3, rotation vector 3.5, axis-angle 6.5,
-/// MRP and Gibbs 8), angles in degrees scaled by π/180 on the known side; the unknown side's
-/// angles are taken as radians (the larger error; degree hypotheses are then compared
-/// conservatively). `stated` >= 0 is used as is (must be finite, else invalid_input).
-/// @throws invalid_input for a negative (other than the "not stated" −1) or non-finite stated tolerance.
+/// The default tolerances (radians) of a comparison: the largest rotation angle the rounding of
+/// both sides can explain, 2 × (known error + unknown error), at least 1e-12 (double arithmetic)
+/// and at most 0.1 (data coarser than that identify nothing by default: state a tolerance).
+/// Each side's error is its ToleranceEvidence::quantum (float32: 8 × largest × 2⁻²⁴) times the
+/// representation's sensitivity (matrix 3, quaternion 4, three angles 3, rotation vector 3.5,
+/// axis-angle 6.5, MRP and Gibbs 8), angles in degrees scaled by π/180 (the known side when
+/// `known_degrees`; the unknown side's for IdentifyTolerance::degrees). `value` is `radians`
+/// here (identify sets it to the best candidate's). `stated` >= 0 is used as is for both.
+/// @throws invalid_input for a stated tolerance that is negative (other than −1, "not stated") or not finite.
 IdentifyTolerance default_identify_tolerance(const Representation& known, bool known_degrees,
                                              const ToleranceEvidence& known_evidence, IdentifyFamily unknown,
                                              const ToleranceEvidence& unknown_evidence, double stated = -1);
@@ -194,6 +199,7 @@ struct IdentifyCandidate {
   IdentifyHypothesis hypothesis;
   double residual = 0;        ///< radians: the largest rotation angle over all pairs
   bool consistent = false;    ///< residual <= tolerance
+  double tolerance = 0;       ///< radians: the one applied (IdentifyTolerance::degrees for degree hypotheses, else radians)
   int class_id = 0;           ///< index into IdentifyResult::classes
   std::size_t worst_pair = 0; ///< the pair with the largest residual (0-based)
   // The hypothesis' texts, filled by identify() so that every front end prints the same:

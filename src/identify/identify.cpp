@@ -385,11 +385,13 @@ ToleranceEvidence evidence_of(const std::vector<TextDigits>& ds, const std::vect
     if (!d.number) continue;
     ++e.values;
     e.largest = std::max(e.largest, std::fabs(d.value));
+    // The largest magnitude sets the rounding step, integers included: data rounded to 3
+    // digits write 168 as an integer, and its step is 0.5.
+    if (d.value != 0) emax = std::max(emax, static_cast<int>(std::floor(std::log10(std::fabs(d.value)))));
     if (d.exact) continue;
     any = true;
     dmax = std::max(dmax, d.significant);
     decmax = std::max(decmax, d.decimals);
-    emax = std::max(emax, d.exponent);
     const double v = values[i];
     const float f = static_cast<float>(v);
     bool is_float = static_cast<double>(f) == v;
@@ -766,17 +768,26 @@ IdentifyTolerance default_identify_tolerance(const Representation& known, bool k
     if (!std::isfinite(stated) || stated < 0)
       throw invalid_input("default_identify_tolerance",
                           "the tolerance must be a finite angle >= 0 in radians, got " + num(stated));
-    t.value = stated;
+    t.value = t.radians = t.degrees = stated;
     t.reason = "stated: " + num(stated) + " rad";
     return t;
   }
   double kq = ke.quantum;
   if (known_degrees && (known.has_euler_solution() || known.kind() == RepresentationKind::rotvec)) kq *= kPi / 180;
-  const double err = sensitivity(known.kind()) * kq + sensitivity(base_format(unknown).kind()) * ue.quantum;
-  constexpr double floor = 1e-12;
-  t.value = std::max(floor, 2 * err);
-  t.reason = "from " + evidence_words(ue) + " in the unknown values and " + evidence_words(ke) +
-             " in the known ones" + (t.value == floor ? " (at least 1e-12 rad, for double arithmetic)" : "");
+  const double known_err = sensitivity(known.kind()) * kq;
+  const double unknown_err = sensitivity(base_format(unknown).kind()) * ue.quantum;
+  const bool angles = unknown != IdentifyFamily::quat && unknown != IdentifyFamily::matrix;
+  constexpr double floor = 1e-12, cap = 0.1;
+  const auto bounded = [&](double x) { return std::min(cap, std::max(floor, x)); };
+  t.radians = bounded(2 * (known_err + unknown_err));
+  // axis-angle: only the angle is in degrees; its axis's rounding stays as it is.
+  const double unknown_deg_err = unknown == IdentifyFamily::axis_angle ? unknown_err * (1 + kPi / 180) / 2
+                                                                        : unknown_err * kPi / 180;
+  t.degrees = angles ? bounded(2 * (known_err + unknown_deg_err)) : t.radians;
+  t.value = t.radians;
+  t.reason = "from " + evidence_words(ue) + " in the unknown values and " + evidence_words(ke) + " in the known ones";
+  if (t.radians == floor) t.reason += " (at least 1e-12 rad, for double arithmetic)";
+  if (t.radians == cap || t.degrees == cap) t.reason += " (at most 0.1 rad: for coarser data state the tolerance)";
   return t;
 }
 
@@ -968,8 +979,8 @@ IdentifyResult identify(const Representation& known, const double* known_values,
   const ToleranceEvidence ke = opt.known_evidence ? *opt.known_evidence : tolerance_evidence(known_values, n * kk);
   const ToleranceEvidence ue = opt.unknown_evidence ? *opt.unknown_evidence : tolerance_evidence(unknown, n * uk);
   res.tolerance = default_identify_tolerance(known, opt.known_degrees, ke, family, ue, opt.tolerance < 0 ? -1 : opt.tolerance);
-  const double tol = res.tolerance.value;
-  const double d2_tol = distance2_of_angle(tol);
+  const double d2_tol_rad = distance2_of_angle(res.tolerance.radians);
+  const double d2_tol_deg = distance2_of_angle(res.tolerance.degrees);
 
   // The space: hypotheses → readings (base, transposition, frames) → bases.
   const std::vector<IdentifyHypothesis> hyps = identify_hypotheses(family, opt.frames);
@@ -1019,7 +1030,7 @@ IdentifyResult identify(const Representation& known, const double* known_values,
         Reading& r = readings[static_cast<std::size_t>(ri)];
         if (!r.alive) continue;
         block_distance(K.data() + 9 * blk.begin, U.data(), m, maps[static_cast<std::size_t>(ri)], r.d2, r.worst, blk.begin);
-        if (!(r.d2 <= d2_tol)) r.alive = false;
+        if (!(r.d2 <= (bases[bi].degrees ? d2_tol_deg : d2_tol_rad))) r.alive = false;
       }
     }
     for (int ri : rs) {
@@ -1136,6 +1147,7 @@ IdentifyResult identify(const Representation& known, const double* known_values,
     c.hypothesis = hyps[listed[i].hyp];
     c.residual = listed[i].residual;
     c.consistent = i < consistent.size();
+    c.tolerance = c.hypothesis.degrees ? res.tolerance.degrees : res.tolerance.radians;
     c.class_id = rank[static_cast<std::size_t>(class_of[i])];
     c.worst_pair = readings[static_cast<std::size_t>(hyp_reading[listed[i].hyp])].worst;
     fill_texts(c);
@@ -1156,6 +1168,9 @@ IdentifyResult identify(const Representation& known, const double* known_values,
     if (cl.consistent) ++res.consistent_classes;
   }
   res.ambiguous = res.consistent_classes > 1;
+  if (!res.candidates.empty() && res.candidates.front().hypothesis.degrees)
+    res.tolerance.value = res.tolerance.degrees;
+  const double tol = res.tolerance.value;
 
   // A rotation that separates the consistent classes: for each of a fixed set of generic
   // rotations, the values each class's program would write for it, read under every other class.
@@ -1165,7 +1180,7 @@ IdentifyResult identify(const Representation& known, const double* known_values,
       if (cl.consistent) reps.push_back(&res.candidates[cl.members.front()].hypothesis);
     const std::size_t C = reps.size();
     UniformRotationSampler sampler(0x1d3a7f00u);
-    const double thr = std::max(10 * tol, 1e-6);
+    const double thr = std::max(10 * std::max(res.tolerance.radians, res.tolerance.degrees), 1e-6);
     std::optional<IdentifySeparating> best;
     for (int s = 0; s < 8; ++s) {
       const UnitQuaternion<double> q = sampler.quaternion();

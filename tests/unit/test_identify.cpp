@@ -183,7 +183,8 @@ void expect_identified(const IdentifyHypothesis& truth, const IdentifyResult& r,
   ASSERT_NE(found, nullptr) << r.summary;
   EXPECT_TRUE(found->consistent);
   EXPECT_EQ(found->class_id, 0) << r.summary;
-  EXPECT_LE(found->residual, r.tolerance.value);
+  EXPECT_LE(found->residual, found->tolerance);
+  EXPECT_EQ(found->tolerance, found->hypothesis.degrees ? r.tolerance.degrees : r.tolerance.radians);
   const Data fresh = generate(truth, 5, 987654321);
   std::size_t members = 0;
   for (const IdentifyCandidate& c : r.candidates)
@@ -649,6 +650,28 @@ TEST(Identify, BadInputIsRefusedWithAMessage) {
   EXPECT_THROW(identify(wxyz, known, ok3, 1, IdentifyFamily::euler, o), invalid_input);
   EXPECT_FALSE(identify_family_from_name("quaternion").has_value());
   EXPECT_EQ(*identify_family_from_name("axis-angle"), IdentifyFamily::axis_angle);
+}
+
+TEST(Identify, ToleranceOfEachUnitFromTheDigits) {
+  // 3 significant digits of angles up to 180°: integers among them round like the rest (168 is
+  // 168 ± 0.5); the degree hypotheses' tolerance is that step in radians, the radian ones' is
+  // capped at 0.1 rad (a step of 0.5 rad identifies nothing).
+  const std::vector<std::string_view> u = {"168", "-21.1", "3.05"}, k = {"0.707", "0.123", "-0.5", "0.49"};
+  const ToleranceEvidence ue = tolerance_evidence(u), ke = tolerance_evidence(k);
+  EXPECT_EQ(ue.significant_digits, 3);
+  EXPECT_DOUBLE_EQ(ue.quantum, 0.5);
+  EXPECT_DOUBLE_EQ(ke.quantum, 0.0005);
+  const IdentifyTolerance t =
+      default_identify_tolerance(Representation::of(RepresentationKind::quat_wxyz), false, ke, IdentifyFamily::euler, ue);
+  EXPECT_NEAR(t.degrees, 2 * (4 * 0.0005 + 3 * 0.5 * kPi / 180), 1e-15);
+  EXPECT_EQ(t.radians, 0.1);
+  EXPECT_NE(t.reason.find("at most 0.1 rad"), std::string::npos);
+  // Hand-typed values (at most two significant digits, integers) are exact.
+  const std::vector<std::string_view> typed = {"30", "45", "0.5", "-1.2", "0"};
+  EXPECT_EQ(tolerance_evidence(typed).quantum, 0.0);
+  // Fixed decimals: the step of the decimals.
+  const std::vector<std::string_view> fixed = {"123.4560", "0.0012", "-17.0000"};
+  EXPECT_DOUBLE_EQ(tolerance_evidence(fixed).quantum, 0.00005);
 }
 
 TEST(Identify, StatedToleranceIsUsedAsIs) {
