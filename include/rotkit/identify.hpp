@@ -242,8 +242,9 @@ struct IdentifyResult {
   std::size_t consistent_count = 0;    ///< consistent hypotheses (all counted, even beyond max_candidates)
   std::size_t consistent_classes = 0;
   IdentifyTolerance tolerance;
-  /// Consistent candidates by residual (at most max_candidates), then near_misses closest
-  /// inconsistent ones by residual.
+  /// The consistent candidates (at most max_candidates) and the near_misses closest inconsistent
+  /// ones, grouped by class: classes in the order of their best residual (consistent ones first),
+  /// within a class the simplest name (fewest modifiers) first. candidates.front() is the answer.
   std::vector<IdentifyCandidate> candidates;
   std::vector<IdentifyClass> classes;  ///< of the listed candidates; class 0 holds the best candidate
   bool ambiguous = false;              ///< more than one class is consistent
