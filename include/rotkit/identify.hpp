@@ -249,6 +249,7 @@ struct IdentifyResult {
   std::vector<IdentifyClass> classes;  ///< of the listed candidates; class 0 holds the best candidate
   bool ambiguous = false;              ///< more than one class is consistent
   bool all_consistent = false;         ///< every hypothesis fits (e.g. identity rotations): nothing is identifiable
+  bool known_identity = false;         ///< every known rotation is the identity within the tolerance: nothing is identifiable
   bool truncated = false;              ///< more consistent candidates than max_candidates
   std::optional<IdentifySeparating> separating;  ///< when ambiguous and a rotation of the fixed set splits some classes
   /// The answer in words (one paragraph): "euler: extrinsic x-y-z in degrees, ... fits (residual

@@ -1230,7 +1230,20 @@ IdentifyResult identify(const Representation& known, const double* known_values,
     }
   }
 
-  // The answer in words.
+  // The answer in words. Identity rotations are named as the reason when every known one is one.
+  bool known_identity = true;
+  {
+    const double d2_id = distance2_of_angle(res.tolerance.radians);
+    for (std::size_t i = 0; i < n && known_identity; ++i) {
+      double d2 = 0;
+      for (int e = 0; e < 9; ++e) {
+        const double d = K[9 * i + static_cast<std::size_t>(e)] - (e % 4 == 0 ? 1.0 : 0.0);
+        d2 += d * d;
+      }
+      known_identity = d2 <= d2_id;
+    }
+  }
+  res.known_identity = known_identity;
   const std::string fam = to_string(family);
   const std::string tol_words = "tolerance " + short_num(tol) + " rad, " + res.tolerance.reason;
   if (!res.fits()) {
@@ -1243,13 +1256,22 @@ IdentifyResult identify(const Representation& known, const double* known_values,
                     "). Check that the two columns hold the same rotations, the family (" + identify_family_names() +
                     "), and the known format";
     }
-  } else if (res.all_consistent) {
-    res.summary = "every convention of " + fam + (opt.frames ? " (with every frame change)" : "") +
-                  " fits: the known rotations are (close to) the identity, or otherwise read the same in every "
-                  "convention, so nothing can be identified from them (" + tol_words + ")" +
+  } else if (res.all_consistent || known_identity) {
+    res.summary = (res.all_consistent ? "every convention of " + fam + " fits"
+                                      : std::to_string(res.consistent_count) + " conventions of " + fam + " fit") +
+                  (known_identity ? ": the known rotations are all (close to) the identity, which reads the same in "
+                                    "every convention"
+                                  : ": these rotations read the same in every convention") +
+                  (opt.frames && !res.all_consistent ? " and under every frame change that maps the world frame like "
+                                                       "the body frame"
+                                                     : "") +
+                  ", so nothing can be identified from them (" + tol_words + ")" +
                   (res.separating ? "; " + res.separating->words : "");
   } else if (res.ambiguous) {
-    res.summary = std::to_string(res.consistent_classes) + " conventions of " + fam +
+    res.summary = (res.truncated ? std::to_string(res.consistent_count) + " conventions of " + fam + " (at least " +
+                                       std::to_string(res.consistent_classes) + " classes; the first " +
+                                       std::to_string(opt.max_candidates) + " are listed)"
+                                 : std::to_string(res.consistent_classes) + " conventions of " + fam) +
                   " fit these pairs and cannot be told apart by them; the best is " + res.classes[0].words +
                   " (residual " + rad_text(res.candidates.front().residual) + "; " + tol_words + ")" +
                   (res.separating ? "; " + res.separating->words : "");

@@ -518,8 +518,20 @@ TEST(Identify, IdentityIsNotIdentifiable) {
   const IdentifyResult r = run(d, IdentifyFamily::euler);
   EXPECT_TRUE(r.fits());
   EXPECT_TRUE(r.all_consistent);
+  EXPECT_TRUE(r.known_identity);
   EXPECT_TRUE(r.ambiguous);
   EXPECT_NE(r.summary.find("nothing can be identified"), std::string::npos) << r.summary;
+  EXPECT_EQ(r.summary.rfind("every convention of euler fits: the known rotations are all (close to) the identity", 0), 0u)
+      << r.summary;
+  // With frames not every hypothesis fits (P_world I P_bodyᵀ = I needs P_world = P_body), and
+  // the answer still says why nothing is identifiable.
+  IdentifyOptions f;
+  f.frames = true;
+  const IdentifyResult rf = run(d, IdentifyFamily::euler, f);
+  EXPECT_FALSE(rf.all_consistent);
+  EXPECT_TRUE(rf.known_identity);
+  EXPECT_TRUE(rf.truncated);
+  EXPECT_NE(rf.summary.find("nothing can be identified"), std::string::npos) << rf.summary;
   // The same for quaternions (identity: 1 0 0 0 in wxyz is not the identity in xyzw, so not all
   // of that family fit; the readings of w-first data agree).
   Data q;
