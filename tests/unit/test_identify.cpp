@@ -298,12 +298,12 @@ TEST(Identify, EveryEulerHypothesis) {
   std::uint64_t seed = 1;
   for (const IdentifyHypothesis& h : identify_hypotheses(IdentifyFamily::euler))
     for (std::size_t n : {1u, 3u, 100u}) {
-      if (n == 100 && seed % 7 != 0) {  // N = 100 on a seventh of the space: the build machine is slow
-        ++seed;
-        continue;
-      }
       const Data d = generate(h, n, seed++);
-      expect_identified(h, run(d, IdentifyFamily::euler));
+      IdentifyOptions o;
+      o.threads = n == 100 ? 2 : 1;  // results do not depend on the threads
+      const IdentifyResult r = run(d, IdentifyFamily::euler, o);
+      expect_identified(h, r);
+      EXPECT_FALSE(r.ambiguous) << r.summary;
     }
 }
 
