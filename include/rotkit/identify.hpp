@@ -183,8 +183,9 @@ IdentifyTolerance default_identify_tolerance(const Representation& known, bool k
 
 /// Options of identify().
 struct IdentifyOptions {
-  /// Radians; < 0: from the data (default_identify_tolerance on tolerance_evidence of the values,
-  /// or of `known_evidence` / `unknown_evidence` when the front end saw the texts).
+  /// Radians, a finite angle >= 0 (else invalid_input); −1 (the default): from the data
+  /// (default_identify_tolerance on tolerance_evidence of the values, or on `known_evidence` /
+  /// `unknown_evidence` when the front end saw the texts).
   double tolerance = -1;
   std::optional<ToleranceEvidence> known_evidence, unknown_evidence;  ///< from the texts (CLI)
   bool frames = false;              ///< also a constant change of frame on either side (× 576)

@@ -978,7 +978,9 @@ IdentifyResult identify(const Representation& known, const double* known_values,
   // Tolerance.
   const ToleranceEvidence ke = opt.known_evidence ? *opt.known_evidence : tolerance_evidence(known_values, n * kk);
   const ToleranceEvidence ue = opt.unknown_evidence ? *opt.unknown_evidence : tolerance_evidence(unknown, n * uk);
-  res.tolerance = default_identify_tolerance(known, opt.known_degrees, ke, family, ue, opt.tolerance < 0 ? -1 : opt.tolerance);
+  if (opt.tolerance != -1 && (!std::isfinite(opt.tolerance) || opt.tolerance < 0))
+    throw invalid_input(fn, "the tolerance must be a finite angle >= 0 in radians, got " + num(opt.tolerance));
+  res.tolerance = default_identify_tolerance(known, opt.known_degrees, ke, family, ue, opt.tolerance);
   const double d2_tol_rad = distance2_of_angle(res.tolerance.radians);
   const double d2_tol_deg = distance2_of_angle(res.tolerance.degrees);
 

@@ -660,6 +660,10 @@ TEST(Identify, BadInputIsRefusedWithAMessage) {
   IdentifyOptions o;
   o.tolerance = NAN;
   EXPECT_THROW(identify(wxyz, known, ok3, 1, IdentifyFamily::euler, o), invalid_input);
+  o.tolerance = -0.5;
+  EXPECT_THROW(identify(wxyz, known, ok3, 1, IdentifyFamily::euler, o), invalid_input);
+  o.tolerance = INFINITY;
+  EXPECT_THROW(identify(wxyz, known, ok3, 1, IdentifyFamily::euler, o), invalid_input);
   EXPECT_FALSE(identify_family_from_name("quaternion").has_value());
   EXPECT_EQ(*identify_family_from_name("axis-angle"), IdentifyFamily::axis_angle);
 }
@@ -684,6 +688,32 @@ TEST(Identify, ToleranceOfEachUnitFromTheDigits) {
   // Fixed decimals: the step of the decimals.
   const std::vector<std::string_view> fixed = {"123.4560", "0.0012", "-17.0000"};
   EXPECT_DOUBLE_EQ(tolerance_evidence(fixed).quantum, 0.00005);
+}
+
+TEST(Identify, ErrorsNameThePublicFunction) {
+  // docs/api-rules.md "Error messages": function() is the function the caller called.
+  const double q[4] = {1, 0, 0, 0}, v[3] = {0, 0, 0};
+  const Representation wxyz = Representation::of(RepresentationKind::quat_wxyz);
+  const auto name_of = [](auto&& f) {
+    try {
+      f();
+    } catch (const invalid_input& e) {
+      EXPECT_EQ(std::string(e.what()), "rotkit::" + e.function() + ": " + e.message());
+      return e.function();
+    }
+    return std::string("(no throw)");
+  };
+  IdentifyOptions bad;
+  bad.tolerance = -2;
+  EXPECT_EQ(name_of([&] { identify(wxyz, q, v, 0, IdentifyFamily::euler); }), "identify");
+  EXPECT_EQ(name_of([&] { identify(wxyz, q, v, 1, IdentifyFamily::euler, bad); }), "identify");
+  EXPECT_EQ(name_of([&] { identify(std::vector<UnitQuaternion<double>>(2), v, 1, IdentifyFamily::euler); }), "identify");
+  EXPECT_EQ(name_of([&] { default_identify_tolerance(wxyz, false, {}, IdentifyFamily::euler, {}, -2); }),
+            "default_identify_tolerance");
+  IdentifyHypothesis h;
+  EXPECT_EQ(name_of([&] { read_under_hypothesis(h, nullptr, nullptr, 1); }), "read_under_hypothesis");
+  EXPECT_EQ(name_of([&] { write_under_hypothesis(h, nullptr, nullptr, 1); }), "write_under_hypothesis");
+  EXPECT_EQ(name_of([] { IdentifyResult().best(); }), "IdentifyResult::best");
 }
 
 TEST(Identify, StatedToleranceIsUsedAsIs) {
