@@ -327,7 +327,7 @@ std::vector<double> probe_values(IdentifyFamily f) {
 
 struct TextDigits {
   bool number = false, exact = false;
-  int significant = 0, decimals = 0, exponent = 0;  // exponent: of the leading digit
+  int significant = 0, decimals = 0;
   double value = 0;
 };
 
@@ -372,7 +372,6 @@ TextDigits analyse(std::string_view t, const double* value = nullptr) {
   const std::size_t first = mant.find_first_not_of('0');
   d.significant = static_cast<int>(mant.size() - first);
   d.decimals = static_cast<int>(mant.size()) - point - exp10;
-  d.exponent = point - static_cast<int>(first) - 1 + exp10;
   return d;
 }
 
@@ -889,7 +888,6 @@ int complexity(const IdentifyHypothesis& h) {
   if (h.angle_first) c += 1;
   if (!h.world.is_identity()) c += 4;
   if (!h.body.is_identity()) c += 4;
-  if (h.family == IdentifyFamily::euler && h.sequence.is_extrinsic()) c += 0;
   return c;
 }
 
