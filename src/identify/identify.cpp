@@ -1068,7 +1068,7 @@ IdentifyResult identify(const Representation& known, const double* known_values,
     for (int ri : rejected) {
       if (done.size() >= want) {
         std::nth_element(done.begin(), done.begin() + static_cast<long>(want - 1), done.end());
-        if (readings[static_cast<std::size_t>(ri)].d2 > done[want - 1]) break;
+        if (readings[static_cast<std::size_t>(ri)].d2 >= done[want - 1]) break;  // a bound cannot beat it
       }
       complete_reading(ri);
       done.push_back(readings[static_cast<std::size_t>(ri)].d2);
@@ -1187,22 +1187,22 @@ IdentifyResult identify(const Representation& known, const double* known_values,
       double qa[4] = {q.w(), q.x(), q.y(), q.z()}, S[9];
       batch::quat_to_matrix(qa, batch::QuatOrder::wxyz, S, 1);
       // written[c]: the values of class c's program; read[c][d]: them read under class d.
-      std::vector<std::vector<double>> written(C, std::vector<double>(uk));
-      for (std::size_t c = 0; c < C; ++c) write_under_hypothesis(*reps[c], S, written[c].data(), 1);
+      // written: row c holds class c's values for S; each class reads all rows in one call.
+      std::vector<double> written(C * uk), R(C * 9);
+      for (std::size_t c = 0; c < C; ++c) write_under_hypothesis(*reps[c], S, written.data() + c * uk, 1);
       std::vector<std::vector<bool>> split(C, std::vector<bool>(C, true));
-      for (std::size_t c = 0; c < C; ++c)
-        for (std::size_t d = 0; d < C; ++d) {
+      for (std::size_t d = 0; d < C; ++d) {
+        read_under_hypothesis(*reps[d], written.data(), R.data(), C);
+        for (std::size_t c = 0; c < C; ++c) {
           if (c == d) continue;
-          double R[9];
-          read_under_hypothesis(*reps[d], written[c].data(), R, 1);
           double d2 = 0;
-          for (int e = 0; e < 9; ++e) d2 += (R[e] - S[e]) * (R[e] - S[e]);
-          const double ang = angle_of_distance2(d2);
-          if (!(ang > thr)) {
+          for (int e = 0; e < 9; ++e) d2 += (R[9 * c + static_cast<std::size_t>(e)] - S[e]) * (R[9 * c + static_cast<std::size_t>(e)] - S[e]);
+          if (!(angle_of_distance2(d2) > thr)) {
             split[c][d] = false;
             split[d][c] = false;
           }
         }
+      }
       std::size_t alone = 0;
       for (std::size_t c = 0; c < C; ++c) {
         bool all = true;
