@@ -360,6 +360,24 @@ Report so3_minus_right(const double* Y, std::size_t n_y, const double* X, std::s
 Report so3_minus_left(const double* Y, std::size_t n_y, const double* X, std::size_t n_x, QuatOrder order,
                       double* tau, double* J_tau_Y, double* J_tau_X, const Options& = {});
 
+// ---- degrees scaled by the double factor (numpy's and scipy's rule) --------------------------
+// numpy's deg2rad / rad2deg, and so scipy's degrees=True, multiply by a *double* factor: x · d,
+// d = π/180 (or 180/π) rounded to the nearest double — fl(fl(π)/180) and fl(180/fl(π)) are those
+// same doubles. One multiplication rounded once, so the result is within ½ ulp of x · d but up to
+// ~1 ulp from x · π/180: e.g. 30° gives 0x1.0c152382d7365p-1, one ulp below the double nearest
+// π/6. These functions give numpy's bits, for front ends that must match it (rotkit.Rotation,
+// the scipy drop-in). rotkit's own conversions are deg_to_rad, deg_to_rad_linear and rad_to_deg
+// (angles.hpp): a double-length π/180, so 30° gives the double nearest π/6, and deg_to_rad
+// reduces rotation angles modulo 360° first. Elementwise on n values (any layout: angles,
+// rotation vectors, tolerances); the output may be the input (in place). NaN and Inf propagate
+// as in numpy: no element is refused (every status 0). A null array with n > 0 throws
+// invalid_input before any work.
+
+/// rad_i = deg_i · (π/180)_double (numpy's deg2rad, bit for bit).
+Report deg_to_rad_by_double_factor(const double* deg, double* rad, std::size_t n, const Options& = {});
+/// deg_i = rad_i · (180/π)_double (numpy's rad2deg, bit for bit).
+Report rad_to_deg_by_double_factor(const double* rad, double* deg, std::size_t n, const Options& = {});
+
 /// The instruction set the engine runs on in this process ("avx512", "avx2", "sse2", "neon"
 /// or "scalar"); the environment variable ROTKIT_SIMD caps it (for tests and benchmarks):
 /// avx512|avx2|sse2|scalar on x86-64, neon|scalar on aarch64. Another value is reported once on

@@ -256,6 +256,30 @@ class RotationSpline {
                                                                std::to_string(seg_.size() - 1));
     return {seg_[k].a, seg_[k].b, seg_[k].c, h_[k]};
   }
+  /// Every segment's cubic in powers of τ = t − t_k (scipy's PPoly coefficients): n − 1
+  /// segments (n = times().size()) in the layout (4, n − 1, 3), row-major, where
+  /// out[(p (n − 1) + k) 3 + j] is the coefficient of τ^(3−p) in component j of θ_k:
+  /// a/h³, b/h², c/h and 0 (θ_k(0) = 0), from segment_cubic(k), each one division rounded
+  /// once (h³ formed as (h·h)·h). So θ_k(τ) = c0 τ³ + c1 τ² + c2 τ (rad; τ in the key times'
+  /// unit) and q(t) = q_k ⊗ Exp(θ_k(τ)): the spline's own cubic, to rounding (rotation()
+  /// evaluates it as ((a s + b) s + c) s with s = τ/h, which rounds differently); c2 is the
+  /// key's angular velocity ω_k (θ̇_k(0), key_angular_velocities()) to rounding.
+  std::vector<T> power_coefficients() const {
+    const std::size_t m = seg_.size();
+    std::vector<T> out(12 * m);
+    for (std::size_t k = 0; k < m; ++k) {
+      const Segment& g = seg_[k];
+      const T& h = h_[k];
+      for (int j = 0; j < 3; ++j) {
+        const auto col = static_cast<std::size_t>(j);
+        out[(0 * m + k) * 3 + col] = g.a[j] / (h * h * h);
+        out[(1 * m + k) * 3 + col] = g.b[j] / (h * h);
+        out[(2 * m + k) * 3 + col] = g.c[j] / h;
+        out[(3 * m + k) * 3 + col] = T(0);
+      }
+    }
+    return out;
+  }
   /// Iterations the solve took (0 for two keys: no interior key, nothing to solve).
   int iterations() const { return iterations_; }
   /// The last relative change of the solve (<= the tolerance; 0 for two keys).

@@ -189,6 +189,40 @@ TEST(RotationSpline, SegmentCubicIsWhatTheSplineEvaluates) {
   }
 }
 
+// power_coefficients: scipy's PPoly layout (4, n − 1, 3) of the cubics in powers of τ; evaluated
+// in that form (Horner in τ, not the spline's own s = τ/h form) they give the spline's rotation
+// q_k ⊗ Exp(θ_k(τ)) at any τ of the segment, their linear term is the key rate ω_k and the
+// constant term is 0; the coefficients are those of segment_cubic divided by h³, h², h.
+TEST(RotationSpline, PowerCoefficientsAreTheSplinesCubicInPowersOfTau) {
+  for (const auto& c : scipy_ref::spline_cases()) {
+    const std::vector<UnitQuaterniond> keys = keys_from_xyzw(c.keys_xyzw);
+    const RotationSplined s(c.times, keys);
+    const std::size_t m = keys.size() - 1;
+    const std::vector<double> p = s.power_coefficients();
+    ASSERT_EQ(p.size(), 4 * m * 3) << c.name;
+    const auto coeff = [&](std::size_t power_index, std::size_t k) {
+      return Vector3d(p[(power_index * m + k) * 3], p[(power_index * m + k) * 3 + 1], p[(power_index * m + k) * 3 + 2]);
+    };
+    for (std::size_t k = 0; k < m; ++k) {
+      const double h = c.times[k + 1] - c.times[k];
+      const Vector3d c0 = coeff(0, k), c1 = coeff(1, k), c2 = coeff(2, k), c3 = coeff(3, k);
+      EXPECT_EQ(c3, Vector3d::Zero()) << c.name << k;
+      const Vector3d w = s.key_angular_velocities()[k];
+      EXPECT_LE((c2 - w).norm(), 4 * eps * w.norm()) << c.name << k;
+      for (double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+        const double tau = f * h;
+        const Vector3d theta = ((c0 * tau + c1) * tau + c2) * tau + c3;
+        EXPECT_LE((keys[k] * UnitQuaterniond::from_rotation_vector(theta)).angle_to(s.rotation(c.times[k] + tau)),
+                  16 * eps * (1 + theta.norm())) << c.name << " segment " << k << " f " << f;
+      }
+      // the end of the segment is the next key (θ_k(h) = r_k)
+      const Vector3d end = ((c0 * h + c1) * h + c2) * h;
+      EXPECT_LE((keys[k] * UnitQuaterniond::from_rotation_vector(end)).angle_to(keys[k + 1]), 16 * eps * (1 + end.norm()))
+          << c.name << k;
+    }
+  }
+}
+
 TEST(RotationSpline, RatesAreBodyFrameDerivativesOfTheRotation) {
   // w_B = vee(R_ABᵀ Ṙ_AB) (CONVENTIONS §3) by a central difference of the rotation (error
   // ~d²|jerk|/6 + eps/d), and α_B by a central difference of w_B.
