@@ -121,6 +121,19 @@ def _raise_refused_operand(res, operands):
     _core.raise_first_invalid(res, operands[0][1], "quat-xyzw", "quat")
 
 
+def _raise_davenport_error(res, axes, intrinsic, rows, what):
+    """Raises, naming what[index], the library's exception (type and message: those of
+    davenport_to_quaternion, davenport.hpp) for the first element batch::davenport_to_quat refused
+    (`axes` (3, 3) and `intrinsic` as given to it, `rows` its (n, 3) angles)."""
+    first, invalid = res[5], res[3]
+    more = f" ({invalid} of the elements are refused)" if invalid > 1 else ""
+    try:
+        _rotkit.davenport_message(axes, intrinsic, np.ascontiguousarray(rows[first]))
+    except _core.InvalidInput as e:
+        raise type(e)(f"{what}[{first}]: {e}{more}") from None
+    raise AssertionError(f"{what}[{first}] was refused by the batch call but not by the scalar API")
+
+
 def _require_unit(q, label):
     """Raises, naming `label`, for the first quaternion of q ((n, 4) xyzw) that is not of unit
     norm within the library's tolerance (a Rotation made with normalize=False)."""
@@ -140,8 +153,10 @@ def _drifted_matrices(rows, tol, what):
     rows = np.ascontiguousarray(rows, dtype=np.float64)
     fixed, bad, message = _rotkit.RotationBase._from_drifted(rows, t)
     if bad >= 0:
-        if not np.all(np.isfinite(rows[bad])):
-            raise _core.NonFiniteInput(f"{what}[{bad}]: an entry is NaN or Inf; finite values are required")
+        # NaN/Inf: the conversion engine's message naming the entry (as from_matrix gives it)
+        status, _, text = _rotkit.element_message("matrix", np.ascontiguousarray(rows[bad]), False)
+        if status == _core.STATUS_CODES["non_finite"]:
+            raise _core.NonFiniteInput(f"{what}[{bad}]: {text}")
         raise _core.NotARotation(f"{what}[{bad}]: {message}")
     return fixed
 

@@ -54,6 +54,21 @@ def threads():
     return _threads
 
 
+def deg2rad(x):
+    """Degrees to radians by numpy's (and so scipy's) rule, x · (π/180 rounded to double), as the
+    library computes it (batch::deg_to_rad_by_double_factor): np.deg2rad's bits, for float64 x
+    of any shape (a numpy float64 for a scalar)."""
+    out = _rotkit.deg_to_rad_by_double_factor(np.asarray(x, dtype=np.float64), _threads)
+    return out[()] if out.ndim == 0 else out
+
+
+def rad2deg(x):
+    """Radians to degrees by numpy's rule, x · (180/π rounded to double)
+    (batch::rad_to_deg_by_double_factor): np.rad2deg's bits, as deg2rad."""
+    out = _rotkit.rad_to_deg_by_double_factor(np.asarray(x, dtype=np.float64), _threads)
+    return out[()] if out.ndim == 0 else out
+
+
 def raise_first_invalid(result, values, representation, what, normalize=False):
     """Raises for the first element the batch engine refused, with the conversion engine's
     message (the same text the CLI prints) and rotkit's exception type for its status."""

@@ -128,7 +128,6 @@ class RotationSpline:
         self.times = times
         self.rotations = rotations
         self._spline = _rotkit.Spline(np.ascontiguousarray(times), rotations._quat)
-        self._quat = rotations._quat.copy()  # the keys the spline was built from, for interpolator
         self._interpolator = None
 
     @property
@@ -136,12 +135,11 @@ class RotationSpline:
         """The rotation vectors of the segments as a piecewise cubic in t (scipy 1.10's
         attribute): on [t_k, t_{k+1}], θ_k(t) = c[0] τ³ + c[1] τ² + c[2] τ (τ = t − t_k, c[3] = 0;
         coefficients (4, N − 1, 3), rad), the rotation being rotations[k] * Rotation.from_rotvec(θ_k).
-        These are rotkit's own cubics (RotationSpline::segment_cubic, spline.hpp), made on first
-        use; a scipy.interpolate.PPoly, which needs scipy (ImportError without it)."""
+        These are rotkit's own cubics (RotationSpline::power_coefficients, spline.hpp), made on
+        first use; a scipy.interpolate.PPoly, which needs scipy (ImportError without it)."""
         if self._interpolator is None:
             from scipy.interpolate import PPoly  # scipy's type, as scipy's attribute is
-            c = _rotkit.RotationBase._spline_coefficients(np.ascontiguousarray(self.times), self._quat)
-            self._interpolator = PPoly(c, self.times)
+            self._interpolator = PPoly(self._spline.power_coefficients(), self.times)
         return self._interpolator
 
     def __getstate__(self):

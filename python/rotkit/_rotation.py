@@ -21,7 +21,7 @@ import numpy as np
 from . import _core, _rotkit
 from ._arguments import (DRIFT_TOLERANCE, _LOCK_WARNING, _NEGATE_W, _ORDER, _angles_rows,  # noqa: F401
                          _count, _davenport_order, _drifted_matrices, _matrix_rows_to_quat, _parse_euler_sequence,
-                         _quat_format, _raise_refused_operand, _rows)
+                         _quat_format, _raise_davenport_error, _raise_refused_operand, _rows)
 from ._core import check, threads
 
 
@@ -182,7 +182,7 @@ class Rotation(_rotkit.RotationBase):
         if v.ndim not in (1, 2) or v.shape[-1] != 3:
             raise ValueError(f"Expected `rot_vec` to have shape (3,) or (N, 3), got {v.shape}")
         if degrees:
-            v = np.deg2rad(v)
+            v = _core.deg2rad(v)
         rows = _rows(v, 3)
         res = _rotkit.rotvec_to_quat(rows, _ORDER, threads(), False)
         return cls._from_rows(check(res, rows, "rotvec", "rotvec"), v.ndim == 1)
@@ -194,7 +194,7 @@ class Rotation(_rotkit.RotationBase):
             _core.raise_first_invalid(res, self._quat, "quat-xyzw", "quat")
         v = res[0]
         if degrees:
-            v = np.rad2deg(v)
+            v = _core.rad2deg(v)
         return v[0] if self._single else v
 
     # ---- Euler angles ----------------------------------------------------------------------
@@ -204,7 +204,7 @@ class Rotation(_rotkit.RotationBase):
         full, num = _parse_euler_sequence(seq, allow_short=True)
         a, single = _angles_rows(angles, num)
         if degrees:
-            a = np.deg2rad(a)
+            a = _core.deg2rad(a)
         rows = _rows(a, 3)
         res = _rotkit.euler_to_quat(full, rows, _ORDER, threads(), False)
         return cls._from_rows(check(res, rows, "euler-" + full, "angles"), single)
@@ -228,7 +228,7 @@ class Rotation(_rotkit.RotationBase):
         if res[4]:
             warnings.warn(_LOCK_WARNING, UserWarning, stacklevel=3)
         if degrees:
-            a = np.rad2deg(a)
+            a = _core.rad2deg(a)
         return a[0] if self._single else a
 
     # ---- Davenport angles (davenport.hpp; scipy >= 1.11) -------------------------------------
@@ -249,11 +249,12 @@ class Rotation(_rotkit.RotationBase):
             raise ValueError(f"Expected axes of shape (3,) or (n, 3) with 1 <= n <= 3, got {np.shape(axes)}.")
         a, single = _angles_rows(angles, ax.shape[0])
         if degrees:
-            a = np.deg2rad(a)
+            a = _core.deg2rad(a)
         rows = _rows(a, 3)
-        res = _rotkit.davenport_to_quat(_rotkit.padded_davenport_axes(ax), intrinsic, rows, _ORDER, False)
+        axes3 = _rotkit.padded_davenport_axes(ax)
+        res = _rotkit.davenport_to_quat(axes3, intrinsic, rows, _ORDER, False)
         if res[3]:
-            raise _core.NonFiniteInput(f"angles[{res[5]}]: an angle is NaN or Inf; finite angles are required")
+            _raise_davenport_error(res, axes3, intrinsic, rows, "angles")
         return cls._from_rows(res[0], single)
 
     def as_davenport(self, axes, order, degrees=False):
@@ -277,10 +278,7 @@ class Rotation(_rotkit.RotationBase):
             raise ValueError(f"Expected `mrp` to have shape (3,) or (N, 3), got {p.shape}")
         rows = _rows(p, 3)
         res = _rotkit.mrp_to_quat(rows, _ORDER, threads(), False)
-        if res[3]:
-            first = res[5]
-            raise _core.NonFiniteInput(f"mrp[{first}]: a component is NaN or Inf; finite values are required")
-        return cls._from_rows(res[0], p.ndim == 1)
+        return cls._from_rows(check(res, rows, "mrp", "mrp"), p.ndim == 1)
 
     def _as_mrp(self):
         """General path of as_mrp (rotation_base.cpp has its fast path and documentation)."""
@@ -431,7 +429,7 @@ class Rotation(_rotkit.RotationBase):
                 warnings.warn("atol must be set to use the degrees flag, defaulting to 1e-8 radians.", stacklevel=2)
             atol = 1e-8
         elif degrees:
-            atol = np.deg2rad(atol)
+            atol = _core.deg2rad(atol)
         return (other * self.inv()).magnitude() < atol
 
     def _apply(self, vectors, inverse=False):

@@ -219,7 +219,7 @@ def euler_solutions(x, seq, input="wxyz", policy="zero_first", normalize=False, 
     rows = _rows(x, 9 if input == "matrix" else 4, "x")
     angles, alternate, status, lock, _ = _rotkit.euler_solutions(rows, input, seq, _policy(policy), normalize)
     if degrees:
-        angles, alternate = np.rad2deg(angles), np.rad2deg(alternate)
+        angles, alternate = _core.rad2deg(angles), _core.rad2deg(alternate)
     return EulerSolutions(angles, lock.astype(bool), alternate, status)
 
 
@@ -234,13 +234,16 @@ def nearest_rotation(M, return_status=False):
     if return_status:
         return _result(res, (-1, 3, 3))
     if res[3]:
-        first = res[5]
+        first, invalid = res[5], res[3]
         if res[1][first] == STATUS_CODES["non_finite"]:
-            raise _core.NonFiniteInput(f"M[{first}]: an entry is NaN or Inf; finite values are required")
+            # the conversion engine's message for the status, naming the entry (as from_matrix's)
+            _core.raise_first_invalid(res, rows, "matrix", "M")
+        more = f" ({invalid} of the elements are refused)" if invalid > 1 else ""
         try:
             _rotkit.nearest_rotation_message(np.ascontiguousarray(rows[first]))
         except _core.InvalidInput as e:
-            raise type(e)(f"M[{first}]: {e}") from None
+            raise type(e)(f"M[{first}]: {e}{more}") from None
+        raise AssertionError(f"M[{first}] was refused by the batch call but not by RotationMatrix::nearest")
     out = res[0].reshape(-1, 3, 3)
     return out[0] if m.ndim == 2 else out
 

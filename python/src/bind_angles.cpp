@@ -1,6 +1,8 @@
 // rotkit._rotkit: angles and matrices per element on the batch engine — Euler angles with both
-// solutions, Davenport angles, the nearest rotation, Euler rates <-> angular velocity.
+// solutions, Davenport angles, the nearest rotation, Euler rates <-> angular velocity, degrees by
+// numpy's rule (the double factor).
 #include <string>
+#include <vector>
 
 #include "marshal.hpp"
 
@@ -35,6 +37,16 @@ void def_angles(py::module_& m) {
       },
       py::arg("axes"), py::arg("intrinsic"), py::arg("angles"), py::arg("order"), py::arg("want_status"),
       "batch::davenport_to_quat (davenport.hpp): axes (3, 3), one per row; angles (n, 3) radians.");
+  m.def(
+      "davenport_message",
+      [](const Arr& axes, bool intrinsic, const Arr& angles) {
+        if (angles.size() != 3) throw rotkit::invalid_input("davenport_message takes one angle triple");
+        // throws the library's exception (non_finite_input, ...) with its message
+        (void)rotkit::davenport_to_quaternion(davenport_axes(axes, intrinsic), vector_of(angles));
+        return std::string();
+      },
+      py::arg("axes"), py::arg("intrinsic"), py::arg("angles"),
+      "Raises the scalar API's exception (davenport_to_quaternion) for one element of davenport_to_quat.");
   m.def(
       "quat_to_davenport",
       [](const Arr& q, const std::string& order, const Arr& axes, bool intrinsic, const std::string& policy,
@@ -74,6 +86,34 @@ void def_angles(py::module_& m) {
         return std::string();
       },
       py::arg("M"));
+
+  // Degrees by numpy's rule, the double factor (batch.hpp): for rotkit.Rotation's degrees=True.
+  const auto def_scaling = [&m](const char* name, rotkit::batch::Report (*f)(const double*, double*, std::size_t,
+                                                                            const Options&),
+                                const char* doc) {
+    m.def(
+        name,
+        [f](const Arr& x, Threads threads) {
+          const auto n = static_cast<std::size_t>(x.size());
+          py::array_t<double> out(std::vector<py::ssize_t>(x.shape(), x.shape() + x.ndim()));
+          Options o;
+          o.threads = threads;
+          const double* px = x.data();
+          double* po = out.mutable_data();
+          {
+            const ReleaseGil nogil(n);
+            (void)f(px, po, n, o);  // refuses no element: NaN and Inf propagate
+          }
+          return out;
+        },
+        py::arg("x"), py::arg("threads"), doc);
+  };
+  def_scaling("deg_to_rad_by_double_factor", &rotkit::batch::deg_to_rad_by_double_factor,
+              "batch::deg_to_rad_by_double_factor: x · (π/180 rounded to double), numpy's deg2rad bit for bit, "
+              "elementwise; an array of x's shape.");
+  def_scaling("rad_to_deg_by_double_factor", &rotkit::batch::rad_to_deg_by_double_factor,
+              "batch::rad_to_deg_by_double_factor: x · (180/π rounded to double), numpy's rad2deg bit for bit, "
+              "elementwise; an array of x's shape.");
 
   // Euler angles with the lock flag and the alternate solution (EulerSolution, euler.hpp).
   m.def(

@@ -30,6 +30,12 @@ class Spline {
     }
     return vectors_out(v);
   }
+  /// RotationSpline::power_coefficients in its layout (4, n − 1, 3): scipy's PPoly coefficients.
+  py::array_t<double> power_coefficients() const {
+    const std::vector<double> c = spline_.power_coefficients();
+    const auto segments = static_cast<py::ssize_t>(spline_.times().size() - 1);
+    return py::array_t<double>({py::ssize_t(4), segments, py::ssize_t(3)}, c.data());
+  }
 
  private:
   rotkit::RotationSpline<double> spline_;
@@ -55,7 +61,10 @@ void def_estimation(py::module_& m) {
       py::arg("q"), py::arg("weights"), "chordal_mean (mean.hpp): (q_mean (1, 4) xyzw, unique, relative_gap).");
   py::class_<Spline>(m, "Spline")
       .def(py::init<const Arr&, const Arr&>(), py::arg("times"), py::arg("q"))
-      .def("evaluate", &Spline::evaluate, py::arg("ts"), py::arg("order"));
+      .def("evaluate", &Spline::evaluate, py::arg("ts"), py::arg("order"))
+      .def("power_coefficients", &Spline::power_coefficients,
+           "RotationSpline::power_coefficients (spline.hpp): the segment cubics in powers of t - t_k, scipy's PPoly "
+           "coefficients (4, n - 1, 3).");
   m.def(
       "align_vectors",
       [](const Arr& a, const Arr& b, const Arr& weights, bool exact_primary) {

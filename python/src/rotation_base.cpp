@@ -17,9 +17,10 @@
 //
 // Conventions: docs/CONVENTIONS.md §5a (scipy's scalar-last quaternions in the Python layer).
 //
-// Why one file of ~650 lines: it is one C type — its slots, its method table and the fast path
+// Why one file of ~600 lines: it is one C type — its slots, its method table and the fast path
 // of each method, which share the type's private layout and argument readers; split, each part
-// would need that layout exported. The math is the batch engine's, one call per method.
+// would need that layout exported. The math is the batch engine's, one call per method, degrees
+// included (batch::deg_to_rad_by_double_factor, numpy's rule, as the general path scales them).
 
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -32,14 +33,11 @@
 #include <exception>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "rotation_base.hpp"
-#include "rotkit/angles.hpp"
 #include "rotkit/batch.hpp"
 #include "rotkit/euler.hpp"
 #include "rotkit/rotation_matrix.hpp"
-#include "rotkit/spline.hpp"
 #include "rotkit/tolerances.hpp"
 
 namespace {
@@ -47,12 +45,6 @@ namespace {
 using rotkit::batch::QuatOrder;
 using rotkit::batch::Report;
 constexpr QuatOrder xyzw = QuatOrder::xyzw;
-
-// numpy's own formulas for deg2rad and rad2deg (x·(π/180), x·(180/π), π the double nearest to
-// it, as numpy's), so the fast path rounds degrees exactly as the general path's np.deg2rad /
-// np.rad2deg do.
-constexpr double rad_per_deg = rotkit::pi<double>() / 180.0;
-constexpr double deg_per_rad = 180.0 / rotkit::pi<double>();
 
 struct RotationBase {
   PyObject_HEAD
@@ -284,8 +276,8 @@ PyObject* from_rotvec(PyObject* cls, PyObject* const* args, Py_ssize_t nargs, Py
   bool ok = bind(args, PyVectorcall_NARGS(nargs), kwnames, rotvec_params, a) && a[0] && read_fixed(a[0], 0, 3, v);
   const bool degrees = ok && flag(a[1], ok);
   if (ok) {
-    if (degrees)
-      for (double& x : v) x *= rad_per_deg;
+    // Degrees by numpy's rule, as the general path scales them (batch.hpp: the double factor).
+    if (degrees) rotkit::batch::deg_to_rad_by_double_factor(v, v, 3);
     bool refused = false;
     PyObject* out = compute(1, 4, [&](double* o) { return rotkit::batch::rotvec_to_quat(v, o, xyzw, 1); }, refused);
     if (out || !refused) return wrap(reinterpret_cast<PyTypeObject*>(cls), out);
@@ -303,8 +295,7 @@ PyObject* as_rotvec(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyO
   if (ok) {
     bool refused = false;
     PyObject* out = compute(3, 0, [&](double* o) { return rotkit::batch::quat_to_rotvec(q, xyzw, o, 1); }, refused);
-    if (out && degrees)
-      for (int k = 0; k < 3; ++k) data(out)[k] *= deg_per_rad;
+    if (out && degrees) rotkit::batch::rad_to_deg_by_double_factor(data(out), data(out), 3);
     if (out || !refused) return out;
   }
   return general(general_paths.as_rotvec, self, args, PyVectorcall_NARGS(nargs), kwnames);
@@ -338,8 +329,7 @@ PyObject* from_euler(PyObject* cls, PyObject* const* args, Py_ssize_t nargs, PyO
             read_fixed(a[1], 0, 3, angles);
   const bool degrees = ok && flag(a[2], ok);
   if (ok) {
-    if (degrees)
-      for (double& x : angles) x *= rad_per_deg;
+    if (degrees) rotkit::batch::deg_to_rad_by_double_factor(angles, angles, 3);
     bool refused = false;
     PyObject* out =
         compute(1, 4, [&](double* o) { return rotkit::batch::euler_to_quat(s, angles, o, xyzw, 1); }, refused);
@@ -363,8 +353,7 @@ PyObject* as_euler(PyObject* self, PyObject* const* args, Py_ssize_t nargs, PyOb
     if (!out) return nullptr;
     const Report r = rotkit::batch::quat_to_euler(q, xyzw, s, data(out), 1, o);
     if (r.invalid == 0 && r.gimbal_lock == 0) {  // at the lock the general path warns
-      if (degrees)
-        for (int k = 0; k < 3; ++k) data(out)[k] *= deg_per_rad;
+      if (degrees) rotkit::batch::rad_to_deg_by_double_factor(data(out), data(out), 3);
       return out;
     }
     Py_DECREF(out);
@@ -489,64 +478,6 @@ PyObject* from_drifted(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
   return Py_BuildValue("(Nns#)", out, first, message.data(), static_cast<Py_ssize_t>(message.size()));
 }
 
-/// A (rows, cols) float64 C-contiguous, aligned, native-order array, or nullptr with TypeError.
-PyArrayObject* float_rows(PyObject* o, int ndim, npy_intp cols, const char* what) {
-  auto* a = PyArray_Check(o) ? reinterpret_cast<PyArrayObject*>(o) : nullptr;
-  if (!a || PyArray_TYPE(a) != NPY_DOUBLE || PyArray_NDIM(a) != ndim || (ndim == 2 && PyArray_DIM(a, 1) != cols) ||
-      !PyArray_IS_C_CONTIGUOUS(a) || !PyArray_ISALIGNED(a) || !PyArray_ISNOTSWAPPED(a)) {
-    PyErr_Format(PyExc_TypeError, "%s must be a C-contiguous float64 array of %d dimension(s)", what, ndim);
-    return nullptr;
-  }
-  return a;
-}
-
-/// _spline_coefficients(times (n,), keys (n, 4) xyzw) -> (4, n - 1, 3): the coefficients of
-/// RotationSpline<double>'s segment cubics in powers of τ = t − t_k (segment_cubic, spline.hpp),
-/// in scipy's PPoly layout: c[0] τ³ + c[1] τ² + c[2] τ + c[3], c[3] = 0. The keys are those the
-/// Python RotationSpline was built from (already accepted by the same constructor).
-PyObject* spline_coefficients(PyObject*, PyObject* const* args, Py_ssize_t nargs) {
-  if (nargs != 2) {
-    PyErr_SetString(PyExc_TypeError, "_spline_coefficients(times, keys) takes two arrays");
-    return nullptr;
-  }
-  PyArrayObject* ta = float_rows(args[0], 1, 0, "times");
-  PyArrayObject* qa = ta ? float_rows(args[1], 2, 4, "keys") : nullptr;
-  if (!qa) return nullptr;
-  const npy_intp n = PyArray_DIM(ta, 0);
-  if (PyArray_DIM(qa, 0) != n || n < 2) {
-    PyErr_SetString(PyExc_ValueError, "_spline_coefficients: one key per time, at least two");
-    return nullptr;
-  }
-  const double* t = static_cast<const double*>(PyArray_DATA(ta));
-  const double* q = static_cast<const double*>(PyArray_DATA(qa));
-  npy_intp dims[3] = {4, n - 1, 3};
-  PyObject* out = PyArray_SimpleNew(3, dims, NPY_DOUBLE);
-  if (!out) return nullptr;
-  double* c = data(out);
-  const npy_intp m = n - 1;
-  try {
-    std::vector<rotkit::UnitQuaternion<double>> keys;
-    keys.reserve(static_cast<std::size_t>(n));
-    for (npy_intp i = 0; i < n; ++i)
-      keys.push_back(rotkit::UnitQuaternion<double>::from_xyzw(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]));
-    const rotkit::RotationSpline<double> spline(std::vector<double>(t, t + n), keys);
-    for (npy_intp k = 0; k < m; ++k) {
-      const auto g = spline.segment_cubic(static_cast<std::size_t>(k));
-      for (int j = 0; j < 3; ++j) {
-        c[(0 * m + k) * 3 + j] = g.a[j] / (g.h * g.h * g.h);
-        c[(1 * m + k) * 3 + j] = g.b[j] / (g.h * g.h);
-        c[(2 * m + k) * 3 + j] = g.c[j] / g.h;
-        c[(3 * m + k) * 3 + j] = 0.0;
-      }
-    }
-  } catch (const std::exception& e) {
-    Py_DECREF(out);
-    PyErr_SetString(PyExc_ValueError, e.what());
-    return nullptr;
-  }
-  return out;
-}
-
 void dealloc(PyObject* self) {
   PyTypeObject* type = Py_TYPE(self);
   Py_CLEAR(base(self)->quat);
@@ -617,9 +548,6 @@ PyMethodDef methods[] = {
     {"_from_drifted", c_function(from_drifted), METH_FASTCALL | METH_STATIC,
      "_from_drifted(rows, tol)\n--\n\nRotationMatrix::from_drifted of each row-major matrix of `rows` ((n, 9) "
      "float64): (matrices (n, 9), index of the first refused or -1, its message)."},
-    {"_spline_coefficients", c_function(spline_coefficients), METH_FASTCALL | METH_STATIC,
-     "_spline_coefficients(times, keys)\n--\n\nRotationSpline<double>'s segment cubics in powers of t - t_k, in "
-     "scipy's PPoly layout (4, n - 1, 3)."},
     {nullptr, nullptr, 0, nullptr}};
 
 PyMemberDef members[] = {

@@ -453,7 +453,7 @@ def test_from_matrix_non_finite_stays_non_finite():
     for x, first in ((M, 0), (np.stack([drifted, M]), 1)):
         with pytest.raises(rotkit.NonFiniteInput, match=rf"matrix\[{first}\]: value 7 \(r31\) is NaN or Inf"):
             R.from_matrix(x)
-    with pytest.raises(rotkit.NonFiniteInput, match=r"M\[1\]: an entry is NaN or Inf"):
+    with pytest.raises(rotkit.NonFiniteInput, match=r"^M\[1\]: value 7 \(r31\) is NaN or Inf; finite values are required$"):
         rotkit.native.from_drifted(np.stack([drifted, M]))
     # the first refused matrix is named, whichever reason
     with pytest.raises(rotkit.NotARotation, match=r"matrix\[1\]: .*nor a rotation drifted"):
