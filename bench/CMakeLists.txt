@@ -31,3 +31,4 @@ endfunction()
 
 add_subdirectory(accuracy)
 add_subdirectory(speed)
+add_subdirectory(identify)
