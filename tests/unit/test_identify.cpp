@@ -12,6 +12,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -27,8 +28,6 @@ namespace {
 using namespace rotkit;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-
-constexpr double kPi = 3.141592653589793238462643383279502884;
 
 // ---- independent generators ----------------------------------------------------------------
 
@@ -85,7 +84,7 @@ Data generate(const IdentifyHypothesis& h, std::size_t n, std::uint64_t seed) {
         described = euler_to_rotation_matrix(h.sequence, a).matrix();
         double v[3];
         for (int k = 0; k < 3; ++k) v[h.by_axis ? h.sequence.axis(k) : k] = a[k];
-        for (double x : v) d.unknown.push_back(h.degrees ? x * 180 / kPi : x);
+        for (double x : v) d.unknown.push_back(h.degrees ? x * 180 / pi<double>() : x);
         break;
       }
       case IdentifyFamily::quat: {
@@ -106,7 +105,7 @@ Data generate(const IdentifyHypothesis& h, std::size_t n, std::uint64_t seed) {
       case IdentifyFamily::rotvec: {
         const UnitQuaternion<double> q = sampler.quaternion();
         described = q.to_rotation_matrix().matrix();
-        const Vector3d r = q.to_rotation_vector() * (h.degrees ? 180 / kPi : 1.0);
+        const Vector3d r = q.to_rotation_vector() * (h.degrees ? 180 / pi<double>() : 1.0);
         d.unknown.insert(d.unknown.end(), {r[0], r[1], r[2]});
         break;
       }
@@ -115,7 +114,7 @@ Data generate(const IdentifyHypothesis& h, std::size_t n, std::uint64_t seed) {
         described = q.to_rotation_matrix().matrix();
         const Vector3d r = q.to_rotation_vector();
         const Vector3d axis = r.normalized();
-        const double angle = r.norm() * (h.degrees ? 180 / kPi : 1.0);
+        const double angle = r.norm() * (h.degrees ? 180 / pi<double>() : 1.0);
         if (h.angle_first)
           d.unknown.insert(d.unknown.end(), {angle, axis[0], axis[1], axis[2]});
         else
@@ -454,40 +453,59 @@ TEST(Identify, PureYawSeparatesDegreesFromRadiansButNotSequences) {
   Data d;
   d.n = 4;
   for (double deg : {40.0, -75.5, 120.25, 10.0}) {
-    push_matrix(d.known, RotationMatrix<double>::Rz(deg * kPi / 180).matrix());
+    push_matrix(d.known, RotationMatrix<double>::Rz(deg * pi<double>() / 180).matrix());
     d.unknown.insert(d.unknown.end(), {deg, 0.0, 0.0});  // euler-ZYX (yaw, pitch, roll) in degrees
   }
   const IdentifyResult r = run(d, IdentifyFamily::euler);
   ASSERT_TRUE(r.fits());
   EXPECT_TRUE(r.ambiguous);
+  IdentifyHypothesis truth;
+  truth.sequence = EulerSequence("ZYX");
+  truth.degrees = true;
+  bool truth_consistent = false;
+  std::vector<std::string> sequences;  // the distinct sequences that fit
   for (const IdentifyCandidate& c : r.candidates)
     if (c.consistent) {
       EXPECT_EQ(c.unit, "deg") << c.words;
+      truth_consistent = truth_consistent || c.hypothesis == truth;
+      const std::string s = c.hypothesis.sequence.to_string();
+      if (std::find(sequences.begin(), sequences.end(), s) == sequences.end()) sequences.push_back(s);
     }
+  EXPECT_TRUE(truth_consistent) << r.summary;
+  // A yaw is the first angle of every Z-first sequence written in order (ZYX, ZXY, ZYZ, ZXZ; and
+  // the extrinsic ones ending in z, reversed): the sequences cannot be told apart.
+  EXPECT_GE(sequences.size(), 4u) << r.summary;
 }
 
 TEST(Identify, SmallAnglesSplitUnitsByMagnitude) {
-  IdentifyHypothesis h;
-  h.sequence = EulerSequence("ZYX");
-  Data d;
-  std::mt19937_64 g(3);
-  std::uniform_real_distribution<double> u(-2e-3, 2e-3);
-  d.n = 20;
-  for (std::size_t i = 0; i < d.n; ++i) {
-    const Vector3d a(u(g), u(g), u(g));
-    push_matrix(d.known, euler_to_rotation_matrix(h.sequence, a).matrix());
-    d.unknown.insert(d.unknown.end(), {a[0], a[1], a[2]});
-  }
-  const IdentifyResult r = run(d, IdentifyFamily::euler);
-  ASSERT_TRUE(r.fits());
-  bool truth = false;
-  for (const IdentifyCandidate& c : r.candidates) {
-    if (c.consistent) {
-      EXPECT_EQ(c.unit, "rad") << c.words;
+  // Angles of a few milliradians, given in radians, and angles of a few hundredths of a degree,
+  // given in degrees: only their magnitude tells the unit, and it does.
+  for (bool degrees : {false, true}) {
+    SCOPED_TRACE(degrees ? "degrees" : "radians");
+    IdentifyHypothesis h;
+    h.sequence = EulerSequence("ZYX");
+    h.degrees = degrees;
+    Data d;
+    std::mt19937_64 g(3);
+    std::uniform_real_distribution<double> u(-2e-3, 2e-3);
+    d.n = 20;
+    for (std::size_t i = 0; i < d.n; ++i) {
+      const Vector3d a(u(g), u(g), u(g));  // in the data's unit
+      const Vector3d rad = degrees ? Vector3d(a * pi<double>() / 180) : a;
+      push_matrix(d.known, euler_to_rotation_matrix(h.sequence, rad).matrix());
+      d.unknown.insert(d.unknown.end(), {a[0], a[1], a[2]});
     }
-    truth = truth || (c.hypothesis == h && c.consistent);
+    const IdentifyResult r = run(d, IdentifyFamily::euler);
+    ASSERT_TRUE(r.fits());
+    bool truth = false;
+    for (const IdentifyCandidate& c : r.candidates) {
+      if (c.consistent) {
+        EXPECT_EQ(c.unit, degrees ? "deg" : "rad") << c.words;
+      }
+      truth = truth || (c.hypothesis == h && c.consistent);
+    }
+    EXPECT_TRUE(truth);
   }
-  EXPECT_TRUE(truth);
 }
 
 TEST(Identify, GimbalLockDataFitBothSolutions) {
@@ -498,7 +516,7 @@ TEST(Identify, GimbalLockDataFitBothSolutions) {
   Data d;
   d.n = 4;
   for (auto a : {Vector3d(0, 90, 35), Vector3d(20, 90, 55), Vector3d(0, -90, -70), Vector3d(-40, -90, 10)}) {
-    push_matrix(d.known, euler_to_rotation_matrix(h.sequence, Vector3d(a * kPi / 180)).matrix());
+    push_matrix(d.known, euler_to_rotation_matrix(h.sequence, Vector3d(a * pi<double>() / 180)).matrix());
     d.unknown.insert(d.unknown.end(), {a[0], a[1], a[2]});
   }
   const IdentifyResult r = run(d, IdentifyFamily::euler);
@@ -605,6 +623,20 @@ TEST(Identify, Float32Data) {
   EXPECT_NE(r.tolerance.reason.find("float32"), std::string::npos) << r.tolerance.reason;
   EXPECT_GT(r.tolerance.value, 1e-8);
   EXPECT_LT(r.tolerance.value, 1e-5);
+  // Euler angles in degrees from a float32 program: the degree tolerance is the float's step of
+  // angles up to 180°, in radians.
+  IdentifyHypothesis e;
+  e.sequence = EulerSequence("xyz");
+  e.by_axis = true;
+  e.degrees = true;
+  Data de = generate(e, 100, 78);
+  for (double& x : de.unknown) x = static_cast<double>(static_cast<float>(x));
+  const IdentifyResult re = run(de, IdentifyFamily::euler);
+  expect_identified(e, re);
+  EXPECT_FALSE(re.ambiguous) << re.summary;
+  EXPECT_NE(re.tolerance.reason.find("float32"), std::string::npos) << re.tolerance.reason;
+  EXPECT_GT(re.tolerance.degrees, 1e-8);
+  EXPECT_LT(re.tolerance.degrees, 1e-5);
 }
 
 // ---- garbage, wrong family, bad input ------------------------------------------------------
@@ -629,6 +661,33 @@ TEST(Identify, GarbageFitsNothingAndNamesTheClosest) {
     EXPECT_GE(residual_of(x, d), best - 1e-12) << x.words();
   for (std::size_t i = 1; i < r.candidates.size(); ++i)
     EXPECT_GE(r.candidates[i].residual, r.candidates[i - 1].residual - 1e-15);
+}
+
+TEST(Identify, GarbageInEveryFamilyFitsNothing) {
+  // Random numbers where rotations were expected, in every family: "no convention of FAMILY fits",
+  // the closest named with its residual (matrices of random entries are no rotation under any
+  // reading: their residual says so), never a fit.
+  UniformRotationSampler s(31);
+  std::mt19937_64 g(32);
+  std::uniform_real_distribution<double> u(-3, 3);
+  for (IdentifyFamily f : {IdentifyFamily::euler, IdentifyFamily::quat, IdentifyFamily::matrix, IdentifyFamily::rotvec,
+                           IdentifyFamily::axis_angle}) {
+    SCOPED_TRACE(to_string(f));
+    Data d;
+    d.n = 20;
+    for (std::size_t i = 0; i < d.n; ++i) {
+      push_matrix(d.known, s.quaternion().to_rotation_matrix().matrix());
+      for (int k = 0; k < identify_value_count(f); ++k) d.unknown.push_back(u(g));
+    }
+    const IdentifyResult r = run(d, f);
+    EXPECT_FALSE(r.fits()) << r.summary;
+    EXPECT_EQ(r.consistent_count, 0u);
+    EXPECT_EQ(r.summary.rfind(std::string("no convention of ") + to_string(f) + " fits", 0), 0u) << r.summary;
+    if (!r.candidates.empty()) {
+      EXPECT_NE(r.summary.find("the closest is "), std::string::npos) << r.summary;
+      EXPECT_NE(r.summary.find("with residual"), std::string::npos) << r.summary;
+    }
+  }
 }
 
 TEST(Identify, WrongFamilyFitsNothing) {
@@ -679,7 +738,7 @@ TEST(Identify, ToleranceOfEachUnitFromTheDigits) {
   EXPECT_DOUBLE_EQ(ke.quantum, 0.0005);
   const IdentifyTolerance t =
       default_identify_tolerance(Representation::of(RepresentationKind::quat_wxyz), false, ke, IdentifyFamily::euler, ue);
-  EXPECT_NEAR(t.degrees, 2 * (4 * 0.0005 + 3 * 0.5 * kPi / 180), 1e-15);
+  EXPECT_NEAR(t.degrees, 2 * (4 * 0.0005 + 3 * 0.5 * pi<double>() / 180), 1e-15);
   EXPECT_EQ(t.radians, 0.1);
   EXPECT_NE(t.reason.find("at most 0.1 rad"), std::string::npos);
   // Hand-typed values (at most two significant digits, integers) are exact.
