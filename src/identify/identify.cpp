@@ -73,15 +73,9 @@ std::vector<double> probe_values(IdentifyFamily f) {
       }
       return q;
     }
-    case IdentifyFamily::matrix: {
-      std::vector<double> q = {0.5, 0.3, -0.7, 0.4, -0.2, 0.9, 0.1, 0.35, 0.6, -0.1, -0.45, 0.65};
-      std::vector<double> wxyz(12), R(27);
-      for (int i = 0; i < 3; ++i) {
-        double s = 0;
-        for (int j = 0; j < 4; ++j) s += q[static_cast<std::size_t>(4 * i + j)] * q[static_cast<std::size_t>(4 * i + j)];
-        s = std::sqrt(s);
-        for (int j = 0; j < 4; ++j) wxyz[static_cast<std::size_t>(4 * i + j)] = q[static_cast<std::size_t>(4 * i + j)] / s;
-      }
+    case IdentifyFamily::matrix: {  // the quaternion probes' rotations
+      const std::vector<double> wxyz = probe_values(IdentifyFamily::quat);
+      std::vector<double> R(27);
       batch::quat_to_matrix(wxyz.data(), batch::QuatOrder::wxyz, R.data(), 3);
       return R;
     }
