@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <type_traits>
 
 #include "detail/checks.hpp"
@@ -92,26 +93,51 @@ T rad_to_deg(const T& rad) {
 ///   axis (then any length is exact); give such rotations as axis-angle, whose angle is reduced
 ///   exactly. NaN and Inf propagate (callers validate).
 template <typename T>
-Eigen::Matrix<T, 3, 1> rotation_vector_deg_to_rad(const Eigen::Matrix<T, 3, 1>& r_deg) {
+Eigen::Matrix<T, 3, 1> rotation_vector_deg_to_rad(const Eigen::Matrix<T, 3, 1>& r_deg);
+
+/// rotation_vector_deg_to_rad without throwing: true where it returns (then `r_rad` is its
+/// result, bit for bit), false where it throws (a vector too long to reduce; then `r_rad` is
+/// left as it was and `message`, when given, receives the message it throws).
+template <typename T>
+bool try_rotation_vector_deg_to_rad(const Eigen::Matrix<T, 3, 1>& r_deg, Eigen::Matrix<T, 3, 1>& r_rad,
+                                    std::string* message = nullptr) {
   using V = Eigen::Matrix<T, 3, 1>;
   const V linear(deg_to_rad_linear(r_deg[0]), deg_to_rad_linear(r_deg[1]), deg_to_rad_linear(r_deg[2]));
   if constexpr (!std::is_floating_point_v<T>) {
-    return linear;
+    r_rad = linear;
+    return true;
   } else {
-    if (!detail::all_finite(r_deg) || !(detail::norm3(r_deg[0], r_deg[1], r_deg[2]) > 360)) return linear;
+    if (!detail::all_finite(r_deg) || !(detail::norm3(r_deg[0], r_deg[1], r_deg[2]) > 360)) {
+      r_rad = linear;
+      return true;
+    }
     const T max_error = detail::eps<T>() * 180;
     const detail::RotvecDegToRad<T> red = detail::compute<T>(
         [](const auto& r, const auto& tol) { return detail::rotvec_deg_to_rad_reduced(r, tol); }, r_deg, max_error);
-    if (red.overflow) return linear;  // the length overflows: the caller refuses it
-    if (red.too_long)
-      throw invalid_input("rotation_vector_deg_to_rad",
-                          "the rotation vector (" + detail::fmt(r_deg[0]) + ", " + detail::fmt(r_deg[1]) + ", " +
-                              detail::fmt(r_deg[2]) + ")° is " + detail::fmt(red.length_deg) + "° long: beyond ~" +
-                              detail::fmt(T(detail::rotvec_deg_length_limit<detail::work_t<T>>(max_error))) +
-                              "° its length modulo 360° cannot be determined from three components. "
-                              "Give the rotation as axis-angle (its angle is reduced exactly), or reduce the length first");
-    return red.r;
+    if (red.overflow) {  // the length overflows: the caller refuses it
+      r_rad = linear;
+      return true;
+    }
+    if (red.too_long) {
+      if (message)
+        *message = "the rotation vector (" + detail::fmt(r_deg[0]) + ", " + detail::fmt(r_deg[1]) + ", " +
+                   detail::fmt(r_deg[2]) + ")° is " + detail::fmt(red.length_deg) + "° long: beyond ~" +
+                   detail::fmt(T(detail::rotvec_deg_length_limit<detail::work_t<T>>(max_error))) +
+                   "° its length modulo 360° cannot be determined from three components. "
+                   "Give the rotation as axis-angle (its angle is reduced exactly), or reduce the length first";
+      return false;
+    }
+    r_rad = red.r;
+    return true;
   }
+}
+
+template <typename T>
+Eigen::Matrix<T, 3, 1> rotation_vector_deg_to_rad(const Eigen::Matrix<T, 3, 1>& r_deg) {
+  Eigen::Matrix<T, 3, 1> r;
+  std::string message;
+  if (!try_rotation_vector_deg_to_rad(r_deg, r, &message)) throw invalid_input("rotation_vector_deg_to_rad", message);
+  return r;
 }
 
 /// A rotation vector in radians to degrees, component by component (180/π, rounded once),

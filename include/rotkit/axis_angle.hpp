@@ -43,13 +43,19 @@ class AxisAngle {
     const char* who = "AxisAngle::normalized";
     detail::require_finite_vector(axis, who, "the axis");
     detail::require_finite(angle, who, "the angle");
-    if (detail::value_of(axis[0]) == 0 && detail::value_of(axis[1]) == 0 && detail::value_of(axis[2]) == 0)
+    if (!measure_axis(axis).is_normalizable())
       throw invalid_input(who, "the axis is zero; it has no direction to normalize (for no rotation use the "
                                "axis (1, 0, 0) with angle 0)");
     Vector3 n = axis;
     detail::normalize3(n[0], n[1], n[2]);
     return AxisAngle(n, angle, Unchecked{});
   }
+
+  /// The axis as the checked constructors measure it, without throwing: AxisAngle(axis, angle),
+  /// UnitQuaternion::from_axis_angle and RotationMatrix::from_axis_angle accept it (with a
+  /// finite angle) exactly when is_unit(unit_norm_tolerance<T>()), normalized() exactly when
+  /// is_normalizable(); so a caller that must not throw (the conversion engine) asks it first.
+  static AxisDefect<T> measure_axis(const Vector3& axis) { return detail::measure_axis(axis); }
 
   /// From a rotation vector r = θ n: θ = |r|, n = r/|r| (x for r = 0).
   /// @throws non_finite_input for NaN/Inf components or a length that overflows; invalid_input

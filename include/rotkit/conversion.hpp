@@ -335,109 +335,112 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
   report = ConversionReport<T>();
   rot.source = in.kind();
   rot.given_quaternion = false;
-  try {
-    switch (in.kind()) {
-      case RepresentationKind::matrix: {
-        Matrix3 M;
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) M(i, j) = values[3 * i + j];
-        if (o.project) {
-          try {
-            rot.R_AB = RotationMatrix<T>::nearest(M);
-          } catch (const not_a_rotation& e) {
-            if (diag) diag->library_message = e.message();
-            return detail::fail(diag, ConversionStatus::projection_failed);
-          }
-          const Matrix3 D = M - rot.R_AB.matrix();
-          // Eigen 3.4.0's stableNorm asserts on fixed-size matrices (Debug builds): the 9 entries as a vector.
-          report.frobenius_distance = Eigen::Map<const Eigen::Matrix<T, 9, 1>>(D.data()).stableNorm();
-          report.max_entry_change = D.cwiseAbs().maxCoeff();
-          report.projected = true;
-          if (!detail::is_finite(report.frobenius_distance)) return detail::fail(diag, ConversionStatus::norm_overflow);
-        } else {
-          // Only a negative determinant (measure's reliable sign) is a reflection; a positive or
-          // zero one leaves the repair to nearest(), which refuses what it cannot repair.
-          RotationDefect<T> d;
-          const ConversionStatus s = try_read_rotation_matrix(M, rot.R_AB, &d);
-          if (s != ConversionStatus::ok) {
-            if (diag) diag->defect = d;
-            return detail::fail(diag, s);
-          }
+  // Every refusal below is decided by the library's non-throwing checks (try_nearest,
+  // measure_axis, try_rotation_vector_deg_to_rad, measure_rotation_vector), so the throwing
+  // functions called after them accept their arguments.
+  switch (in.kind()) {
+    case RepresentationKind::matrix: {
+      Matrix3 M;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) M(i, j) = values[3 * i + j];
+      if (o.project) {
+        const NearestDefect<T> p = RotationMatrix<T>::try_nearest(M, rot.R_AB);
+        if (!p.ok()) {
+          if (diag) diag->library_message = p.message();
+          return detail::fail(diag, ConversionStatus::projection_failed);
         }
-        rot.q_AB = UnitQuaternion<T>::from_rotation_matrix(rot.R_AB);
-        return ConversionStatus::ok;
-      }
-      case RepresentationKind::quat_wxyz:
-      case RepresentationKind::quat_xyzw: {
-        const Quaternion<T> raw = in.kind() == RepresentationKind::quat_wxyz
-                                      ? Quaternion<T>::from_wxyz(values[0], values[1], values[2], values[3])
-                                      : Quaternion<T>::from_xyzw(values[0], values[1], values[2], values[3]);
-        QuaternionDefect<T> d;
-        const ConversionStatus s = try_read_quaternion(raw, o.normalize, rot.q_AB, &d);
-        const T n = d.norm;
-        if (diag) diag->norm = n;
-        if (s != ConversionStatus::ok) return detail::fail(diag, s);
-        if (o.normalize) {
-          if (!detail::is_finite(n)) return detail::fail(diag, ConversionStatus::norm_overflow);
-          report.normalized = true;
-          report.input_norm = n;
+        const Matrix3 D = M - rot.R_AB.matrix();
+        // Eigen 3.4.0's stableNorm asserts on fixed-size matrices (Debug builds): the 9 entries as a vector.
+        report.frobenius_distance = Eigen::Map<const Eigen::Matrix<T, 9, 1>>(D.data()).stableNorm();
+        report.max_entry_change = D.cwiseAbs().maxCoeff();
+        report.projected = true;
+        if (!detail::is_finite(report.frobenius_distance)) return detail::fail(diag, ConversionStatus::norm_overflow);
+      } else {
+        // Only a negative determinant (measure's reliable sign) is a reflection; a positive or
+        // zero one leaves the repair to nearest(), which refuses what it cannot repair.
+        RotationDefect<T> d;
+        const ConversionStatus s = try_read_rotation_matrix(M, rot.R_AB, &d);
+        if (s != ConversionStatus::ok) {
+          if (diag) diag->defect = d;
+          return detail::fail(diag, s);
         }
-        rot.given_quaternion = !o.normalize;
-        rot.R_AB = rot.q_AB.to_rotation_matrix();
-        return ConversionStatus::ok;
       }
-      case RepresentationKind::rotvec: {
-        const Vector3 v(values[0], values[1], values[2]);
-        const Vector3 r = o.degrees ? rotation_vector_deg_to_rad(v) : v;
-        rot.q_AB = UnitQuaternion<T>::from_rotation_vector(r);
-        rot.R_AB = RotationMatrix<T>::from_rotation_vector(r);
-        return ConversionStatus::ok;
-      }
-      case RepresentationKind::axis_angle: {
-        const Vector3 axis(values[0], values[1], values[2]);
-        const T angle = ang(values[3]);
-        const T n = detail::norm3(axis[0], axis[1], axis[2]);
-        if (diag) diag->norm = n;
-        AxisAngle<T> aa;
-        try {
-          aa = o.normalize ? AxisAngle<T>::normalized(axis, angle) : AxisAngle<T>(axis, angle);
-        } catch (const invalid_input&) {
-          return detail::fail(diag, detail::value_of(n) == 0 ? ConversionStatus::zero_axis
-                                                             : ConversionStatus::non_unit_axis);
-        }
-        if (o.normalize) {
-          if (!detail::is_finite(n)) return detail::fail(diag, ConversionStatus::norm_overflow);
-          report.normalized = true;
-          report.input_norm = n;
-        }
-        rot.q_AB = UnitQuaternion<T>::from_axis_angle(aa.axis(), aa.angle());
-        rot.R_AB = RotationMatrix<T>::from_axis_angle(aa.axis(), aa.angle());
-        return ConversionStatus::ok;
-      }
-      case RepresentationKind::euler: {
-        const Vector3 a(ang(values[0]), ang(values[1]), ang(values[2]));
-        rot.q_AB = euler_to_quaternion(in.sequence(), a);
-        rot.R_AB = euler_to_rotation_matrix(in.sequence(), a);
-        return ConversionStatus::ok;
-      }
-      case RepresentationKind::mrp:
-      case RepresentationKind::gibbs: {
-        const Vector3 p(values[0], values[1], values[2]);
-        rot.q_AB = in.kind() == RepresentationKind::mrp ? mrp_to_quaternion(p) : gibbs_to_quaternion(p);
-        rot.R_AB = rot.q_AB.to_rotation_matrix();
-        return ConversionStatus::ok;
-      }
-      case RepresentationKind::rpy: {
-        const T roll = ang(values[0]), pitch = ang(values[1]), yaw = ang(values[2]);
-        rot.q_AB = euler_to_quaternion(sequences::ZYX, Vector3(yaw, pitch, roll));  // rpy is ZYX reversed
-        rot.R_AB = rpy(roll, pitch, yaw);
-        return ConversionStatus::ok;
-      }
+      rot.q_AB = UnitQuaternion<T>::from_rotation_matrix(rot.R_AB);
+      return ConversionStatus::ok;
     }
-  } catch (const invalid_input& e) {
-    // Finite values that the library refuses: their conversion overflows (e.g. angle × axis).
-    if (diag) diag->library_message = e.message();
-    return detail::fail(diag, ConversionStatus::overflow);
+    case RepresentationKind::quat_wxyz:
+    case RepresentationKind::quat_xyzw: {
+      const Quaternion<T> raw = in.kind() == RepresentationKind::quat_wxyz
+                                    ? Quaternion<T>::from_wxyz(values[0], values[1], values[2], values[3])
+                                    : Quaternion<T>::from_xyzw(values[0], values[1], values[2], values[3]);
+      QuaternionDefect<T> d;
+      const ConversionStatus s = try_read_quaternion(raw, o.normalize, rot.q_AB, &d);
+      const T n = d.norm;
+      if (diag) diag->norm = n;
+      if (s != ConversionStatus::ok) return detail::fail(diag, s);
+      if (o.normalize) {
+        if (!detail::is_finite(n)) return detail::fail(diag, ConversionStatus::norm_overflow);
+        report.normalized = true;
+        report.input_norm = n;
+      }
+      rot.given_quaternion = !o.normalize;
+      rot.R_AB = rot.q_AB.to_rotation_matrix();
+      return ConversionStatus::ok;
+    }
+    case RepresentationKind::rotvec: {
+      const Vector3 v(values[0], values[1], values[2]);
+      Vector3 r = v;
+      // Finite values the library refuses: a vector in degrees too long to reduce, or one whose
+      // length overflows or is too long to reduce modulo 2π.
+      if (o.degrees && !try_rotation_vector_deg_to_rad(v, r, diag ? &diag->library_message : nullptr))
+        return detail::fail(diag, ConversionStatus::overflow);
+      const RotationVectorDefect<T> d = UnitQuaternion<T>::measure_rotation_vector(r);
+      if (!d.is_valid()) {
+        if (diag) diag->library_message = detail::rotation_vector_message(r, d, "the rotation vector");
+        return detail::fail(diag, ConversionStatus::overflow);
+      }
+      rot.q_AB = UnitQuaternion<T>::from_rotation_vector(r);
+      rot.R_AB = RotationMatrix<T>::from_rotation_vector(r);
+      return ConversionStatus::ok;
+    }
+    case RepresentationKind::axis_angle: {
+      const Vector3 axis(values[0], values[1], values[2]);
+      const T angle = ang(values[3]);
+      const AxisDefect<T> d = AxisAngle<T>::measure_axis(axis);
+      const T n = d.norm;
+      if (diag) diag->norm = n;
+      if (d.is_zero()) return detail::fail(diag, ConversionStatus::zero_axis);
+      if (!o.normalize && !d.is_unit(unit_norm_tolerance<T>()))
+        return detail::fail(diag, ConversionStatus::non_unit_axis);
+      const AxisAngle<T> aa = o.normalize ? AxisAngle<T>::normalized(axis, angle) : AxisAngle<T>(axis, angle);
+      if (o.normalize) {
+        if (!detail::is_finite(n)) return detail::fail(diag, ConversionStatus::norm_overflow);
+        report.normalized = true;
+        report.input_norm = n;
+      }
+      rot.q_AB = UnitQuaternion<T>::from_axis_angle(aa.axis(), aa.angle());
+      rot.R_AB = RotationMatrix<T>::from_axis_angle(aa.axis(), aa.angle());
+      return ConversionStatus::ok;
+    }
+    case RepresentationKind::euler: {
+      const Vector3 a(ang(values[0]), ang(values[1]), ang(values[2]));
+      rot.q_AB = euler_to_quaternion(in.sequence(), a);
+      rot.R_AB = euler_to_rotation_matrix(in.sequence(), a);
+      return ConversionStatus::ok;
+    }
+    case RepresentationKind::mrp:
+    case RepresentationKind::gibbs: {
+      const Vector3 p(values[0], values[1], values[2]);
+      rot.q_AB = in.kind() == RepresentationKind::mrp ? mrp_to_quaternion(p) : gibbs_to_quaternion(p);
+      rot.R_AB = rot.q_AB.to_rotation_matrix();
+      return ConversionStatus::ok;
+    }
+    case RepresentationKind::rpy: {
+      const T roll = ang(values[0]), pitch = ang(values[1]), yaw = ang(values[2]);
+      rot.q_AB = euler_to_quaternion(sequences::ZYX, Vector3(yaw, pitch, roll));  // rpy is ZYX reversed
+      rot.R_AB = rpy(roll, pitch, yaw);
+      return ConversionStatus::ok;
+    }
   }
   return detail::fail(diag, ConversionStatus::overflow);  // unreachable: every kind is handled
 }

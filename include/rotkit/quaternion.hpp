@@ -263,6 +263,13 @@ class UnitQuaternion {
     return from_coeffs(rotvec_quat(r));
   }
 
+  /// What every from_rotation_vector (UnitQuaternion, RotationMatrix, AxisAngle) checks of r,
+  /// measured without throwing: they accept r exactly when the result is_valid() (finite
+  /// components, a length that does not overflow, and not beyond rotation_vector_length_limit
+  /// off the coordinate axes), so a caller that must not throw (the conversion engine, the
+  /// batch engine) asks it first.
+  static RotationVectorDefect<T> measure_rotation_vector(const Vector3& r) { return detail::measure_rotation_vector(r); }
+
   /// Rotation about x, y or z by `theta` radians. @throws non_finite_input for NaN/Inf.
   static UnitQuaternion Rx(const T& theta) { return about_axis(0, theta, "UnitQuaternion::Rx"); }
   static UnitQuaternion Ry(const T& theta) { return about_axis(1, theta, "UnitQuaternion::Ry"); }
@@ -343,11 +350,33 @@ class UnitQuaternion {
   ///   q1 overflows (|t| > ~5e307).
   static UnitQuaternion slerp(const UnitQuaternion& q0, const UnitQuaternion& q1, const T& t) {
     detail::require_finite(t, "UnitQuaternion::slerp", "t");
+    const detail::SlerpResult<T> s = slerp_kernel(q0, q1, t);
+    detail::require_rotation_vector(s.tangent, "UnitQuaternion::slerp", "t times the rotation vector from q0 to q1");
+    return slerp_result(s);
+  }
+
+  /// slerp(q0, q1, t) without throwing: true where slerp returns (then `q` is its result,
+  /// bit for bit), false where it throws (t NaN or Inf, or t times the angle between q0 and q1
+  /// refused by measure_rotation_vector; `q` is then left as it was).
+  static bool try_slerp(const UnitQuaternion& q0, const UnitQuaternion& q1, const T& t, UnitQuaternion& q) {
+    if (!detail::is_finite(t)) return false;
+    const detail::SlerpResult<T> s = slerp_kernel(q0, q1, t);
+    if (!detail::measure_rotation_vector(s.tangent).is_valid()) return false;
+    q = slerp_result(s);
+    return true;
+  }
+
+ private:
+  /// slerp's kernel along the shorter arc (the tangent is t times the rotation vector from q0 to q1).
+  static detail::SlerpResult<T> slerp_kernel(const UnitQuaternion& q0, const UnitQuaternion& q1, const T& t) {
     const Vector4 a = q0.q_.coeffs_wxyz(), b = q1.q_.coeffs_wxyz();
     const bool flip = detail::slerp_flips<T>(a, b);
-    const detail::SlerpResult<T> s = detail::compute<T>(
+    return detail::compute<T>(
         [flip](const auto& qa, const auto& qb, const auto& tw) { return detail::slerp(qa, qb, tw, flip); }, a, b, t);
-    detail::require_rotation_vector(s.tangent, "UnitQuaternion::slerp", "t times the rotation vector from q0 to q1");
+  }
+
+  /// slerp's result from its kernel's (accepted tangent).
+  static UnitQuaternion slerp_result(const detail::SlerpResult<T>& s) {
     // Safety net: built with clang, the kernel missed the unit norm by 3.8e-11 for nearly equal
     // inputs and t = 1.6e11 (fuzz_slerp; g++ builds are unit). Not yet root-caused: renormalize
     // whatever is not unit to rounding, so the invariant holds.
@@ -357,6 +386,7 @@ class UnitQuaternion {
     return from_coeffs(s.q);
   }
 
+ public:
   /// Casts to another scalar; casting to a more precise scalar renormalizes.
   /// @throws invalid_quaternion (naming UnitQuaternion::cast) only for a quaternion that
   ///   bypassed the checks through make_unchecked and is zero or not finite.

@@ -39,6 +39,49 @@ struct RotationDefect {
   }
 };
 
+/// Why RotationMatrix::nearest refuses a matrix (RotationMatrix::try_nearest), or none.
+enum class NearestRefusal {
+  none,            ///< accepted: the nearest rotation exists and is unique
+  non_finite,      ///< a NaN or Inf entry
+  zero,            ///< the zero matrix
+  rank_deficient,  ///< smallest singular value <= rank_tolerance() × largest
+  reflection,      ///< det < 0: the nearest orthogonal matrix is a reflection
+};
+
+/// What RotationMatrix::try_nearest decided for a matrix M, with what its message reports.
+template <typename T>
+struct NearestDefect {
+  NearestRefusal refusal = NearestRefusal::none;
+  /// The singular values of M·2^-scale_exponent (largest first), scaled so that M's largest
+  /// entry lies in [0.5, 1) (rank_deficient, reflection; zero otherwise).
+  Eigen::Matrix<T, 3, 1> singular_values = Eigen::Matrix<T, 3, 1>::Zero();
+  int scale_exponent = 0;
+  /// True when nearest accepts M.
+  bool ok() const { return refusal == NearestRefusal::none; }
+  /// The message nearest throws for the refusal (without the function name; "" when ok()):
+  /// what was wrong (the singular values, or det, of M itself) and what to check.
+  std::string message() const {
+    using detail::fmt;
+    const Eigen::Matrix<T, 3, 1>& sv = singular_values;
+    const int e = scale_exponent;
+    switch (refusal) {
+      case NearestRefusal::none: return std::string();
+      case NearestRefusal::non_finite: return "the matrix has a NaN or Inf entry; no rotation can be recovered from it";
+      case NearestRefusal::zero: return "the matrix is zero; it has no nearest rotation";
+      case NearestRefusal::rank_deficient:
+        return "the matrix is rank-deficient (singular values " + fmt(detail::times_pow2(sv[0], e)) + ", " +
+               fmt(detail::times_pow2(sv[1], e)) + ", " + fmt(detail::times_pow2(sv[2], e)) +
+               "; smallest/largest = " + fmt(sv[2] / sv[0]) + " <= " + fmt(rank_tolerance<T>()) +
+               "), so its nearest rotation is not unique";
+      case NearestRefusal::reflection:
+        return "det = " + fmt(detail::times_pow2(T(-(sv[0] * sv[1] * sv[2])), 3 * e)) +
+               " < 0: the matrix is (close to) a reflection, and its nearest orthogonal matrix is not a rotation. "
+               "Check the handedness of the input (e.g. a flipped axis)";
+    }
+    return std::string();
+  }
+};
+
 /// A 3x3 rotation matrix R_AB: orthonormal (max|RᵀR − I| <= orthonormality_tolerance<T>())
 /// with det = +1.
 ///
@@ -98,6 +141,37 @@ class RotationMatrix {
   ///   orthogonal matrix is a reflection, not a rotation).
   static RotationMatrix nearest(const Matrix3& M) { return nearest(M, "RotationMatrix::nearest"); }
 
+  /// nearest(M) without throwing: on ok(), `R` is nearest(M) (bit for bit); otherwise `R` is
+  /// left as it was and the result says why nearest refuses M (message() is its message).
+  static NearestDefect<T> try_nearest(const Matrix3& M, RotationMatrix& R) {
+    NearestDefect<T> d;
+    if (!detail::all_finite(M)) {
+      d.refusal = NearestRefusal::non_finite;
+      return d;
+    }
+    // The answer is scale-invariant, so first scale by a power of two (exact) to make the
+    // largest entry lie in [0.5, 1): the determinant of entries near 1e103 and beyond would
+    // overflow (to NaN, hiding a reflection), and subnormal entries would lose precision.
+    detail::real_t<T> m = 0;
+    const Matrix3 Ms = detail::scaled_to_unit_max<T>(M, d.scale_exponent, &m);
+    if (!(m > 0)) {
+      d.refusal = NearestRefusal::zero;
+      return d;
+    }
+    using Real = detail::real_t<T>;
+    const Real tol = rank_tolerance<T>();
+    const detail::PolarResult<T> p =
+        detail::compute<T>([tol](const auto& A) { return detail::polar_factor<Real>(A, tol); }, Ms);
+    if (p.status == detail::PolarStatus::rank_deficient) d.refusal = NearestRefusal::rank_deficient;
+    if (p.status == detail::PolarStatus::reflection) d.refusal = NearestRefusal::reflection;
+    if (!d.ok()) {
+      d.singular_values = p.singular_values;
+      return d;
+    }
+    R = RotationMatrix(p.Q, Unchecked{});
+    return d;
+  }
+
   /// The rotation that a matrix meant to be one has drifted from: for M whose only defect is
   /// the rounding accumulated by step-by-step integration or long chains of products
   /// (orthonormality_tolerance < max|MᵀM − I| <= tol, det M > 0), its nearest rotation
@@ -145,40 +219,13 @@ class RotationMatrix {
   template <class, class, class>
   friend class Rot;  // typed.hpp: Rot::from_matrix checks through checked(M, "Rot::from_matrix")
 
-  /// nearest(M), with `who` (the public function the caller called) named in the messages.
+  /// nearest(M), with `who` (the public function the caller called) named in the messages:
+  /// try_nearest's decision and message.
   static RotationMatrix nearest(const Matrix3& M, const char* who) {
-    using detail::fmt;
-    using detail::value_of;
-    if (!detail::all_finite(M))
-      throw not_a_rotation(who, "the matrix has a NaN or Inf entry; "
-                           "no rotation can be recovered from it");
-    // The answer is scale-invariant, so first scale by a power of two (exact) to make the
-    // largest entry lie in [0.5, 1): the determinant of entries near 1e103 and beyond would
-    // overflow (to NaN, hiding a reflection), and subnormal entries would lose precision.
-    detail::real_t<T> m = 0;
-    int e = 0;
-    const Matrix3 Ms = detail::scaled_to_unit_max<T>(M, e, &m);
-    if (!(m > 0))
-      throw not_a_rotation(who, "the matrix is zero; it has no "
-                           "nearest rotation");
-    using R = detail::real_t<T>;
-    const R tol = rank_tolerance<T>();
-    const detail::PolarResult<T> p =
-        detail::compute<T>([tol](const auto& A) { return detail::polar_factor<R>(A, tol); }, Ms);
-    const Vector3& sv = p.singular_values;
-    if (p.status == detail::PolarStatus::rank_deficient)
-      throw not_a_rotation(who, "the matrix is rank-deficient "
-                           "(singular values " + fmt(detail::times_pow2(sv[0], e)) + ", " +
-                           fmt(detail::times_pow2(sv[1], e)) + ", " + fmt(detail::times_pow2(sv[2], e)) +
-                           "; smallest/largest = " + fmt(sv[2] / sv[0]) + " <= " +
-                           fmt(rank_tolerance<T>()) + "), so its nearest rotation is not unique");
-    if (p.status == detail::PolarStatus::reflection)
-      throw not_a_rotation(who, "det = " +
-                           fmt(detail::times_pow2(T(-(sv[0] * sv[1] * sv[2])), 3 * e)) +
-                           " < 0: the matrix is (close to) a reflection, and its nearest "
-                           "orthogonal matrix is not a rotation. Check the handedness of the "
-                           "input (e.g. a flipped axis)");
-    return RotationMatrix(p.Q, Unchecked{});
+    RotationMatrix R;
+    const NearestDefect<T> d = try_nearest(M, R);
+    if (!d.ok()) throw not_a_rotation(who, d.message());
+    return R;
   }
 
  public:
