@@ -88,8 +88,8 @@ unsigned thread_count(unsigned requested, std::size_t n) {
   return static_cast<unsigned>(std::min<std::size_t>(t, useful));
 }
 
-/// The argument checks of every batch function (elements.hpp): refused before any work.
-[[noreturn]] void refuse(const char* who, const std::string& what) { engine::refuse_arguments(who, what); }
+// The argument checks of every batch function (elements.hpp): refused before any work.
+using engine::refuse_arguments;
 using engine::require_arrays;
 
 Report run(const char* who, Job j, const Options& o, std::initializer_list<const void*> ptrs) {
@@ -205,7 +205,8 @@ Report rotate(const double* q, QuatOrder order, const double* v, double* out, st
 }
 Report slerp(const double* q0, const double* q1, QuatOrder order, double t, double* out, std::size_t n,
              const Options& o) {
-  if (!std::isfinite(t)) refuse("slerp", "t = " + detail::shortest(t) + " is not finite; a finite t is required");
+  if (!std::isfinite(t))
+    refuse_arguments("slerp", "t = " + detail::shortest(t) + " is not finite; a finite t is required");
   Job j = job(Op::slerp, q0, q1, out, n, order);
   j.t = t;
   return run("slerp", j, o, {q0, q1, out});
@@ -310,8 +311,8 @@ Report unary(const std::vector<In>& in, std::vector<Out>& out, F f) {
 template <typename Out, typename A, typename B, typename F>
 Report binary(const char* who, const std::vector<A>& a, const std::vector<B>& b, std::vector<Out>& out, F f) {
   if (a.size() != b.size())
-    refuse(who, "the inputs have " + std::to_string(a.size()) + " and " + std::to_string(b.size()) +
-                    " elements; they must have the same number");
+    refuse_arguments(who, "the inputs have " + std::to_string(a.size()) + " and " + std::to_string(b.size()) +
+                              " elements; they must have the same number");
   const std::vector<double> fa = flat(a), fb = flat(b);
   std::vector<double> r(static_cast<std::size_t>(flat_width<Out>()) * a.size());
   const Report rep = f(fa.data(), fb.data(), r.data(), a.size());

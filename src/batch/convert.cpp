@@ -88,7 +88,7 @@ Report lane_block(const Call& k, std::size_t b, std::size_t m, const Options& o)
   step.policy = k.c.policy;
 
   // Radians, as try_read_rotation reads degrees: Euler angles one by one (deg_to_rad), a
-  // rotation vector by its length (rotation_vector_deg_to_rad, which refuses one too long to
+  // rotation vector by its length (try_rotation_vector_deg_to_rad, false for one too long to
   // reduce: overflow). Non-finite values stay as they are: the next step refuses them.
   const double* src = in;
   std::array<double, 3 * block> rad;
@@ -98,12 +98,8 @@ Report lane_block(const Call& k, std::size_t b, std::size_t m, const Options& o)
       Eigen::Vector3d r = v;
       if (ik == RepresentationKind::euler) {
         r = Eigen::Vector3d(deg_to_rad(v[0]), deg_to_rad(v[1]), deg_to_rad(v[2]));
-      } else if (v.allFinite()) {
-        try {
-          r = rotation_vector_deg_to_rad(v);
-        } catch (const invalid_input&) {
-          s_deg[i] = static_cast<std::uint8_t>(ConversionStatus::overflow);
-        }
+      } else if (v.allFinite() && !try_rotation_vector_deg_to_rad(v, r)) {
+        s_deg[i] = static_cast<std::uint8_t>(ConversionStatus::overflow);
       }
       for (int c = 0; c < 3; ++c) rad[3 * i + static_cast<std::size_t>(c)] = r[c];
     }

@@ -8,14 +8,14 @@
 //   element(job, a, b, c, out, lock) -> status
 //                        the element path, for every element the lanes did not clear: the
 //                        public scalar API itself, its checks giving the element's status
-//                        (element_io.hpp); called only from element.cpp
+//                        (elements.hpp); called only from element.cpp
 // Everything else — loading and transposing, padding the tail, the all-cleared fast path, the
 // element-path fallback, statuses, counting and storing — is written once, in run.hpp.
 #pragma once
 
 #include <cmath>
 
-#include "element_io.hpp"
+#include "elements.hpp"
 #include "engine.hpp"
 #include "lanes.hpp"
 
@@ -41,8 +41,8 @@ struct quat_to_matrix : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     Quat q;
-    const ConversionStatus s = read_quat(j, a, q);
-    if (s == ConversionStatus::ok) write_matrix(o, q.to_rotation_matrix());
+    const ConversionStatus s = read_quaternion(a, j.order, j.normalize, q);
+    if (s == ConversionStatus::ok) write_matrix(o, q.to_rotation_matrix().matrix());
     return s;
   }
 };
@@ -58,8 +58,8 @@ struct matrix_to_quat : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     Matrix R;
-    const ConversionStatus s = read_matrix(a, R);
-    if (s == ConversionStatus::ok) write_quat(j, o, Quat::from_rotation_matrix(R));
+    const ConversionStatus s = read_rotation_matrix(a, R);
+    if (s == ConversionStatus::ok) write_quaternion(o, j.order, Quat::from_rotation_matrix(R));
     return s;
   }
 };
@@ -84,8 +84,8 @@ struct euler_to_matrix : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     V3 v;
-    const ConversionStatus s = read_vec(a, v);
-    if (s == ConversionStatus::ok) write_matrix(o, euler_to_rotation_matrix(*j.seq, v));
+    const ConversionStatus s = read_vector(a, v);
+    if (s == ConversionStatus::ok) write_matrix(o, euler_to_rotation_matrix(*j.seq, v).matrix());
     return s;
   }
 };
@@ -101,8 +101,8 @@ struct euler_to_quat : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     V3 v;
-    const ConversionStatus s = read_vec(a, v);
-    if (s == ConversionStatus::ok) write_quat(j, o, euler_to_quaternion(*j.seq, v));
+    const ConversionStatus s = read_vector(a, v);
+    if (s == ConversionStatus::ok) write_quaternion(o, j.order, euler_to_quaternion(*j.seq, v));
     return s;
   }
 };
@@ -122,10 +122,10 @@ struct matrix_to_euler : Unary {
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o,
                                   bool& lock) {
     Matrix R;
-    const ConversionStatus s = read_matrix(a, R);
+    const ConversionStatus s = read_rotation_matrix(a, R);
     if (s == ConversionStatus::ok) {
       const EulerSolution<double> e = euler_from_rotation_matrix(R, *j.seq, j.policy);
-      write_vec(o, e.angles);
+      write_vector(o, e.angles);
       lock = e.gimbal_lock;
     }
     return s;
@@ -147,10 +147,10 @@ struct quat_to_euler : Unary {
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o,
                                   bool& lock) {
     Quat q;
-    const ConversionStatus s = read_quat(j, a, q);
+    const ConversionStatus s = read_quaternion(a, j.order, j.normalize, q);
     if (s == ConversionStatus::ok) {
       const EulerSolution<double> e = euler_from_quaternion(q, *j.seq, j.policy);
-      write_vec(o, e.angles);
+      write_vector(o, e.angles);
       lock = e.gimbal_lock;
     }
     return s;
@@ -177,8 +177,8 @@ struct rotvec_to_quat : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     V3 v;
-    const ConversionStatus s = read_vec(a, v);
-    if (s == ConversionStatus::ok) write_quat(j, o, Quat::from_rotation_vector(v));
+    const ConversionStatus s = read_rotation_vector(a, v);
+    if (s == ConversionStatus::ok) write_quaternion(o, j.order, Quat::from_rotation_vector(v));
     return s;
   }
 };
@@ -194,8 +194,8 @@ struct quat_to_rotvec : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     Quat q;
-    const ConversionStatus s = read_quat(j, a, q);
-    if (s == ConversionStatus::ok) write_vec(o, q.to_rotation_vector());
+    const ConversionStatus s = read_quaternion(a, j.order, j.normalize, q);
+    if (s == ConversionStatus::ok) write_vector(o, q.to_rotation_vector());
     return s;
   }
 };
@@ -211,8 +211,8 @@ struct rotvec_to_matrix : Unary {
   }
   static ConversionStatus element(const Job&, const double* a, const double*, const double*, double* o, bool&) {
     V3 v;
-    const ConversionStatus s = read_vec(a, v);
-    if (s == ConversionStatus::ok) write_matrix(o, Matrix::from_rotation_vector(v));
+    const ConversionStatus s = read_rotation_vector(a, v);
+    if (s == ConversionStatus::ok) write_matrix(o, Matrix::from_rotation_vector(v).matrix());
     return s;
   }
 };
@@ -228,8 +228,8 @@ struct matrix_to_rotvec : Unary {
   }
   static ConversionStatus element(const Job&, const double* a, const double*, const double*, double* o, bool&) {
     Matrix R;
-    const ConversionStatus s = read_matrix(a, R);
-    if (s == ConversionStatus::ok) write_vec(o, R.to_rotation_vector());
+    const ConversionStatus s = read_rotation_matrix(a, R);
+    if (s == ConversionStatus::ok) write_vector(o, R.to_rotation_vector());
     return s;
   }
 };
@@ -246,9 +246,9 @@ struct multiply {
   }
   static ConversionStatus element(const Job& j, const double* a, const double* b, const double*, double* o, bool&) {
     Quat p, q;
-    ConversionStatus s = read_quat(j, a, p);
-    if (s == ConversionStatus::ok) s = read_quat(j, b, q);
-    if (s == ConversionStatus::ok) write_quat(j, o, p * q);
+    ConversionStatus s = read_quaternion(a, j.order, j.normalize, p);
+    if (s == ConversionStatus::ok) s = read_quaternion(b, j.order, j.normalize, q);
+    if (s == ConversionStatus::ok) write_quaternion(o, j.order, p * q);
     return s;
   }
 };
@@ -266,9 +266,9 @@ struct rotate {
   static ConversionStatus element(const Job& j, const double* a, const double* b, const double*, double* o, bool&) {
     Quat q;
     V3 v;
-    ConversionStatus s = read_quat(j, a, q);
-    if (s == ConversionStatus::ok) s = read_vec(b, v);
-    if (s == ConversionStatus::ok) write_vec(o, q.rotate(v));
+    ConversionStatus s = read_quaternion(a, j.order, j.normalize, q);
+    if (s == ConversionStatus::ok) s = read_vector(b, v);
+    if (s == ConversionStatus::ok) write_vector(o, q.rotate(v));
     return s;
   }
 };
@@ -293,9 +293,11 @@ struct slerp {
   }
   static ConversionStatus element(const Job& j, const double* a, const double* b, const double*, double* o, bool&) {
     Quat p, q;
-    ConversionStatus s = read_quat(j, a, p);
-    if (s == ConversionStatus::ok) s = read_quat(j, b, q);
-    if (s == ConversionStatus::ok) write_quat(j, o, Quat::slerp(p, q, j.t));  // t·angle overflowing: run_element
+    ConversionStatus s = read_quaternion(a, j.order, j.normalize, p);
+    if (s == ConversionStatus::ok) s = read_quaternion(b, j.order, j.normalize, q);
+    Quat r;
+    if (s == ConversionStatus::ok && !Quat::try_slerp(p, q, j.t, r)) s = ConversionStatus::overflow;  // t·angle
+    if (s == ConversionStatus::ok) write_quaternion(o, j.order, r);
     return s;
   }
 };
@@ -312,10 +314,12 @@ struct slerp_at {
   }
   static ConversionStatus element(const Job& j, const double* a, const double* b, const double* c, double* o, bool&) {
     Quat p, q;
-    ConversionStatus s = read_quat(j, a, p);
-    if (s == ConversionStatus::ok) s = read_quat(j, b, q);
+    ConversionStatus s = read_quaternion(a, j.order, j.normalize, p);
+    if (s == ConversionStatus::ok) s = read_quaternion(b, j.order, j.normalize, q);
     if (s == ConversionStatus::ok && !std::isfinite(c[0])) s = ConversionStatus::non_finite;
-    if (s == ConversionStatus::ok) write_quat(j, o, Quat::slerp(p, q, c[0]));  // t·angle overflowing: run_element
+    Quat r;
+    if (s == ConversionStatus::ok && !Quat::try_slerp(p, q, c[0], r)) s = ConversionStatus::overflow;  // t·angle
+    if (s == ConversionStatus::ok) write_quaternion(o, j.order, r);
     return s;
   }
 };
@@ -331,8 +335,8 @@ struct quat_to_mrp : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     Quat q;
-    const ConversionStatus s = read_quat(j, a, q);
-    if (s == ConversionStatus::ok) write_vec(o, mrp_from_quaternion(q));
+    const ConversionStatus s = read_quaternion(a, j.order, j.normalize, q);
+    if (s == ConversionStatus::ok) write_vector(o, mrp_from_quaternion(q));
     return s;
   }
 };
@@ -348,8 +352,8 @@ struct mrp_to_quat : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     V3 v;
-    const ConversionStatus s = read_vec(a, v);
-    if (s == ConversionStatus::ok) write_quat(j, o, mrp_to_quaternion(v));
+    const ConversionStatus s = read_vector(a, v);
+    if (s == ConversionStatus::ok) write_quaternion(o, j.order, mrp_to_quaternion(v));
     return s;
   }
 };
@@ -365,7 +369,7 @@ struct quat_to_angle : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     Quat q;
-    const ConversionStatus s = read_quat(j, a, q);
+    const ConversionStatus s = read_quaternion(a, j.order, j.normalize, q);
     if (s == ConversionStatus::ok) o[0] = q.angle();
     return s;
   }
@@ -381,12 +385,12 @@ struct uniform_to_quat : Unary {
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     // Not reached: the lanes clear every element.
     const Eigen::Vector4d c = detail::shoemake_quat<double>(V3(a[0], a[1], a[2]));
-    write_quat(j, o, Quat::make_unchecked(Quaterniond::from_wxyz(c[0], c[1], c[2], c[3])));
+    write_quaternion(o, j.order, Quat::make_unchecked(Quaterniond::from_wxyz(c[0], c[1], c[2], c[3])));
     return ConversionStatus::ok;
   }
 };
 
-/// batch::normalize_quat: the job normalizes (read_quat_lanes and read_quat do).
+/// batch::normalize_quat: the job normalizes (read_quat_lanes and read_quaternion do).
 struct normalize_quat : Unary {
   static constexpr Kind in0 = Kind::quat, out = Kind::quat;
   template <typename L>
@@ -398,8 +402,8 @@ struct normalize_quat : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     Quat q;
-    const ConversionStatus s = read_quat(j, a, q);
-    if (s == ConversionStatus::ok) write_quat(j, o, q);
+    const ConversionStatus s = read_quaternion(a, j.order, j.normalize, q);
+    if (s == ConversionStatus::ok) write_quaternion(o, j.order, q);
     return s;
   }
 };
@@ -415,8 +419,8 @@ struct canonical_quat : Unary {
   }
   static ConversionStatus element(const Job& j, const double* a, const double*, const double*, double* o, bool&) {
     Quat q;
-    const ConversionStatus s = read_quat(j, a, q);
-    if (s == ConversionStatus::ok) write_quat(j, o, q.canonical());
+    const ConversionStatus s = read_quaternion(a, j.order, j.normalize, q);
+    if (s == ConversionStatus::ok) write_quaternion(o, j.order, q.canonical());
     return s;
   }
 };

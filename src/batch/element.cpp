@@ -35,18 +35,14 @@ constexpr int out_width(Op op) {
 
 ConversionStatus run_element(const Job& j, std::size_t i, double* out, bool& lock) {
   lock = false;
+  // The element functions decide every refusal with the library's non-throwing checks (the
+  // readers of elements.hpp, UnitQuaternion::try_slerp), so nothing here throws for any value.
   ConversionStatus s = ConversionStatus::ok;
-  try {
-    switch (j.op) {
+  switch (j.op) {
 #define ROTKIT_BATCH_OP_ELEMENT(name) \
   case Op::name: s = element_of<ops::name>(j, i, out, lock); break;
-      ROTKIT_BATCH_OPS(ROTKIT_BATCH_OP_ELEMENT)
+    ROTKIT_BATCH_OPS(ROTKIT_BATCH_OP_ELEMENT)
 #undef ROTKIT_BATCH_OP_ELEMENT
-    }
-  } catch (const invalid_input&) {
-    // What the element functions' checks leave to the scalar API: a rotation vector (or slerp's
-    // t times the angle) whose length overflows or is too long to reduce modulo 2π.
-    s = ConversionStatus::overflow;
   }
   if (s != ConversionStatus::ok) {
     lock = false;

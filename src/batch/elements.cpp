@@ -24,6 +24,21 @@ ConversionStatus read_rotation_matrix(const double* p, RotationMatrix<double>& R
   return try_read_rotation_matrix(matrix_at(p), R);
 }
 
+ConversionStatus read_vector(const double* p, Eigen::Vector3d& v) noexcept {
+  if (!finite_values(p, 3)) return ConversionStatus::non_finite;
+  v = vector_at(p);
+  return ConversionStatus::ok;
+}
+
+ConversionStatus read_rotation_vector(const double* p, Eigen::Vector3d& r) noexcept {
+  const Eigen::Vector3d v = vector_at(p);
+  const RotationVectorDefect<double> d = UnitQuaternion<double>::measure_rotation_vector(v);
+  if (!d.finite) return ConversionStatus::non_finite;
+  if (!d.is_valid()) return ConversionStatus::overflow;
+  r = v;
+  return ConversionStatus::ok;
+}
+
 Eigen::Vector3d vector_at(const double* p) noexcept { return Eigen::Vector3d(p[0], p[1], p[2]); }
 
 Eigen::Matrix3d matrix_at(const double* p) noexcept {

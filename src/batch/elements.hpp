@@ -1,7 +1,10 @@
-// rotkit batch engine: what the element operations (the batch functions without a lane kernel,
-// run by engine::run_elements) share — reading one element the way the conversion engine reads
-// it, the status of a scalar function's exception, and the argument checks done before any work.
-// Compiled for the baseline instruction set only (elements.cpp).
+// rotkit batch engine: what the element path shares — the element functions of the lane
+// operations (descriptors.hpp, called from element.cpp) and the element operations (the batch
+// functions without a lane kernel, run by engine::run_elements): reading one element the way
+// the conversion engine reads it and writing it through the public scalar types, the status of
+// a scalar function's exception, and the argument checks done before any work. Compiled for the
+// baseline instruction set only (elements.cpp): a tier's translation unit that includes this
+// header (through descriptors.hpp) calls none of it.
 #pragma once
 
 #include <cstddef>
@@ -24,6 +27,14 @@ ConversionStatus read_quaternion(const double* p, QuatOrder order, bool normaliz
 /// (non_finite; reflection for det < 0, else not_a_rotation beyond orthonormality_tolerance).
 /// Never throws.
 ConversionStatus read_rotation_matrix(const double* p, RotationMatrix<double>& R) noexcept;
+
+/// Three finite values (angles, vectors, points): non_finite for a NaN or Inf. Never throws.
+ConversionStatus read_vector(const double* p, Eigen::Vector3d& v) noexcept;
+
+/// A rotation vector as every from_rotation_vector reads it (UnitQuaternion::
+/// measure_rotation_vector): non_finite for a NaN or Inf component, overflow for a length that
+/// overflows or is beyond rotation_vector_length_limit. Never throws.
+ConversionStatus read_rotation_vector(const double* p, Eigen::Vector3d& r) noexcept;
 
 /// Three values as a vector (no check) and a row-major 3×3 matrix (no check).
 Eigen::Vector3d vector_at(const double* p) noexcept;

@@ -6,7 +6,7 @@
 //   kernel (include/rotkit/detail/kernels, the same code the scalar API runs), outputs
 //   transposed back;
 // - the element path, for every element the lane check did not clear: the public scalar API
-//   itself (checked constructors, the same functions), its exceptions turned into the
+//   itself (checked constructors, the same functions), its non-throwing checks giving the
 //   element's status. So an element is refused exactly when the scalar API refuses it, for the
 //   same reason, and unusual inputs (huge, tiny, subnormal, near a tolerance) get exactly the
 //   scalar API's answer.

@@ -13,11 +13,10 @@ Report nearest_rotation(const double* M, double* R, std::size_t n, const Options
   engine::require_arrays("nearest_rotation", n, {M, R});
   return engine::run_elements(n, o, {ElementOutput{R, 9}}, [&](std::size_t i, bool&) {
     if (!engine::finite_values(M + 9 * i, 9)) return ConversionStatus::non_finite;
-    try {
-      engine::write_matrix(R + 9 * i, RotationMatrix<double>::nearest(engine::matrix_at(M + 9 * i)).matrix());
-    } catch (const invalid_input&) {  // not_a_rotation: rank-deficient, or the polar factor is a reflection
+    RotationMatrix<double> X;  // nearest's decision: rank-deficient, or the polar factor is a reflection
+    if (!RotationMatrix<double>::try_nearest(engine::matrix_at(M + 9 * i), X).ok())
       return ConversionStatus::projection_failed;
-    }
+    engine::write_matrix(R + 9 * i, X.matrix());
     return ConversionStatus::ok;
   });
 }
