@@ -1,7 +1,5 @@
 // rotkit._rotkit: the conversions of the batch engine (rotkit/batch.hpp) on numpy arrays, and
 // slerp (two quaternions, or between keys).
-#include <cmath>
-#include <cstdint>
 #include <string>
 
 #include "marshal.hpp"
