@@ -5,8 +5,9 @@
 //
 // Conventions: docs/CONVENTIONS.md §1–§6. The engine computes nothing itself: it calls the
 // library's public functions and checks (RotationMatrix::measure / checked constructor /
-// nearest, UnitQuaternion::from_quaternion / normalized / from_rotation_vector / from_axis_angle,
-// AxisAngle, euler_to_quaternion / euler_to_rotation_matrix, euler_from_quaternion /
+// try_nearest, UnitQuaternion::measure / normalized / measure_rotation_vector /
+// from_rotation_vector / from_axis_angle, AxisAngle::measure_axis, try_rotation_vector_deg_to_rad,
+// euler_to_quaternion / euler_to_rotation_matrix, euler_from_quaternion /
 // euler_from_rotation_matrix, to_rpy, ...), along these paths:
 //
 //   - matrix input is validated (or, with `project`, replaced by RotationMatrix::nearest) and
