@@ -50,13 +50,24 @@
 
 namespace rotkit {
 
-/// How values are read and written: units, and which repairs are allowed (never implicit,
-/// CONVENTIONS §6).
+/// How values are read and written: units, which repairs are allowed (never implicit,
+/// CONVENTIONS §6), and how to read other programs' conventions (CONVENTIONS §5b).
 struct ConversionOptions {
   bool degrees = false;    ///< every angle in and out in degrees (Euler, rpy, the axis-angle angle, |rotvec|)
   bool normalize = false;  ///< quaternion / axis-angle input: divide by the norm instead of refusing
   bool project = false;    ///< matrix input: use the nearest rotation instead of refusing
   GimbalLockPolicy policy = GimbalLockPolicy::zero_first;  ///< Euler and rpy output at gimbal lock
+  /// Input only: the values describe R_BA = R_ABᵀ (a passive rotation, a "world in body" or a
+  /// transposed / column-major matrix, a JPL quaternion given as Hamilton); reading returns
+  /// R_AB. Any format; with a JPL format the two inversions cancel (quat-xyzw-jpl with
+  /// `inverse` reads the numbers as Hamilton quat-xyzw).
+  bool inverse = false;
+  /// Input only, Tait-Bryan euler-SEQ (and rpy, whose values are in that order already): the
+  /// three values are the angles about x, y and z, in that order, whatever the sequence
+  /// (three.js, Blender, Unity); the angle of the sequence's n-th rotation is value
+  /// sequence().axis(n). Refused (angles_by_axis_not_applicable) for proper Euler sequences,
+  /// which repeat an axis, and for the other formats.
+  bool angles_by_axis = false;
 };
 
 /// The outcome of reading or writing one rotation.
@@ -81,6 +92,7 @@ enum class ConversionStatus : int {
                         ///< (a rotation vector in degrees beyond ~1e23° long)
   singular,             ///< output only: the rotation has no finite value in the representation
                         ///< (the Gibbs vector of a rotation by 180°)
+  angles_by_axis_not_applicable,  ///< `angles_by_axis` for an input other than a Tait-Bryan euler-SEQ or rpy
 };
 
 /// The status as an identifier ("ok", "not_a_rotation", ...), for logs and bindings.
@@ -101,6 +113,7 @@ inline const char* to_string(ConversionStatus s) {
     case ConversionStatus::norm_overflow: return "norm_overflow";
     case ConversionStatus::overflow: return "overflow";
     case ConversionStatus::singular: return "singular";
+    case ConversionStatus::angles_by_axis_not_applicable: return "angles_by_axis_not_applicable";
   }
   return "unknown";
 }
@@ -109,7 +122,7 @@ inline const char* to_string(ConversionStatus s) {
 /// values: a front end reports them as usage errors.
 inline bool is_request_error(ConversionStatus s) {
   return s == ConversionStatus::wrong_value_count || s == ConversionStatus::project_not_applicable ||
-         s == ConversionStatus::normalize_not_applicable;
+         s == ConversionStatus::normalize_not_applicable || s == ConversionStatus::angles_by_axis_not_applicable;
 }
 
 /// What was measured when a conversion failed, for conversion_message().
@@ -129,6 +142,7 @@ struct ConversionOptionNames {
   std::string_view project = "--project";
   std::string_view normalize = "--normalize";
   std::string_view from = "--from";
+  std::string_view angles_by_axis = "--angles-by-axis";
 };
 
 /// The rotation read from the values of `source`, holding the two forms the outputs are
@@ -190,6 +204,7 @@ inline ConversionStatus check_request(const Representation& in, std::size_t coun
   if (o.project && in.kind() != RepresentationKind::matrix) return ConversionStatus::project_not_applicable;
   if (o.normalize && !in.is_quaternion() && in.kind() != RepresentationKind::axis_angle)
     return ConversionStatus::normalize_not_applicable;
+  if (o.angles_by_axis && !in.has_angles_by_axis()) return ConversionStatus::angles_by_axis_not_applicable;
   if (count != static_cast<std::size_t>(in.value_count())) return ConversionStatus::wrong_value_count;
   return ConversionStatus::ok;
 }
@@ -200,7 +215,8 @@ template <typename T>
 std::string conversion_message(const Representation& in, const ConversionDiagnostic<T>& d,
                                const ConversionOptionNames& names = {}) {
   using detail::number_text;
-  const std::string project(names.project), normalize(names.normalize), from(names.from);
+  const std::string project(names.project), normalize(names.normalize), from(names.from),
+      by_axis(names.angles_by_axis);
   const std::string largest = number_text(std::numeric_limits<detail::real_t<T>>::max());
   const auto tolerance_part = [&](const char* what, const char* norm_name) {
     const auto defect = std::fabs(detail::value_of(d.norm) - 1);
@@ -217,6 +233,14 @@ std::string conversion_message(const Representation& in, const ConversionDiagnos
     case ConversionStatus::normalize_not_applicable:
       return normalize + " applies to quaternion and axis-angle input only, not to " + from + " " + in.name() +
              (in.kind() == RepresentationKind::matrix ? " (for a matrix use " + project + ")" : "");
+    case ConversionStatus::angles_by_axis_not_applicable:
+      if (in.kind() == RepresentationKind::euler)
+        return by_axis + " applies to Tait-Bryan sequences only (three different axes, e.g. " + from +
+               " euler-XYZ), not to the proper Euler sequence " + in.sequence().to_string() +
+               ", which repeats an axis and so has no angle per axis; give its angles in the order the sequence "
+               "is written";
+      return by_axis + " applies to Euler angles of a Tait-Bryan sequence only (" + from + " euler-XYZ, euler-zyx, "
+             "...), not to " + from + " " + in.name();
     case ConversionStatus::non_finite:
       return "value " + std::to_string(d.value_index + 1) + " (" + in.value_name(d.value_index) +
              ") is NaN or Inf; finite values are required";
@@ -312,13 +336,15 @@ ConversionStatus try_read_rotation_matrix(const Eigen::Matrix<T, 3, 3>& M, Rotat
   return s;
 }
 
-/// Reads a rotation from `count` values of `in` (radians unless o.degrees). Does not throw for
-/// any values: returns the status, and fills `*diag` (when given) for conversion_message().
-/// On ok, `rot` holds the rotation and `report` what a repair did.
+namespace detail {
+/// try_read_rotation's reading of the values as they are written in `in`'s own convention
+/// (angles in sequence order; a JPL format's numbers as Hamilton, the rotation's inverse):
+/// try_read_rotation applies ConversionOptions::angles_by_axis before it and `inverse` (and
+/// the JPL convention) after it.
 template <typename T>
-ConversionStatus try_read_rotation(const Representation& in, const T* values, std::size_t count,
-                                   const ConversionOptions& o, ConvertedRotation<T>& rot, ConversionReport<T>& report,
-                                   ConversionDiagnostic<T>* diag = nullptr) {
+ConversionStatus try_read_as_written(const Representation& in, const T* values, std::size_t count,
+                                     const ConversionOptions& o, ConvertedRotation<T>& rot,
+                                     ConversionReport<T>& report, ConversionDiagnostic<T>* diag) {
   using Vector3 = Eigen::Matrix<T, 3, 1>;
   using Matrix3 = Eigen::Matrix<T, 3, 3>;
   const ConversionStatus request = check_request(in, count, o);
@@ -368,8 +394,10 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
         return ConversionStatus::ok;
       }
       case RepresentationKind::quat_wxyz:
-      case RepresentationKind::quat_xyzw: {
-        const Quaternion<T> raw = in.kind() == RepresentationKind::quat_wxyz
+      case RepresentationKind::quat_xyzw:
+      case RepresentationKind::quat_wxyz_jpl:
+      case RepresentationKind::quat_xyzw_jpl: {
+        const Quaternion<T> raw = in.is_scalar_first()
                                       ? Quaternion<T>::from_wxyz(values[0], values[1], values[2], values[3])
                                       : Quaternion<T>::from_xyzw(values[0], values[1], values[2], values[3]);
         QuaternionDefect<T> d;
@@ -441,9 +469,47 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
   }
   return detail::fail(diag, ConversionStatus::overflow);  // unreachable: every kind is handled
 }
+}  // namespace detail
+
+/// Reads a rotation from `count` values of `in` (radians unless o.degrees). Does not throw for
+/// any values: returns the status, and fills `*diag` (when given) for conversion_message().
+/// On ok, `rot` holds the rotation R_AB and `report` what a repair did. The values are read
+/// as CONVENTIONS §5b says: with o.angles_by_axis (Tait-Bryan euler-SEQ or rpy) as the angles
+/// about x, y, z, each moved to the place of its axis in the sequence; with o.inverse, or for
+/// a JPL format, as R_BA, whose inverse is returned (both: the two cancel). The checks,
+/// repairs and their report are those of the values as given (a matrix's defect and the
+/// distance `project` moved it do not change under the transpose).
+template <typename T>
+ConversionStatus try_read_rotation(const Representation& in, const T* values, std::size_t count,
+                                   const ConversionOptions& o, ConvertedRotation<T>& rot, ConversionReport<T>& report,
+                                   ConversionDiagnostic<T>* diag = nullptr) {
+  const T* given = values;
+  std::array<T, 3> by_sequence{};
+  if (o.angles_by_axis && check_request(in, count, o) == ConversionStatus::ok) {
+    // Non-finite values are named by their place as given, before they move.
+    for (std::size_t n = 0; n < count; ++n)
+      if (!detail::is_finite(values[n])) {
+        if (diag) diag->value_index = static_cast<int>(n);
+        return detail::fail(diag, ConversionStatus::non_finite);
+      }
+    // rpy's values are the angles about x, y, z already; euler-SEQ's n-th angle is about axis(n).
+    if (in.kind() == RepresentationKind::euler) {
+      for (int n = 0; n < 3; ++n) by_sequence[static_cast<std::size_t>(n)] = values[in.sequence().axis(n)];
+      given = by_sequence.data();
+    }
+  }
+  const ConversionStatus s = detail::try_read_as_written(in, given, count, o, rot, report, diag);
+  if (s == ConversionStatus::ok && o.inverse != in.is_jpl()) {
+    rot.R_AB = rot.R_AB.inverse();  // exact: the transpose
+    rot.q_AB = rot.q_AB.inverse();  // exact: the conjugate (a given quaternion keeps its norm)
+  }
+  return s;
+}
 
 /// Writes `rot` as the values of `out` (radians unless o.degrees; Euler and rpy with
-/// o.policy at gimbal lock; quaternions canonical, w >= 0; mrp with |p| <= 1). Does not throw:
+/// o.policy at gimbal lock; quaternions canonical, w >= 0, a JPL format's the canonical
+/// Hamilton quaternion of R_BA; mrp with |p| <= 1). o.inverse and o.angles_by_axis are input
+/// modifiers: they do not change what is written (Euler angles in sequence order). Does not throw:
 /// the status is ok, overflow if a value would not be finite, or singular for a representation
 /// that is infinite at the rotation (gibbs at 180°).
 template <typename T>
@@ -472,16 +538,19 @@ ConversionStatus try_write_rotation(const Representation& out, const ConvertedRo
           for (int j = 0; j < 3; ++j) result.values[static_cast<std::size_t>(3 * i + j)] = rot.R_AB(i, j);
         break;
       case RepresentationKind::quat_wxyz:
-      case RepresentationKind::quat_xyzw: {
+      case RepresentationKind::quat_xyzw:
+      case RepresentationKind::quat_wxyz_jpl:
+      case RepresentationKind::quat_xyzw_jpl: {
         // A quaternion given within tolerance is written normalized, unless it is unit to rounding
         // already (|‖q‖ − 1| <= 4 eps, the drift UnitQuaternion's product tolerates: 8 eps in ‖q‖²),
         // which is written as given.
         const bool renormalize =
             rot.given_quaternion &&
             std::fabs(detail::value_of(rot.q_AB.quaternion().norm()) - 1) > 4 * detail::eps<T>();
-        const UnitQuaternion<T> q =
-            (renormalize ? UnitQuaternion<T>::normalized(rot.q_AB.quaternion()) : rot.q_AB).canonical();
-        const Eigen::Matrix<T, 4, 1> c = out.kind() == RepresentationKind::quat_wxyz ? q.coeffs_wxyz() : q.coeffs_xyzw();
+        const UnitQuaternion<T> q_AB = renormalize ? UnitQuaternion<T>::normalized(rot.q_AB.quaternion()) : rot.q_AB;
+        // A JPL quaternion of R_AB is the Hamilton quaternion of R_BA (CONVENTIONS §5b).
+        const UnitQuaternion<T> q = (out.is_jpl() ? q_AB.inverse() : q_AB).canonical();
+        const Eigen::Matrix<T, 4, 1> c = out.is_scalar_first() ? q.coeffs_wxyz() : q.coeffs_xyzw();
         for (int n = 0; n < 4; ++n) result.values[static_cast<std::size_t>(n)] = c[n];
         break;
       }

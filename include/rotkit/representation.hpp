@@ -8,12 +8,21 @@
 //   matrix       9       r11 r12 r13 r21 r22 r23 r31 r32 r33    none   (row-major R_AB)
 //   quat-wxyz    4       qw qx qy qz                            none   (scalar first)
 //   quat-xyzw    4       qx qy qz qw                            none   (scalar last)
+//   quat-wxyz-jpl 4      qw qx qy qz                            none   (JPL, scalar first)
+//   quat-xyzw-jpl 4      qx qy qz qw                            none   (JPL, scalar last)
 //   rotvec       3       rx ry rz                               all three (its length is the angle)
 //   axis-angle   4       ax ay az angle                         angle
 //   mrp          3       px py pz                               none   (tan(θ/4) n, |p| <= 1 on output)
 //   gibbs        3       gx gy gz                               none   (tan(θ/2) n, refused at θ = π)
 //   euler-SEQ    3       SEQ_1 SEQ_2 SEQ_3 (e.g. ZYX_1 ZYX_2 ZYX_3)  all three (in the order SEQ is written)
 //   rpy          3       roll pitch yaw                         all three
+//
+// The JPL formats (CONVENTIONS §5b) are the same four numbers under the JPL product (i j k = +1):
+// their rotation matrix is the transpose of the Hamilton one, so a JPL quaternion is the
+// Hamilton quaternion of the inverse rotation (quat-xyzw-jpl = quat-xyzw read with
+// ConversionOptions::inverse). They are read and written (written: the canonical Hamilton
+// quaternion of R_BA), but not part of Representation::all() (`--to all`), where they would
+// only repeat quat-wxyz / quat-xyzw of the inverse.
 //
 // euler-SEQ exists for each of the 24 sequences (euler-ZYX intrinsic, euler-zxz extrinsic, ...;
 // CONVENTIONS §2). Angles are radians, or degrees where a front end asks for them
@@ -33,7 +42,19 @@
 namespace rotkit {
 
 /// The families of representations (euler stands for all 24 sequences).
-enum class RepresentationKind { matrix, quat_wxyz, quat_xyzw, rotvec, axis_angle, euler, rpy, mrp, gibbs };
+enum class RepresentationKind {
+  matrix,
+  quat_wxyz,
+  quat_xyzw,
+  rotvec,
+  axis_angle,
+  euler,
+  rpy,
+  mrp,
+  gibbs,
+  quat_wxyz_jpl,  ///< JPL quaternion, scalar first (CONVENTIONS §5b): the Hamilton quaternion of R_BA
+  quat_xyzw_jpl,  ///< JPL quaternion, scalar last
+};
 
 /// One family of the table: everything that does not depend on an Euler sequence.
 struct RepresentationFamily {
@@ -46,14 +67,20 @@ struct RepresentationFamily {
 };
 
 /// The families, in the order help lists them.
-inline const std::array<RepresentationFamily, 9>& representation_families() {
-  static const std::array<RepresentationFamily, 9> table = {{
+inline const std::array<RepresentationFamily, 11>& representation_families() {
+  static const std::array<RepresentationFamily, 11> table = {{
       {RepresentationKind::matrix, "matrix", 9,
        "9 numbers r11 r12 r13 r21 r22 r23 r31 r32 r33 (row-major) of R_AB, whose\n"
        "columns are frame B's axes in frame A (CONVENTIONS §1)"},
       {RepresentationKind::quat_wxyz, "quat-wxyz", 4,
        "w x y z  Hamilton unit quaternion, scalar first (Eigen/Drake order)"},
       {RepresentationKind::quat_xyzw, "quat-xyzw", 4, "x y z w  scalar last (ROS / scipy order)"},
+      {RepresentationKind::quat_wxyz_jpl, "quat-wxyz-jpl", 4,
+       "w x y z  JPL quaternion (product i j k = +1), scalar first: its matrix is the\n"
+       "transpose of the Hamilton one, so it equals quat-wxyz with --inverse (CONVENTIONS §5b)"},
+      {RepresentationKind::quat_xyzw_jpl, "quat-xyzw-jpl", 4,
+       "x y z w  JPL quaternion, scalar last (Trawny-Roumeliotis q1 q2 q3 q4); equals\n"
+       "quat-xyzw with --inverse"},
       {RepresentationKind::rotvec, "rotvec", 3, "x y z    rotation vector = angle × unit axis (exp/log map)"},
       {RepresentationKind::axis_angle, "axis-angle", 4, "x y z a  unit axis, then the angle"},
       {RepresentationKind::mrp, "mrp", 3,
@@ -73,8 +100,8 @@ inline const std::array<RepresentationFamily, 9>& representation_families() {
   return table;
 }
 
-/// The names of every representation for messages: "matrix, quat-wxyz, quat-xyzw, rotvec,
-/// axis-angle, euler-SEQ (SEQ one of the 24 sequences, e.g. euler-ZYX, euler-zxz), rpy".
+/// The names of every representation for messages: "matrix, quat-wxyz, quat-xyzw,
+/// quat-wxyz-jpl, quat-xyzw-jpl, rotvec, axis-angle, euler-SEQ (SEQ one of the 24 sequences, e.g. euler-ZYX, euler-zxz), rpy".
 inline std::string representation_names() {
   std::string out;
   for (const RepresentationFamily& f : representation_families()) {
@@ -111,7 +138,7 @@ class Representation {
 
   /// Every representation, in the order of `rotkit convert --to all`: matrix, quat-wxyz,
   /// quat-xyzw, rotvec, axis-angle, mrp, gibbs, rpy, then euler-SEQ for EulerSequence::all() (the 12
-  /// intrinsic sequences, then the 12 extrinsic ones).
+  /// intrinsic sequences, then the 12 extrinsic ones). Not the JPL formats (see the file comment).
   static std::vector<Representation> all() {
     std::vector<Representation> out;
     for (RepresentationKind k : {RepresentationKind::matrix, RepresentationKind::quat_wxyz, RepresentationKind::quat_xyzw,
@@ -130,7 +157,21 @@ class Representation {
       if (f.kind == kind_) return f;
     return representation_families()[0];  // unreachable: every kind has a family
   }
-  bool is_quaternion() const { return kind_ == RepresentationKind::quat_wxyz || kind_ == RepresentationKind::quat_xyzw; }
+  /// Any of the four quaternion formats (Hamilton or JPL, either order).
+  bool is_quaternion() const {
+    return kind_ == RepresentationKind::quat_wxyz || kind_ == RepresentationKind::quat_xyzw || is_jpl();
+  }
+  /// A JPL quaternion format (CONVENTIONS §5b): read and written as the Hamilton quaternion of R_BA.
+  bool is_jpl() const { return kind_ == RepresentationKind::quat_wxyz_jpl || kind_ == RepresentationKind::quat_xyzw_jpl; }
+  /// A quaternion format with the scalar first (quat-wxyz, quat-wxyz-jpl).
+  bool is_scalar_first() const {
+    return kind_ == RepresentationKind::quat_wxyz || kind_ == RepresentationKind::quat_wxyz_jpl;
+  }
+  /// A Tait-Bryan euler-SEQ, or rpy (whose values already are the angles about x, y and z): the
+  /// formats ConversionOptions::angles_by_axis applies to (CONVENTIONS §5b).
+  bool has_angles_by_axis() const {
+    return kind_ == RepresentationKind::rpy || (kind_ == RepresentationKind::euler && seq_.is_tait_bryan());
+  }
   /// Euler and rpy results carry a gimbal-lock flag and an alternate solution.
   bool has_euler_solution() const { return kind_ == RepresentationKind::euler || kind_ == RepresentationKind::rpy; }
 
@@ -154,8 +195,10 @@ class Representation {
     if (n < 0 || n >= value_count()) return std::string();
     switch (kind_) {
       case RepresentationKind::matrix: return matrix[n];
-      case RepresentationKind::quat_wxyz: return wxyz[n];
-      case RepresentationKind::quat_xyzw: return xyzw[n];
+      case RepresentationKind::quat_wxyz:
+      case RepresentationKind::quat_wxyz_jpl: return wxyz[n];
+      case RepresentationKind::quat_xyzw:
+      case RepresentationKind::quat_xyzw_jpl: return xyzw[n];
       case RepresentationKind::rotvec: return rotvec[n];
       case RepresentationKind::axis_angle: return axis_angle[n];
       case RepresentationKind::euler: return seq_.to_string() + "_" + std::to_string(n + 1);
@@ -179,6 +222,8 @@ class Representation {
       case RepresentationKind::matrix:
       case RepresentationKind::quat_wxyz:
       case RepresentationKind::quat_xyzw:
+      case RepresentationKind::quat_wxyz_jpl:
+      case RepresentationKind::quat_xyzw_jpl:
       case RepresentationKind::mrp:
       case RepresentationKind::gibbs: return false;
       case RepresentationKind::axis_angle: return n == 3;
@@ -192,6 +237,8 @@ class Representation {
       case RepresentationKind::matrix: return "r11 r12 r13 r21 r22 r23 r31 r32 r33, row-major";
       case RepresentationKind::quat_wxyz: return "w x y z";
       case RepresentationKind::quat_xyzw: return "x y z w";
+      case RepresentationKind::quat_wxyz_jpl: return "w x y z (JPL)";
+      case RepresentationKind::quat_xyzw_jpl: return "x y z w (JPL)";
       case RepresentationKind::rotvec: return "x y z";
       case RepresentationKind::axis_angle: return "axis x y z, then the angle";
       case RepresentationKind::rpy: return "roll pitch yaw";
@@ -210,6 +257,8 @@ class Representation {
       case RepresentationKind::matrix: return "matrix (R_AB, row-major)";
       case RepresentationKind::quat_wxyz: return "quat-wxyz (w, x, y, z; canonical, w >= 0)";
       case RepresentationKind::quat_xyzw: return "quat-xyzw (x, y, z, w; canonical, w >= 0)";
+      case RepresentationKind::quat_wxyz_jpl: return "quat-wxyz-jpl (w, x, y, z; JPL = Hamilton of R_BA; w >= 0)";
+      case RepresentationKind::quat_xyzw_jpl: return "quat-xyzw-jpl (x, y, z, w; JPL = Hamilton of R_BA; w >= 0)";
       case RepresentationKind::rotvec: return "rotvec (x, y, z; length = angle in " + unit + ")";
       case RepresentationKind::axis_angle: return "axis-angle";
       case RepresentationKind::rpy: return "rpy (roll, pitch, yaw in " + unit + "; = euler-ZYX (yaw, pitch, roll))";

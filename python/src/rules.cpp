@@ -55,6 +55,7 @@ const char* exception_name(Status s) {
     case Status::norm_overflow:
     case Status::overflow:
     case Status::singular:
+    case Status::angles_by_axis_not_applicable:
       return "InvalidInput";
   }
   return "InvalidInput";

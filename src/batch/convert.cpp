@@ -46,12 +46,14 @@ QuatOrder order_of(RepresentationKind k) {
 /// Does a lane operation (or two: the quaternion of the input, then the output's) compute `out`
 /// from `in` the way try_read_rotation / try_write_rotation do? Not for matrix -> matrix and
 /// quaternion -> quaternion (the conversion engine writes the input itself, renormalized where
-/// it is off by more than rounding) nor with `project` (RotationMatrix::nearest).
+/// it is off by more than rounding) nor with `project` (RotationMatrix::nearest), nor with the
+/// input modifiers `inverse` and `angles_by_axis` (CONVENTIONS §5b; the JPL formats are not
+/// is_quat either): those are the conversion engine's own readings.
 bool on_lanes(const Representation& in, const Representation& out, const ConversionOptions& c) {
   const RepresentationKind i = in.kind(), o = out.kind();
   const bool lane_input = is_quat(i) || i == RepresentationKind::matrix || i == RepresentationKind::euler ||
                           i == RepresentationKind::rotvec;
-  if (!lane_input || c.project) return false;
+  if (!lane_input || c.project || c.inverse || c.angles_by_axis) return false;
   switch (o) {
     case RepresentationKind::matrix: return i != RepresentationKind::matrix;
     case RepresentationKind::quat_wxyz:
