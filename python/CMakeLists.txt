@@ -41,7 +41,7 @@ set(ROTKIT_PYTHON_PACKAGE_DIR ${CMAKE_CURRENT_BINARY_DIR}/rotkit)
 # NO_EXTRAS: no link-time optimization (its serial LTRANS link costs CI a minute; the work is in
 # the batch engine, which is compiled and optimized on its own).
 pybind11_add_module(_rotkit MODULE NO_EXTRAS src/module.cpp src/marshal.cpp src/bind_conversions.cpp src/bind_angles.cpp
-                    src/bind_lie.cpp src/bind_estimation.cpp src/rotation_base.cpp src/rules.cpp)
+                    src/bind_lie.cpp src/bind_estimation.cpp src/bind_identify.cpp src/rotation_base.cpp src/rules.cpp)
 target_link_libraries(_rotkit PRIVATE rotkit::rotkit rotkit_dev_flags)
 target_include_directories(_rotkit SYSTEM PRIVATE ${Python3_NumPy_INCLUDE_DIRS})
 if(ROTKIT_SANITIZE)

@@ -17,7 +17,8 @@ add_library(rotkit_cli_lib STATIC
   rotkit/draw_steps.cpp
   rotkit/draw_scene.cpp
   rotkit/plot.cpp
-  rotkit/plot_render.cpp)
+  rotkit/plot_render.cpp
+  rotkit/identify.cpp)
 find_package(Threads REQUIRED)
 target_include_directories(rotkit_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rotkit)
 target_link_libraries(rotkit_cli_lib PUBLIC rotkit::rotkit CLI11::CLI11 FastFloat::fast_float PRIVATE rotkit_dev_flags Threads::Threads)

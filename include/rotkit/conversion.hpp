@@ -42,6 +42,7 @@
 #include "detail/numeric.hpp"
 #include "errors.hpp"
 #include "euler.hpp"
+#include "input_modifiers.hpp"
 #include "quaternion.hpp"
 #include "representation.hpp"
 #include "rodrigues.hpp"
@@ -62,11 +63,11 @@ struct ConversionOptions {
   /// R_AB. Any format; with a JPL format the two inversions cancel (quat-xyzw-jpl with
   /// `inverse` reads the numbers as Hamilton quat-xyzw).
   bool inverse = false;
-  /// Input only, Tait-Bryan euler-SEQ (and rpy, whose values are in that order already): the
-  /// three values are the angles about x, y and z, in that order, whatever the sequence
-  /// (three.js, Blender, Unity); the angle of the sequence's n-th rotation is value
-  /// sequence().axis(n). Refused (angles_by_axis_not_applicable) for proper Euler sequences,
-  /// which repeat an axis, and for the other formats.
+  /// Input only, Tait-Bryan euler-SEQ: the three values are the angles about x, y and z, in
+  /// that order, whatever the sequence (three.js, Blender, Unity); the angle of the sequence's
+  /// n-th rotation is value sequence().axis(n). Refused (angles_by_axis_not_applicable) for
+  /// proper Euler sequences, which repeat an axis, and for the other formats (rpy included:
+  /// roll, pitch, yaw are by axis already).
   bool angles_by_axis = false;
 };
 
@@ -92,7 +93,7 @@ enum class ConversionStatus : int {
                         ///< (a rotation vector in degrees beyond ~1e23° long)
   singular,             ///< output only: the rotation has no finite value in the representation
                         ///< (the Gibbs vector of a rotation by 180°)
-  angles_by_axis_not_applicable,  ///< `angles_by_axis` for an input other than a Tait-Bryan euler-SEQ or rpy
+  angles_by_axis_not_applicable,  ///< `angles_by_axis` for an input other than a Tait-Bryan euler-SEQ
 };
 
 /// The status as an identifier ("ok", "not_a_rotation", ...), for logs and bindings.
@@ -197,6 +198,17 @@ ConversionStatus fail(ConversionDiagnostic<T>* diag, ConversionStatus s) {
 
 }  // namespace detail
 
+/// The modifiers of CONVENTIONS §5b with which `in`'s values are read under `o`
+/// (input_modifiers.hpp: one rewrite of the values, shared with identify): o.inverse,
+/// o.angles_by_axis, and the JPL convention of a JPL format (for in.hamilton()).
+inline InputModifiers input_modifiers(const Representation& in, const ConversionOptions& o) {
+  InputModifiers m;
+  m.inverse = o.inverse;
+  m.angles_by_axis = o.angles_by_axis;
+  m.jpl = in.is_jpl();
+  return m;
+}
+
 /// Checks the request before any value is looked at: `count` values for `in`, and options
 /// that apply to it. Front ends call it before parsing the value texts, so that a wrong count
 /// is reported as such; try_read_rotation calls it too.
@@ -204,7 +216,8 @@ inline ConversionStatus check_request(const Representation& in, std::size_t coun
   if (o.project && in.kind() != RepresentationKind::matrix) return ConversionStatus::project_not_applicable;
   if (o.normalize && !in.is_quaternion() && in.kind() != RepresentationKind::axis_angle)
     return ConversionStatus::normalize_not_applicable;
-  if (o.angles_by_axis && !in.has_angles_by_axis()) return ConversionStatus::angles_by_axis_not_applicable;
+  if (check_input_modifiers(in.hamilton(), input_modifiers(in, o)) != InputModifierStatus::ok)
+    return ConversionStatus::angles_by_axis_not_applicable;
   if (count != static_cast<std::size_t>(in.value_count())) return ConversionStatus::wrong_value_count;
   return ConversionStatus::ok;
 }
@@ -233,14 +246,11 @@ std::string conversion_message(const Representation& in, const ConversionDiagnos
     case ConversionStatus::normalize_not_applicable:
       return normalize + " applies to quaternion and axis-angle input only, not to " + from + " " + in.name() +
              (in.kind() == RepresentationKind::matrix ? " (for a matrix use " + project + ")" : "");
-    case ConversionStatus::angles_by_axis_not_applicable:
-      if (in.kind() == RepresentationKind::euler)
-        return by_axis + " applies to Tait-Bryan sequences only (three different axes, e.g. " + from +
-               " euler-XYZ), not to the proper Euler sequence " + in.sequence().to_string() +
-               ", which repeats an axis and so has no angle per axis; give its angles in the order the sequence "
-               "is written";
-      return by_axis + " applies to Euler angles of a Tait-Bryan sequence only (" + from + " euler-XYZ, euler-zyx, "
-             "...), not to " + from + " " + in.name();
+    case ConversionStatus::angles_by_axis_not_applicable: {
+      InputModifiers m;
+      m.angles_by_axis = true;
+      return input_modifier_message(in, check_input_modifiers(in.hamilton(), m), by_axis);
+    }
     case ConversionStatus::non_finite:
       return "value " + std::to_string(d.value_index + 1) + " (" + in.value_name(d.value_index) +
              ") is NaN or Inf; finite values are required";
@@ -337,10 +347,9 @@ ConversionStatus try_read_rotation_matrix(const Eigen::Matrix<T, 3, 3>& M, Rotat
 }
 
 namespace detail {
-/// try_read_rotation's reading of the values as they are written in `in`'s own convention
-/// (angles in sequence order; a JPL format's numbers as Hamilton, the rotation's inverse):
-/// try_read_rotation applies ConversionOptions::angles_by_axis before it and `inverse` (and
-/// the JPL convention) after it.
+/// try_read_rotation's reading of the values as `in` writes them (Hamilton quaternions, angles
+/// in sequence order), without the modifiers: try_read_rotation rewrites the values for those
+/// first (apply_input_modifiers).
 template <typename T>
 ConversionStatus try_read_as_written(const Representation& in, const T* values, std::size_t count,
                                      const ConversionOptions& o, ConvertedRotation<T>& rot,
@@ -394,9 +403,7 @@ ConversionStatus try_read_as_written(const Representation& in, const T* values, 
         return ConversionStatus::ok;
       }
       case RepresentationKind::quat_wxyz:
-      case RepresentationKind::quat_xyzw:
-      case RepresentationKind::quat_wxyz_jpl:
-      case RepresentationKind::quat_xyzw_jpl: {
+      case RepresentationKind::quat_xyzw: {
         const Quaternion<T> raw = in.is_scalar_first()
                                       ? Quaternion<T>::from_wxyz(values[0], values[1], values[2], values[3])
                                       : Quaternion<T>::from_xyzw(values[0], values[1], values[2], values[3]);
@@ -474,35 +481,23 @@ ConversionStatus try_read_as_written(const Representation& in, const T* values, 
 /// Reads a rotation from `count` values of `in` (radians unless o.degrees). Does not throw for
 /// any values: returns the status, and fills `*diag` (when given) for conversion_message().
 /// On ok, `rot` holds the rotation R_AB and `report` what a repair did. The values are read
-/// as CONVENTIONS §5b says: with o.angles_by_axis (Tait-Bryan euler-SEQ or rpy) as the angles
-/// about x, y, z, each moved to the place of its axis in the sequence; with o.inverse, or for
-/// a JPL format, as R_BA, whose inverse is returned (both: the two cancel). The checks,
-/// repairs and their report are those of the values as given (a matrix's defect and the
-/// distance `project` moved it do not change under the transpose).
+/// as CONVENTIONS §5b says, through apply_input_modifiers (input_modifiers.hpp, the rewrite
+/// identify reads its hypotheses with): with o.angles_by_axis (Tait-Bryan euler-SEQ) as the
+/// angles about x, y, z; with o.inverse, or for a JPL format, as R_BA (both: they cancel).
+/// The checks, statuses and repairs are those of the values as given (a rewrite only permutes,
+/// negates or transposes them; a non-finite value is named where it was given).
 template <typename T>
 ConversionStatus try_read_rotation(const Representation& in, const T* values, std::size_t count,
                                    const ConversionOptions& o, ConvertedRotation<T>& rot, ConversionReport<T>& report,
                                    ConversionDiagnostic<T>* diag = nullptr) {
-  const T* given = values;
-  std::array<T, 3> by_sequence{};
-  if (o.angles_by_axis && check_request(in, count, o) == ConversionStatus::ok) {
-    // Non-finite values are named by their place as given, before they move.
-    for (std::size_t n = 0; n < count; ++n)
-      if (!detail::is_finite(values[n])) {
-        if (diag) diag->value_index = static_cast<int>(n);
-        return detail::fail(diag, ConversionStatus::non_finite);
-      }
-    // rpy's values are the angles about x, y, z already; euler-SEQ's n-th angle is about axis(n).
-    if (in.kind() == RepresentationKind::euler) {
-      for (int n = 0; n < 3; ++n) by_sequence[static_cast<std::size_t>(n)] = values[in.sequence().axis(n)];
-      given = by_sequence.data();
-    }
-  }
-  const ConversionStatus s = detail::try_read_as_written(in, given, count, o, rot, report, diag);
-  if (s == ConversionStatus::ok && o.inverse != in.is_jpl()) {
-    rot.R_AB = rot.R_AB.inverse();  // exact: the transpose
-    rot.q_AB = rot.q_AB.inverse();  // exact: the conjugate (a given quaternion keeps its norm)
-  }
+  const InputModifiers m = input_modifiers(in, o);
+  if (!m.any() || check_request(in, count, o) != ConversionStatus::ok)
+    return detail::try_read_as_written(in.hamilton(), values, count, o, rot, report, diag);
+  std::array<T, 9> rewritten{};
+  const ModifiedInput mod = apply_input_modifiers(in.hamilton(), m, values, rewritten.data());
+  const ConversionStatus s = detail::try_read_as_written(mod.representation, rewritten.data(), count, o, rot, report, diag);
+  if (diag && s == ConversionStatus::non_finite && diag->value_index >= 0)
+    diag->value_index = mod.source_index[static_cast<std::size_t>(diag->value_index)];
   return s;
 }
 
@@ -538,9 +533,7 @@ ConversionStatus try_write_rotation(const Representation& out, const ConvertedRo
           for (int j = 0; j < 3; ++j) result.values[static_cast<std::size_t>(3 * i + j)] = rot.R_AB(i, j);
         break;
       case RepresentationKind::quat_wxyz:
-      case RepresentationKind::quat_xyzw:
-      case RepresentationKind::quat_wxyz_jpl:
-      case RepresentationKind::quat_xyzw_jpl: {
+      case RepresentationKind::quat_xyzw: {
         // A quaternion given within tolerance is written normalized, unless it is unit to rounding
         // already (|‖q‖ − 1| <= 4 eps, the drift UnitQuaternion's product tolerates: 8 eps in ‖q‖²),
         // which is written as given.

@@ -20,7 +20,9 @@
 // The JPL formats (CONVENTIONS §5b) are the same four numbers under the JPL product (i j k = +1):
 // their rotation matrix is the transpose of the Hamilton one, so a JPL quaternion is the
 // Hamilton quaternion of the inverse rotation (quat-xyzw-jpl = quat-xyzw read with
-// ConversionOptions::inverse). They are read and written (written: the canonical Hamilton
+// ConversionOptions::inverse). They are the quaternion kinds with is_jpl() set (kind() is
+// quat_wxyz / quat_xyzw: code that reads quaternions by kind must ask is_jpl(), as the
+// conversion engine does). They are read and written (written: the canonical Hamilton
 // quaternion of R_BA), but not part of Representation::all() (`--to all`), where they would
 // only repeat quat-wxyz / quat-xyzw of the inverse.
 //
@@ -42,19 +44,7 @@
 namespace rotkit {
 
 /// The families of representations (euler stands for all 24 sequences).
-enum class RepresentationKind {
-  matrix,
-  quat_wxyz,
-  quat_xyzw,
-  rotvec,
-  axis_angle,
-  euler,
-  rpy,
-  mrp,
-  gibbs,
-  quat_wxyz_jpl,  ///< JPL quaternion, scalar first (CONVENTIONS §5b): the Hamilton quaternion of R_BA
-  quat_xyzw_jpl,  ///< JPL quaternion, scalar last
-};
+enum class RepresentationKind { matrix, quat_wxyz, quat_xyzw, rotvec, axis_angle, euler, rpy, mrp, gibbs };
 
 /// One family of the table: everything that does not depend on an Euler sequence.
 struct RepresentationFamily {
@@ -67,20 +57,14 @@ struct RepresentationFamily {
 };
 
 /// The families, in the order help lists them.
-inline const std::array<RepresentationFamily, 11>& representation_families() {
-  static const std::array<RepresentationFamily, 11> table = {{
+inline const std::array<RepresentationFamily, 9>& representation_families() {
+  static const std::array<RepresentationFamily, 9> table = {{
       {RepresentationKind::matrix, "matrix", 9,
        "9 numbers r11 r12 r13 r21 r22 r23 r31 r32 r33 (row-major) of R_AB, whose\n"
        "columns are frame B's axes in frame A (CONVENTIONS §1)"},
       {RepresentationKind::quat_wxyz, "quat-wxyz", 4,
        "w x y z  Hamilton unit quaternion, scalar first (Eigen/Drake order)"},
       {RepresentationKind::quat_xyzw, "quat-xyzw", 4, "x y z w  scalar last (ROS / scipy order)"},
-      {RepresentationKind::quat_wxyz_jpl, "quat-wxyz-jpl", 4,
-       "w x y z  JPL quaternion (product i j k = +1), scalar first: its matrix is the\n"
-       "transpose of the Hamilton one, so it equals quat-wxyz with --inverse (CONVENTIONS §5b)"},
-      {RepresentationKind::quat_xyzw_jpl, "quat-xyzw-jpl", 4,
-       "x y z w  JPL quaternion, scalar last (Trawny-Roumeliotis q1 q2 q3 q4); equals\n"
-       "quat-xyzw with --inverse"},
       {RepresentationKind::rotvec, "rotvec", 3, "x y z    rotation vector = angle × unit axis (exp/log map)"},
       {RepresentationKind::axis_angle, "axis-angle", 4, "x y z a  unit axis, then the angle"},
       {RepresentationKind::mrp, "mrp", 3,
@@ -100,14 +84,31 @@ inline const std::array<RepresentationFamily, 11>& representation_families() {
   return table;
 }
 
+/// The JPL quaternion formats (CONVENTIONS §5b): the quaternion kinds read as JPL, named
+/// "quat-wxyz-jpl" / "quat-xyzw-jpl"; help and messages list them after quat-xyzw.
+inline const std::array<RepresentationFamily, 2>& jpl_representations() {
+  static const std::array<RepresentationFamily, 2> table = {{
+      {RepresentationKind::quat_wxyz, "quat-wxyz-jpl", 4,
+       "w x y z  JPL quaternion (product i j k = +1), scalar first: its matrix is the\n"
+       "transpose of the Hamilton one, so it equals quat-wxyz with --inverse (CONVENTIONS §5b)"},
+      {RepresentationKind::quat_xyzw, "quat-xyzw-jpl", 4,
+       "x y z w  JPL quaternion, scalar last (Trawny-Roumeliotis q1 q2 q3 q4); equals\n"
+       "quat-xyzw with --inverse"},
+  }};
+  return table;
+}
+
 /// The names of every representation for messages: "matrix, quat-wxyz, quat-xyzw,
-/// quat-wxyz-jpl, quat-xyzw-jpl, rotvec, axis-angle, euler-SEQ (SEQ one of the 24 sequences, e.g. euler-ZYX, euler-zxz), rpy".
+/// quat-wxyz-jpl, quat-xyzw-jpl, rotvec, axis-angle, euler-SEQ (SEQ one of the 24 sequences,
+/// e.g. euler-ZYX, euler-zxz), rpy".
 inline std::string representation_names() {
   std::string out;
   for (const RepresentationFamily& f : representation_families()) {
     if (!out.empty()) out += ", ";
     out += f.name;
     if (f.kind == RepresentationKind::euler) out += " (SEQ one of the 24 sequences, e.g. euler-ZYX, euler-zxz)";
+    if (f.kind == RepresentationKind::quat_xyzw)
+      for (const RepresentationFamily& j : jpl_representations()) out += ", " + std::string(j.name);
   }
   return out;
 }
@@ -135,6 +136,15 @@ class Representation {
   /// The representations of a family other than euler, and euler-SEQ for `seq`.
   static Representation of(RepresentationKind kind) { return Representation(kind, EulerSequence("ZYX")); }
   static Representation euler(const EulerSequence& seq) { return Representation(RepresentationKind::euler, seq); }
+  /// quat-wxyz-jpl (kind quat_wxyz) or quat-xyzw-jpl (quat_xyzw). @throws invalid_input for
+  /// another kind (JPL is a quaternion product convention).
+  static Representation jpl(RepresentationKind quaternion_kind) {
+    if (quaternion_kind != RepresentationKind::quat_wxyz && quaternion_kind != RepresentationKind::quat_xyzw)
+      throw invalid_input("Representation::jpl", "the JPL convention applies to quaternions (quat_wxyz, quat_xyzw) only");
+    Representation r = of(quaternion_kind);
+    r.jpl_ = true;
+    return r;
+  }
 
   /// Every representation, in the order of `rotkit convert --to all`: matrix, quat-wxyz,
   /// quat-xyzw, rotvec, axis-angle, mrp, gibbs, rpy, then euler-SEQ for EulerSequence::all() (the 12
@@ -153,24 +163,24 @@ class Representation {
   /// The Euler sequence (euler-SEQ; "ZYX" for rpy, whose angles are ZYX's reversed).
   const EulerSequence& sequence() const { return seq_; }
   const RepresentationFamily& family() const {
+    if (jpl_)
+      for (const RepresentationFamily& f : jpl_representations())
+        if (f.kind == kind_) return f;
     for (const RepresentationFamily& f : representation_families())
       if (f.kind == kind_) return f;
     return representation_families()[0];  // unreachable: every kind has a family
   }
   /// Any of the four quaternion formats (Hamilton or JPL, either order).
-  bool is_quaternion() const {
-    return kind_ == RepresentationKind::quat_wxyz || kind_ == RepresentationKind::quat_xyzw || is_jpl();
-  }
+  bool is_quaternion() const { return kind_ == RepresentationKind::quat_wxyz || kind_ == RepresentationKind::quat_xyzw; }
   /// A JPL quaternion format (CONVENTIONS §5b): read and written as the Hamilton quaternion of R_BA.
-  bool is_jpl() const { return kind_ == RepresentationKind::quat_wxyz_jpl || kind_ == RepresentationKind::quat_xyzw_jpl; }
+  bool is_jpl() const { return jpl_; }
   /// A quaternion format with the scalar first (quat-wxyz, quat-wxyz-jpl).
-  bool is_scalar_first() const {
-    return kind_ == RepresentationKind::quat_wxyz || kind_ == RepresentationKind::quat_wxyz_jpl;
-  }
-  /// A Tait-Bryan euler-SEQ, or rpy (whose values already are the angles about x, y and z): the
-  /// formats ConversionOptions::angles_by_axis applies to (CONVENTIONS §5b).
-  bool has_angles_by_axis() const {
-    return kind_ == RepresentationKind::rpy || (kind_ == RepresentationKind::euler && seq_.is_tait_bryan());
+  bool is_scalar_first() const { return kind_ == RepresentationKind::quat_wxyz; }
+  /// The same format with the Hamilton product (itself for every other format).
+  Representation hamilton() const {
+    Representation r = *this;
+    r.jpl_ = false;
+    return r;
   }
   /// Euler and rpy results carry a gimbal-lock flag and an alternate solution.
   bool has_euler_solution() const { return kind_ == RepresentationKind::euler || kind_ == RepresentationKind::rpy; }
@@ -195,10 +205,8 @@ class Representation {
     if (n < 0 || n >= value_count()) return std::string();
     switch (kind_) {
       case RepresentationKind::matrix: return matrix[n];
-      case RepresentationKind::quat_wxyz:
-      case RepresentationKind::quat_wxyz_jpl: return wxyz[n];
-      case RepresentationKind::quat_xyzw:
-      case RepresentationKind::quat_xyzw_jpl: return xyzw[n];
+      case RepresentationKind::quat_wxyz: return wxyz[n];
+      case RepresentationKind::quat_xyzw: return xyzw[n];
       case RepresentationKind::rotvec: return rotvec[n];
       case RepresentationKind::axis_angle: return axis_angle[n];
       case RepresentationKind::euler: return seq_.to_string() + "_" + std::to_string(n + 1);
@@ -222,8 +230,6 @@ class Representation {
       case RepresentationKind::matrix:
       case RepresentationKind::quat_wxyz:
       case RepresentationKind::quat_xyzw:
-      case RepresentationKind::quat_wxyz_jpl:
-      case RepresentationKind::quat_xyzw_jpl:
       case RepresentationKind::mrp:
       case RepresentationKind::gibbs: return false;
       case RepresentationKind::axis_angle: return n == 3;
@@ -235,10 +241,8 @@ class Representation {
   std::string layout() const {
     switch (kind_) {
       case RepresentationKind::matrix: return "r11 r12 r13 r21 r22 r23 r31 r32 r33, row-major";
-      case RepresentationKind::quat_wxyz: return "w x y z";
-      case RepresentationKind::quat_xyzw: return "x y z w";
-      case RepresentationKind::quat_wxyz_jpl: return "w x y z (JPL)";
-      case RepresentationKind::quat_xyzw_jpl: return "x y z w (JPL)";
+      case RepresentationKind::quat_wxyz: return jpl_ ? "w x y z (JPL)" : "w x y z";
+      case RepresentationKind::quat_xyzw: return jpl_ ? "x y z w (JPL)" : "x y z w";
       case RepresentationKind::rotvec: return "x y z";
       case RepresentationKind::axis_angle: return "axis x y z, then the angle";
       case RepresentationKind::rpy: return "roll pitch yaw";
@@ -255,10 +259,12 @@ class Representation {
     const std::string unit = degrees ? "deg" : "rad";
     switch (kind_) {
       case RepresentationKind::matrix: return "matrix (R_AB, row-major)";
-      case RepresentationKind::quat_wxyz: return "quat-wxyz (w, x, y, z; canonical, w >= 0)";
-      case RepresentationKind::quat_xyzw: return "quat-xyzw (x, y, z, w; canonical, w >= 0)";
-      case RepresentationKind::quat_wxyz_jpl: return "quat-wxyz-jpl (w, x, y, z; JPL = Hamilton of R_BA; w >= 0)";
-      case RepresentationKind::quat_xyzw_jpl: return "quat-xyzw-jpl (x, y, z, w; JPL = Hamilton of R_BA; w >= 0)";
+      case RepresentationKind::quat_wxyz:
+        return jpl_ ? "quat-wxyz-jpl (w, x, y, z; JPL = Hamilton of R_BA; w >= 0)"
+                    : "quat-wxyz (w, x, y, z; canonical, w >= 0)";
+      case RepresentationKind::quat_xyzw:
+        return jpl_ ? "quat-xyzw-jpl (x, y, z, w; JPL = Hamilton of R_BA; w >= 0)"
+                    : "quat-xyzw (x, y, z, w; canonical, w >= 0)";
       case RepresentationKind::rotvec: return "rotvec (x, y, z; length = angle in " + unit + ")";
       case RepresentationKind::axis_angle: return "axis-angle";
       case RepresentationKind::rpy: return "rpy (roll, pitch, yaw in " + unit + "; = euler-ZYX (yaw, pitch, roll))";
@@ -283,7 +289,7 @@ class Representation {
   }
 
   bool operator==(const Representation& o) const {
-    return kind_ == o.kind_ && (kind_ != RepresentationKind::euler || seq_ == o.seq_);
+    return kind_ == o.kind_ && jpl_ == o.jpl_ && (kind_ != RepresentationKind::euler || seq_ == o.seq_);
   }
   bool operator!=(const Representation& o) const { return !(*this == o); }
 
@@ -292,6 +298,7 @@ class Representation {
 
   RepresentationKind kind_;
   EulerSequence seq_;
+  bool jpl_ = false;  // quaternion kinds: the JPL product convention (jpl_representations())
 };
 
 struct Representation::LookupResult {
@@ -306,6 +313,12 @@ inline Representation::LookupResult Representation::lookup(std::string_view name
     if (f.kind != RepresentationKind::euler && name == f.name) {
       r.status = Lookup::found;
       r.representation = of(f.kind);
+      return r;
+    }
+  for (const RepresentationFamily& f : jpl_representations())
+    if (name == f.name) {
+      r.status = Lookup::found;
+      r.representation = jpl(f.kind);
       return r;
     }
   constexpr std::string_view euler_prefix = "euler-";

@@ -140,6 +140,7 @@ void def_conversions(py::module_& m);
 void def_angles(py::module_& m);
 void def_lie(py::module_& m);
 void def_estimation(py::module_& m);
+void def_identify(py::module_& m);  // bind_identify.cpp
 
 QuatOrder parse_order(const std::string& s);
 rotkit::GimbalLockPolicy parse_policy(const std::string& s);

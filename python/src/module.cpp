@@ -106,6 +106,7 @@ PYBIND11_MODULE(_rotkit, m) {
   rotkit_python::def_angles(m);
   rotkit_python::def_lie(m);
   rotkit_python::def_estimation(m);
+  rotkit_python::def_identify(m);
 
   {
     // The status codes and their names, from the library (conversion.hpp), not copied.

@@ -47,13 +47,13 @@ QuatOrder order_of(RepresentationKind k) {
 /// from `in` the way try_read_rotation / try_write_rotation do? Not for matrix -> matrix and
 /// quaternion -> quaternion (the conversion engine writes the input itself, renormalized where
 /// it is off by more than rounding) nor with `project` (RotationMatrix::nearest), nor with the
-/// input modifiers `inverse` and `angles_by_axis` (CONVENTIONS §5b; the JPL formats are not
-/// is_quat either): those are the conversion engine's own readings.
+/// input modifiers `inverse` and `angles_by_axis` nor a JPL format in or out (CONVENTIONS §5b):
+/// those are the conversion engine's own readings (a JPL format has a quaternion kind).
 bool on_lanes(const Representation& in, const Representation& out, const ConversionOptions& c) {
   const RepresentationKind i = in.kind(), o = out.kind();
   const bool lane_input = is_quat(i) || i == RepresentationKind::matrix || i == RepresentationKind::euler ||
                           i == RepresentationKind::rotvec;
-  if (!lane_input || c.project || c.inverse || c.angles_by_axis) return false;
+  if (!lane_input || c.project || c.inverse || c.angles_by_axis || in.is_jpl() || out.is_jpl()) return false;
   switch (o) {
     case RepresentationKind::matrix: return i != RepresentationKind::matrix;
     case RepresentationKind::quat_wxyz:

@@ -51,6 +51,7 @@ struct BatchOptions {
   std::string on_error = "fail";
   std::string gimbal_policy = "zero-first";
   bool normalize = false, project = false;
+  bool inverse = false, angles_by_axis = false;
   bool quiet = false, progress = false;
   std::string output = "-";
   std::string input = "-";
@@ -286,7 +287,9 @@ void run_batch(const BatchOptions& o, const Context& ctx) {
   if (o.from == "all") throw usage_error("--from: 'all' is an output format only; give one input format");
   const Representation in = parse_format(o.from, "--from");
   const std::vector<Representation> outs = parse_outputs(o.to);
-  const ConversionOptions options{o.deg, o.normalize, o.project, gimbal_policy(o.gimbal_policy)};
+  ConversionOptions options{o.deg, o.normalize, o.project, gimbal_policy(o.gimbal_policy)};
+  options.inverse = o.inverse;
+  options.angles_by_axis = o.angles_by_axis;
   // As in 'rotkit convert': a format that 'all' brings in is written where the rotation has a
   // value in it (gibbs: not at 180°); one named in --to is required of every row.
   std::vector<bool> optional;
@@ -454,6 +457,8 @@ Formats (--from takes one; --to a comma-separated list, or all) exactly as in 'r
 %FORMATS%.
   Angles are radians, or degrees with --deg for every angle in and out.
 
+%READING%
+
 Output: the kept columns, then each --to format's columns, named by the format's value
   names with the unit of angles appended:
     matrix      r11 r12 r13 r21 r22 r23 r31 r32 r33
@@ -497,17 +502,24 @@ Examples:
   rotkit batch --from euler-ZYX --to quat-wxyz,matrix --deg --delimiter tab < mocap.tsv > q.tsv
   rotkit batch --from matrix --to rotvec --project --on-error nan --columns 2,3,4,5,6,7,8,9,10 --keep 1 poses.csv
   rotkit batch --from quat-wxyz --to rpy --normalize --on-error skip --no-header raw.csv
-  rotkit batch --from quat-xyzw --to euler-zyx --gimbal-policy zero-third log.csv -o - | head)";
+  rotkit batch --from quat-xyzw --to euler-zyx --gimbal-policy zero-third log.csv -o - | head
+  rotkit batch --from euler-YXZ --deg --angles-by-axis --to quat-xyzw --columns rx,ry,rz --keep t game.csv)";
 
 std::string footer() {
   // The format names from the library's table (a format added there is listed here too).
   std::string names = "   ";
-  for (const RepresentationFamily& f : representation_families()) names += std::string(f.name) + ", ";
+  for (const RepresentationFamily& f : representation_families()) {
+    names += std::string(f.name) + ", ";
+    if (f.kind == RepresentationKind::quat_xyzw)
+      for (const RepresentationFamily& j : jpl_representations()) names += std::string(j.name) + ", ";
+  }
   names.erase(names.size() - 2);
   names += "\n    (euler-SEQ for each of the 24 sequences, e.g. euler-ZYX, euler-zxz)";
   std::string s = batch_footer;
   const std::string marker = "%FORMATS%";
   s.replace(s.find(marker), marker.size(), names);
+  const std::string reading = "%READING%";
+  s.replace(s.find(reading), reading.size(), reading_help);
   const std::string files = "%OUTPUT_FILES%";
   s.replace(s.find(files), files.size(), output_file_help);
   return s;
@@ -539,6 +551,11 @@ void register_batch(CLI::App& app, const Context& ctx) {
   sub->add_flag("--normalize", opts->normalize,
                 "Quaternion or axis-angle input: divide by the norm instead of refusing a non-unit one");
   sub->add_flag("--project", opts->project, "Matrix input: use the nearest rotation instead of refusing a non-orthonormal matrix");
+  sub->add_flag("--inverse", opts->inverse,
+                "The input values describe the inverse rotation R_BA (passive, transposed, world-in-body); read R_AB");
+  sub->add_flag("--angles-by-axis", opts->angles_by_axis,
+                "Tait-Bryan euler-SEQ input: the angles are given about x, y, z (three.js, Blender, Unity), "
+                "not in the order SEQ is written");
   CLI::Option* quiet = sub->add_flag("--quiet", opts->quiet, "Never show the progress bar");
   CLI::Option* progress = sub->add_flag("--progress", opts->progress, "Always show the progress bar (on stderr)");
   quiet->excludes(progress);

@@ -266,6 +266,8 @@ void register_batch(CLI::App& app, const Context& ctx);
 void register_draw(CLI::App& app, const Context& ctx);
 /// `rotkit plot`: converted values of a CSV file against row or time, as a picture (plot.cpp).
 void register_plot(CLI::App& app, const Context& ctx);
+/// `rotkit identify`: which convention produced a set of rotations (identify.cpp).
+void register_identify(CLI::App& app, const Context& ctx);
 
 // ---- format names on the command line (convert.cpp; shared by every subcommand) ----------
 
@@ -280,5 +282,7 @@ std::vector<Representation> parse_outputs(const std::string& to);
 bool named_explicitly(const std::string& to, const Representation& f);
 /// The --gimbal-policy text ("zero-first" or "zero-third", checked by CLI11) as the library's policy.
 GimbalLockPolicy gimbal_policy(const std::string& text);
+/// The help section on --inverse, --angles-by-axis and the JPL formats (convert and batch).
+extern const char* const reading_help;
 
 }  // namespace rotkit::cli

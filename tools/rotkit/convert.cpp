@@ -70,6 +70,8 @@ struct ConvertOptions {
   bool json = false;
   bool project = false;
   bool normalize = false;
+  bool inverse = false;
+  bool angles_by_axis = false;
   std::string gimbal_policy = "zero-first";
   std::vector<std::string> values;
 };
@@ -155,7 +157,9 @@ void run_convert(const ConvertOptions& o, const Context& ctx) {
   if (o.from == "all") throw usage_error("--from: 'all' is an output format only; give one input format");
   const Representation in = parse_format(o.from, "--from");
   const std::vector<Representation> outs = parse_outputs(o.to);
-  const ConversionOptions options{o.deg, o.normalize, o.project, gimbal_policy(o.gimbal_policy)};
+  ConversionOptions options{o.deg, o.normalize, o.project, gimbal_policy(o.gimbal_policy)};
+  options.inverse = o.inverse;
+  options.angles_by_axis = o.angles_by_axis;
 
   ConversionDiagnostic<double> diag;
   diag.status = check_request(in, o.values.size(), options);
@@ -226,7 +230,11 @@ std::string formats_help() {
     for (const char c : help) out += c == '\n' ? std::string("\n") + std::string(14, ' ') : std::string(1, c);
     out += "\n";
   };
-  for (const RepresentationFamily& f : representation_families()) item(std::string(f.name), f.help);
+  for (const RepresentationFamily& f : representation_families()) {
+    item(std::string(f.name), f.help);
+    if (f.kind == RepresentationKind::quat_xyzw)
+      for (const RepresentationFamily& j : jpl_representations()) item(std::string(j.name), j.help);
+  }
   std::string all = "(--to only) ", seqs;
   int n_seq = 0;
   for (const Representation& r : Representation::all()) {
@@ -266,6 +274,8 @@ Outputs:
   --project it adds "projection": {"frobenius_distance": d, "max_entry_change": e}, with
   --normalize "normalization": {"quaternion_norm"|"axis_norm": n}.
 
+%READING%
+
 Input checks (never repaired silently):
   matrix: max|MᵀM - I| <= 2.8e-14 and det > 0, else refused with the measured defect;
     --project uses the nearest rotation (orthogonal polar factor) and reports how far it
@@ -287,9 +297,26 @@ Examples:
   rotkit convert --from matrix --to quat-xyzw 0 -1 0 1 0 0 0 0 1
   rotkit convert --from matrix --to euler-ZYX --deg --project 0.866 -0.5 0 0.5 0.866 0 0 0 1
   rotkit convert --from axis-angle --to matrix --deg --normalize 1 1 0 90
-  rotkit convert --from rpy --to euler-ZYX --deg --gimbal-policy zero-third 10 90 20)";
+  rotkit convert --from rpy --to euler-ZYX --deg --gimbal-policy zero-third 10 90 20
+  rotkit convert --from euler-XYZ --to quat-xyzw --deg --angles-by-axis 10 20 30   (three.js Euler(x, y, z, 'XYZ'))
+  rotkit convert --from quat-xyzw-jpl --to quat-xyzw 0 0 0.3826834323650898 0.9238795325112867
+  rotkit convert --from matrix --inverse --to rpy --deg 0 1 0 -1 0 0 0 0 1)";
 
 }  // namespace
+
+// Shared with `rotkit batch` (common.hpp).
+const char* const reading_help = R"(Reading other programs' conventions (CONVENTIONS §5b; input only, the outputs are rotkit's):
+  --inverse         the values describe R_BA = R_ABᵀ, the inverse rotation: a passive rotation,
+                    a "world in body" or transposed matrix, a column-major matrix; R_AB is read.
+  --angles-by-axis  Tait-Bryan euler-SEQ: the three angles are about x, y and z in that order,
+                    whatever SEQ is (three.js Euler(x, y, z, order), Blender, Unity); rotkit's
+                    own order is the order SEQ is written. Refused (exit 2) for proper Euler
+                    sequences (they repeat an axis) and for every other format (rpy's roll,
+                    pitch, yaw are about x, y, z already).
+  quat-wxyz-jpl, quat-xyzw-jpl  JPL quaternions (i j k = +1): the same numbers are the Hamilton
+                    quaternion of R_BA, so quat-xyzw-jpl = quat-xyzw --inverse. As --to formats
+                    they write the JPL quaternion of the rotation; 'all' does not include them.
+  'rotkit identify' finds which of these (and which sequence, unit, order) a data set uses.)";
 
 void register_convert(CLI::App& app, const Context& ctx) {
   auto opts = std::make_shared<ConvertOptions>();
@@ -303,12 +330,20 @@ void register_convert(CLI::App& app, const Context& ctx) {
                 "Matrix input: use the nearest rotation instead of refusing a non-orthonormal matrix, and report how far it moved");
   sub->add_flag("--normalize", opts->normalize,
                 "Quaternion or axis-angle input: divide the quaternion or the axis by its norm instead of refusing it");
+  sub->add_flag("--inverse", opts->inverse,
+                "The input values describe the inverse rotation R_BA (passive, transposed, world-in-body); read R_AB");
+  sub->add_flag("--angles-by-axis", opts->angles_by_axis,
+                "Tait-Bryan euler-SEQ input: the angles are given about x, y, z (three.js, Blender, Unity), "
+                "not in the order SEQ is written");
   CLI::Option* policy = sub->add_option("--gimbal-policy", opts->gimbal_policy,
                                         "At gimbal lock set the first (default) or the third Euler angle to 0");
   restores_values(policy);
   policy->check(CLI::IsMember({"zero-first", "zero-third"}))->capture_default_str();
   restores_values(sub->add_option("values", opts->values, "The input numbers (negative numbers work with or without '--')"));
-  sub->footer(formats_help() + convert_footer_rest);
+  std::string rest = convert_footer_rest;
+  const std::string marker = "%READING%";
+  rest.replace(rest.find(marker), marker.size(), reading_help);
+  sub->footer(formats_help() + rest);
   sub->callback([opts, ctx] { run_convert(*opts, ctx); });
 }
 

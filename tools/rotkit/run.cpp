@@ -28,12 +28,14 @@ const char* const top_footer = R"(Examples:
   rotkit batch --from quat-xyzw --to euler-ZYX --deg --columns qx,qy,qz,qw --keep t imu.csv -o angles.csv
   rotkit draw --from euler-ZYX --deg --steps euler-ZYX -o steps.svg 30 45 60
   rotkit plot --from quat-xyzw --to euler-ZYX --deg --columns qx,qy,qz,qw --time t imu.csv -o angles.svg
+  rotkit identify --known quat-xyzw --unknown euler --known-columns qx,qy,qz,qw --unknown-columns ex,ey,ez log.csv
 
 'rotkit convert --help' lists the formats, units, ranges and checks;
 'rotkit rates --help' the Euler-rate directions, frames and the gimbal-lock refusal;
 'rotkit batch --help' the CSV columns, output names and bad-row modes;
-'rotkit draw --help' the projection and the step panels; 'rotkit plot --help' the breaks and shading.
-Exit codes: 0 ok, 2 usage error, 3 invalid input. Conventions: docs/CONVENTIONS.md.)";
+'rotkit draw --help' the projection and the step panels; 'rotkit plot --help' the breaks and shading;
+'rotkit identify --help' the conventions it tries, the tolerance and the JSON fields.
+Exit codes: 0 ok, 2 usage error, 3 invalid input (identify: also "no convention fits"). Conventions: docs/CONVENTIONS.md.)";
 
 // Values that CLI11 would take for options, rewritten before "--" (tokens after it are values
 // anyway): "-.5" becomes "-0.5" (the same decimal number), and "-inf" / "-nan" are protected
@@ -80,6 +82,7 @@ int run(const std::vector<std::string>& in, std::ostream& out, std::ostream& err
     register_batch(app, ctx);
     register_draw(app, ctx);
     register_plot(app, ctx);
+    register_identify(app, ctx);
 #endif
     try {
       std::vector<std::string> args = protect_values(in);
