@@ -89,8 +89,9 @@ struct IdentifyHypothesis {
   bool jpl = false;               ///< quat: JPL product convention
   bool column_major = false;      ///< matrix
   bool angle_first = false;       ///< axis_angle: (angle, x, y, z) instead of (x, y, z, angle)
-  /// frames: R_known = P_world · R_read · P_body, with P_world = world.matrix() and
-  /// P_body = body.matrix()ᵀ (the known axes in terms of the unknown's: body.axes_text()).
+  /// frames: R_known = P_world · R_read · P_bodyᵀ, with P_world = world.matrix() and
+  /// P_body = body.matrix(), each with the unknown's axes (world, body) in the known's as columns
+  /// (axes_text()).
   FramePermutation world, body;
 
   /// The rotkit format the base reading uses ("euler-xyz", "quat-wxyz", "matrix", "rotvec",
@@ -138,8 +139,10 @@ std::vector<IdentifyHypothesis> identify_hypotheses(IdentifyFamily f, bool frame
 
 /// What the data say about their own precision, for default_identify_tolerance.
 struct ToleranceEvidence {
-  /// Half a unit in the last written digit, the largest over the values (in the values' own
-  /// unit); 0 = exact (full double precision, or integers only).
+  /// Half a unit in the last written digit of the largest value, or of the values' most
+  /// decimals, whichever is larger (in the values' own unit); 0 = exact: full double precision,
+  /// or only integers, zeros and values of at most two significant digits (taken as typed by
+  /// hand: 0.5, 1.2, 30.5; data rounded that coarsely need a stated tolerance).
   double quantum = 0;
   int significant_digits = 17;  ///< the most significant digits seen in one value (17: full precision)
   bool float32 = false;         ///< every value is exactly a float32 and some need > 7 digits: float32 data
@@ -157,18 +160,23 @@ ToleranceEvidence tolerance_evidence(const double* values, std::size_t count);
 
 /// How a tolerance was chosen.
 struct IdentifyTolerance {
-  double value = 0;      ///< radians
-  std::string reason;    ///< in words: "stated (--tolerance)", "from 6 significant digits in the unknown values and full precision in the known ones", "float32 data", ...
+  /// Radians: the tolerance of the best candidate (identify), i.e. of its unit; what a front
+  /// end prints as "the tolerance".
+  double value = 0;
+  double radians = 0;  ///< for hypotheses that read the unknown's angles as radians, and for quat and matrix
+  double degrees = 0;  ///< for hypotheses that read them as degrees (the unknown's rounding step × π/180)
+  std::string reason;  ///< in words: "stated: 0.01 rad", "from 6 significant digits in the unknown values and full precision in the known ones", ...
 };
 
-/// The default tolerance (radians) of a comparison: the largest rotation angle the rounding of
-/// both sides can explain, 2 × (known error + unknown error), at least 1e-13. Each side's error is
-/// its ToleranceEvidence::quantum (float32: 8 × largest × 2⁻²⁴) times the representation's
-/// sensitivity (matrix 3, quaternion 4, three angles 3, rotation vector 3.5, axis-angle 6.5,
-/// MRP and Gibbs 8), angles in degrees scaled by π/180 on the known side; the unknown side's
-/// angles are taken as radians (the larger error; degree hypotheses are then compared
-/// conservatively). `stated` >= 0 is used as is (must be finite, else invalid_input).
-/// @throws invalid_input for a negative (other than the "not stated" −1) or non-finite stated tolerance.
+/// The default tolerances (radians) of a comparison: the largest rotation angle the rounding of
+/// both sides can explain, 2 × (known error + unknown error), at least 1e-12 (double arithmetic)
+/// and at most 0.1 (data coarser than that identify nothing by default: state a tolerance).
+/// Each side's error is its ToleranceEvidence::quantum (float32: 8 × largest × 2⁻²⁴) times the
+/// representation's sensitivity (matrix 3, quaternion 4, three angles 3, rotation vector 3.5,
+/// axis-angle 6.5, MRP and Gibbs 8), angles in degrees scaled by π/180 (the known side when
+/// `known_degrees`; the unknown side's for IdentifyTolerance::degrees). `value` is `radians`
+/// here (identify sets it to the best candidate's). `stated` >= 0 is used as is for both.
+/// @throws invalid_input for a stated tolerance that is negative (other than −1, "not stated") or not finite.
 IdentifyTolerance default_identify_tolerance(const Representation& known, bool known_degrees,
                                              const ToleranceEvidence& known_evidence, IdentifyFamily unknown,
                                              const ToleranceEvidence& unknown_evidence, double stated = -1);
@@ -191,6 +199,7 @@ struct IdentifyCandidate {
   IdentifyHypothesis hypothesis;
   double residual = 0;        ///< radians: the largest rotation angle over all pairs
   bool consistent = false;    ///< residual <= tolerance
+  double tolerance = 0;       ///< radians: the one applied (IdentifyTolerance::degrees for degree hypotheses, else radians)
   int class_id = 0;           ///< index into IdentifyResult::classes
   std::size_t worst_pair = 0; ///< the pair with the largest residual (0-based)
   // The hypothesis' texts, filled by identify() so that every front end prints the same:
@@ -233,12 +242,14 @@ struct IdentifyResult {
   std::size_t consistent_count = 0;    ///< consistent hypotheses (all counted, even beyond max_candidates)
   std::size_t consistent_classes = 0;
   IdentifyTolerance tolerance;
-  /// Consistent candidates by residual (at most max_candidates), then near_misses closest
-  /// inconsistent ones by residual.
+  /// The consistent candidates (at most max_candidates) and the near_misses closest inconsistent
+  /// ones, grouped by class: classes in the order of their best residual (consistent ones first),
+  /// within a class the simplest name (fewest modifiers) first. candidates.front() is the answer.
   std::vector<IdentifyCandidate> candidates;
   std::vector<IdentifyClass> classes;  ///< of the listed candidates; class 0 holds the best candidate
   bool ambiguous = false;              ///< more than one class is consistent
   bool all_consistent = false;         ///< every hypothesis fits (e.g. identity rotations): nothing is identifiable
+  bool known_identity = false;         ///< every known rotation is the identity within the tolerance: nothing is identifiable
   bool truncated = false;              ///< more consistent candidates than max_candidates
   std::optional<IdentifySeparating> separating;  ///< when ambiguous and a rotation of the fixed set splits some classes
   /// The answer in words (one paragraph): "euler: extrinsic x-y-z in degrees, ... fits (residual
