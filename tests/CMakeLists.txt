@@ -59,6 +59,12 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   # byte order mark, NUL and other bytes in messages
   add_test(NAME cli_batch_hostile
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_batch_hostile.py $<TARGET_FILE:rotkit_cli>)
+  # the input modifiers of convert and batch (--inverse, --angles-by-axis, the JPL formats)
+  add_test(NAME cli_modifiers
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_modifiers_cli.py $<TARGET_FILE:rotkit_cli>)
+  # rotkit identify: one pair, CSV/TSV, text and JSON, exit codes, convert_args that fix the data
+  add_test(NAME cli_identify
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_identify_cli.py $<TARGET_FILE:rotkit_cli>)
   # rotkit draw / rotkit plot, the SVG read back (elements, labels, projected frames, breaks)
   add_test(NAME cli_draw COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_draw_cli.py $<TARGET_FILE:rotkit_cli>)
   # every subcommand that writes a file: regular files, links, FIFOs, devices, long names, modes, signals
@@ -72,7 +78,8 @@ if(TARGET rotkit_cli AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.py)
   # A cross build's CLI runs under its emulator (tests/cli/harness.py reads ROTKIT_EMULATOR).
   if(CMAKE_CROSSCOMPILING_EMULATOR)
     list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " _emulator)
-    set_tests_properties(cli cli_rates cli_bad_input cli_batch cli_batch_hostile cli_draw cli_output_files PROPERTIES ENVIRONMENT "ROTKIT_EMULATOR=${_emulator}")
+    set_tests_properties(cli cli_rates cli_bad_input cli_batch cli_batch_hostile cli_draw cli_output_files cli_modifiers
+                         cli_identify PROPERTIES ENVIRONMENT "ROTKIT_EMULATOR=${_emulator}")
   endif()
 endif()
 
