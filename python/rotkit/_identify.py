@@ -123,7 +123,7 @@ def identify(known, unknown, family, known_format=None, *, degrees=False, tolera
         values = known
     k = np.ascontiguousarray(np.asarray(values, dtype=np.float64))
     u = np.ascontiguousarray(np.asarray(unknown, dtype=np.float64))
-    d = _rotkit.identify(known_format, k, u, family, None if tolerance is None else float(tolerance), bool(frames),
+    d = _rotkit.identify(known_format, k, u, family, -1.0 if tolerance is None else float(tolerance), bool(frames),
                          bool(degrees), _core.threads())
     candidates = tuple(IdentifyCandidate(
         family=c["family"], format=c["format"], unit=c["unit"], angle_storage=c["angle_storage"],

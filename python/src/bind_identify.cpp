@@ -117,7 +117,7 @@ void def_identify(py::module_& m) {
   m.def(
       "identify",
       [](const std::string& known_format, const Arr& known, const Arr& unknown, const std::string& family,
-         std::optional<double> tolerance, bool frames, bool known_degrees, Threads threads) {
+         double tolerance, bool frames, bool known_degrees, Threads threads) {
         const rotkit::Representation in = rotkit::Representation::from_name(known_format);
         const std::optional<rotkit::IdentifyFamily> f = rotkit::identify_family_from_name(family);
         if (!f)
@@ -129,7 +129,7 @@ void def_identify(py::module_& m) {
           throw rotkit::invalid_input("identify needs as many unknown rows as known rotations, got " +
                                       std::to_string(nu) + " and " + std::to_string(n));
         rotkit::IdentifyOptions o;
-        if (tolerance) o.tolerance = *tolerance;
+        o.tolerance = tolerance;  // radians; -1: from the data (IdentifyOptions)
         o.frames = frames;
         o.known_degrees = known_degrees;
         o.threads = threads;
