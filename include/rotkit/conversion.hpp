@@ -43,6 +43,7 @@
 #include "detail/numeric.hpp"
 #include "errors.hpp"
 #include "euler.hpp"
+#include "input_modifiers.hpp"
 #include "quaternion.hpp"
 #include "representation.hpp"
 #include "rodrigues.hpp"
@@ -51,13 +52,24 @@
 
 namespace rotkit {
 
-/// How values are read and written: units, and which repairs are allowed (never implicit,
-/// CONVENTIONS §6).
+/// How values are read and written: units, which repairs are allowed (never implicit,
+/// CONVENTIONS §6), and how to read other programs' conventions (CONVENTIONS §5b).
 struct ConversionOptions {
   bool degrees = false;    ///< every angle in and out in degrees (Euler, rpy, the axis-angle angle, |rotvec|)
   bool normalize = false;  ///< quaternion / axis-angle input: divide by the norm instead of refusing
   bool project = false;    ///< matrix input: use the nearest rotation instead of refusing
   GimbalLockPolicy policy = GimbalLockPolicy::zero_first;  ///< Euler and rpy output at gimbal lock
+  /// Input only: the values describe R_BA = R_ABᵀ (a passive rotation, a "world in body" or a
+  /// transposed / column-major matrix, a JPL quaternion given as Hamilton); reading returns
+  /// R_AB. Any format; with a JPL format the two inversions cancel (quat-xyzw-jpl with
+  /// `inverse` reads the numbers as Hamilton quat-xyzw).
+  bool inverse = false;
+  /// Input only, Tait-Bryan euler-SEQ: the three values are the angles about x, y and z, in
+  /// that order, whatever the sequence (three.js, Blender, Unity); the angle of the sequence's
+  /// n-th rotation is value sequence().axis(n). Refused (angles_by_axis_not_applicable) for
+  /// proper Euler sequences, which repeat an axis, and for the other formats (rpy included:
+  /// roll, pitch, yaw are by axis already).
+  bool angles_by_axis = false;
 };
 
 /// The outcome of reading or writing one rotation.
@@ -82,6 +94,7 @@ enum class ConversionStatus : int {
                         ///< (a rotation vector in degrees beyond ~1e23° long)
   singular,             ///< output only: the rotation has no finite value in the representation
                         ///< (the Gibbs vector of a rotation by 180°)
+  angles_by_axis_not_applicable,  ///< `angles_by_axis` for an input other than a Tait-Bryan euler-SEQ
 };
 
 /// The status as an identifier ("ok", "not_a_rotation", ...), for logs and bindings.
@@ -102,6 +115,7 @@ inline const char* to_string(ConversionStatus s) {
     case ConversionStatus::norm_overflow: return "norm_overflow";
     case ConversionStatus::overflow: return "overflow";
     case ConversionStatus::singular: return "singular";
+    case ConversionStatus::angles_by_axis_not_applicable: return "angles_by_axis_not_applicable";
   }
   return "unknown";
 }
@@ -110,7 +124,7 @@ inline const char* to_string(ConversionStatus s) {
 /// values: a front end reports them as usage errors.
 inline bool is_request_error(ConversionStatus s) {
   return s == ConversionStatus::wrong_value_count || s == ConversionStatus::project_not_applicable ||
-         s == ConversionStatus::normalize_not_applicable;
+         s == ConversionStatus::normalize_not_applicable || s == ConversionStatus::angles_by_axis_not_applicable;
 }
 
 /// What was measured when a conversion failed, for conversion_message().
@@ -130,6 +144,7 @@ struct ConversionOptionNames {
   std::string_view project = "--project";
   std::string_view normalize = "--normalize";
   std::string_view from = "--from";
+  std::string_view angles_by_axis = "--angles-by-axis";
 };
 
 /// The rotation read from the values of `source`, holding the two forms the outputs are
@@ -184,6 +199,17 @@ ConversionStatus fail(ConversionDiagnostic<T>* diag, ConversionStatus s) {
 
 }  // namespace detail
 
+/// The modifiers of CONVENTIONS §5b with which `in`'s values are read under `o`
+/// (input_modifiers.hpp: one rewrite of the values, shared with identify): o.inverse,
+/// o.angles_by_axis, and the JPL convention of a JPL format (for in.hamilton()).
+inline InputModifiers input_modifiers(const Representation& in, const ConversionOptions& o) {
+  InputModifiers m;
+  m.inverse = o.inverse;
+  m.angles_by_axis = o.angles_by_axis;
+  m.jpl = in.is_jpl();
+  return m;
+}
+
 /// Checks the request before any value is looked at: `count` values for `in`, and options
 /// that apply to it. Front ends call it before parsing the value texts, so that a wrong count
 /// is reported as such; try_read_rotation calls it too.
@@ -191,6 +217,8 @@ inline ConversionStatus check_request(const Representation& in, std::size_t coun
   if (o.project && in.kind() != RepresentationKind::matrix) return ConversionStatus::project_not_applicable;
   if (o.normalize && !in.is_quaternion() && in.kind() != RepresentationKind::axis_angle)
     return ConversionStatus::normalize_not_applicable;
+  if (check_input_modifiers(in.hamilton(), input_modifiers(in, o)) != InputModifierStatus::ok)
+    return ConversionStatus::angles_by_axis_not_applicable;
   if (count != static_cast<std::size_t>(in.value_count())) return ConversionStatus::wrong_value_count;
   return ConversionStatus::ok;
 }
@@ -201,7 +229,8 @@ template <typename T>
 std::string conversion_message(const Representation& in, const ConversionDiagnostic<T>& d,
                                const ConversionOptionNames& names = {}) {
   using detail::number_text;
-  const std::string project(names.project), normalize(names.normalize), from(names.from);
+  const std::string project(names.project), normalize(names.normalize), from(names.from),
+      by_axis(names.angles_by_axis);
   const std::string largest = number_text(std::numeric_limits<detail::real_t<T>>::max());
   const auto tolerance_part = [&](const char* what, const char* norm_name) {
     const auto defect = std::fabs(detail::value_of(d.norm) - 1);
@@ -218,6 +247,11 @@ std::string conversion_message(const Representation& in, const ConversionDiagnos
     case ConversionStatus::normalize_not_applicable:
       return normalize + " applies to quaternion and axis-angle input only, not to " + from + " " + in.name() +
              (in.kind() == RepresentationKind::matrix ? " (for a matrix use " + project + ")" : "");
+    case ConversionStatus::angles_by_axis_not_applicable: {
+      InputModifiers m;
+      m.angles_by_axis = true;
+      return input_modifier_message(in, check_input_modifiers(in.hamilton(), m), by_axis);
+    }
     case ConversionStatus::non_finite:
       return "value " + std::to_string(d.value_index + 1) + " (" + in.value_name(d.value_index) +
              ") is NaN or Inf; finite values are required";
@@ -313,13 +347,14 @@ ConversionStatus try_read_rotation_matrix(const Eigen::Matrix<T, 3, 3>& M, Rotat
   return s;
 }
 
-/// Reads a rotation from `count` values of `in` (radians unless o.degrees). Does not throw for
-/// any values: returns the status, and fills `*diag` (when given) for conversion_message().
-/// On ok, `rot` holds the rotation and `report` what a repair did.
+namespace detail {
+/// try_read_rotation's reading of the values as `in` writes them (Hamilton quaternions, angles
+/// in sequence order), without the modifiers: try_read_rotation rewrites the values for those
+/// first (apply_input_modifiers).
 template <typename T>
-ConversionStatus try_read_rotation(const Representation& in, const T* values, std::size_t count,
-                                   const ConversionOptions& o, ConvertedRotation<T>& rot, ConversionReport<T>& report,
-                                   ConversionDiagnostic<T>* diag = nullptr) {
+ConversionStatus try_read_as_written(const Representation& in, const T* values, std::size_t count,
+                                     const ConversionOptions& o, ConvertedRotation<T>& rot,
+                                     ConversionReport<T>& report, ConversionDiagnostic<T>* diag) {
   using Vector3 = Eigen::Matrix<T, 3, 1>;
   using Matrix3 = Eigen::Matrix<T, 3, 3>;
   const ConversionStatus request = check_request(in, count, o);
@@ -371,7 +406,7 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
     }
     case RepresentationKind::quat_wxyz:
     case RepresentationKind::quat_xyzw: {
-      const Quaternion<T> raw = in.kind() == RepresentationKind::quat_wxyz
+      const Quaternion<T> raw = in.is_scalar_first()
                                     ? Quaternion<T>::from_wxyz(values[0], values[1], values[2], values[3])
                                     : Quaternion<T>::from_xyzw(values[0], values[1], values[2], values[3]);
       QuaternionDefect<T> d;
@@ -445,9 +480,35 @@ ConversionStatus try_read_rotation(const Representation& in, const T* values, st
   }
   return detail::fail(diag, ConversionStatus::overflow);  // unreachable: every kind is handled
 }
+}  // namespace detail
+
+/// Reads a rotation from `count` values of `in` (radians unless o.degrees). Does not throw for
+/// any values: returns the status, and fills `*diag` (when given) for conversion_message().
+/// On ok, `rot` holds the rotation R_AB and `report` what a repair did. The values are read
+/// as CONVENTIONS §5b says, through apply_input_modifiers (input_modifiers.hpp, the rewrite
+/// identify reads its hypotheses with): with o.angles_by_axis (Tait-Bryan euler-SEQ) as the
+/// angles about x, y, z; with o.inverse, or for a JPL format, as R_BA (both: they cancel).
+/// The checks, statuses and repairs are those of the values as given (a rewrite only permutes,
+/// negates or transposes them; a non-finite value is named where it was given).
+template <typename T>
+ConversionStatus try_read_rotation(const Representation& in, const T* values, std::size_t count,
+                                   const ConversionOptions& o, ConvertedRotation<T>& rot, ConversionReport<T>& report,
+                                   ConversionDiagnostic<T>* diag = nullptr) {
+  const InputModifiers m = input_modifiers(in, o);
+  if (!m.any() || check_request(in, count, o) != ConversionStatus::ok)
+    return detail::try_read_as_written(in.hamilton(), values, count, o, rot, report, diag);
+  std::array<T, 9> rewritten{};
+  const ModifiedInput mod = apply_input_modifiers(in.hamilton(), m, values, rewritten.data());
+  const ConversionStatus s = detail::try_read_as_written(mod.representation, rewritten.data(), count, o, rot, report, diag);
+  if (diag && s == ConversionStatus::non_finite && diag->value_index >= 0)
+    diag->value_index = mod.source_index[static_cast<std::size_t>(diag->value_index)];
+  return s;
+}
 
 /// Writes `rot` as the values of `out` (radians unless o.degrees; Euler and rpy with
-/// o.policy at gimbal lock; quaternions canonical, w >= 0; mrp with |p| <= 1). Does not throw:
+/// o.policy at gimbal lock; quaternions canonical, w >= 0, a JPL format's the canonical
+/// Hamilton quaternion of R_BA; mrp with |p| <= 1). o.inverse and o.angles_by_axis are input
+/// modifiers: they do not change what is written (Euler angles in sequence order). Does not throw:
 /// the status is ok, overflow if a value would not be finite, or singular for a representation
 /// that is infinite at the rotation (gibbs at 180°).
 template <typename T>
@@ -483,9 +544,10 @@ ConversionStatus try_write_rotation(const Representation& out, const ConvertedRo
         const bool renormalize =
             rot.given_quaternion &&
             std::fabs(detail::value_of(rot.q_AB.quaternion().norm()) - 1) > 4 * detail::eps<T>();
-        const UnitQuaternion<T> q =
-            (renormalize ? UnitQuaternion<T>::normalized(rot.q_AB.quaternion()) : rot.q_AB).canonical();
-        const Eigen::Matrix<T, 4, 1> c = out.kind() == RepresentationKind::quat_wxyz ? q.coeffs_wxyz() : q.coeffs_xyzw();
+        const UnitQuaternion<T> q_AB = renormalize ? UnitQuaternion<T>::normalized(rot.q_AB.quaternion()) : rot.q_AB;
+        // A JPL quaternion of R_AB is the Hamilton quaternion of R_BA (CONVENTIONS §5b).
+        const UnitQuaternion<T> q = (out.is_jpl() ? q_AB.inverse() : q_AB).canonical();
+        const Eigen::Matrix<T, 4, 1> c = out.is_scalar_first() ? q.coeffs_wxyz() : q.coeffs_xyzw();
         for (int n = 0; n < 4; ++n) result.values[static_cast<std::size_t>(n)] = c[n];
         break;
       }
