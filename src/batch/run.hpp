@@ -5,7 +5,6 @@
 // translation unit per instruction set (tier_*.cpp), each compiled with its own -m flags.
 #pragma once
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -18,13 +17,51 @@
 
 namespace rotkit::batch::engine {
 
-/// The lane path of the m <= W elements starting at i, for the operation D. Elements its lane
-/// function did not clear go down the element path.
+/// A group of m elements at i that the lane function did not all clear (`ok` false in some
+/// lane; the lanes' results in `out`): the element path for those, into a buffer first (it
+/// reads its input again, which an in-place job's store below overwrites), then the group's
+/// outputs, statuses and counts. Out of line: with this branch's calls inlined into run_lanes,
+/// the compiler keeps the lanes' results in stack slots across them, which costs the common
+/// case (every lane cleared) a store and a reload of every output lane.
 template <typename L, typename D>
-void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
+[[gnu::noinline]] void run_uncleared(const Job& j, std::size_t i, int m, const Mask<L>& ok,
+                                     bool (&locked)[lane_ops<L>::width], const L (&out)[width_of(D::out)],
+                                     Counts& counts) {
+  constexpr int W = lane_ops<L>::width, KO = width_of(D::out);
+  bool cleared[W];
+  mask_bools<L>(ok, cleared);
+  std::uint8_t st[W] = {};
+  double elem_out[W][KO];
+  for (int e = 0; e < m; ++e)
+    if (!cleared[e]) st[e] = static_cast<std::uint8_t>(run_element(j, i + e, elem_out[e], locked[e]));
+  store_lanes<L, KO>(j.out + i * KO, m, out);
+  for (int e = 0; e < m; ++e) {
+    if (!cleared[e])
+      for (int k = 0; k < KO; ++k) j.out[(i + e) * KO + k] = elem_out[e][k];
+    if (j.status) j.status[i + e] = st[e];
+    if (j.gimbal_lock) j.gimbal_lock[i + e] = locked[e];
+    if (st[e] != 0) {
+      ++counts.invalid;
+      if (i + e < counts.first_invalid) counts.first_invalid = i + e;
+    }
+    counts.gimbal_lock += locked[e];
+  }
+}
+
+/// The lane path of the m <= W elements starting at i, for the operation D: a whole group
+/// (Full: m == W, the `m` argument unused) or a range's tail (m < W). Elements its lane
+/// function did not clear go down the element path (run_uncleared).
+///
+/// A whole group is its own instantiation so that its loads are the register transposes alone:
+/// with the tail's buffered loads in the same function, the compiler merges the two into the
+/// lane arrays in memory, and every lane check then waits for a store and its reload of the
+/// inputs before it can start.
+template <typename L, typename D, bool Full>
+void run_lanes(const Job& j, std::size_t i, int m_tail, Counts& counts) {
   using O = lane_ops<L>;
   using mask = typename O::mask;
   constexpr int W = O::width;
+  const int m = Full ? W : m_tail;
   constexpr int KA = width_of(D::in0), KB = width_of(D::in1), KC = width_of(D::in2), KO = width_of(D::out);
   L a[KA], b[KB > 0 ? KB : 1], c[KC > 0 ? KC : 1], out[KO];
   static constexpr auto pad_a = pad_of<KA>(D::in0);
@@ -53,26 +90,7 @@ void run_lanes(const Job& j, std::size_t i, int m, Counts& counts) {
       for (int e = 0; e < m; ++e) j.gimbal_lock[i + e] = locked[e];
     return;
   }
-  // Elements the lane check did not clear: the element path, into a buffer first (it reads its
-  // input again, which an in-place job's store below overwrites).
-  bool cleared[W];
-  mask_bools<L>(ok, cleared);
-  std::uint8_t st[W] = {};
-  double elem_out[W][KO];
-  for (int e = 0; e < m; ++e)
-    if (!cleared[e]) st[e] = static_cast<std::uint8_t>(run_element(j, i + e, elem_out[e], locked[e]));
-  store_lanes<L, KO>(j.out + i * KO, m, out);
-  for (int e = 0; e < m; ++e) {
-    if (!cleared[e])
-      for (int k = 0; k < KO; ++k) j.out[(i + e) * KO + k] = elem_out[e][k];
-    if (j.status) j.status[i + e] = st[e];
-    if (j.gimbal_lock) j.gimbal_lock[i + e] = locked[e];
-    if (st[e] != 0) {
-      ++counts.invalid;
-      if (i + e < counts.first_invalid) counts.first_invalid = i + e;
-    }
-    counts.gimbal_lock += locked[e];
-  }
+  run_uncleared<L, D>(j, i, m, ok, locked, out, counts);
 }
 
 /// The range's totals are kept in a local and written to `counts` once at the end: `counts` is
@@ -84,7 +102,11 @@ template <typename L, typename D>
 void run_op(const Job& j, std::size_t begin, std::size_t end, Counts& counts) {
   constexpr std::size_t W = static_cast<std::size_t>(lane_ops<L>::width);
   Counts local;
-  for (std::size_t i = begin; i < end; i += W) run_lanes<L, D>(j, i, static_cast<int>(std::min(W, end - i)), local);
+  std::size_t i = begin;
+  for (; i < end && end - i >= W; i += W) run_lanes<L, D, true>(j, i, 0, local);
+  if constexpr (W > 1) {
+    if (i < end) run_lanes<L, D, false>(j, i, static_cast<int>(end - i), local);
+  }
   counts.add(local);
 }
 
