@@ -161,11 +161,12 @@ ROTKIT_KERNEL_INLINE Mask<L> finite3(const L* a) {
 
 template <typename L>
 ROTKIT_KERNEL_INLINE void write_quat_lanes(const Job& j, const Vec4<L>& q, L* out) {
-  if (j.order == QuatOrder::wxyz) {
-    for (int k = 0; k < 4; ++k) out[k] = q[k];
-  } else {
-    out[0] = q[1], out[1] = q[2], out[2] = q[3], out[3] = q[0];
-  }
+  // (w, x, y, z) or (x, y, z, w) by a blend, not a branch: with a branch, the compiler merges
+  // the two orders' stores in memory and run_lanes reads every output lane back from the stack.
+  using O = lane_ops<L>;
+  const Mask<L> wxyz(j.order == QuatOrder::wxyz);
+  out[0] = O::select(wxyz, q[0], q[1]), out[1] = O::select(wxyz, q[1], q[2]);
+  out[2] = O::select(wxyz, q[2], q[3]), out[3] = O::select(wxyz, q[3], q[0]);
 }
 template <typename L>
 ROTKIT_KERNEL_INLINE void write_matrix_lanes(const Mat3<L>& R, L* out) {

@@ -20,13 +20,12 @@ namespace rotkit::batch::engine {
 /// A group of m elements at i that the lane function did not all clear (`ok` false in some
 /// lane; the lanes' results in `out`): the element path for those, into a buffer first (it
 /// reads its input again, which an in-place job's store below overwrites), then the group's
-/// outputs, statuses and counts. Out of line: with this branch's calls inlined into run_lanes,
-/// the compiler keeps the lanes' results in stack slots across them, which costs the common
-/// case (every lane cleared) a store and a reload of every output lane.
+/// outputs, statuses and counts. (Inlined: out of line, it takes the lanes' results by address,
+/// and the product then ran up to a fifth slower on AVX-512.)
 template <typename L, typename D>
-[[gnu::noinline]] void run_uncleared(const Job& j, std::size_t i, int m, const Mask<L>& ok,
-                                     bool (&locked)[lane_ops<L>::width], const L (&out)[width_of(D::out)],
-                                     Counts& counts) {
+ROTKIT_KERNEL_INLINE void run_uncleared(const Job& j, std::size_t i, int m, const Mask<L>& ok,
+                                        bool (&locked)[lane_ops<L>::width], const L (&out)[width_of(D::out)],
+                                        Counts& counts) {
   constexpr int W = lane_ops<L>::width, KO = width_of(D::out);
   bool cleared[W];
   mask_bools<L>(ok, cleared);
