@@ -378,6 +378,15 @@ Report deg_to_rad_by_double_factor(const double* deg, double* rad, std::size_t n
 /// deg_i = rad_i · (180/π)_double (numpy's rad2deg, bit for bit).
 Report rad_to_deg_by_double_factor(const double* rad, double* deg, std::size_t n, const Options& = {});
 
+// ---- the messages of refused operands that are not rotations -----------------------------
+
+/// The refusal of a 3-vector operand (rotate's v_i, a point, a direction): if one of v[0..2]
+/// is NaN or Inf, throws non_finite_input "<what>[<index>]: vector (x, y, z) has a NaN or Inf
+/// component; finite values are required", the components in shortest round-trip form; else
+/// returns. For front ends that report a refused element (status 4) of such an operand; v must
+/// point at 3 doubles.
+void require_finite_vector(const double* v, std::size_t index, const char* what);
+
 /// The instruction set the engine runs on in this process ("avx512", "avx2", "sse2", "neon"
 /// or "scalar"); the environment variable ROTKIT_SIMD caps it (for tests and benchmarks):
 /// avx512|avx2|sse2|scalar on x86-64, neon|scalar on aarch64. Another value is reported once on

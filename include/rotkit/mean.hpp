@@ -89,7 +89,7 @@ T max_mean_weight(std::size_t n, const T* weights, const char* who) {
                                       "); weights must be finite");
     if (value_of(weights[i]) < 0)
       throw invalid_input(who, "weights[" + std::to_string(i) + "] = " + fmt(weights[i]) +
-                                   " is negative; weights must be >= 0");
+                                   " is negative; weights must be non-negative (>= 0)");
     if (value_of(weights[i]) > value_of(wmax)) wmax = weights[i];
   }
   if (value_of(wmax) == 0)

@@ -77,6 +77,26 @@ struct RotationSplineOptions {
   bool scipy_stopping_rule = false;
 };
 
+/// The rule for the key times of an interpolation between keys (RotationSpline, and the Python
+/// Slerp and RotationSpline, which check them when built, before any evaluation): every
+/// times[k] (seconds) finite and each after the one before (strictly increasing). Checks the
+/// finiteness of all n times first, so that a NaN is named as such wherever it is.
+/// @param who the name the message starts with (the caller's function or class).
+/// @throws non_finite_input naming the first NaN or Inf times[k] and its value;
+///   invalid_input naming the first pair times[k + 1] <= times[k] and both values.
+template <typename T>
+void check_key_times(const T* times, std::size_t n, const char* who) {
+  for (std::size_t k = 0; k < n; ++k)
+    if (!detail::is_finite(times[k]))
+      throw non_finite_input(who, "times[" + std::to_string(k) + "] is NaN or Inf (" + detail::fmt(times[k]) +
+                                      "); key times must be finite");
+  for (std::size_t k = 0; k + 1 < n; ++k)
+    if (!(detail::value_of(times[k + 1]) > detail::value_of(times[k])))
+      throw invalid_input(who, "times are not strictly increasing: times[" + std::to_string(k + 1) + "] = " +
+                                   detail::fmt(times[k + 1]) + " <= times[" + std::to_string(k) + "] = " +
+                                   detail::fmt(times[k]) + "; sort the keys and drop duplicates");
+}
+
 /// A C2 rotation spline q_AB(t) through key rotations at key times (scipy's RotationSpline,
 /// file comment above). Evaluates q_AB(t), the body angular velocity w_B(t) (rad/s) and the
 /// body angular acceleration α_B(t) = d/dt w_B (rad/s²; equal to R_BA α_A), at one time or at
@@ -113,10 +133,7 @@ class RotationSpline {
                                    " rotations; give one key time per key rotation");
     if (n < 2)
       throw invalid_input(who, "got " + std::to_string(n) + " key(s); a spline needs at least two");
-    for (std::size_t k = 0; k < n; ++k)
-      if (!detail::is_finite(times[k]))
-        throw non_finite_input(who, "times[" + std::to_string(k) + "] is NaN or Inf (" + detail::fmt(times[k]) +
-                                        "); key times must be finite");
+    check_key_times(times.data(), n, who);
     if (!(options.max_iterations >= 1))
       throw invalid_input(who, "options.max_iterations = " + std::to_string(options.max_iterations) +
                                    " must be at least 1");
@@ -126,11 +143,7 @@ class RotationSpline {
     h_.resize(m);
     std::vector<Vector3> r(m);
     for (std::size_t k = 0; k < m; ++k) {
-      h_[k] = times[k + 1] - times[k];
-      if (!(detail::value_of(h_[k]) > 0))
-        throw invalid_input(who, "times are not strictly increasing: times[" + std::to_string(k + 1) + "] = " +
-                                     detail::fmt(times[k + 1]) + " <= times[" + std::to_string(k) +
-                                     "] = " + detail::fmt(times[k]) + "; sort the keys and drop duplicates");
+      h_[k] = times[k + 1] - times[k];  // > 0: check_key_times (an overflow to Inf is refused next)
       if (!detail::is_finite(h_[k]))
         throw invalid_input(who, "the interval from times[" + std::to_string(k) + "] to times[" +
                                      std::to_string(k + 1) + "] overflows to Inf; shift or rescale the times");

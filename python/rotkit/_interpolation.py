@@ -1,8 +1,9 @@
 """rotkit.Slerp and rotkit.RotationSpline: scipy 1.10's interpolators of rotations at key times,
 on rotkit's batch engine (Slerp) and RotationSpline (spline.hpp).
 
-Conventions: docs/CONVENTIONS.md §5a; the key times and rotations are checked as scipy checks
-them, and refused quaternions with the C++ library's messages.
+Conventions: docs/CONVENTIONS.md §5a; the shapes of the key times and rotations are checked as
+scipy checks them, the key times' values by the library's check_key_times (spline.hpp), and
+refused quaternions with the C++ library's messages.
 """
 import math
 
@@ -14,9 +15,11 @@ from ._core import check, threads
 from ._rotation import Rotation
 
 
-def _key_times(times, rotations, who, ndim_message, order_message):
-    """The key times of Slerp and RotationSpline as a float64 array, checked as scipy checks them
-    (with each class's own scipy wording) and finite."""
+def _key_times(times, rotations, who, ndim_message):
+    """The key times of Slerp and RotationSpline as a float64 array, their shape checked as scipy
+    checks it (with each class's own scipy wording), their values by the library's
+    check_key_times (finite, strictly increasing: InvalidInput, a ValueError as scipy's, or
+    NonFiniteInput, naming the first bad time)."""
     if not isinstance(rotations, Rotation):
         raise TypeError("`rotations` must be a `Rotation` instance.")
     if rotations.single:
@@ -30,10 +33,7 @@ def _key_times(times, rotations, who, ndim_message, order_message):
     if times.shape[0] != len(rotations):
         raise ValueError("Expected number of rotations to be equal to number of timestamps given, got "
                          f"{len(rotations)} rotations and {times.shape[0]} timestamps.")
-    if not np.all(np.isfinite(times)):
-        raise _core.NonFiniteInput(f"{who}: a key time is NaN or Inf; finite times are required")
-    if np.any(np.diff(times) <= 0):
-        raise ValueError(order_message)
+    _rotkit.check_key_times(times, who)  # the library's rule and messages (spline.hpp)
     return times
 
 
@@ -43,8 +43,7 @@ class Slerp:
 
     def __init__(self, times, rotations):
         self._times = _key_times(times, rotations, "Slerp",
-                                 "Expected times to be specified in a 1 dimensional array, got {} dimensions.",
-                                 "Times must be in strictly increasing order.")
+                                 "Expected times to be specified in a 1 dimensional array, got {} dimensions.")
         self.rotations = rotations
         self._set_times(times)
         self._prepare()
@@ -123,8 +122,7 @@ class RotationSpline:
     TOL = 1e-9
 
     def __init__(self, times, rotations):
-        times = _key_times(times, rotations, "RotationSpline", "`times` must be 1-dimensional, got {} dimensions.",
-                           "Values in `times` must be in a strictly increasing order.")
+        times = _key_times(times, rotations, "RotationSpline", "`times` must be 1-dimensional, got {} dimensions.")
         self.times = times
         self.rotations = rotations
         self._spline = _rotkit.Spline(np.ascontiguousarray(times), rotations._quat)

@@ -347,8 +347,6 @@ class Rotation(_rotkit.RotationBase):
             if w.shape[0] != a.shape[0]:
                 raise ValueError("Expected `weights` to have number of values equal to number of input vectors, "
                                  f"got {w.shape[0]} values and {a.shape[0]} vectors.")
-            if np.any(w < 0):
-                raise ValueError("`weights` may not contain negative values")
         q, rssd, sensitivity = _rotkit.align_vectors(_rows(a, 3), _rows(b, 3), np.ascontiguousarray(w))
         rot = cls._from_rows(q, True)
         if return_sensitivity:
@@ -452,11 +450,9 @@ class Rotation(_rotkit.RotationBase):
                 raise ValueError("Expected equal numbers of rotations and vectors , or a single rotation, or a "
                                  f"single vector, got {n} rotations and {p} vectors.")
             res = _rotkit.rotate(q, _ORDER, v, False, threads(), False)
-            if res[3]:
-                bad = res[5]
-                if not np.all(np.isfinite(v[bad])):
-                    raise _core.NonFiniteInput(f"vectors[{bad}]: a vector entry is NaN or Inf; finite values are "
-                                               "required")
+            if res[3]:  # the first refused element: its vector's message if that is not finite
+                given = res[5] if p != 1 else 0  # (one vector broadcast: it is vectors[0])
+                _rotkit.require_finite_vector(v[res[5]], given, "vectors")
             out = check(res, q, "quat-xyzw", "quat")
         if self._single and single_vector:
             return out[0]
@@ -485,8 +481,6 @@ class Rotation(_rotkit.RotationBase):
             if w.shape[0] != n:
                 raise ValueError("Expected `weights` to have number of values equal to number of rotations, "
                                  f"got {w.shape[0]} values and {n} rotations.")
-            if np.any(w < 0):
-                raise ValueError("`weights` must be non-negative.")
         q, _, _ = _rotkit.chordal_mean(self._quat, np.ascontiguousarray(w))
         return self._from_rows(q, True)
 

@@ -155,6 +155,17 @@ void def_conversions(py::module_& m) {
       },
       py::arg("q"), py::arg("order"), py::arg("v"), py::arg("normalize"), py::arg("threads"), py::arg("want_status"));
   m.def(
+      "require_finite_vector",
+      [](const Arr& v, Index index, const std::string& what) {
+        if (v.size() != 3)
+          throw rotkit::invalid_input("require_finite_vector takes one vector (3 values), got " +
+                                      std::to_string(v.size()));
+        rotkit::batch::require_finite_vector(v.data(), index, what.c_str());
+      },
+      py::arg("v"), py::arg("index"), py::arg("what"),
+      "batch::require_finite_vector: raises NonFiniteInput, the library's message naming what[index] and its "
+      "components, if the vector v (3 values) has a NaN or Inf component; else returns None.");
+  m.def(
       "slerp",
       [](const Arr& q0, const Arr& q1, const std::string& order, double t, bool normalize, Threads threads,
          bool want_status) {

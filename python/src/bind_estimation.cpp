@@ -59,6 +59,14 @@ void def_estimation(py::module_& m) {
         return py::make_tuple(quats_out({r.q_mean}), r.unique, r.relative_gap);
       },
       py::arg("q"), py::arg("weights"), "chordal_mean (mean.hpp): (q_mean (1, 4) xyzw, unique, relative_gap).");
+  m.def(
+      "check_key_times",
+      [](const Arr& times, const std::string& who) {
+        rotkit::check_key_times(times.data(), static_cast<std::size_t>(times.size()), who.c_str());
+      },
+      py::arg("times"), py::arg("who"),
+      "check_key_times (spline.hpp): raises NonFiniteInput naming the first NaN or Inf key time, InvalidInput the "
+      "first key time not after the one before; `who` starts the message.");
   py::class_<Spline>(m, "Spline")
       .def(py::init<const Arr&, const Arr&>(), py::arg("times"), py::arg("q"))
       .def("evaluate", &Spline::evaluate, py::arg("ts"), py::arg("order"))

@@ -50,6 +50,12 @@ struct Seed : Bounded<std::uint64_t> {
   static constexpr unsigned long long max = std::numeric_limits<std::uint64_t>::max();
 };
 
+/// The index of an element in an array (as the library's messages name it).
+struct Index : Bounded<std::size_t> {
+  static constexpr const char* name = "index";
+  static constexpr const char* meaning = "";
+  static constexpr unsigned long long max = static_cast<unsigned long long>(PTRDIFF_MAX);
+};
 /// A coordinate axis: 0 (x), 1 (y) or 2 (z).
 struct Axis : Bounded<int> {
   static constexpr const char* name = "axis";
@@ -119,6 +125,8 @@ struct type_caster<rotkit_python_args::Seed> : bounded_caster<rotkit_python_args
 template <>
 struct type_caster<rotkit_python_args::Axis> : bounded_caster<rotkit_python_args::Axis> {};
 template <>
+struct type_caster<rotkit_python_args::Index> : bounded_caster<rotkit_python_args::Index> {};
+template <>
 struct type_caster<rotkit_python_args::DerivativeOrder> : bounded_caster<rotkit_python_args::DerivativeOrder> {};
 }  // namespace pybind11::detail
 
@@ -132,6 +140,7 @@ using Status = rotkit::ConversionStatus;
 using rotkit_python_args::Axis;
 using rotkit_python_args::Count;
 using rotkit_python_args::DerivativeOrder;
+using rotkit_python_args::Index;
 using rotkit_python_args::Seed;
 using rotkit_python_args::Threads;
 

@@ -51,7 +51,7 @@ configure_file(tier_isa.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/tier_isa.hp
 # instruction set: no lane kernels.)
 add_library(rotkit_batch STATIC batch.cpp convert.cpp element.cpp tier_scalar.cpp elements.cpp rates.cpp angles.cpp
             projection.cpp lie.cpp sequences.cpp groups.cpp vectors.cpp)
-target_sources(rotkit_batch PRIVATE degrees.cpp)
+target_sources(rotkit_batch PRIVATE degrees.cpp operands.cpp)
 set_target_properties(rotkit_batch PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME batch)
 target_include_directories(rotkit_batch
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

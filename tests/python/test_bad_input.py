@@ -92,6 +92,47 @@ def test_non_finite_vectors_and_times():
         rotkit.Slerp([0, NAN], r)
 
 
+def test_non_finite_vector_message_is_the_library_one():
+    # batch::require_finite_vector's message, at every position and component, and for one
+    # vector rotated by many rotations (it is vectors[0] there).
+    r = R.from_euler("z", [0.1, 0.2, 0.3])
+    for i in range(3):
+        for c in range(3):
+            for bad, text in ((NAN, "nan"), (INF, "inf"), (-INF, "-inf")):
+                v = np.ones((3, 3))
+                v[i, c] = bad
+                parts = ["1", "1", "1"]
+                parts[c] = text
+                with pytest.raises(rotkit.NonFiniteInput, match=rf"^vectors\[{i}\]: vector \({', '.join(parts)}\) "
+                                                              "has a NaN or Inf component; finite values are required$"):
+                    r.apply(v)
+    with pytest.raises(rotkit.NonFiniteInput, match=r"^vectors\[0\]: vector \(1, nan, 0\)"):
+        r.apply([1, NAN, 0])
+
+
+@pytest.mark.parametrize("cls", [rotkit.Slerp, rotkit.RotationSpline])
+def test_key_time_messages_are_the_library_ones(cls):
+    # check_key_times (spline.hpp) for both interpolators: the first bad time named, at every
+    # position; a NaN is named as such even after an order error.
+    keys = R.from_euler("z", [0.1, 0.2, 0.3, 0.4])
+    name = cls.__name__
+    for k in range(4):
+        for bad, text in ((NAN, "nan"), (INF, "inf"), (-INF, "-inf")):
+            t = [0.0, 1.0, 2.0, 3.0]
+            t[k] = bad
+            with pytest.raises(rotkit.NonFiniteInput, match=rf"^rotkit::{name}: times\[{k}\] is NaN or Inf \({text}\); key "
+                                                          "times must be finite$"):
+                cls(t, keys)
+    for k in range(1, 4):
+        t = [0.0, 1.0, 2.0, 3.0]
+        t[k] = t[k - 1]
+        with pytest.raises(rotkit.InvalidInput, match=rf"^rotkit::{name}: times are not strictly increasing: "
+                                                      rf"times\[{k}\] = {k - 1} <= times\[{k - 1}\] = {k - 1}; "):
+            cls(t, keys)
+    with pytest.raises(rotkit.NonFiniteInput, match=r"times\[2\] is NaN"):
+        cls([1.0, 0.0, NAN, 3.0], keys)
+
+
 def test_huge_rotation_vector():
     # finite, but its length overflows: refused, not a meaningless rotation
     with pytest.raises(rotkit.InvalidInput, match=r"rotvec\[0\]"):

@@ -34,6 +34,24 @@ def test_mean_errors(weights, exc, msg):
         R.identity(3).mean(weights=weights)
 
 
+def test_weight_messages_are_the_library_ones():
+    # The library checks the weights (mean.hpp, alignment.hpp): the message names the entry and
+    # its value, for every position, and a NaN weight is NonFiniteInput.
+    for i in range(3):
+        w = [1.0, 2.0, 3.0]
+        w[i] = -0.5
+        with pytest.raises(rotkit.InvalidInput, match=rf"weights\[{i}\] = -0.5 is negative; weights must be "
+                                                      "non-negative"):
+            R.identity(3).mean(weights=w)
+        with pytest.raises(rotkit.InvalidInput, match=rf"weights\[{i}\] = -0.5 is negative"):
+            R.align_vectors([[1, 0, 0], [0, 1, 0], [0, 0, 1]], [[1, 0, 0], [0, 1, 0], [0, 0, 1]], weights=w)
+        w[i] = np.nan
+        with pytest.raises(rotkit.NonFiniteInput, match=rf"weights\[{i}\]"):
+            R.identity(3).mean(weights=w)
+        with pytest.raises(rotkit.NonFiniteInput, match=rf"weights\[{i}\]"):
+            R.align_vectors([[1, 0, 0], [0, 1, 0], [0, 0, 1]], [[1, 0, 0], [0, 1, 0], [0, 0, 1]], weights=w)
+
+
 def test_mean_of_single_and_degenerate_weights():
     with pytest.raises(TypeError):
         SRotation.identity().mean()

@@ -232,6 +232,8 @@ TEST(Means, RefuseBadInput) {
     expect_throw<invalid_input>([&] { call({}, {}); }, f, "no rotations");
     expect_throw<invalid_input>([&] { call(q, {1.0}); }, f, "2 rotations and 1 weights");
     expect_throw<invalid_input>([&] { call(q, {1.0, -0.5}); }, f, "weights[1] = -0.5 is negative");
+    // scipy's word for the rule ("non-negative"): Rotation.mean's message is this one.
+    expect_throw<invalid_input>([&] { call(q, {1.0, -0.5}); }, f, "weights must be non-negative");
     expect_throw<non_finite_input>([&] { call(q, {nan, 1.0}); }, f, "weights[0] is NaN");
     expect_throw<non_finite_input>([&] { call(q, {1.0, std::numeric_limits<double>::infinity()}); }, f,
                                    "weights[1] is NaN or Inf");
