@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "elements.hpp"
+#include "rotkit/spline.hpp"
 #include "threads.hpp"
 
 namespace rotkit::batch {
@@ -19,13 +20,7 @@ Report slerp_keys(const double* key_times, const double* key_q, const double* ke
     engine::refuse_arguments(who, "slerp between keys needs at least 2 keys, got " + std::to_string(m));
   engine::require_arrays(who, m, {key_times, key_q, key_r});
   engine::require_arrays(who, n, {t, out});
-  for (std::size_t k = 0; k < m; ++k) {
-    if (!std::isfinite(key_times[k]))
-      engine::refuse_arguments(who, "key time " + std::to_string(k) + " is not finite; key times must be finite");
-    if (k > 0 && !(key_times[k] > key_times[k - 1]))
-      engine::refuse_arguments(who, "key times must be strictly increasing; key " + std::to_string(k) +
-                                        " is not after key " + std::to_string(k - 1));
-  }
+  check_key_times(key_times, m, who);  // the splines' rule and messages
   // Each thread's range in blocks that stay in cache: the keys' quaternions are gathered into the
   // output, which the product then overwrites in place (multiply allows out == a); the lane
   // calls run on the range's thread.

@@ -248,8 +248,10 @@ std::string json_of(const IdentifyResult& r, const Representation& known) {
 }
 
 std::string table_of(const IdentifyResult& r) {
-  std::string out = r.summary + "\n";
-  out += "  " + std::to_string(r.pairs) + (r.pairs == 1 ? " pair" : " pairs") + ", " + std::to_string(r.hypotheses) +
+  // A unique fit is said by the "Fits:" block below; the summary line would repeat it.
+  const bool unique_fit = r.fits() && !r.ambiguous && !r.all_consistent && !r.known_identity;
+  std::string out = unique_fit ? "" : r.summary + "\n\n";
+  out += std::to_string(r.pairs) + (r.pairs == 1 ? " pair" : " pairs") + ", " + std::to_string(r.hypotheses) +
          " hypotheses of " + to_string(r.family) + "; tolerance " + short_number(r.tolerance.value) + " rad (" +
          r.tolerance.reason + ")\n";
   const auto candidate_lines = [&](const IdentifyCandidate& c, const std::string& indent) {
@@ -264,7 +266,7 @@ std::string table_of(const IdentifyResult& r) {
     if (cls.members.empty()) continue;
     const IdentifyCandidate& best = r.candidates[cls.members.front()];
     if (cls.consistent) {
-      out += "\n" + std::string(cls.id == r.classes.front().id ? "Fits: " : "Also fits: ") + cls.words + "\n";
+      out += cls.id == r.classes.front().id ? "\nFits:\n" : "\nAlso fits (these pairs cannot tell it from the above):\n";
       out += candidate_lines(best, "  ");
       if (cls.members.size() > 1) {
         out += "  the same on any data (one fact, other names):\n";
