@@ -68,7 +68,7 @@ M = euler_matrix("ZYX", [math.radians(a) for a in (30, 45, 60)])
 code, out, err = run("identify", "--known", "matrix", "--unknown", "euler", "--", *flat(M), 30, 45, 60)
 check(code == 0, f"one pair: exit {code}, {err}")
 check(out.startswith("euler: intrinsic Z-Y-X in degrees, stored in the order written"), f"one pair: words first: {out[:200]}")
-check("Fits:\n" in out and "read it with: --from euler-ZYX --deg" in out and "Near misses" in out, f"one pair: table {out}")
+check("\nFits (of 144 hypotheses of euler):\n" in out and "read it with: --from euler-ZYX --deg" in out and "Near misses" in out, f"one pair: table {out}")
 check("tolerance" in out and "hypotheses of euler" in out, "one pair: the tolerance and the space are printed")
 
 code, j, err = identify_json("--known", "matrix", "--unknown", "euler", "--", *flat(M), 30, 45, 60)

@@ -248,12 +248,9 @@ std::string json_of(const IdentifyResult& r, const Representation& known) {
 }
 
 std::string table_of(const IdentifyResult& r) {
-  // A unique fit is said by the "Fits:" block below; the summary line would repeat it.
-  const bool unique_fit = r.fits() && !r.ambiguous && !r.all_consistent && !r.known_identity;
-  std::string out = unique_fit ? "" : r.summary + "\n\n";
-  out += std::to_string(r.pairs) + (r.pairs == 1 ? " pair" : " pairs") + ", " + std::to_string(r.hypotheses) +
-         " hypotheses of " + to_string(r.family) + "; tolerance " + short_number(r.tolerance.value) + " rad (" +
-         r.tolerance.reason + ")\n";
+  // The summary (the winning class in words, the residual, pairs and tolerance) comes first; the
+  // blocks below add how to read the data and what else came close.
+  std::string out = r.summary + "\n";
   const auto candidate_lines = [&](const IdentifyCandidate& c, const std::string& indent) {
     std::string s = indent + c.words + "\n" + indent + "  residual " + short_number(c.residual) + " rad";
     if (!c.convert_args.empty()) s += "; read it with: " + joined(c.convert_args);
@@ -266,7 +263,9 @@ std::string table_of(const IdentifyResult& r) {
     if (cls.members.empty()) continue;
     const IdentifyCandidate& best = r.candidates[cls.members.front()];
     if (cls.consistent) {
-      out += cls.id == r.classes.front().id ? "\nFits:\n" : "\nAlso fits (these pairs cannot tell it from the above):\n";
+      out += cls.id == r.classes.front().id
+                 ? "\nFits (of " + std::to_string(r.hypotheses) + " hypotheses of " + to_string(r.family) + "):\n"
+                 : "\nAlso fits (these pairs cannot tell it from the above):\n";
       out += candidate_lines(best, "  ");
       if (cls.members.size() > 1) {
         out += "  the same on any data (one fact, other names):\n";
