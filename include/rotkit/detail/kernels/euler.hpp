@@ -227,7 +227,7 @@ ROTKIT_KERNEL_INLINE auto euler_angles_need_scalar(const Vec3<L>& a) {
 ///               v_j = sb (ca cg + sa sg), v_k = e sb (sa cg − ca sg).
 /// Each component is within ~2 ulp (no accuracy target rests on it beyond the unit tests').
 template <typename L>
-Vec4<L> euler_to_quat(const IntrinsicAxes& ax, const Vec3<L>& angles) {
+ROTKIT_KERNEL_INLINE Vec4<L> euler_to_quat(const IntrinsicAxes& ax, const Vec3<L>& angles) {
   using O = lane_ops<L>;
   const L half(0.5);
   const L a = half * (ax.reversed ? angles[2] : angles[0]);
