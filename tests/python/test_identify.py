@@ -128,11 +128,16 @@ def test_the_result_is_read_only_and_the_same_as_the_cli():
     rows = np.hstack([r.as_quat(), angles])
     text = "qx,qy,qz,qw,a,b,c\n" + "".join(",".join(repr(float(v)) for v in row) + "\n" for row in rows)
     out = subprocess.run([cli, "identify", "--json", "--known", "quat-xyzw", "--unknown", "euler"], input=text,
-                         capture_output=True, text=True, check=True).stdout
+                         capture_output=True, env=_CLI_ENV, text=True, check=True).stdout
     j = json.loads(out)
     assert j["candidates"][0]["convert_args"] == list(res.convert_args)
     assert j["candidates"][0]["words"] == res.best.words
     assert j["tolerance"] == res.tolerance
+
+
+# The CLI gets the environment without LD_PRELOAD: under the sanitizer build the Python process
+# preloads the shared ASan runtime, and the CLI, linked with its own, refuses to start beside it.
+_CLI_ENV = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
 
 
 def _cli():
@@ -157,15 +162,16 @@ def test_convert_args_fix_the_data_in_batch_and_convert(tmp_path, seq, storage):
     f = tmp_path / "log.csv"
     f.write_text("a,b,c\n" + "".join(",".join(repr(float(v)) for v in row) + "\n" for row in written))
     out = subprocess.run([cli, "batch", *res.convert_args, "--to", "quat-xyzw", str(f)], capture_output=True,
-                         text=True, check=True).stdout
+                         env=_CLI_ENV, text=True, check=True).stdout
     q = np.array([[float(v) for v in line.split(",")] for line in out.split("\n")[1:-1]])
     np.testing.assert_allclose(rotkit.Rotation.from_quat(q).as_matrix(), r.as_matrix(), rtol=0, atol=1e-12)
     one = subprocess.run([cli, "convert", *res.convert_args, "--to", "matrix", "--json", "--",
-                          *[repr(float(v)) for v in written[0]]], capture_output=True, text=True, check=True).stdout
+                          *[repr(float(v)) for v in written[0]]], capture_output=True, env=_CLI_ENV, text=True,
+                         check=True).stdout
     np.testing.assert_allclose(np.reshape(json.loads(one)["matrix"], (3, 3)), r.as_matrix()[0], rtol=0, atol=1e-12)
     # and the naive reading (the format alone) is wrong, so this test can fail
     naive = subprocess.run([cli, "batch", "--from", "euler-" + seq, "--deg", "--to", "quat-xyzw", str(f)],
-                           capture_output=True, text=True, check=True).stdout
+                           capture_output=True, env=_CLI_ENV, text=True, check=True).stdout
     qn = np.array([[float(v) for v in line.split(",")] for line in naive.split("\n")[1:-1]])
     assert np.abs(rotkit.Rotation.from_quat(qn).as_matrix() - r.as_matrix()).max() > 0.1
 
